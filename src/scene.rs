@@ -1,0 +1,396 @@
+//! The scene: the one input of every renderer, plot and report.
+//!
+//! A [`Scene`] is plain data. The app edits one, the CLI builds one from its flags, and every
+//! renderer (GPU floor, CPU reference, falloff plots) reads nothing else. The defaults are the
+//! numbers of the LearnOpenGL "Advanced Lighting" demo.
+
+use std::path::PathBuf;
+
+use glam::{DMat4, DVec3, Mat4, Vec3};
+use serde::{Deserialize, Serialize};
+
+use crate::shading::{MAX_SHININESS, Model};
+
+/// How colours are treated on their way through the lighting.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ColorMode {
+    /// As the chapter does: light the texel values as stored and write the result unencoded.
+    #[default]
+    Legacy,
+    /// Decode the texture from sRGB to linear, light in linear, encode the output to sRGB.
+    Srgb,
+}
+
+impl ColorMode {
+    /// Both modes, in the order the tool lists them.
+    pub const ALL: [Self; 2] = [Self::Legacy, Self::Srgb];
+
+    /// The name shown to users and accepted by the CLI.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Legacy => "legacy",
+            Self::Srgb => "srgb",
+        }
+    }
+}
+
+/// A fly camera as in the chapter: a position and Euler angles (degrees).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Camera {
+    /// Eye position in world space.
+    pub position: Vec3,
+    /// Heading in degrees; −90 looks along −z.
+    pub yaw_deg: f32,
+    /// Elevation in degrees, within ±89.
+    pub pitch_deg: f32,
+    /// Vertical field of view in degrees.
+    pub fov_y_deg: f32,
+    /// Near clip distance.
+    pub near: f32,
+    /// Far clip distance.
+    pub far: f32,
+}
+
+impl Default for Camera {
+    fn default() -> Self {
+        Self {
+            position: Vec3::new(0.0, 0.0, 3.0),
+            yaw_deg: -90.0,
+            pitch_deg: 0.0,
+            fov_y_deg: 45.0,
+            near: 0.1,
+            far: 100.0,
+        }
+    }
+}
+
+impl Camera {
+    /// The largest pitch the camera takes, so that the view never flips over the pole.
+    pub const MAX_PITCH_DEG: f32 = 89.0;
+
+    /// The unit viewing direction, in f64 (the f32 one is its rounding).
+    #[must_use]
+    pub fn front_f64(&self) -> DVec3 {
+        let yaw = f64::from(self.yaw_deg).to_radians();
+        let pitch = f64::from(self.pitch_deg).to_radians();
+        DVec3::new(yaw.cos() * pitch.cos(), pitch.sin(), yaw.sin() * pitch.cos()).normalize()
+    }
+
+    /// The unit viewing direction.
+    #[must_use]
+    pub fn front(&self) -> Vec3 {
+        self.front_f64().as_vec3()
+    }
+
+    /// World-to-clip matrix in f64, for the CPU reference and for picking.
+    #[must_use]
+    pub fn view_projection_f64(&self, aspect: f64) -> DMat4 {
+        let eye = self.position.as_dvec3();
+        let view = DMat4::look_to_rh(eye, self.front_f64(), DVec3::Y);
+        let projection = DMat4::perspective_rh(
+            f64::from(self.fov_y_deg).to_radians(),
+            aspect,
+            f64::from(self.near),
+            f64::from(self.far),
+        );
+        projection * view
+    }
+
+    /// World-to-clip matrix for the GPU (wgpu clip space, depth 0..1).
+    #[must_use]
+    pub fn view_projection(&self, aspect: f64) -> Mat4 {
+        self.view_projection_f64(aspect).as_mat4()
+    }
+}
+
+/// The point light. White, no attenuation, as in the chapter.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Light {
+    /// Position in world space.
+    pub position: Vec3,
+}
+
+impl Default for Light {
+    fn default() -> Self {
+        Self {
+            position: Vec3::ZERO,
+        }
+    }
+}
+
+/// The floor: a square in the plane y = `height`, normal +y.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Floor {
+    /// Edge length of the square, centred on the origin.
+    pub size: f32,
+    /// Height of the floor plane.
+    pub height: f32,
+    /// How often the texture repeats along each edge.
+    pub texture_repeat: f32,
+    /// Whether the floor is textured; an untextured floor has albedo 1 (white).
+    pub textured: bool,
+    /// A texture file to use instead of the embedded wood (PNG or JPEG).
+    pub texture_path: Option<PathBuf>,
+}
+
+impl Default for Floor {
+    fn default() -> Self {
+        Self {
+            size: 20.0,
+            height: -0.5,
+            texture_repeat: 10.0,
+            textured: true,
+            texture_path: None,
+        }
+    }
+}
+
+/// Material strengths and the two exponents.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Material {
+    /// Ambient strength: ambient = `ambient` · albedo.
+    pub ambient: f32,
+    /// Specular strength: specular = `specular_strength` · lobe (white, not textured).
+    pub specular_strength: f32,
+    /// Phong exponent.
+    pub phong_shininess: f32,
+    /// Blinn-Phong exponent.
+    pub blinn_phong_shininess: f32,
+    /// Multiply each lobe by its energy-normalization factor.
+    pub normalized: bool,
+}
+
+impl Default for Material {
+    fn default() -> Self {
+        Self {
+            ambient: 0.05,
+            specular_strength: 0.3,
+            phong_shininess: 8.0,
+            blinn_phong_shininess: 32.0,
+            normalized: false,
+        }
+    }
+}
+
+impl Material {
+    /// The exponent of `model`.
+    #[must_use]
+    pub fn shininess(&self, model: Model) -> f32 {
+        match model {
+            Model::Phong => self.phong_shininess,
+            Model::BlinnPhong => self.blinn_phong_shininess,
+        }
+    }
+
+    /// The exponent of `model`, for editing.
+    pub fn shininess_mut(&mut self, model: Model) -> &mut f32 {
+        match model {
+            Model::Phong => &mut self.phong_shininess,
+            Model::BlinnPhong => &mut self.blinn_phong_shininess,
+        }
+    }
+}
+
+/// Everything a render depends on.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Scene {
+    /// The viewer.
+    pub camera: Camera,
+    /// The point light.
+    pub light: Light,
+    /// The floor geometry and texture.
+    pub floor: Floor,
+    /// Strengths and exponents.
+    pub material: Material,
+    /// The model that shades the floor.
+    pub model: Model,
+    /// Legacy (as the chapter) or sRGB-correct colour handling.
+    pub color_mode: ColorMode,
+    /// Draw a small marker where the light is.
+    pub show_light_marker: bool,
+}
+
+impl Default for Scene {
+    fn default() -> Self {
+        Self {
+            camera: Camera::default(),
+            light: Light::default(),
+            floor: Floor::default(),
+            material: Material::default(),
+            model: Model::default(),
+            color_mode: ColorMode::default(),
+            show_light_marker: true,
+        }
+    }
+}
+
+/// A scene value outside what the tool accepts. The message names the field.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{field}: {problem}")]
+pub struct SceneError {
+    /// Dotted path of the field, e.g. `light.position.y`.
+    pub field: String,
+    /// What is wrong and what is allowed.
+    pub problem: String,
+}
+
+impl SceneError {
+    fn new(field: impl Into<String>, problem: impl Into<String>) -> Self {
+        Self {
+            field: field.into(),
+            problem: problem.into(),
+        }
+    }
+}
+
+/// The largest coordinate accepted for positions: far beyond any useful view of a 20 m floor.
+pub const MAX_COORDINATE: f32 = 1e4;
+
+fn check_range(field: &str, value: f32, min: f32, max: f32) -> Result<(), SceneError> {
+    if value.is_finite() && (min..=max).contains(&value) {
+        Ok(())
+    } else {
+        Err(SceneError::new(
+            field,
+            format!("expected a finite number in [{min}, {max}], found {value}"),
+        ))
+    }
+}
+
+fn check_open_range(field: &str, value: f32, min: f32, max: f32) -> Result<(), SceneError> {
+    if value.is_finite() && value > min && value <= max {
+        Ok(())
+    } else {
+        Err(SceneError::new(
+            field,
+            format!("expected a finite number in ({min}, {max}], found {value}"),
+        ))
+    }
+}
+
+fn check_position(field: &str, p: Vec3) -> Result<(), SceneError> {
+    for (axis, value) in ["x", "y", "z"].iter().zip(p.to_array()) {
+        check_range(
+            &format!("{field}.{axis}"),
+            value,
+            -MAX_COORDINATE,
+            MAX_COORDINATE,
+        )?;
+    }
+    Ok(())
+}
+
+impl Scene {
+    /// The light position as the GPU receives it.
+    #[must_use]
+    pub fn light_position(&self) -> Vec3 {
+        self.light.position
+    }
+
+    /// The exponent of the model that shades the floor.
+    #[must_use]
+    pub fn shininess(&self) -> f32 {
+        self.material.shininess(self.model)
+    }
+
+    /// Checks every value against the accepted ranges; never clamps.
+    ///
+    /// # Errors
+    /// The first offending field, named by its dotted path.
+    pub fn validate(&self) -> Result<(), SceneError> {
+        let c = &self.camera;
+        check_position("camera.position", c.position)?;
+        check_range("camera.yaw_deg", c.yaw_deg, -1e6, 1e6)?;
+        check_range(
+            "camera.pitch_deg",
+            c.pitch_deg,
+            -Camera::MAX_PITCH_DEG,
+            Camera::MAX_PITCH_DEG,
+        )?;
+        check_range("camera.fov_y_deg", c.fov_y_deg, 1.0, 170.0)?;
+        check_open_range("camera.near", c.near, 0.0, 1e3)?;
+        if !(c.far.is_finite() && c.far > c.near && c.far <= 1e6) {
+            return Err(SceneError::new(
+                "camera.far",
+                format!(
+                    "expected a finite number above camera.near ({}) and at most 1e6, found {}",
+                    c.near, c.far
+                ),
+            ));
+        }
+        check_position("light.position", self.light.position)?;
+        let f = &self.floor;
+        check_open_range("floor.size", f.size, 0.0, 2.0 * MAX_COORDINATE)?;
+        check_range("floor.height", f.height, -MAX_COORDINATE, MAX_COORDINATE)?;
+        check_open_range("floor.texture_repeat", f.texture_repeat, 0.0, 1e4)?;
+        let m = &self.material;
+        check_range("material.ambient", m.ambient, 0.0, 1.0)?;
+        check_range("material.specular_strength", m.specular_strength, 0.0, 100.0)?;
+        let max_n = MAX_SHININESS as f32;
+        check_range("material.phong_shininess", m.phong_shininess, 0.0, max_n)?;
+        check_range(
+            "material.blinn_phong_shininess",
+            m.blinn_phong_shininess,
+            0.0,
+            max_n,
+        )?;
+        Ok(())
+    }
+}
+
+/// The floor's world position for texture coordinate `uv`, and the inverse: the chapter's
+/// layout (u grows with +x, v grows toward −z, the first image row at v = 0).
+#[must_use]
+pub fn floor_uv(floor: &Floor, x: f64, z: f64) -> (f64, f64) {
+    let size = f64::from(floor.size);
+    let repeat = f64::from(floor.texture_repeat);
+    let u = (x / size + 0.5) * repeat;
+    let v = (0.5 - z / size) * repeat;
+    (u, v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_the_chapter() {
+        let s = Scene::default();
+        assert_eq!(s.camera.position, Vec3::new(0.0, 0.0, 3.0));
+        assert!((s.camera.front() - Vec3::NEG_Z).length() < 1e-6);
+        assert_eq!(s.material.phong_shininess, 8.0);
+        assert_eq!(s.material.blinn_phong_shininess, 32.0);
+        assert_eq!(s.floor.height, -0.5);
+        assert_eq!(s.light.position, Vec3::ZERO);
+        s.validate().expect("the default scene is valid");
+    }
+
+    #[test]
+    fn errors_name_the_field() {
+        let mut s = Scene::default();
+        s.light.position.y = f32::NAN;
+        let e = s.validate().expect_err("NaN is refused");
+        assert_eq!(e.field, "light.position.y");
+        assert!(e.to_string().contains("found NaN"), "{e}");
+        let mut s = Scene::default();
+        s.material.phong_shininess = -1.0;
+        assert_eq!(
+            s.validate().expect_err("negative").field,
+            "material.phong_shininess"
+        );
+    }
+
+    #[test]
+    fn chapter_texture_layout() {
+        let f = Floor::default();
+        assert_eq!(floor_uv(&f, -10.0, 10.0), (0.0, 0.0));
+        assert_eq!(floor_uv(&f, 10.0, -10.0), (10.0, 10.0));
+    }
+}
