@@ -37,9 +37,10 @@ pub const MAX_SHININESS: f64 = 1e7;
 #[serde(rename_all = "kebab-case")]
 pub enum Model {
     /// Phong: c = V·R, R the mirror direction of L about N. Cuts off hard where V·R reaches 0.
+    /// The chapter starts with it.
+    #[default]
     Phong,
     /// Blinn-Phong: c = N·H, H = normalize(L + V). Falls off smoothly to grazing angles.
-    #[default]
     BlinnPhong,
 }
 
