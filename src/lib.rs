@@ -1,4 +1,17 @@
 //! specular-lab: explore Phong and Blinn-Phong specular lighting on the chapter's wooden floor.
+//!
+//! Data flows one way: a [`scene::Scene`] is the only input of the GPU floor renderer
+//! ([`gpu::FloorRenderer`]), the CPU reference ([`reference`]) and the falloff curves
+//! ([`falloff`]); the app edits a scene and the CLI loads one.
 
+pub mod app;
+pub mod assets;
+pub mod camera_control;
+pub mod export;
+pub mod falloff;
+pub mod gpu;
+pub mod reference;
 pub mod scene;
 pub mod shading;
+pub mod texture;
+pub mod wood;

@@ -2,7 +2,7 @@
 //!
 //! A [`Scene`] is plain data. The app edits one, the CLI builds one from its flags, and every
 //! renderer (GPU floor, CPU reference, falloff plots) reads nothing else. The defaults are the
-//! numbers of the LearnOpenGL "Advanced Lighting" demo.
+//! numbers of the `LearnOpenGL` "Advanced Lighting" demo.
 
 use std::path::PathBuf;
 
@@ -76,7 +76,12 @@ impl Camera {
     pub fn front_f64(&self) -> DVec3 {
         let yaw = f64::from(self.yaw_deg).to_radians();
         let pitch = f64::from(self.pitch_deg).to_radians();
-        DVec3::new(yaw.cos() * pitch.cos(), pitch.sin(), yaw.sin() * pitch.cos()).normalize()
+        DVec3::new(
+            yaw.cos() * pitch.cos(),
+            pitch.sin(),
+            yaw.sin() * pitch.cos(),
+        )
+        .normalize()
     }
 
     /// The unit viewing direction.
@@ -89,8 +94,9 @@ impl Camera {
     #[must_use]
     pub fn view_projection_f64(&self, aspect: f64) -> DMat4 {
         let eye = self.position.as_dvec3();
-        let view = DMat4::look_to_rh(eye, self.front_f64(), DVec3::Y);
-        let projection = DMat4::perspective_rh(
+        let view = glam::dcamera::rh::view::look_to_mat4(eye, self.front_f64(), DVec3::Y);
+        // wgpu's clip space: depth in [0, 1].
+        let projection = glam::dcamera::rh::proj::directx::perspective(
             f64::from(self.fov_y_deg).to_radians(),
             aspect,
             f64::from(self.near),
@@ -332,7 +338,12 @@ impl Scene {
         check_open_range("floor.texture_repeat", f.texture_repeat, 0.0, 1e4)?;
         let m = &self.material;
         check_range("material.ambient", m.ambient, 0.0, 1.0)?;
-        check_range("material.specular_strength", m.specular_strength, 0.0, 100.0)?;
+        check_range(
+            "material.specular_strength",
+            m.specular_strength,
+            0.0,
+            100.0,
+        )?;
         let max_n = MAX_SHININESS as f32;
         check_range("material.phong_shininess", m.phong_shininess, 0.0, max_n)?;
         check_range(
@@ -358,6 +369,9 @@ pub fn floor_uv(floor: &Floor, x: f64, z: f64) -> (f64, f64) {
 
 #[cfg(test)]
 mod tests {
+    // Defaults are exact literals: compared exactly on purpose.
+    #![allow(clippy::float_cmp)]
+
     use super::*;
 
     #[test]

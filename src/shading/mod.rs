@@ -228,6 +228,9 @@ pub fn srgb_to_linear(c: f64) -> f64 {
 
 #[cfg(test)]
 mod tests {
+    // The contract's values are exact: 0 and 1 are compared exactly on purpose.
+    #![allow(clippy::float_cmp)]
+
     use super::*;
 
     const N: DVec3 = DVec3::Y;
@@ -251,7 +254,10 @@ mod tests {
         // L at -60°: R at +60°; V at -60° is α = 120° from R and H = L, so θh = 60° = α/2.
         for n_exp in [0.5, 1.0, 5.0, 32.0] {
             let blinn = light_terms(N, dir(-60.0), dir(-60.0), Model::BlinnPhong, n_exp, false);
-            assert!((blinn.specular - 0.5f64.powf(n_exp)).abs() < 1e-12, "{blinn:?}");
+            assert!(
+                (blinn.specular - 0.5f64.powf(n_exp)).abs() < 1e-12,
+                "{blinn:?}"
+            );
             let phong = light_terms(N, dir(-60.0), dir(-60.0), Model::Phong, n_exp, false);
             assert_eq!(phong.specular, 0.0);
         }
@@ -263,10 +269,19 @@ mod tests {
         let v = dir(40.0);
         for model in Model::ALL {
             // Light at the point.
-            assert_eq!(light_terms(N, DVec3::ZERO, v, model, 8.0, false), LightTerms::default());
+            assert_eq!(
+                light_terms(N, DVec3::ZERO, v, model, 8.0, false),
+                LightTerms::default()
+            );
             // Light on and below the surface.
-            assert_eq!(light_terms(N, dir(90.0), v, model, 8.0, false), LightTerms::default());
-            assert_eq!(light_terms(N, dir(120.0), v, model, 8.0, false), LightTerms::default());
+            assert_eq!(
+                light_terms(N, DVec3::NEG_X, v, model, 8.0, false),
+                LightTerms::default()
+            );
+            assert_eq!(
+                light_terms(N, dir(120.0), v, model, 8.0, false),
+                LightTerms::default()
+            );
             // Viewer below the surface keeps the diffuse term only.
             let below = light_terms(N, l, dir(100.0), model, 8.0, false);
             assert!(below.diffuse > 0.0);
@@ -279,7 +294,13 @@ mod tests {
 
     #[test]
     fn shininess_outside_the_range_is_refused() {
-        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -1e-9, 1.000_001e7] {
+        for bad in [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -1e-9,
+            1.000_001e7,
+        ] {
             assert!(validate_shininess(bad).is_err(), "{bad}");
         }
         for good in [0.0, 1e-7, 8.0, 1e7] {

@@ -3,6 +3,9 @@
 //!
 //! Only the stable form is copied; names follow the WGSL.
 
+// `!(a > 0.0)` is the WGSL's way of sending NaN down the zero branch; keep it word for word.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use glam::Vec3;
 
 use super::Model;

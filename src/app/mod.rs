@@ -1,0 +1,253 @@
+//! The eframe app: a side panel that edits the [`Scene`], the wgpu viewport of the floor, and the
+//! falloff plots beside it.
+
+mod panel;
+mod plots;
+mod viewport;
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+
+use eframe::egui;
+
+use crate::gpu::{GpuContext, GpuError, context};
+use crate::scene::Scene;
+use crate::shading::Model;
+
+pub use plots::PlotSettings;
+pub use viewport::Viewport;
+
+/// The colour of Phong's curves and labels, everywhere in the app.
+pub const PHONG_COLOR: egui::Color32 = egui::Color32::from_rgb(235, 140, 45);
+/// The colour of Blinn-Phong's curves and labels, everywhere in the app.
+pub const BLINN_PHONG_COLOR: egui::Color32 = egui::Color32::from_rgb(70, 150, 240);
+
+/// The fixed colour of a model.
+#[must_use]
+pub fn model_color(model: Model) -> egui::Color32 {
+    match model {
+        Model::Phong => PHONG_COLOR,
+        Model::BlinnPhong => BLINN_PHONG_COLOR,
+    }
+}
+
+/// The storage key of the persisted scene.
+const SCENE_KEY: &str = "specular-lab.scene";
+
+/// The app's state: the scene being edited and everything that shows it.
+pub struct SpecularApp {
+    /// The scene; the only input of the viewport and the plots.
+    pub scene: Scene,
+    /// Plot options (log axis).
+    pub plots: PlotSettings,
+    /// The viewport, when a GPU is available.
+    pub viewport: Option<Viewport>,
+    /// Where screenshots go.
+    pub screenshot_folder: PathBuf,
+    /// What the last screenshot or render said (path or error).
+    pub message: Option<String>,
+    /// Why there is no viewport, if there is none.
+    gpu_problem: Option<String>,
+    adapter: String,
+    ui_ms: f64,
+}
+
+impl SpecularApp {
+    /// Creates the app on eframe's wgpu device, restoring the last scene if one was saved.
+    #[must_use]
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        let scene = cc
+            .storage
+            .and_then(|s| eframe::get_value::<Scene>(s, SCENE_KEY))
+            .filter(|s| s.validate().is_ok())
+            .unwrap_or_default();
+        Self::with_scene(cc, scene)
+    }
+
+    /// Creates the app on eframe's wgpu device with a given scene.
+    #[must_use]
+    pub fn with_scene(cc: &eframe::CreationContext<'_>, scene: Scene) -> Self {
+        let (viewport, adapter, gpu_problem) = match &cc.wgpu_render_state {
+            Some(state) => {
+                let gpu = GpuContext::from_render_state(state);
+                let adapter = gpu.adapter_summary();
+                (
+                    Some(Viewport::new(gpu, Arc::clone(&state.renderer))),
+                    adapter,
+                    None,
+                )
+            }
+            None => (
+                None,
+                "none".to_owned(),
+                Some("this app needs eframe's wgpu renderer".to_owned()),
+            ),
+        };
+        Self {
+            scene,
+            plots: PlotSettings::default(),
+            viewport,
+            screenshot_folder: std::env::current_dir().unwrap_or_else(|_| PathBuf::from(".")),
+            message: None,
+            gpu_problem,
+            adapter,
+            ui_ms: 0.0,
+        }
+    }
+
+    /// Saves the viewport as a new PNG in the screenshot folder; returns its path.
+    ///
+    /// # Errors
+    /// When nothing was rendered yet, or the readback or write failed.
+    pub fn save_screenshot(&mut self) -> anyhow::Result<PathBuf> {
+        let viewport = self
+            .viewport
+            .as_mut()
+            .ok_or_else(|| anyhow::anyhow!("no viewport to save"))?;
+        let image = viewport.read_image()?;
+        let path =
+            crate::export::write_png_new_name(&self.screenshot_folder, "specular-lab", &image)?;
+        Ok(path)
+    }
+
+    fn handle_keys(&mut self, ui: &egui::Ui) {
+        // Typing into a value field must not toggle the model or fly the camera.
+        if ui.ctx().egui_wants_keyboard_input() {
+            return;
+        }
+        let (toggle, save) = ui.input(|i| {
+            (
+                i.key_pressed(egui::Key::B) && !i.modifiers.command,
+                i.modifiers.command && i.key_pressed(egui::Key::S),
+            )
+        });
+        if toggle {
+            self.scene.model = self.scene.model.toggled();
+        }
+        if save {
+            self.screenshot_clicked();
+        }
+    }
+
+    fn screenshot_clicked(&mut self) {
+        self.message = Some(match self.save_screenshot() {
+            Ok(path) => format!("saved {}", path.display()),
+            Err(e) => format!("screenshot failed: {e:#}"),
+        });
+    }
+
+    fn status_line(&self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.label(format!("adapter: {}", self.adapter));
+            ui.separator();
+            let dt = ui.input(|i| i.stable_dt) * 1000.0;
+            ui.label(format!("frame {dt:.1} ms, ui {:.2} ms", self.ui_ms));
+            if let Some(v) = &self.viewport {
+                ui.separator();
+                ui.label(format!(
+                    "render {:.2} ms ({} renders, {}×{})",
+                    v.last_render_ms(),
+                    v.render_count(),
+                    v.size()[0],
+                    v.size()[1]
+                ));
+            }
+            if let Some(message) = &self.message {
+                ui.separator();
+                ui.label(message);
+            }
+        });
+    }
+}
+
+impl eframe::App for SpecularApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let start = Instant::now();
+        self.handle_keys(ui);
+        egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
+        let mut screenshot = false;
+        egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(270.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    screenshot = panel::show(ui, &mut self.scene);
+                });
+            });
+        egui::Panel::right("plots")
+            .resizable(true)
+            .default_size(360.0)
+            .show(ui, |ui| plots::show(ui, &self.scene, &mut self.plots));
+        egui::CentralPanel::default().show(ui, |ui| {
+            match (&mut self.viewport, &self.gpu_problem) {
+                (Some(viewport), _) => {
+                    if let Err(e) = viewport.show(ui, &mut self.scene) {
+                        self.message = Some(format!("render failed: {e}"));
+                    }
+                }
+                (None, problem) => {
+                    ui.label(problem.as_deref().unwrap_or("no GPU"));
+                }
+            }
+        });
+        if screenshot {
+            self.screenshot_clicked();
+        }
+        self.ui_ms = start.elapsed().as_secs_f64() * 1000.0;
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, SCENE_KEY, &self.scene);
+    }
+}
+
+/// eframe options: our adapter choice (real GPUs first, then Mesa's software rasterizers), on
+/// the backends of `WGPU_BACKEND` if set.
+///
+/// # Errors
+/// [`GpuError::UnknownBackend`] for a bad `WGPU_BACKEND`.
+pub fn native_options() -> Result<eframe::NativeOptions, GpuError> {
+    let backends = context::backends_from_env()?;
+    let mut setup = eframe::egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    setup.instance_descriptor.backends = backends;
+    setup.native_adapter_selector = Some(Arc::new(|adapters, _surface| {
+        context::choose_adapter(adapters).ok_or_else(|| "no adapter".to_owned())
+    }));
+    setup.device_descriptor = Arc::new(context::device_descriptor);
+    let mut options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("specular-lab")
+            .with_inner_size([1400.0, 820.0]),
+        renderer: eframe::Renderer::Wgpu,
+        ..Default::default()
+    };
+    options.wgpu_options.wgpu_setup = eframe::egui_wgpu::WgpuSetup::CreateNew(setup);
+    Ok(options)
+}
+
+/// Runs the app in a window until it is closed.
+///
+/// # Errors
+/// One message naming the fix when there is no adapter or no display.
+pub fn run_native() -> anyhow::Result<()> {
+    let options = native_options()?;
+    eframe::run_native(
+        "specular-lab",
+        options,
+        Box::new(|cc| Ok(Box::new(SpecularApp::new(cc)))),
+    )
+    .map_err(|e| match e {
+        eframe::Error::Wgpu(_) => anyhow::anyhow!(
+            "{}",
+            GpuError::NoAdapter {
+                tried: format!("{:?}", context::backends_from_env().unwrap_or_default())
+            }
+        ),
+        eframe::Error::Winit(_) | eframe::Error::WinitEventLoop(_) => anyhow::anyhow!(
+            "cannot open a window ({e}); run it on a desktop (or under Xvfb), or render \
+             headless with `specular-lab render --out FILE.png`"
+        ),
+        other @ eframe::Error::AppCreation(_) => anyhow::anyhow!("{other}"),
+    })
+}

@@ -1,0 +1,83 @@
+//! The floor's albedo image: the embedded wood, or a user's file.
+
+use std::path::Path;
+
+use crate::scene::Floor;
+
+/// `assets/wood.png`, drawn by `examples/gen_wood.rs` and embedded so the binary runs from any
+/// folder with no files beside it.
+pub const WOOD_PNG: &[u8] = include_bytes!("../assets/wood.png");
+
+/// A texture that could not be used. The message names the file.
+#[derive(Debug, thiserror::Error)]
+#[error("texture '{path}': {reason}")]
+pub struct TextureError {
+    /// The file, or `<embedded wood>`.
+    pub path: String,
+    /// What went wrong.
+    pub reason: String,
+}
+
+/// Decodes the embedded wood texture.
+///
+/// # Errors
+/// Only if the embedded file is corrupt, which a test rules out.
+pub fn embedded_wood() -> Result<image::RgbaImage, TextureError> {
+    image::load_from_memory_with_format(WOOD_PNG, image::ImageFormat::Png)
+        .map(image::DynamicImage::into_rgba8)
+        .map_err(|e| TextureError {
+            path: "<embedded wood>".to_owned(),
+            reason: e.to_string(),
+        })
+}
+
+/// Reads a PNG or JPEG texture from `path`.
+///
+/// # Errors
+/// [`TextureError`] naming the file when it is missing, unreadable, corrupt or empty.
+pub fn load_texture_file(path: &Path) -> Result<image::RgbaImage, TextureError> {
+    let fail = |reason: String| TextureError {
+        path: path.display().to_string(),
+        reason,
+    };
+    let bytes = std::fs::read(path).map_err(|e| fail(e.to_string()))?;
+    let format =
+        image::guess_format(&bytes).map_err(|_| fail("not a PNG or JPEG image".to_owned()))?;
+    if !matches!(format, image::ImageFormat::Png | image::ImageFormat::Jpeg) {
+        return Err(fail(format!(
+            "{format:?} images are not supported; use PNG or JPEG"
+        )));
+    }
+    let decoded = image::load_from_memory_with_format(&bytes, format)
+        .map_err(|e| fail(format!("cannot decode: {e}")))?;
+    if decoded.width() == 0 || decoded.height() == 0 {
+        return Err(fail("the image is empty".to_owned()));
+    }
+    Ok(decoded.into_rgba8())
+}
+
+/// The albedo image of `floor`: its own file if it names one, else the embedded wood.
+///
+/// # Errors
+/// [`TextureError`] from [`load_texture_file`].
+pub fn load_albedo(floor: &Floor) -> Result<image::RgbaImage, TextureError> {
+    match &floor.texture_path {
+        Some(path) => load_texture_file(path),
+        None => embedded_wood(),
+    }
+}
+
+/// Halves `image` (keeping its aspect) until neither side exceeds `max_size`. Returns the image
+/// and whether it had to shrink, so the caller can warn.
+#[must_use]
+pub fn fit_to_limit(image: image::RgbaImage, max_size: u32) -> (image::RgbaImage, bool) {
+    let (w, h) = image.dimensions();
+    if w <= max_size && h <= max_size {
+        return (image, false);
+    }
+    let scale = f64::from(max_size) / f64::from(w.max(h));
+    let nw = ((f64::from(w) * scale).floor() as u32).clamp(1, max_size);
+    let nh = ((f64::from(h) * scale).floor() as u32).clamp(1, max_size);
+    let resized = image::imageops::resize(&image, nw, nh, image::imageops::FilterType::Triangle);
+    (resized, true)
+}

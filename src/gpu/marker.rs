@@ -1,0 +1,117 @@
+//! The light marker: a small disc at the light's position, drawn over the floor.
+
+use bytemuck::Zeroable as _;
+use wgpu::util::DeviceExt as _;
+
+use super::{COLOR_FORMAT, DEPTH_FORMAT};
+use crate::scene::Scene;
+
+/// Radius of the marker as a fraction of the target height: the same look at any resolution.
+const MARKER_RADIUS: f32 = 0.012;
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct MarkerUniforms {
+    view_proj: [[f32; 4]; 4],
+    light: [f32; 4],
+    // x: radius / target height, y: aspect, z and w: padding.
+    shape: [f32; 4],
+}
+
+/// Draws the light marker; owned by [`super::FloorRenderer`].
+pub struct LightMarker {
+    pipeline: wgpu::RenderPipeline,
+    uniforms: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+impl LightMarker {
+    /// Builds the marker pipeline.
+    #[must_use]
+    pub fn new(device: &wgpu::Device) -> Self {
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("marker.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/marker.wgsl").into()),
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("marker"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let uniforms = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("marker uniforms"),
+            contents: bytemuck::bytes_of(&MarkerUniforms::zeroed()),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("marker"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniforms.as_entire_binding(),
+            }],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("marker"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("marker"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_marker"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                stencil: wgpu::StencilState::default(),
+                bias: wgpu::DepthBiasState::default(),
+            }),
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_marker"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[Some(COLOR_FORMAT.into())],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        Self {
+            pipeline,
+            uniforms,
+            bind_group,
+        }
+    }
+
+    /// Uploads this frame's light position and camera.
+    pub fn prepare(&self, queue: &wgpu::Queue, scene: &Scene, aspect: f64) {
+        let uniforms = MarkerUniforms {
+            view_proj: scene.camera.view_projection(aspect).to_cols_array_2d(),
+            light: scene.light.position.extend(1.0).to_array(),
+            shape: [MARKER_RADIUS, aspect as f32, 0.0, 0.0],
+        };
+        queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
+    }
+
+    /// Draws the marker into the current pass.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.draw(0..6, 0..1);
+    }
+}

@@ -1,0 +1,141 @@
+//! Offscreen colour + depth target and its readback: what the viewport shows, what screenshots
+//! and headless renders save, at any resolution independent of the window.
+
+use super::{COLOR_FORMAT, DEPTH_FORMAT, GpuContext};
+
+/// A colour texture (`Rgba8Unorm`, shown by egui as a native texture) with its depth buffer.
+pub struct RenderTarget {
+    /// The colour texture.
+    pub color: wgpu::Texture,
+    /// View of the whole colour texture.
+    pub color_view: wgpu::TextureView,
+    /// View of the depth texture.
+    pub depth_view: wgpu::TextureView,
+    width: u32,
+    height: u32,
+}
+
+/// A readback failed (the device was lost, or the mapping was refused).
+#[derive(Debug, thiserror::Error)]
+#[error("reading the rendered image back from the GPU failed: {0}")]
+pub struct ReadbackError(String);
+
+impl RenderTarget {
+    /// Creates a target of `width` × `height` pixels (both at least 1).
+    #[must_use]
+    pub fn new(device: &wgpu::Device, width: u32, height: u32) -> Self {
+        let width = width.max(1);
+        let height = height.max(1);
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        let color = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("viewport colour"),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: COLOR_FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::TEXTURE_BINDING
+                | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let depth = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("viewport depth"),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: DEPTH_FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            view_formats: &[],
+        });
+        Self {
+            color_view: color.create_view(&wgpu::TextureViewDescriptor::default()),
+            depth_view: depth.create_view(&wgpu::TextureViewDescriptor::default()),
+            color,
+            width,
+            height,
+        }
+    }
+
+    /// Width in pixels.
+    #[must_use]
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height in pixels.
+    #[must_use]
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// Width over height.
+    #[must_use]
+    pub fn aspect(&self) -> f64 {
+        f64::from(self.width) / f64::from(self.height)
+    }
+
+    /// Copies the colour texture to the CPU as tightly packed RGBA rows.
+    ///
+    /// # Errors
+    /// [`ReadbackError`] when mapping the staging buffer fails.
+    pub fn read_rgba(&self, gpu: &GpuContext) -> Result<image::RgbaImage, ReadbackError> {
+        // Rows of a texture-to-buffer copy must be padded to 256 bytes.
+        let unpadded = 4 * self.width;
+        let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let padded = unpadded.div_ceil(align) * align;
+        let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: u64::from(padded) * u64::from(self.height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("readback"),
+            });
+        encoder.copy_texture_to_buffer(
+            self.color.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded),
+                    rows_per_image: Some(self.height),
+                },
+            },
+            self.color.size(),
+        );
+        gpu.queue.submit([encoder.finish()]);
+        let (sender, receiver) = std::sync::mpsc::channel();
+        buffer.map_async(wgpu::MapMode::Read, .., move |result| {
+            // The receiver outlives this callback: it waits right below.
+            let _ = sender.send(result);
+        });
+        gpu.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| ReadbackError(e.to_string()))?;
+        receiver
+            .recv()
+            .map_err(|e| ReadbackError(e.to_string()))?
+            .map_err(|e| ReadbackError(e.to_string()))?;
+        let mut pixels = Vec::with_capacity((unpadded * self.height) as usize);
+        {
+            let view = buffer
+                .get_mapped_range(..)
+                .map_err(|e| ReadbackError(e.to_string()))?;
+            for row in view.chunks_exact(padded as usize) {
+                pixels.extend_from_slice(&row[..unpadded as usize]);
+            }
+        }
+        buffer.unmap();
+        image::RgbaImage::from_raw(self.width, self.height, pixels)
+            .ok_or_else(|| ReadbackError("the readback had the wrong size".to_owned()))
+    }
+}

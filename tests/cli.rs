@@ -1,0 +1,220 @@
+//! The headless CLI as a user runs it: real process, real files.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn specular_lab(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_specular-lab"))
+        .args(args)
+        .current_dir(dir)
+        // No display at all: the render must not need one.
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .expect("the binary runs")
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+fn files_in(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("folder")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn render_writes_an_image_of_the_requested_size_that_is_not_blank() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = specular_lab(
+        &[
+            "render",
+            "--out",
+            "floor.png",
+            "--width",
+            "320",
+            "--height",
+            "200",
+        ],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let image = image::open(dir.path().join("floor.png"))
+        .expect("a PNG")
+        .into_rgba8();
+    assert_eq!(image.dimensions(), (320, 200));
+    let distinct: std::collections::HashSet<[u8; 4]> = image.pixels().map(|p| p.0).collect();
+    assert!(
+        distinct.len() > 200,
+        "only {} distinct colours",
+        distinct.len()
+    );
+    // Only the output is left: no temporary file.
+    assert_eq!(files_in(dir.path()), ["floor.png"]);
+}
+
+#[test]
+fn render_defaults_to_800_by_600_and_honours_the_flags() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = specular_lab(&["render", "--out", "a.png"], dir.path());
+    assert!(out.status.success(), "{}", stderr(&out));
+    let a = image::open(dir.path().join("a.png"))
+        .expect("png")
+        .into_rgba8();
+    assert_eq!(a.dimensions(), (800, 600));
+    let out = specular_lab(
+        &[
+            "render",
+            "--out",
+            "b.png",
+            "--model",
+            "blinn-phong",
+            "--shininess",
+            "0.5",
+            "--light",
+            "1,-0.2,-1",
+            "--gamma",
+            "srgb",
+        ],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let b = image::open(dir.path().join("b.png"))
+        .expect("png")
+        .into_rgba8();
+    assert_ne!(a, b);
+}
+
+/// Each bad value: exit status 2, a one-line error naming the flag, and no file written.
+#[test]
+fn bad_values_exit_2_name_the_flag_and_write_nothing() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    std::fs::write(dir.path().join("existing.png"), b"keep me").expect("write");
+    std::fs::write(dir.path().join("not-a-folder"), b"x").expect("write");
+    let cases: &[(&[&str], &str)] = &[
+        (&["--shininess", "nan"], "--shininess"),
+        (&["--shininess", "-1"], "--shininess"),
+        (&["--shininess", "inf"], "--shininess"),
+        (&["--shininess", "2e7"], "--shininess"),
+        (&["--width", "0"], "--width"),
+        (&["--height", "0"], "--height"),
+        (&["--width", "-5"], "--width"),
+        (&["--light", "1,nan,2"], "--light"),
+        (&["--light", "1,2"], "--light"),
+        (&["--texture", "missing.png"], "--texture"),
+        (&["--gamma", "linear"], "--gamma"),
+        (&["--model", "cook-torrance"], "--model"),
+    ];
+    for (extra, flag) in cases {
+        let mut args = vec!["render", "--out", "out.png"];
+        args.extend_from_slice(extra);
+        let out = specular_lab(&args, dir.path());
+        let message = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{extra:?}: {message}");
+        assert_eq!(message.trim().lines().count(), 1, "{extra:?}: {message}");
+        assert!(message.contains(flag), "{extra:?}: {message}");
+        assert!(!message.contains("panicked"), "{message}");
+    }
+    // An existing output without --force, and unwritable destinations.
+    for (out_path, expect) in [
+        ("existing.png", "--out"),
+        ("no-such-folder/out.png", "--out"),
+        ("not-a-folder/out.png", "--out"),
+    ] {
+        let out = specular_lab(&["render", "--out", out_path], dir.path());
+        let message = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{out_path}: {message}");
+        assert!(message.contains(expect), "{message}");
+        assert_eq!(message.trim().lines().count(), 1, "{message}");
+    }
+    assert_eq!(
+        std::fs::read(dir.path().join("existing.png")).expect("read"),
+        b"keep me"
+    );
+    assert_eq!(files_in(dir.path()), ["existing.png", "not-a-folder"]);
+}
+
+#[test]
+fn force_overwrites_atomically() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    std::fs::write(dir.path().join("out.png"), b"old").expect("write");
+    let out = specular_lab(
+        &[
+            "render", "--out", "out.png", "--force", "--width", "64", "--height", "48",
+        ],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let image = image::open(dir.path().join("out.png")).expect("png");
+    assert_eq!((image.width(), image.height()), (64, 48));
+    assert_eq!(files_in(dir.path()), ["out.png"]);
+}
+
+#[test]
+fn a_corrupt_texture_is_a_named_error() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    std::fs::write(dir.path().join("bad.png"), b"\x89PNG\r\n\x1a\nbroken").expect("write");
+    let out = specular_lab(
+        &["render", "--out", "o.png", "--texture", "bad.png"],
+        dir.path(),
+    );
+    let message = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{message}");
+    assert!(
+        message.contains("--texture") && message.contains("bad.png"),
+        "{message}"
+    );
+    assert_eq!(files_in(dir.path()), ["bad.png"]);
+}
+
+#[test]
+fn the_chapter_texture_renders_through_texture() {
+    let chapter = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/learnopengl-wood.png");
+    // shared/ lies beside every checkout here and in CI; a lone clone elsewhere lacks it.
+    assert!(chapter.exists(), "{} is missing", chapter.display());
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = specular_lab(
+        &[
+            "render",
+            "--out",
+            "c.png",
+            "--texture",
+            chapter.to_str().expect("utf-8"),
+        ],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+}
+
+#[test]
+fn an_unknown_backend_is_a_usage_error_and_no_adapter_names_the_fix() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = Command::new(env!("CARGO_BIN_EXE_specular-lab"))
+        .args(["render", "--out", "x.png"])
+        .current_dir(dir.path())
+        .env("WGPU_BACKEND", "no-such-backend")
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("WGPU_BACKEND"));
+    // Metal exists on no Linux machine: the search finds no adapter.
+    let out = Command::new(env!("CARGO_BIN_EXE_specular-lab"))
+        .args(["render", "--out", "x.png"])
+        .current_dir(dir.path())
+        .env("WGPU_BACKEND", "metal")
+        .output()
+        .expect("runs");
+    let message = stderr(&out);
+    assert_eq!(out.status.code(), Some(1), "{message}");
+    assert!(
+        message.contains("mesa-vulkan-drivers") && message.contains("WGPU_BACKEND=gl"),
+        "{message}"
+    );
+    assert_eq!(message.trim().lines().count(), 1, "{message}");
+    assert!(!message.contains("panicked"));
+    assert!(files_in(dir.path()).is_empty());
+}

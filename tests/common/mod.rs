@@ -1,0 +1,57 @@
+//! Shared helpers of the integration tests.
+#![allow(dead_code)]
+
+use std::sync::OnceLock;
+
+use specular_lab::gpu::GpuContext;
+use specular_lab::gpu::floor::color_space;
+use specular_lab::scene::Scene;
+use specular_lab::texture::MipChain;
+
+/// The headless GPU every test shares. A machine without an adapter fails the test: a GPU test
+/// that skips itself asserts nothing.
+pub fn gpu() -> &'static GpuContext {
+    static GPU: OnceLock<GpuContext> = OnceLock::new();
+    GPU.get_or_init(|| match GpuContext::headless(None) {
+        Ok(gpu) => {
+            eprintln!("adapter: {}", gpu.adapter_summary());
+            gpu
+        }
+        Err(e) => panic!("{e}"),
+    })
+}
+
+/// The chapter's scene without the light marker (the reference renderer draws none).
+pub fn chapter_scene() -> Scene {
+    Scene {
+        show_light_marker: false,
+        ..Scene::default()
+    }
+}
+
+/// The floor's mip chain in the scene's colour space, as the GPU gets it.
+pub fn albedo_chain(scene: &Scene) -> Option<MipChain> {
+    scene.floor.textured.then(|| {
+        let image = specular_lab::assets::load_albedo(&scene.floor).expect("texture loads");
+        MipChain::new(&image, color_space(scene.color_mode))
+    })
+}
+
+/// Per-channel absolute differences of two images' RGB over the pixels where `mask` is true.
+pub fn channel_differences(a: &image::RgbaImage, b: &image::RgbaImage, mask: &[bool]) -> Vec<u8> {
+    assert_eq!(a.dimensions(), b.dimensions());
+    let mut out = Vec::new();
+    for ((pa, pb), &m) in a.pixels().zip(b.pixels()).zip(mask) {
+        if m {
+            for k in 0..3 {
+                out.push(pa[k].abs_diff(pb[k]));
+            }
+        }
+    }
+    out
+}
+
+/// Share of values at most `limit`.
+pub fn share_within(values: &[u8], limit: u8) -> f64 {
+    values.iter().filter(|&&v| v <= limit).count() as f64 / values.len().max(1) as f64
+}
