@@ -58,7 +58,9 @@ fn dragging_the_light_x_slider_changes_the_viewport() {
     harness.run();
     let before = viewport_image(&mut harness);
     let x_before = harness.state().scene.light.position.x;
-    let slider = harness.get_by_label("x").rect();
+    let slider = harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "light x")
+        .rect();
     harness.drag_at(slider.center());
     harness.step();
     harness.drop_at(slider.center() + egui::vec2(40.0, 0.0));

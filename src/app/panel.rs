@@ -53,18 +53,18 @@ fn model_controls(ui: &mut egui::Ui, scene: &mut Scene) {
         }
     });
     for model in Model::ALL {
-        ui.label(
-            egui::RichText::new(format!("{} shininess", model.name())).color(model_color(model)),
-        );
-        shininess_slider(ui, scene.material.shininess_mut(model));
+        let label =
+            egui::RichText::new(format!("{} shininess", model.name())).color(model_color(model));
+        shininess_slider(ui, scene.material.shininess_mut(model), label);
     }
 }
 
 /// A logarithmic slider over [0, 1e7]; its value field accepts a typed number, clamped to the
 /// accepted range so that nothing outside the contract enters.
-fn shininess_slider(ui: &mut egui::Ui, value: &mut f32) {
+fn shininess_slider(ui: &mut egui::Ui, value: &mut f32, label: egui::RichText) {
     ui.add(
         egui::Slider::new(value, 0.0..=MAX_SHININESS as f32)
+            .text(label)
             .logarithmic(true)
             .smallest_positive(1e-3)
             .clamping(egui::SliderClamping::Always)
@@ -81,7 +81,11 @@ fn light_controls(ui: &mut egui::Ui, light: &mut Light) {
     });
     // x and z span the floor and beyond; y reaches below it (-0.5) to show the contract's
     // cut-off. Typed values are clamped too: NaN or 1e30 never reach the scene.
-    let axes: [(&str, f32, f32); 3] = [("x", -20.0, 20.0), ("y", -2.0, 20.0), ("z", -20.0, 20.0)];
+    let axes: [(&str, f32, f32); 3] = [
+        ("light x", -20.0, 20.0),
+        ("light y", -2.0, 20.0),
+        ("light z", -20.0, 20.0),
+    ];
     for (i, (name, min, max)) in axes.into_iter().enumerate() {
         ui.add(
             egui::Slider::new(&mut light.position[i], min..=max)
