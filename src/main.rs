@@ -46,16 +46,16 @@ struct RenderArgs {
     #[arg(long, value_enum, default_value = "phong")]
     model: ModelArg,
     /// Exponent of the chosen model, in [0, 1e7] (default: the chapter's, 8 or 32).
-    #[arg(long, value_name = "N", value_parser = parse_shininess)]
+    #[arg(long, value_name = "N", value_parser = parse_shininess, allow_negative_numbers = true)]
     shininess: Option<f32>,
     /// Light position.
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true)]
     light: Option<Vec3>,
     /// Image width in pixels.
-    #[arg(long, default_value_t = 800, value_parser = parse_size)]
+    #[arg(long, default_value_t = 800, value_parser = parse_size, allow_negative_numbers = true)]
     width: u32,
     /// Image height in pixels.
-    #[arg(long, default_value_t = 600, value_parser = parse_size)]
+    #[arg(long, default_value_t = 600, value_parser = parse_size, allow_negative_numbers = true)]
     height: u32,
     /// Floor texture (PNG or JPEG) instead of the embedded wood.
     #[arg(long, value_name = "PATH")]

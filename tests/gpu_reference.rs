@@ -68,11 +68,13 @@ fn phong_minus_blinn_phong_matches_the_reference_within_one_lsb() {
 }
 
 // Full images differ from the reference only through texture filtering: the GPU's trilinear
-// sampler picks its level of detail from 2×2-quad derivatives with reduced-precision arithmetic
-// (lavapipe's LOD is accurate to about 1/256 of a level) and filters in fixed point. Over the
-// wood's fine grain that moves a filtered texel by up to a few LSB, mostly far away where the
-// floor minifies strongly; the lighting itself agrees to 1 LSB (the test above). Hence: 99% of
-// floor channel values within 2 LSB and the mean difference below 0.5 LSB.
+// sampler picks its level of detail from 2×2-quad derivatives in reduced precision and filters
+// with fixed-point weights (8 bits on lavapipe), while the reference filters in f64. That moves a
+// filtered texel by a fraction of an LSB, and after lighting and rounding by up to 2 LSB on a few
+// pixels; the lighting itself agrees to 1 LSB (the test above). Measured on lavapipe: all floor
+// values within 2 LSB, mean 0.12–0.14 LSB. Hence the tolerance: 99.9% within 2 LSB and a mean
+// below 0.3 LSB, which a wrong LOD (one level off moves the mean past 1 LSB) or a wrong colour
+// transform would fail.
 fn assert_full_image_matches(mode: ColorMode) {
     let scene = Scene {
         color_mode: mode,
@@ -93,8 +95,8 @@ fn assert_full_image_matches(mode: ColorMode) {
             model.name(),
             100.0 * share
         );
-        assert!(share >= 0.99, "{:.3}% within 2 LSB", 100.0 * share);
-        assert!(mean < 0.5, "mean difference {mean:.3} LSB");
+        assert!(share >= 0.999, "{:.3}% within 2 LSB", 100.0 * share);
+        assert!(mean < 0.3, "mean difference {mean:.3} LSB");
         // Off the floor both show the clear colour exactly.
         let off_floor: Vec<bool> = reference.floor.iter().map(|f| !f).collect();
         let background = channel_differences(&gpu_image, &reference.to_rgba8(), &off_floor);

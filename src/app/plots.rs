@@ -29,9 +29,15 @@ fn to_line(model: Model, curve: &Curve, log_y: bool) -> Line<'static> {
     } else {
         curve.points.clone()
     };
+    // Phong is drawn wider, so that where the two curves coincide (Phong 8 against
+    // Blinn-Phong 32) both stay visible.
+    let width = match model {
+        Model::Phong => 3.5,
+        Model::BlinnPhong => 1.5,
+    };
     Line::new(model.name(), PlotPoints::from(points))
         .color(model_color(model))
-        .width(2.0)
+        .width(width)
 }
 
 fn y_label(log_y: bool) -> &'static str {
