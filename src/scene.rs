@@ -36,6 +36,59 @@ impl ColorMode {
     }
 }
 
+/// How the viewport compares the two models.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ViewMode {
+    /// One viewport shaded by [`Scene::model`].
+    #[default]
+    Single,
+    /// Phong on the left, Blinn-Phong on the right, one shared camera.
+    SideBySide,
+    /// One viewport split by a draggable vertical divider: Phong left, Blinn-Phong right.
+    Wipe,
+    /// A signed heat map of Phong − Blinn-Phong (specular part).
+    Difference,
+}
+
+impl ViewMode {
+    /// All modes, in the order of keys 1–4.
+    pub const ALL: [Self; 4] = [Self::Single, Self::SideBySide, Self::Wipe, Self::Difference];
+
+    /// The name shown to users.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Single => "single",
+            Self::SideBySide => "side by side",
+            Self::Wipe => "wipe",
+            Self::Difference => "difference",
+        }
+    }
+}
+
+/// The comparison settings of the view.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct View {
+    /// Single, side by side, wipe or difference.
+    pub mode: ViewMode,
+    /// Position of the wipe divider as a fraction of the viewport width, in [0, 1].
+    pub wipe_position: f32,
+    /// Full scale of the difference heat map (|Phong − Blinn-Phong| that maps to full colour).
+    pub difference_scale: f32,
+}
+
+impl Default for View {
+    fn default() -> Self {
+        Self {
+            mode: ViewMode::Single,
+            wipe_position: 0.5,
+            difference_scale: 0.3,
+        }
+    }
+}
+
 /// A fly camera as in the chapter: a position and Euler angles (degrees).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -170,6 +223,10 @@ pub struct Material {
     pub blinn_phong_shininess: f32,
     /// Multiply each lobe by its energy-normalization factor.
     pub normalized: bool,
+    /// Keep the Blinn-Phong exponent at `link_ratio` × the Phong exponent.
+    pub link: bool,
+    /// The ratio kept by `link` (the chapter's rule of thumb is 2–4).
+    pub link_ratio: f32,
 }
 
 impl Default for Material {
@@ -180,6 +237,8 @@ impl Default for Material {
             phong_shininess: 8.0,
             blinn_phong_shininess: 32.0,
             normalized: false,
+            link: false,
+            link_ratio: 4.0,
         }
     }
 }
@@ -221,6 +280,8 @@ pub struct Scene {
     pub color_mode: ColorMode,
     /// Draw a small marker where the light is.
     pub show_light_marker: bool,
+    /// How the two models are compared.
+    pub view: View,
 }
 
 impl Default for Scene {
@@ -233,6 +294,7 @@ impl Default for Scene {
             model: Model::default(),
             color_mode: ColorMode::default(),
             show_light_marker: true,
+            view: View::default(),
         }
     }
 }
@@ -306,6 +368,25 @@ impl Scene {
         self.material.shininess(self.model)
     }
 
+    /// The models this scene shows: the one model in single view, both otherwise.
+    #[must_use]
+    pub fn models_shown(&self) -> Vec<Model> {
+        match self.view.mode {
+            ViewMode::Single => vec![self.model],
+            _ => Model::ALL.to_vec(),
+        }
+    }
+
+    /// Applies the link between the exponents, if set: Blinn-Phong = ratio × Phong, within the
+    /// accepted range.
+    pub fn apply_link(&mut self) {
+        let m = &mut self.material;
+        if m.link {
+            m.blinn_phong_shininess =
+                (m.link_ratio * m.phong_shininess).clamp(0.0, MAX_SHININESS as f32);
+        }
+    }
+
     /// Checks every value against the accepted ranges; never clamps.
     ///
     /// # Errors
@@ -352,6 +433,9 @@ impl Scene {
             0.0,
             max_n,
         )?;
+        check_range("material.link_ratio", m.link_ratio, 0.01, 100.0)?;
+        check_range("view.wipe_position", self.view.wipe_position, 0.0, 1.0)?;
+        check_open_range("view.difference_scale", self.view.difference_scale, 0.0, 100.0)?;
         Ok(())
     }
 }
