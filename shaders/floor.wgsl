@@ -1,5 +1,17 @@
 // floor.wgsl: the chapter's textured floor, lit by one point light. Built with shading.wgsl
 // prepended (see src/gpu/mod.rs), so it calls the same light_terms as the probe.
+//
+// Each pipeline is specialized by the override constants below, so a scene's pipeline holds only
+// the code it uses (a Phong-only scene never evaluates Blinn-Phong, an untextured floor uses the
+// entry point that binds no texture). SHADE = 3 keeps every choice at run time, from uniforms:
+// the "all features" pipeline the benchmarks compare against.
+
+// 0: Phong, 1: Blinn-Phong, 2: signed difference Phong - Blinn-Phong as a heat map, 3: run-time.
+override SHADE: u32 = 0u;
+// Encode the output to sRGB (the scene's "srgb" colour mode).
+override SRGB_OUTPUT: bool = false;
+// Multiply the lobes by their energy-normalization factors.
+override NORMALIZED: bool = false;
 
 struct FloorUniforms {
     view_proj: mat4x4<f32>,
@@ -9,13 +21,14 @@ struct FloorUniforms {
     floor: vec4<f32>,
     ambient: f32,
     specular_strength: f32,
-    shininess: f32,
+    phong_shininess: f32,
+    blinn_phong_shininess: f32,
+    // Read only by the run-time pipeline (SHADE = 3).
     model: u32,
-    // 0: legacy (write lit texel values unencoded), 1: srgb (encode the output).
-    color_mode: u32,
+    srgb: u32,
     normalized: u32,
-    textured: u32,
-    _pad: u32,
+    // |Phong - Blinn-Phong| (specular contribution) that maps to full colour in the heat map.
+    difference_scale: f32,
 }
 
 @group(0) @binding(0) var<uniform> u: FloorUniforms;
@@ -55,22 +68,61 @@ fn linear_to_srgb(c: vec3<f32>) -> vec3<f32> {
     return select(high, low, x <= vec3<f32>(0.0031308));
 }
 
-@fragment
-fn fs_floor(in: FloorVertex) -> @location(0) vec4<f32> {
-    // Sampled unconditionally to stay in uniform control flow; an srgb texture arrives decoded.
-    let texel = textureSample(albedo_texture, albedo_sampler, in.uv).rgb;
-    let albedo = select(vec3<f32>(1.0), texel, u.textured != 0u);
-    let terms = light_terms(
+fn specular_of(model: u32, world: vec3<f32>, normalized: bool) -> LightTerms {
+    var shininess = u.phong_shininess;
+    if (model == MODEL_BLINN_PHONG) {
+        shininess = u.blinn_phong_shininess;
+    }
+    return light_terms(
         vec3<f32>(0.0, 1.0, 0.0),
-        u.light.xyz - in.world,
-        u.eye.xyz - in.world,
-        u.model,
-        u.shininess,
-        u.normalized != 0u,
+        u.light.xyz - world,
+        u.eye.xyz - world,
+        model,
+        shininess,
+        normalized,
     );
+}
+
+// The heat map of d in [-1, 1]: Phong's orange where Phong is brighter, Blinn-Phong's blue
+// where Blinn-Phong is, black where they agree. The same map as gpu::floor::difference_color.
+fn difference_color(d: f32) -> vec3<f32> {
+    let t = clamp(d, -1.0, 1.0);
+    let phong = vec3<f32>(235.0, 140.0, 45.0) / 255.0;
+    let blinn = vec3<f32>(70.0, 150.0, 240.0) / 255.0;
+    return select(blinn * -t, phong * t, t >= 0.0);
+}
+
+fn shade(albedo: vec3<f32>, world: vec3<f32>) -> vec4<f32> {
+    if (SHADE == 2u) {
+        let phong = specular_of(MODEL_PHONG, world, NORMALIZED);
+        let blinn = specular_of(MODEL_BLINN_PHONG, world, NORMALIZED);
+        let d = u.specular_strength * (phong.specular - blinn.specular) / u.difference_scale;
+        return vec4<f32>(difference_color(d), 1.0);
+    }
+    var model = SHADE;
+    var normalized = NORMALIZED;
+    var srgb = SRGB_OUTPUT;
+    if (SHADE == 3u) {
+        model = u.model;
+        normalized = u.normalized != 0u;
+        srgb = u.srgb != 0u;
+    }
+    let terms = specular_of(model, world, normalized);
     let color = (u.ambient + terms.diffuse) * albedo + vec3<f32>(u.specular_strength * terms.specular);
-    if (u.color_mode == 1u) {
+    if (srgb) {
         return vec4<f32>(linear_to_srgb(color), 1.0);
     }
     return vec4<f32>(color, 1.0);
+}
+
+// A textured floor; an srgb scene's texture arrives decoded by the sampler.
+@fragment
+fn fs_textured(in: FloorVertex) -> @location(0) vec4<f32> {
+    return shade(textureSample(albedo_texture, albedo_sampler, in.uv).rgb, in.world);
+}
+
+// An untextured floor (albedo 1): this entry point binds no texture and no sampler.
+@fragment
+fn fs_plain(in: FloorVertex) -> @location(0) vec4<f32> {
+    return shade(vec3<f32>(1.0), in.world);
 }

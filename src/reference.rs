@@ -136,6 +136,8 @@ pub fn render_reference(
         .enumerate()
         .for_each(|(py, ((color_row, spec_row), floor_row))| {
             for px in 0..width as usize {
+                // Coverage as the rasterizer decides it: at the pixel centre.
+                floor_row[px] = floor_hit(scene, &rays, px as f64 + 0.5, py as f64 + 0.5).is_some();
                 let mut sum = [0.0; 3];
                 let mut spec_sum = 0.0;
                 for sy in 0..samples {
@@ -146,9 +148,6 @@ pub fn render_reference(
                         let y = py as f64 + oy;
                         let sample = shade_sample(scene, albedo, &rays, x, y, samples);
                         let (c, s) = sample.unwrap_or(([background; 3], 0.0));
-                        if sample.is_some() && sx == samples / 2 && sy == samples / 2 {
-                            floor_row[px] = true;
-                        }
                         for k in 0..3 {
                             sum[k] += c[k];
                         }
@@ -251,4 +250,90 @@ fn texture_lod(scene: &Scene, chain: &MipChain, rays: &Rays, x: f64, y: f64, sam
     };
     let ddx = bx - a;
     chain.lod_from_derivatives(ddx.x, ddx.y, by.x, by.y)
+}
+
+/// The figures of the difference view: the specular contribution of Phong minus Blinn-Phong at
+/// every floor pixel centre, from the f64 mirror.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DifferenceStats {
+    /// max |Phong − Blinn-Phong| over the floor pixels.
+    pub max_abs: f64,
+    /// The pixel (x, y) where it occurs.
+    pub at: [u32; 2],
+    /// Largest Phong − Blinn-Phong (Phong brighter).
+    pub max_phong_brighter: f64,
+    /// Largest Blinn-Phong − Phong (Blinn-Phong brighter).
+    pub max_blinn_phong_brighter: f64,
+    /// Root mean square of the difference over the floor pixels.
+    pub rms: f64,
+    /// Floor pixels evaluated.
+    pub pixels: usize,
+}
+
+/// Phong − Blinn-Phong (specular contribution, `specular_strength` × lobe) at the pixel centre
+/// (x, y), or None off the floor.
+#[must_use]
+pub fn specular_difference_at(scene: &Scene, rays: &Rays, x: f64, y: f64) -> Option<f64> {
+    let hit = floor_hit(scene, rays, x, y)?;
+    let strength = f64::from(scene.material.specular_strength);
+    let mut spec = [0.0; 2];
+    for (value, model) in spec.iter_mut().zip(shading::Model::ALL) {
+        let s = Scene {
+            model,
+            ..scene.clone()
+        };
+        *value = strength * light_terms_at(&s, hit.world).specular;
+    }
+    Some(spec[0] - spec[1])
+}
+
+/// The difference view's figures for a `width` × `height` view of `scene`.
+#[must_use]
+pub fn specular_difference(scene: &Scene, width: u32, height: u32) -> DifferenceStats {
+    let rays = Rays::new(scene, width, height);
+    let rows: Vec<DifferenceStats> = (0..height)
+        .into_par_iter()
+        .map(|py| {
+            let mut row = DifferenceStats::default();
+            let mut sum_sq = 0.0;
+            for px in 0..width {
+                let Some(d) =
+                    specular_difference_at(scene, &rays, f64::from(px) + 0.5, f64::from(py) + 0.5)
+                else {
+                    continue;
+                };
+                row.pixels += 1;
+                sum_sq += d * d;
+                if d.abs() > row.max_abs {
+                    row.max_abs = d.abs();
+                    row.at = [px, py];
+                }
+                row.max_phong_brighter = row.max_phong_brighter.max(d);
+                row.max_blinn_phong_brighter = row.max_blinn_phong_brighter.max(-d);
+            }
+            // Carry the sum of squares in `rms` until the rows are merged.
+            row.rms = sum_sq;
+            row
+        })
+        .collect();
+    let mut total = DifferenceStats::default();
+    let mut sum_sq = 0.0;
+    for row in rows {
+        if row.max_abs > total.max_abs {
+            total.max_abs = row.max_abs;
+            total.at = row.at;
+        }
+        total.max_phong_brighter = total.max_phong_brighter.max(row.max_phong_brighter);
+        total.max_blinn_phong_brighter = total
+            .max_blinn_phong_brighter
+            .max(row.max_blinn_phong_brighter);
+        total.pixels += row.pixels;
+        sum_sq += row.rms;
+    }
+    total.rms = if total.pixels > 0 {
+        (sum_sq / total.pixels as f64).sqrt()
+    } else {
+        0.0
+    };
+    total
 }

@@ -435,7 +435,12 @@ impl Scene {
         )?;
         check_range("material.link_ratio", m.link_ratio, 0.01, 100.0)?;
         check_range("view.wipe_position", self.view.wipe_position, 0.0, 1.0)?;
-        check_open_range("view.difference_scale", self.view.difference_scale, 0.0, 100.0)?;
+        check_open_range(
+            "view.difference_scale",
+            self.view.difference_scale,
+            0.0,
+            100.0,
+        )?;
         Ok(())
     }
 }

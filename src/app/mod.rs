@@ -12,7 +12,7 @@ use std::time::Instant;
 use eframe::egui;
 
 use crate::gpu::{GpuContext, GpuError, context};
-use crate::scene::Scene;
+use crate::scene::{Scene, ViewMode};
 use crate::shading::Model;
 
 pub use plots::PlotSettings;
@@ -125,6 +125,17 @@ impl SpecularApp {
         if toggle {
             self.scene.model = self.scene.model.toggled();
         }
+        let keys = [
+            egui::Key::Num1,
+            egui::Key::Num2,
+            egui::Key::Num3,
+            egui::Key::Num4,
+        ];
+        for (key, mode) in keys.into_iter().zip(ViewMode::ALL) {
+            if ui.input(|i| i.key_pressed(key) && !i.modifiers.any()) {
+                self.scene.view.mode = mode;
+            }
+        }
         if save {
             self.screenshot_clicked();
         }
@@ -179,6 +190,9 @@ impl eframe::App for SpecularApp {
             .resizable(true)
             .default_size(360.0)
             .show(ui, |ui| plots::show(ui, &self.scene, &mut self.plots));
+        // The link applies before the viewport renders, so the frame shows the linked exponent.
+        self.scene.apply_link();
+        let before_viewport = self.scene.clone();
         egui::CentralPanel::default().show(ui, |ui| {
             match (&mut self.viewport, &self.gpu_problem) {
                 (Some(viewport), _) => {
@@ -193,6 +207,11 @@ impl eframe::App for SpecularApp {
         });
         if screenshot {
             self.screenshot_clicked();
+        }
+        if self.scene != before_viewport {
+            // The camera moved in the viewport after the plots were drawn: draw them again at
+            // once, so they follow within the same input event.
+            ui.ctx().request_repaint();
         }
         self.ui_ms = start.elapsed().as_secs_f64() * 1000.0;
     }

@@ -3,7 +3,7 @@
 
 use eframe::egui;
 
-use crate::scene::{Camera, ColorMode, Light, Material, Scene};
+use crate::scene::{Camera, ColorMode, Light, Material, Scene, View, ViewMode};
 use crate::shading::{MAX_SHININESS, Model};
 
 use super::model_color;
@@ -12,6 +12,8 @@ use super::model_color;
 pub fn show(ui: &mut egui::Ui, scene: &mut Scene) -> bool {
     ui.heading("specular-lab");
     ui.add_space(4.0);
+    view_controls(ui, &mut scene.view);
+    ui.separator();
     model_controls(ui, scene);
     ui.separator();
     light_controls(ui, &mut scene.light);
@@ -44,6 +46,33 @@ pub fn show(ui: &mut egui::Ui, scene: &mut Scene) -> bool {
     save
 }
 
+fn view_controls(ui: &mut egui::Ui, view: &mut View) {
+    ui.label("View (keys 1–4)");
+    ui.horizontal_wrapped(|ui| {
+        for mode in ViewMode::ALL {
+            ui.selectable_value(&mut view.mode, mode, mode.name());
+        }
+    });
+    match view.mode {
+        ViewMode::Wipe => {
+            ui.add(
+                egui::Slider::new(&mut view.wipe_position, 0.0..=1.0)
+                    .text("divider")
+                    .clamping(egui::SliderClamping::Always),
+            );
+        }
+        ViewMode::Difference => {
+            ui.add(
+                egui::Slider::new(&mut view.difference_scale, 0.001..=1.0)
+                    .logarithmic(true)
+                    .text("heat-map scale")
+                    .clamping(egui::SliderClamping::Always),
+            );
+        }
+        ViewMode::Single | ViewMode::SideBySide => {}
+    }
+}
+
 fn model_controls(ui: &mut egui::Ui, scene: &mut Scene) {
     ui.horizontal(|ui| {
         ui.label("Model (B)");
@@ -55,8 +84,19 @@ fn model_controls(ui: &mut egui::Ui, scene: &mut Scene) {
     for model in Model::ALL {
         let label =
             egui::RichText::new(format!("{} shininess", model.name())).color(model_color(model));
-        shininess_slider(ui, scene.material.shininess_mut(model), label);
+        ui.add_enabled_ui(model == Model::Phong || !scene.material.link, |ui| {
+            shininess_slider(ui, scene.material.shininess_mut(model), label);
+        });
     }
+    ui.horizontal(|ui| {
+        ui.checkbox(&mut scene.material.link, "link: Blinn-Phong =");
+        ui.add(
+            egui::DragValue::new(&mut scene.material.link_ratio)
+                .range(0.01..=100.0)
+                .speed(0.01)
+                .suffix(" × Phong"),
+        );
+    });
 }
 
 /// A logarithmic slider over [0, 1e7]; its value field accepts a typed number, clamped to the

@@ -7,14 +7,20 @@ use std::time::Instant;
 use eframe::egui;
 use eframe::egui_wgpu;
 
+use super::model_color;
 use crate::camera_control;
+use crate::gpu::floor::{difference_color, wipe_divider};
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
-use crate::scene::Scene;
+use crate::reference::{self, DifferenceStats};
+use crate::scene::{Scene, ViewMode};
+use crate::shading::Model;
 
 /// Degrees of orbit per point of mouse drag.
 const ORBIT_DEG_PER_POINT: f32 = 0.3;
 /// The chapter's camera speed, units per second.
 const FLY_SPEED: f32 = 2.5;
+/// How near the wipe divider (points) a drag must start to move it.
+const WIPE_GRAB_POINTS: f32 = 8.0;
 
 /// Owns the renderer and target of the live view.
 pub struct Viewport {
@@ -27,6 +33,8 @@ pub struct Viewport {
     renders: u64,
     last_render_ms: f64,
     orbit_pivot: Option<glam::Vec3>,
+    dragging_divider: bool,
+    difference: Option<((Scene, [u32; 2]), DifferenceStats)>,
 }
 
 impl Viewport {
@@ -46,6 +54,8 @@ impl Viewport {
             renders: 0,
             last_render_ms: 0.0,
             orbit_pivot: None,
+            dragging_divider: false,
+            difference: None,
         }
     }
 
@@ -117,7 +127,73 @@ impl Viewport {
             let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
             ui.painter().image(texture, rect, uv, egui::Color32::WHITE);
         }
+        self.paint_overlay(ui, rect, scene, pixels);
         result
+    }
+
+    /// The figures of the difference view for the current scene and size, from the f64
+    /// reference; recomputed only when the scene or size changes.
+    pub fn difference_stats(&mut self, scene: &Scene) -> DifferenceStats {
+        let size = self.size();
+        let key = (scene.clone(), size);
+        if let Some((cached, stats)) = &self.difference
+            && *cached == key
+        {
+            return *stats;
+        }
+        let stats = reference::specular_difference(scene, size[0].max(1), size[1].max(1));
+        self.difference = Some((key, stats));
+        stats
+    }
+
+    fn paint_overlay(&mut self, ui: &egui::Ui, rect: egui::Rect, scene: &Scene, pixels: [u32; 2]) {
+        let painter = ui.painter_at(rect);
+        let font = egui::FontId::proportional(15.0);
+        let label = |pos: egui::Pos2, model: Model| {
+            painter.text(
+                pos + egui::vec2(8.0, 6.0),
+                egui::Align2::LEFT_TOP,
+                model.name(),
+                font.clone(),
+                model_color(model),
+            );
+        };
+        // Pixel columns to points, as the renderer split them.
+        let column_x = |column: u32| rect.left() + rect.width() * column as f32 / pixels[0] as f32;
+        match scene.view.mode {
+            ViewMode::Single => label(rect.left_top(), scene.model),
+            ViewMode::SideBySide => {
+                let x = column_x(pixels[0] / 2);
+                label(rect.left_top(), Model::Phong);
+                label(egui::pos2(x, rect.top()), Model::BlinnPhong);
+                painter.vline(
+                    x,
+                    rect.y_range(),
+                    egui::Stroke::new(1.0, egui::Color32::BLACK),
+                );
+            }
+            ViewMode::Wipe => {
+                let x = column_x(wipe_divider(scene.view.wipe_position, pixels[0]));
+                label(rect.left_top(), Model::Phong);
+                painter.text(
+                    egui::pos2(rect.right() - 8.0, rect.top() + 6.0),
+                    egui::Align2::RIGHT_TOP,
+                    Model::BlinnPhong.name(),
+                    font.clone(),
+                    model_color(Model::BlinnPhong),
+                );
+                painter.vline(
+                    x,
+                    rect.y_range(),
+                    egui::Stroke::new(2.0, egui::Color32::WHITE),
+                );
+                painter.circle_filled(egui::pos2(x, rect.center().y), 6.0, egui::Color32::WHITE);
+            }
+            ViewMode::Difference => {
+                let stats = self.difference_stats(scene);
+                paint_difference_legend(&painter, rect, scene.view.difference_scale, &stats);
+            }
+        }
     }
 
     fn ensure_target(&mut self, pixels: [u32; 2]) {
@@ -146,6 +222,23 @@ impl Viewport {
     }
 
     fn handle_input(&mut self, ui: &egui::Ui, response: &egui::Response, scene: &mut Scene) {
+        if response.drag_started() && scene.view.mode == ViewMode::Wipe {
+            // A drag that starts on the divider moves it instead of the camera.
+            let divider_x = response.rect.left() + response.rect.width() * scene.view.wipe_position;
+            self.dragging_divider = response
+                .interact_pointer_pos()
+                .is_some_and(|p| (p.x - divider_x).abs() <= WIPE_GRAB_POINTS);
+        }
+        if self.dragging_divider {
+            if let Some(p) = response.interact_pointer_pos() {
+                let t = (p.x - response.rect.left()) / response.rect.width().max(1.0);
+                scene.view.wipe_position = t.clamp(0.0, 1.0);
+            }
+            if response.drag_stopped() || !response.dragged() {
+                self.dragging_divider = false;
+            }
+            return;
+        }
         let camera = &mut scene.camera;
         if response.drag_started() {
             self.orbit_pivot = Some(camera_control::pivot(camera, scene.floor.height));
@@ -191,4 +284,55 @@ impl Viewport {
             ui.ctx().request_repaint();
         }
     }
+}
+
+/// The difference view's colour legend, its scale and the max |difference| in numbers.
+fn paint_difference_legend(
+    painter: &egui::Painter,
+    rect: egui::Rect,
+    scale: f32,
+    stats: &DifferenceStats,
+) {
+    let bar = egui::Rect::from_min_size(
+        egui::pos2(rect.left() + 12.0, rect.bottom() - 44.0),
+        egui::vec2((rect.width() - 24.0).clamp(40.0, 260.0), 12.0),
+    );
+    let steps = 64;
+    for i in 0..steps {
+        let t0 = i as f32 / steps as f32;
+        let t1 = (i + 1) as f32 / steps as f32;
+        let d = f64::from(t0 + t1 - 1.0);
+        let c = difference_color(d).map(|v| (v * 255.0).round() as u8);
+        let cell = egui::Rect::from_min_max(
+            egui::pos2(egui::lerp(bar.x_range(), t0), bar.top()),
+            egui::pos2(egui::lerp(bar.x_range(), t1), bar.bottom()),
+        );
+        painter.rect_filled(cell, 0.0, egui::Color32::from_rgb(c[0], c[1], c[2]));
+    }
+    let font = egui::FontId::proportional(12.0);
+    let white = egui::Color32::WHITE;
+    painter.text(
+        bar.left_bottom(),
+        egui::Align2::LEFT_TOP,
+        format!("−{scale} (Blinn-Phong brighter)"),
+        font.clone(),
+        white,
+    );
+    painter.text(
+        bar.right_bottom(),
+        egui::Align2::RIGHT_TOP,
+        format!("+{scale} (Phong)"),
+        font.clone(),
+        white,
+    );
+    painter.text(
+        bar.left_top() - egui::vec2(0.0, 4.0),
+        egui::Align2::LEFT_BOTTOM,
+        format!(
+            "Phong − Blinn-Phong (specular): max |Δ| = {:.4} at pixel ({}, {}), RMS {:.4}",
+            stats.max_abs, stats.at[0], stats.at[1], stats.rms
+        ),
+        font,
+        white,
+    );
 }

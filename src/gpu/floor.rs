@@ -1,6 +1,7 @@
 //! `FloorRenderer`: the lit, textured floor. One renderer serves the app's viewport, headless
 //! renders, screenshots and the tests, so what the tests check is what the user sees.
 
+use std::collections::HashMap;
 use std::path::PathBuf;
 
 use wgpu::util::DeviceExt as _;
@@ -9,7 +10,8 @@ use super::marker::LightMarker;
 use super::target::{ReadbackError, RenderTarget};
 use super::{COLOR_FORMAT, DEPTH_FORMAT, GpuContext, shading_module};
 use crate::assets::{self, TextureError};
-use crate::scene::{ColorMode, Scene};
+use crate::scene::{ColorMode, Scene, ViewMode};
+use crate::shading::Model;
 use crate::shading::linear_to_srgb;
 use crate::texture::{ColorSpace, MipChain};
 
@@ -37,60 +39,6 @@ pub enum RenderError {
     },
 }
 
-#[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-struct FloorUniforms {
-    view_proj: [[f32; 4]; 4],
-    eye: [f32; 4],
-    light: [f32; 4],
-    // x: half edge, y: height, z: texture repeat, w: padding.
-    floor: [f32; 4],
-    ambient: f32,
-    specular_strength: f32,
-    shininess: f32,
-    model: u32,
-    color_mode: u32,
-    normalized: u32,
-    textured: u32,
-    _pad: u32,
-}
-
-impl FloorUniforms {
-    fn new(scene: &Scene, aspect: f64) -> Self {
-        let f = &scene.floor;
-        let m = &scene.material;
-        Self {
-            view_proj: scene.camera.view_projection(aspect).to_cols_array_2d(),
-            eye: scene.camera.position.extend(1.0).to_array(),
-            light: scene.light.position.extend(1.0).to_array(),
-            floor: [0.5 * f.size, f.height, f.texture_repeat, 0.0],
-            ambient: m.ambient,
-            specular_strength: m.specular_strength,
-            shininess: scene.shininess(),
-            model: scene.model.gpu_id(),
-            color_mode: u32::from(scene.color_mode == ColorMode::Srgb),
-            normalized: u32::from(m.normalized),
-            textured: u32::from(f.textured),
-            _pad: 0,
-        }
-    }
-}
-
-/// Which albedo texture is on the GPU: rebuilt only when one of these changes.
-#[derive(Clone, Debug, PartialEq, Eq)]
-struct AlbedoKey {
-    textured: bool,
-    path: Option<PathBuf>,
-    color_mode: ColorMode,
-}
-
-struct Albedo {
-    key: AlbedoKey,
-    bind_group: wgpu::BindGroup,
-    // Kept alive for the bind group; also reported in resource counts.
-    _texture: wgpu::Texture,
-}
-
 /// The floor's colour space for a scene's colour mode.
 #[must_use]
 pub fn color_space(mode: ColorMode) -> ColorSpace {
@@ -109,122 +57,338 @@ pub fn clear_value(mode: ColorMode) -> f64 {
     }
 }
 
-/// Renders a [`Scene`]'s floor (and the light marker) into a [`RenderTarget`].
-pub struct FloorRenderer {
-    pipeline: wgpu::RenderPipeline,
-    layout: wgpu::BindGroupLayout,
+/// What a floor draw computes; the specialization constant `SHADE` of `floor.wgsl`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Shade {
+    /// Phong only.
+    Phong,
+    /// Blinn-Phong only.
+    BlinnPhong,
+    /// The signed heat map of Phong − Blinn-Phong (specular part).
+    Difference,
+    /// Every choice made at run time from uniforms: the unspecialized, all-features pipeline.
+    Runtime,
+}
+
+impl Shade {
+    fn constant(self) -> f64 {
+        match self {
+            Self::Phong => 0.0,
+            Self::BlinnPhong => 1.0,
+            Self::Difference => 2.0,
+            Self::Runtime => 3.0,
+        }
+    }
+
+    /// The shade of a single-model draw.
+    #[must_use]
+    pub fn of_model(model: Model) -> Self {
+        match model {
+            Model::Phong => Self::Phong,
+            Model::BlinnPhong => Self::BlinnPhong,
+        }
+    }
+}
+
+/// Everything a floor pipeline is specialized on; pipelines are cached by it and built once.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct PipelineKey {
+    /// What the fragment shader computes.
+    pub shade: Shade,
+    /// Whether the pipeline samples the albedo texture (else it binds none).
+    pub textured: bool,
+    /// Whether the output is sRGB-encoded.
+    pub srgb: bool,
+    /// Whether the lobes are energy-normalized.
+    pub normalized: bool,
+}
+
+/// One draw of a frame: which uniforms slot, what it shades, and where (x, y, w, h in pixels).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Draw {
+    /// Index of the uniforms slot.
+    pub slot: usize,
+    /// The pipeline key.
+    pub key: PipelineKey,
+    /// Viewport rectangle: the camera's aspect is this rectangle's.
+    pub viewport: [u32; 4],
+    /// Scissor rectangle within the viewport.
+    pub scissor: [u32; 4],
+}
+
+/// The draws that show `scene` in a `width` × `height` target, by its view mode: one for single
+/// and difference, two (left and right halves, or the two sides of the wipe divider) otherwise.
+#[must_use]
+pub fn plan_draws(scene: &Scene, width: u32, height: u32, all_features: bool) -> Vec<Draw> {
+    let textured = scene.floor.textured;
+    let key = |shade: Shade| PipelineKey {
+        shade: if all_features { Shade::Runtime } else { shade },
+        // The heat map needs no albedo.
+        textured: textured && shade != Shade::Difference,
+        srgb: scene.color_mode == ColorMode::Srgb,
+        normalized: scene.material.normalized,
+    };
+    let full = [0, 0, width, height];
+    match scene.view.mode {
+        ViewMode::Single => vec![Draw {
+            slot: 0,
+            key: key(Shade::of_model(scene.model)),
+            viewport: full,
+            scissor: full,
+        }],
+        ViewMode::SideBySide => {
+            let left = width / 2;
+            let right = [left, 0, width - left, height];
+            let left = [0, 0, left, height];
+            vec![
+                Draw {
+                    slot: 0,
+                    key: key(Shade::Phong),
+                    viewport: left,
+                    scissor: left,
+                },
+                Draw {
+                    slot: 1,
+                    key: key(Shade::BlinnPhong),
+                    viewport: right,
+                    scissor: right,
+                },
+            ]
+        }
+        ViewMode::Wipe => {
+            let divider = wipe_divider(scene.view.wipe_position, width);
+            let mut draws = Vec::with_capacity(2);
+            if divider > 0 {
+                draws.push(Draw {
+                    slot: 0,
+                    key: key(Shade::Phong),
+                    viewport: full,
+                    scissor: [0, 0, divider, height],
+                });
+            }
+            if divider < width {
+                draws.push(Draw {
+                    slot: 1,
+                    key: key(Shade::BlinnPhong),
+                    viewport: full,
+                    scissor: [divider, 0, width - divider, height],
+                });
+            }
+            draws
+        }
+        ViewMode::Difference => vec![Draw {
+            slot: 0,
+            key: key(Shade::Difference),
+            viewport: full,
+            scissor: full,
+        }],
+    }
+}
+
+/// The pixel column of the wipe divider: columns left of it show Phong.
+#[must_use]
+pub fn wipe_divider(position: f32, width: u32) -> u32 {
+    ((f64::from(position.clamp(0.0, 1.0)) * f64::from(width)).round() as u32).min(width)
+}
+
+/// The heat-map colour of a normalized difference d (clamped to [−1, 1]), as `floor.wgsl`'s
+/// `difference_color`: Phong's orange where Phong is brighter, Blinn-Phong's blue otherwise.
+#[must_use]
+pub fn difference_color(d: f64) -> [f64; 3] {
+    let t = d.clamp(-1.0, 1.0);
+    let phong = [235.0 / 255.0, 140.0 / 255.0, 45.0 / 255.0];
+    let blinn = [70.0 / 255.0, 150.0 / 255.0, 240.0 / 255.0];
+    if t >= 0.0 {
+        phong.map(|c| c * t)
+    } else {
+        blinn.map(|c| -c * t)
+    }
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct FloorUniforms {
+    view_proj: [[f32; 4]; 4],
+    eye: [f32; 4],
+    light: [f32; 4],
+    // x: half edge, y: height, z: texture repeat, w: padding.
+    floor: [f32; 4],
+    ambient: f32,
+    specular_strength: f32,
+    phong_shininess: f32,
+    blinn_phong_shininess: f32,
+    model: u32,
+    srgb: u32,
+    normalized: u32,
+    difference_scale: f32,
+}
+
+impl FloorUniforms {
+    fn new(scene: &Scene, aspect: f64, model: Model) -> Self {
+        let f = &scene.floor;
+        let m = &scene.material;
+        Self {
+            view_proj: scene.camera.view_projection(aspect).to_cols_array_2d(),
+            eye: scene.camera.position.extend(1.0).to_array(),
+            light: scene.light.position.extend(1.0).to_array(),
+            floor: [0.5 * f.size, f.height, f.texture_repeat, 0.0],
+            ambient: m.ambient,
+            specular_strength: m.specular_strength,
+            phong_shininess: m.phong_shininess,
+            blinn_phong_shininess: m.blinn_phong_shininess,
+            model: model.gpu_id(),
+            srgb: u32::from(scene.color_mode == ColorMode::Srgb),
+            normalized: u32::from(m.normalized),
+            difference_scale: scene.view.difference_scale,
+        }
+    }
+}
+
+/// Which albedo texture is on the GPU: rebuilt only when one of these changes.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct AlbedoKey {
+    path: Option<PathBuf>,
+    color_mode: ColorMode,
+}
+
+struct Albedo {
+    key: AlbedoKey,
+    view: wgpu::TextureView,
+    texture: wgpu::Texture,
+    generation: u64,
+}
+
+/// One draw's uniforms and bind group.
+struct Slot {
     uniforms: wgpu::Buffer,
-    sampler: wgpu::Sampler,
+    bind_group: wgpu::BindGroup,
+    // The albedo generation the bind group holds, None for the plain layout.
+    bound: Option<u64>,
+}
+
+/// A bind group layout with its pipeline layout.
+struct Layout {
+    bind_group: wgpu::BindGroupLayout,
+    pipeline: wgpu::PipelineLayout,
+}
+
+/// What a [`FloorRenderer`] has created on the GPU: for tests that check a scene builds only
+/// what it needs.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct ResourceReport {
+    /// Keys of the pipelines built, sorted.
+    pub pipeline_keys: Vec<PipelineKey>,
+    /// How many pipelines were built in all (equals the number of keys: each is built once).
+    pub pipelines_built: usize,
+    /// The albedo texture: width, height and mip levels.
+    pub albedo_texture: Option<(u32, u32, u32)>,
+    /// Whether the texture sampler exists.
+    pub sampler: bool,
+    /// Uniform slots (one per draw of the largest frame so far).
+    pub uniform_slots: usize,
+    /// Whether the light-marker pipeline was built.
+    pub marker: bool,
+}
+
+/// Renders a [`Scene`]'s floor (and the light marker) into a [`RenderTarget`], in any view mode.
+pub struct FloorRenderer {
+    module: wgpu::ShaderModule,
+    textured_layout: Option<Layout>,
+    plain_layout: Option<Layout>,
+    pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
+    pipelines_built: usize,
+    slots: Vec<Slot>,
+    sampler: Option<wgpu::Sampler>,
     albedo: Option<Albedo>,
+    albedo_generation: u64,
     // The decoded base image of the last texture file, so that a colour-mode switch only
     // rebuilds the mip chain.
     base_image: Option<(Option<PathBuf>, image::RgbaImage)>,
     marker: LightMarker,
     warnings: Vec<String>,
+    draws: Vec<Draw>,
+    /// Use the unspecialized all-features pipeline (for benchmarks).
+    pub all_features: bool,
+}
+
+fn uniform_entry() -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding: 0,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+fn make_layout(device: &wgpu::Device, textured: bool) -> Layout {
+    let mut entries = vec![uniform_entry()];
+    if textured {
+        entries.push(wgpu::BindGroupLayoutEntry {
+            binding: 1,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                view_dimension: wgpu::TextureViewDimension::D2,
+                multisampled: false,
+            },
+            count: None,
+        });
+        entries.push(wgpu::BindGroupLayoutEntry {
+            binding: 2,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+            count: None,
+        });
+    }
+    let label = if textured {
+        "floor textured"
+    } else {
+        "floor plain"
+    };
+    let bind_group = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some(label),
+        entries: &entries,
+    });
+    let pipeline = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some(label),
+        bind_group_layouts: &[Some(&bind_group)],
+        immediate_size: 0,
+    });
+    Layout {
+        bind_group,
+        pipeline,
+    }
 }
 
 impl FloorRenderer {
-    /// Builds the pipelines. Textures are loaded on the first [`Self::prepare`].
+    /// Compiles the floor shader. Pipelines, textures and uniforms are created on first use, for
+    /// what the scenes rendered actually need.
     #[must_use]
     pub fn new(gpu: &GpuContext) -> Self {
-        let device = &gpu.device;
         let module = shading_module(
-            device,
+            &gpu.device,
             "floor.wgsl",
             include_str!("../../shaders/floor.wgsl"),
         );
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("floor"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 2,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                },
-            ],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("floor"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("floor"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_floor"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                buffers: &[],
-            },
-            // The chapter's triangles wind clockwise seen from above: no culling.
-            primitive: wgpu::PrimitiveState {
-                cull_mode: None,
-                ..wgpu::PrimitiveState::default()
-            },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: wgpu::StencilState::default(),
-                bias: wgpu::DepthBiasState::default(),
-            }),
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_floor"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                targets: &[Some(COLOR_FORMAT.into())],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
-        let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("floor uniforms"),
-            size: std::mem::size_of::<FloorUniforms>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        // The chapter's filtering: repeat, linear magnification, trilinear minification.
-        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
-            label: Some("floor albedo"),
-            address_mode_u: wgpu::AddressMode::Repeat,
-            address_mode_v: wgpu::AddressMode::Repeat,
-            mag_filter: wgpu::FilterMode::Linear,
-            min_filter: wgpu::FilterMode::Linear,
-            mipmap_filter: wgpu::MipmapFilterMode::Linear,
-            ..Default::default()
-        });
         Self {
-            pipeline,
-            layout,
-            uniforms,
-            sampler,
+            module,
+            textured_layout: None,
+            plain_layout: None,
+            pipelines: HashMap::new(),
+            pipelines_built: 0,
+            slots: Vec::new(),
+            sampler: None,
             albedo: None,
+            albedo_generation: 0,
             base_image: None,
-            marker: LightMarker::new(device),
+            marker: LightMarker::new(),
             warnings: Vec::new(),
+            draws: Vec::new(),
+            all_features: false,
         }
     }
 
@@ -233,7 +397,25 @@ impl FloorRenderer {
         std::mem::take(&mut self.warnings)
     }
 
-    /// Uploads the scene's uniforms and, when the scene's texture changed, its mip chain.
+    /// What this renderer has created so far.
+    #[must_use]
+    pub fn resources(&self) -> ResourceReport {
+        let mut pipeline_keys: Vec<PipelineKey> = self.pipelines.keys().copied().collect();
+        pipeline_keys.sort();
+        ResourceReport {
+            pipeline_keys,
+            pipelines_built: self.pipelines_built,
+            albedo_texture: self.albedo.as_ref().map(|a| {
+                let size = a.texture.size();
+                (size.width, size.height, a.texture.mip_level_count())
+            }),
+            sampler: self.sampler.is_some(),
+            uniform_slots: self.slots.len(),
+            marker: self.marker.is_built(),
+        }
+    }
+
+    /// Uploads the scene's uniforms and creates what its draws need (pipelines, texture).
     ///
     /// # Errors
     /// [`RenderError::Texture`] when the floor's texture file cannot be used.
@@ -243,17 +425,44 @@ impl FloorRenderer {
         scene: &Scene,
         target: &RenderTarget,
     ) -> Result<(), RenderError> {
-        self.ensure_albedo(gpu, scene)?;
-        let uniforms = FloorUniforms::new(scene, target.aspect());
-        gpu.queue
-            .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
-        self.marker.prepare(&gpu.queue, scene, target.aspect());
+        let draws = plan_draws(scene, target.width(), target.height(), self.all_features);
+        if draws.iter().any(|d| d.key.textured) {
+            self.ensure_albedo(gpu, scene)?;
+        }
+        for draw in &draws {
+            self.ensure_pipeline(&gpu.device, draw.key);
+            self.ensure_slot(&gpu.device, draw.slot, draw.key.textured);
+            let [_, _, w, h] = draw.viewport;
+            let aspect = f64::from(w.max(1)) / f64::from(h.max(1));
+            let model = match draw.key.shade {
+                Shade::BlinnPhong => Model::BlinnPhong,
+                Shade::Runtime if draw.slot == 1 => Model::BlinnPhong,
+                Shade::Runtime if scene.view.mode == ViewMode::Single => scene.model,
+                _ => Model::Phong,
+            };
+            let uniforms = FloorUniforms::new(scene, aspect, model);
+            gpu.queue.write_buffer(
+                &self.slots[draw.slot].uniforms,
+                0,
+                bytemuck::bytes_of(&uniforms),
+            );
+            if scene.show_light_marker {
+                self.marker
+                    .prepare(&gpu.device, &gpu.queue, draw.slot, scene, aspect);
+            }
+        }
+        self.draws = draws;
         Ok(())
     }
 
-    /// Records the floor pass (clear, floor, marker) into `encoder`. Call [`Self::prepare`] first.
+    /// Records the frame (clear, the draws of [`Self::prepare`], markers) into `encoder`.
     pub fn record(&self, encoder: &mut wgpu::CommandEncoder, scene: &Scene, target: &RenderTarget) {
-        let grey = clear_value(scene.color_mode);
+        let grey = if scene.view.mode == ViewMode::Difference {
+            // The heat map's zero is black; the background is the chapter's grey, unencoded.
+            CLEAR_GREY
+        } else {
+            clear_value(scene.color_mode)
+        };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("floor"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -282,13 +491,25 @@ impl FloorRenderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        if let Some(albedo) = &self.albedo {
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &albedo.bind_group, &[]);
+        for draw in &self.draws {
+            let (Some(pipeline), Some(slot)) =
+                (self.pipelines.get(&draw.key), self.slots.get(draw.slot))
+            else {
+                continue;
+            };
+            let [x, y, w, h] = draw.viewport;
+            let [sx, sy, sw, sh] = draw.scissor;
+            if w == 0 || h == 0 || sw == 0 || sh == 0 {
+                continue;
+            }
+            pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+            pass.set_scissor_rect(sx, sy, sw, sh);
+            pass.set_pipeline(pipeline);
+            pass.set_bind_group(0, &slot.bind_group, &[]);
             pass.draw(0..6, 0..1);
-        }
-        if scene.show_light_marker {
-            self.marker.draw(&mut pass);
+            if scene.show_light_marker {
+                self.marker.draw(&mut pass, draw.slot);
+            }
         }
     }
 
@@ -332,49 +553,155 @@ impl FloorRenderer {
         Ok(target.read_rgba(gpu)?)
     }
 
+    fn layout(
+        &mut self,
+        device: &wgpu::Device,
+        textured: bool,
+    ) -> (wgpu::BindGroupLayout, wgpu::PipelineLayout) {
+        let slot = if textured {
+            &mut self.textured_layout
+        } else {
+            &mut self.plain_layout
+        };
+        let layout = slot.get_or_insert_with(|| make_layout(device, textured));
+        // wgpu handles are reference-counted: cloning is cheap.
+        (layout.bind_group.clone(), layout.pipeline.clone())
+    }
+
+    fn ensure_pipeline(&mut self, device: &wgpu::Device, key: PipelineKey) {
+        if self.pipelines.contains_key(&key) {
+            return;
+        }
+        let (_, layout) = self.layout(device, key.textured);
+        let constants = [
+            ("SHADE", key.shade.constant()),
+            ("SRGB_OUTPUT", f64::from(u8::from(key.srgb))),
+            ("NORMALIZED", f64::from(u8::from(key.normalized))),
+        ];
+        let options = wgpu::PipelineCompilationOptions {
+            constants: &constants,
+            zero_initialize_workgroup_memory: false,
+        };
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("floor"),
+            layout: Some(&layout),
+            vertex: wgpu::VertexState {
+                module: &self.module,
+                entry_point: Some("vs_floor"),
+                compilation_options: options.clone(),
+                buffers: &[],
+            },
+            // The chapter's triangles wind clockwise seen from above: no culling.
+            primitive: wgpu::PrimitiveState {
+                cull_mode: None,
+                ..wgpu::PrimitiveState::default()
+            },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: wgpu::StencilState::default(),
+                bias: wgpu::DepthBiasState::default(),
+            }),
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &self.module,
+                entry_point: Some(if key.textured {
+                    "fs_textured"
+                } else {
+                    "fs_plain"
+                }),
+                compilation_options: options,
+                targets: &[Some(COLOR_FORMAT.into())],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        self.pipelines.insert(key, pipeline);
+        self.pipelines_built += 1;
+    }
+
+    fn ensure_slot(&mut self, device: &wgpu::Device, index: usize, textured: bool) {
+        let wanted = if textured {
+            self.albedo.as_ref().map(|a| a.generation)
+        } else {
+            None
+        };
+        if let Some(slot) = self.slots.get(index)
+            && slot.bound == wanted
+        {
+            return;
+        }
+        let uniforms = match self.slots.get(index) {
+            Some(slot) => slot.uniforms.clone(),
+            None => device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("floor uniforms"),
+                size: std::mem::size_of::<FloorUniforms>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }),
+        };
+        let (layout, _) = self.layout(device, textured);
+        let mut entries = vec![wgpu::BindGroupEntry {
+            binding: 0,
+            resource: uniforms.as_entire_binding(),
+        }];
+        if let (true, Some(albedo), Some(sampler)) = (textured, &self.albedo, &self.sampler) {
+            entries.push(wgpu::BindGroupEntry {
+                binding: 1,
+                resource: wgpu::BindingResource::TextureView(&albedo.view),
+            });
+            entries.push(wgpu::BindGroupEntry {
+                binding: 2,
+                resource: wgpu::BindingResource::Sampler(sampler),
+            });
+        }
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("floor"),
+            layout: &layout,
+            entries: &entries,
+        });
+        let slot = Slot {
+            uniforms,
+            bind_group,
+            bound: wanted,
+        };
+        if index < self.slots.len() {
+            self.slots[index] = slot;
+        } else {
+            self.slots.push(slot);
+        }
+    }
+
     fn ensure_albedo(&mut self, gpu: &GpuContext, scene: &Scene) -> Result<(), RenderError> {
         let key = AlbedoKey {
-            textured: scene.floor.textured,
             path: scene.floor.texture_path.clone(),
             color_mode: scene.color_mode,
         };
         if self.albedo.as_ref().is_some_and(|a| a.key == key) {
             return Ok(());
         }
-        let chain = if key.textured {
-            let base = self.base_image(gpu, key.path.as_ref())?;
-            MipChain::new(base, color_space(key.color_mode))
-        } else {
-            // An untextured floor samples a 1×1 white texel; albedo is 1 either way.
-            MipChain::new(
-                &image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4])),
-                ColorSpace::Stored,
-            )
-        };
+        let base = self.base_image(gpu, key.path.as_ref())?;
+        let chain = MipChain::new(base, color_space(key.color_mode));
         let texture = upload_mip_chain(gpu, &chain, key.color_mode);
-        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-        let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("floor"),
-            layout: &self.layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: self.uniforms.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::TextureView(&view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: wgpu::BindingResource::Sampler(&self.sampler),
-                },
-            ],
+        // The chapter's filtering: repeat, linear magnification, trilinear minification.
+        self.sampler.get_or_insert_with(|| {
+            gpu.device.create_sampler(&wgpu::SamplerDescriptor {
+                label: Some("floor albedo"),
+                address_mode_u: wgpu::AddressMode::Repeat,
+                address_mode_v: wgpu::AddressMode::Repeat,
+                mag_filter: wgpu::FilterMode::Linear,
+                min_filter: wgpu::FilterMode::Linear,
+                mipmap_filter: wgpu::MipmapFilterMode::Linear,
+                ..Default::default()
+            })
         });
+        self.albedo_generation += 1;
         self.albedo = Some(Albedo {
             key,
-            bind_group,
-            _texture: texture,
+            view: texture.create_view(&wgpu::TextureViewDescriptor::default()),
+            texture,
+            generation: self.albedo_generation,
         });
         Ok(())
     }

@@ -18,17 +18,44 @@ struct MarkerUniforms {
     shape: [f32; 4],
 }
 
-/// Draws the light marker; owned by [`super::FloorRenderer`].
-pub struct LightMarker {
-    pipeline: wgpu::RenderPipeline,
+/// One marker draw's uniforms (one per viewport of a frame).
+struct MarkerSlot {
     uniforms: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
 }
 
+/// Draws the light marker; owned by [`super::FloorRenderer`]. The pipeline is built on first use,
+/// so a scene that hides the marker never builds it.
+pub struct LightMarker {
+    pipeline: Option<wgpu::RenderPipeline>,
+    layout: Option<wgpu::BindGroupLayout>,
+    slots: Vec<MarkerSlot>,
+}
+
+impl Default for LightMarker {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl LightMarker {
-    /// Builds the marker pipeline.
+    /// A marker with nothing built yet.
     #[must_use]
-    pub fn new(device: &wgpu::Device) -> Self {
+    pub fn new() -> Self {
+        Self {
+            pipeline: None,
+            layout: None,
+            slots: Vec::new(),
+        }
+    }
+
+    /// Whether the marker pipeline has been built.
+    #[must_use]
+    pub fn is_built(&self) -> bool {
+        self.pipeline.is_some()
+    }
+
+    fn build(device: &wgpu::Device) -> (wgpu::RenderPipeline, wgpu::BindGroupLayout) {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("marker.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/marker.wgsl").into()),
@@ -44,19 +71,6 @@ impl LightMarker {
                     min_binding_size: None,
                 },
                 count: None,
-            }],
-        });
-        let uniforms = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("marker uniforms"),
-            contents: bytemuck::bytes_of(&MarkerUniforms::zeroed()),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("marker"),
-            layout: &layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniforms.as_entire_binding(),
             }],
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -91,27 +105,59 @@ impl LightMarker {
             multiview_mask: None,
             cache: None,
         });
-        Self {
-            pipeline,
-            uniforms,
-            bind_group,
-        }
+        (pipeline, layout)
     }
 
-    /// Uploads this frame's light position and camera.
-    pub fn prepare(&self, queue: &wgpu::Queue, scene: &Scene, aspect: f64) {
+    /// Uploads slot `slot`'s light position and camera, for a viewport of `aspect`.
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        slot: usize,
+        scene: &Scene,
+        aspect: f64,
+    ) {
+        if self.pipeline.is_none() {
+            let (pipeline, layout) = Self::build(device);
+            self.pipeline = Some(pipeline);
+            self.layout = Some(layout);
+        }
+        let Some(layout) = &self.layout else {
+            return;
+        };
+        while self.slots.len() <= slot {
+            let uniforms = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("marker uniforms"),
+                contents: bytemuck::bytes_of(&MarkerUniforms::zeroed()),
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            });
+            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("marker"),
+                layout,
+                entries: &[wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniforms.as_entire_binding(),
+                }],
+            });
+            self.slots.push(MarkerSlot {
+                uniforms,
+                bind_group,
+            });
+        }
         let uniforms = MarkerUniforms {
             view_proj: scene.camera.view_projection(aspect).to_cols_array_2d(),
             light: scene.light.position.extend(1.0).to_array(),
             shape: [MARKER_RADIUS, aspect as f32, 0.0, 0.0],
         };
-        queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
+        queue.write_buffer(&self.slots[slot].uniforms, 0, bytemuck::bytes_of(&uniforms));
     }
 
-    /// Draws the marker into the current pass.
-    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(0, &self.bind_group, &[]);
-        pass.draw(0..6, 0..1);
+    /// Draws slot `slot`'s marker into the current pass (after [`Self::prepare`]).
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, slot: usize) {
+        if let (Some(pipeline), Some(slot)) = (&self.pipeline, self.slots.get(slot)) {
+            pass.set_pipeline(pipeline);
+            pass.set_bind_group(0, &slot.bind_group, &[]);
+            pass.draw(0..6, 0..1);
+        }
     }
 }
