@@ -7,7 +7,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use specular_lab::app::SpecularApp;
 use specular_lab::gpu::{FloorRenderer, GpuContext};
-use specular_lab::scene::Scene;
+use specular_lab::scene::{Scene, ViewMode};
 use specular_lab::shading::Model;
 
 fn harness() -> Harness<'static, SpecularApp> {
@@ -27,17 +27,21 @@ fn viewport_image(harness: &mut Harness<'_, SpecularApp>) -> image::RgbaImage {
         .expect("readback")
 }
 
-#[test]
-fn default_state_snapshot() {
-    let mut harness = harness();
-    harness.run();
-    // The status line shows live timings: mask it so the snapshot holds only what is stable.
+/// Masks the status line: it shows live timings, so a snapshot holds only what is stable.
+fn mask_status(harness: &mut Harness<'_, SpecularApp>) {
     let status = harness.get_by_label_contains("adapter:").rect();
     let full_width = egui::Rect::from_min_max(
         egui::pos2(0.0, status.min.y - 2.0),
         egui::pos2(1280.0, status.max.y + 2.0),
     );
     harness.mask(full_width);
+}
+
+#[test]
+fn default_state_snapshot() {
+    let mut harness = harness();
+    harness.run();
+    mask_status(&mut harness);
     // The viewport, both plots' titles and the controls are all there.
     harness.get_by_label("Save screenshot");
     harness.get_by_label_contains("Angle α");
@@ -138,4 +142,64 @@ fn ctrl_s_saves_a_screenshot() {
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
     harness.run();
     assert!(dir.path().join("specular-lab-0001.png").exists());
+}
+
+#[test]
+fn keys_1_to_4_switch_view_modes_with_a_snapshot_each() {
+    let mut harness = harness();
+    harness.run();
+    let keys = [
+        egui::Key::Num2,
+        egui::Key::Num3,
+        egui::Key::Num4,
+        egui::Key::Num1,
+    ];
+    let expected = [
+        (ViewMode::SideBySide, "app_side_by_side"),
+        (ViewMode::Wipe, "app_wipe"),
+        (ViewMode::Difference, "app_difference"),
+        (ViewMode::Single, "app_single"),
+    ];
+    for (key, (mode, name)) in keys.into_iter().zip(expected) {
+        harness.key_press(key);
+        harness.run();
+        assert_eq!(harness.state().scene.view.mode, mode);
+        mask_status(&mut harness);
+        harness.snapshot(name);
+    }
+    // Each mode built its pipeline once; going back to single built nothing new.
+    let resources = harness
+        .state()
+        .viewport
+        .as_ref()
+        .expect("viewport")
+        .resources();
+    assert_eq!(
+        resources.pipelines_built, 3,
+        "{:?}",
+        resources.pipeline_keys
+    );
+}
+
+#[test]
+fn dragging_the_wipe_divider_moves_it() {
+    let mut harness = harness();
+    harness.state_mut().scene.view.mode = ViewMode::Wipe;
+    harness.run();
+    let rect = harness.state().viewport.as_ref().expect("viewport").rect();
+    let start = egui::pos2(rect.center().x, rect.center().y);
+    let end = start + egui::vec2(rect.width() * 0.25, 0.0);
+    harness.drag_at(start);
+    harness.step();
+    // Moving with the button held makes it a drag (a press and release alone is a click).
+    harness.hover_at(start.lerp(end, 0.5));
+    harness.step();
+    harness.hover_at(end);
+    harness.step();
+    harness.drop_at(end);
+    harness.run();
+    let position = harness.state().scene.view.wipe_position;
+    assert!((position - 0.75).abs() < 0.02, "divider at {position}");
+    // The camera did not move: the drag went to the divider.
+    assert_eq!(harness.state().scene.camera, Scene::default().camera);
 }

@@ -55,7 +55,12 @@ fn side_by_side_halves_equal_single_renders_of_the_same_size() {
     let both = render(&mut renderer, &scene, W, H);
     let left_w = W / 2;
     let phong = render(&mut renderer, &single(&scene, Model::Phong), left_w, H);
-    let blinn = render(&mut renderer, &single(&scene, Model::BlinnPhong), W - left_w, H);
+    let blinn = render(
+        &mut renderer,
+        &single(&scene, Model::BlinnPhong),
+        W - left_w,
+        H,
+    );
     // Same pipeline, same camera at the same aspect, the viewport offset by whole pixels: the
     // rasterizer samples the same positions. The left half (offset 0) is pixel-exact. The right
     // half's offset moves the origin of lavapipe's attribute interpolation, which rounds the
@@ -74,7 +79,12 @@ fn side_by_side_halves_equal_single_renders_of_the_same_size() {
 fn wipe_shows_phong_left_of_the_divider_and_blinn_phong_right_of_it() {
     let mut renderer = FloorRenderer::new(gpu());
     let phong = render(&mut renderer, &single(&chapter_scene(), Model::Phong), W, H);
-    let blinn = render(&mut renderer, &single(&chapter_scene(), Model::BlinnPhong), W, H);
+    let blinn = render(
+        &mut renderer,
+        &single(&chapter_scene(), Model::BlinnPhong),
+        W,
+        H,
+    );
     for position in [0.0, 0.25, 0.5, 0.8, 1.0] {
         let mut scene = scene_in(ViewMode::Wipe);
         scene.show_light_marker = false;
@@ -153,4 +163,3 @@ fn switching_view_modes_builds_each_pipeline_once() {
     // Phong, Blinn-Phong (textured) and the heat map (untextured).
     assert_eq!(first.pipelines_built, 3, "{:?}", first.pipeline_keys);
 }
-

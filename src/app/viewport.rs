@@ -34,6 +34,7 @@ pub struct Viewport {
     last_render_ms: f64,
     orbit_pivot: Option<glam::Vec3>,
     dragging_divider: bool,
+    rect: egui::Rect,
     difference: Option<((Scene, [u32; 2]), DifferenceStats)>,
 }
 
@@ -55,6 +56,7 @@ impl Viewport {
             last_render_ms: 0.0,
             orbit_pivot: None,
             dragging_divider: false,
+            rect: egui::Rect::NOTHING,
             difference: None,
         }
     }
@@ -77,6 +79,18 @@ impl Viewport {
         self.target
             .as_ref()
             .map_or([0, 0], |t| [t.width(), t.height()])
+    }
+
+    /// Where the viewport was last shown, in points.
+    #[must_use]
+    pub fn rect(&self) -> egui::Rect {
+        self.rect
+    }
+
+    /// What the renderer has created on the GPU.
+    #[must_use]
+    pub fn resources(&self) -> crate::gpu::floor::ResourceReport {
+        self.renderer.resources()
     }
 
     /// The GPU the viewport renders on.
@@ -110,6 +124,7 @@ impl Viewport {
             ((size.y * ppp).round() as u32).max(1),
         ];
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
+        self.rect = rect;
         self.handle_input(ui, &response, scene);
         self.ensure_target(pixels);
         let key = (scene.clone(), pixels);
@@ -225,8 +240,9 @@ impl Viewport {
         if response.drag_started() && scene.view.mode == ViewMode::Wipe {
             // A drag that starts on the divider moves it instead of the camera.
             let divider_x = response.rect.left() + response.rect.width() * scene.view.wipe_position;
-            self.dragging_divider = response
-                .interact_pointer_pos()
+            // Where the button went down, not where the pointer is once it counts as a drag.
+            self.dragging_divider = ui
+                .input(|i| i.pointer.press_origin())
                 .is_some_and(|p| (p.x - divider_x).abs() <= WIPE_GRAB_POINTS);
         }
         if self.dragging_divider {
