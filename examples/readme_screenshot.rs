@@ -1,4 +1,4 @@
-//! Renders the whole app at its default state, headless through egui_kittest's wgpu renderer
+//! Renders the whole app at its default state, headless through `egui_kittest`'s wgpu renderer
 //! (the app's own code and renderer), and writes it to `docs/screenshot.png` for the README.
 //!
 //! Run: `cargo run --example readme_screenshot [OUT.png]`.

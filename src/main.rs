@@ -1,5 +1,7 @@
 //! specular-lab: the app (no subcommand) and the headless CLI.
 
+mod cli;
+
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -23,6 +25,22 @@ struct Cli {
 enum Command {
     /// Render a scene headless (no window, no display needed) to a PNG.
     Render(RenderArgs),
+    /// GPU benchmarks: floor vs fill limit, specialized vs all-features, frame times, start-up,
+    /// 4K export. Figures are ratios measured in one run.
+    Bench(BenchArgs),
+}
+
+#[derive(Args)]
+struct BenchArgs {
+    /// Frame width.
+    #[arg(long, default_value_t = 1920, value_parser = parse_size)]
+    width: u32,
+    /// Frame height.
+    #[arg(long, default_value_t = 1080, value_parser = parse_size)]
+    height: u32,
+    /// Frames timed per case (after 5 warm-up frames).
+    #[arg(long, default_value_t = 60)]
+    frames: usize,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -69,6 +87,9 @@ struct RenderArgs {
     /// Leave out the light marker.
     #[arg(long)]
     no_marker: bool,
+    /// Print this process's peak resident memory when done.
+    #[arg(long)]
+    print_peak_memory: bool,
 }
 
 fn parse_shininess(text: &str) -> Result<f32, String> {
@@ -128,6 +149,7 @@ impl From<anyhow::Error> for Failure {
 }
 
 fn main() -> ExitCode {
+    specular_lab::app::mark_process_start();
     env_logger_init();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -149,6 +171,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         None => specular_lab::app::run_native().map_err(Failure::Runtime),
         Some(Command::Render(args)) => render(&args),
+        Some(Command::Bench(args)) => bench(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -203,10 +226,7 @@ fn render(args: &RenderArgs) -> Result<(), Failure> {
         specular_lab::assets::load_texture_file(path)
             .map_err(|e| Failure::Usage(format!("--texture: {e}")))?;
     }
-    let gpu = GpuContext::headless(None).map_err(|e| match e {
-        GpuError::UnknownBackend(_) => Failure::Usage(format!("WGPU_BACKEND: {e}")),
-        other => Failure::Runtime(other.into()),
-    })?;
+    let gpu = headless_gpu()?;
     let max = gpu.max_texture_size();
     for (flag, value) in [("--width", args.width), ("--height", args.height)] {
         if value > max {
@@ -223,6 +243,11 @@ fn render(args: &RenderArgs) -> Result<(), Failure> {
         eprintln!("warning: {warning}");
     }
     write_output(&args.out, &image, args.force)?;
+    if args.print_peak_memory
+        && let Some(mib) = cli::bench::peak_memory_mib()
+    {
+        println!("peak memory: {mib:.0} MiB");
+    }
     println!(
         "wrote {} ({}×{}, {}, {} {}, adapter {})",
         args.out.display(),
@@ -243,4 +268,34 @@ fn write_output(path: &Path, image: &image::RgbaImage, force: bool) -> Result<()
         }
         export::ExportError::Write { .. } => Failure::Runtime(e.into()),
     })
+}
+
+fn headless_gpu() -> Result<GpuContext, Failure> {
+    GpuContext::headless(None).map_err(|e| match e {
+        GpuError::UnknownBackend(_) => Failure::Usage(format!("WGPU_BACKEND: {e}")),
+        other => Failure::Runtime(other.into()),
+    })
+}
+
+fn bench(args: &BenchArgs) -> Result<(), Failure> {
+    let gpu = headless_gpu()?;
+    let max = gpu.max_texture_size();
+    if args.width > max || args.height > max {
+        return Err(Failure::Usage(format!(
+            "--width/--height: {}×{} exceeds this adapter's largest texture ({max} px)",
+            args.width, args.height
+        )));
+    }
+    if args.frames == 0 {
+        return Err(Failure::Usage("--frames: must be at least 1".to_owned()));
+    }
+    cli::bench::run(
+        &gpu,
+        &cli::bench::BenchOptions {
+            width: args.width,
+            height: args.height,
+            frames: args.frames,
+        },
+    )
+    .map_err(Failure::Runtime)
 }

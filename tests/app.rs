@@ -203,3 +203,38 @@ fn dragging_the_wipe_divider_moves_it() {
     // The camera did not move: the drag went to the divider.
     assert_eq!(harness.state().scene.camera, Scene::default().camera);
 }
+
+#[test]
+fn an_idle_app_renders_nothing() {
+    let mut harness = harness();
+    harness.run();
+    let renders = harness
+        .state()
+        .viewport
+        .as_ref()
+        .expect("viewport")
+        .render_count();
+    assert!(renders >= 1);
+    for _ in 0..100 {
+        harness.step();
+    }
+    let after = harness
+        .state()
+        .viewport
+        .as_ref()
+        .expect("viewport")
+        .render_count();
+    assert_eq!(
+        after,
+        renders,
+        "{} viewport renders over 100 idle frames",
+        after - renders
+    );
+    // And egui asks for no repaint on its own: an idle window sleeps.
+    let repaint = harness
+        .output()
+        .viewport_output
+        .values()
+        .any(|v| v.repaint_delay.is_zero());
+    assert!(!repaint, "an idle frame requested an immediate repaint");
+}

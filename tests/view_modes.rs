@@ -1,4 +1,4 @@
-//! The comparison view modes: each is the same FloorRenderer and Scene, composed per mode.
+//! The comparison view modes: each is the same `FloorRenderer` and `Scene`, composed per mode.
 
 mod common;
 

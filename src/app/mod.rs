@@ -32,6 +32,13 @@ pub fn model_color(model: Model) -> egui::Color32 {
     }
 }
 
+static PROCESS_START: std::sync::OnceLock<Instant> = std::sync::OnceLock::new();
+
+/// Records when the process started, for the start-to-first-frame figure. Call first in `main`.
+pub fn mark_process_start() {
+    let _ = PROCESS_START.set(Instant::now());
+}
+
 /// The storage key of the persisted scene.
 const SCENE_KEY: &str = "specular-lab.scene";
 
@@ -51,6 +58,7 @@ pub struct SpecularApp {
     gpu_problem: Option<String>,
     adapter: String,
     ui_ms: f64,
+    first_frame_reported: bool,
 }
 
 impl SpecularApp {
@@ -93,6 +101,7 @@ impl SpecularApp {
             gpu_problem,
             adapter,
             ui_ms: 0.0,
+            first_frame_reported: false,
         }
     }
 
@@ -146,6 +155,28 @@ impl SpecularApp {
             Ok(path) => format!("saved {}", path.display()),
             Err(e) => format!("screenshot failed: {e:#}"),
         });
+    }
+
+    /// With `SPECULAR_LAB_EXIT_AFTER_FIRST_FRAME` set (the benchmark does), prints the time from
+    /// process start to the first rendered viewport frame and closes the window.
+    fn report_first_frame(&mut self, ui: &egui::Ui) {
+        let rendered = self.viewport.as_ref().is_some_and(|v| v.render_count() > 0);
+        if self.first_frame_reported || !rendered {
+            return;
+        }
+        self.first_frame_reported = true;
+        if std::env::var_os("SPECULAR_LAB_EXIT_AFTER_FIRST_FRAME").is_some() {
+            if let Some(start) = PROCESS_START.get() {
+                if let Some(v) = &self.viewport {
+                    v.gpu().wait_idle();
+                }
+                println!(
+                    "first frame after {:.1} ms",
+                    start.elapsed().as_secs_f64() * 1000.0
+                );
+            }
+            ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+        }
     }
 
     fn status_line(&self, ui: &mut egui::Ui) {
@@ -208,6 +239,7 @@ impl eframe::App for SpecularApp {
         if screenshot {
             self.screenshot_clicked();
         }
+        self.report_first_frame(ui);
         if self.scene != before_viewport {
             // The camera moved in the viewport after the plots were drawn: draw them again at
             // once, so they follow within the same input event.

@@ -5,6 +5,7 @@ pub mod context;
 pub mod floor;
 pub mod marker;
 pub mod target;
+pub mod timing;
 
 pub use context::{GpuContext, GpuError};
 pub use floor::{FloorRenderer, RenderError};

@@ -1,0 +1,170 @@
+//! `specular-lab bench`: the GPU benchmarks, reported as ratios measured in one run.
+
+use std::path::Path;
+use std::process::Command;
+use std::time::Instant;
+
+use anyhow::Context as _;
+use specular_lab::gpu::timing::{FillPass, FrameStats, TIMING_METHOD, time_frames};
+use specular_lab::gpu::{FloorRenderer, GpuContext, RenderTarget};
+use specular_lab::scene::Scene;
+
+/// Options of the bench command.
+pub struct BenchOptions {
+    /// Frame width.
+    pub width: u32,
+    /// Frame height.
+    pub height: u32,
+    /// Frames timed per case.
+    pub frames: usize,
+}
+
+fn time_scene(
+    gpu: &GpuContext,
+    renderer: &mut FloorRenderer,
+    scene: &Scene,
+    target: &RenderTarget,
+    frames: usize,
+) -> anyhow::Result<FrameStats> {
+    // Prepare once outside the timing (pipelines, texture), as the app does before its frames.
+    renderer.render(gpu, scene, target)?;
+    let mut failed = None;
+    let stats = time_frames(gpu, 5, frames, || {
+        if let Err(e) = renderer.render(gpu, scene, target) {
+            failed = Some(e);
+        }
+    });
+    match failed {
+        Some(e) => Err(e.into()),
+        None => Ok(stats),
+    }
+}
+
+/// Peak resident memory of this process so far (Linux `VmHWM`), in MiB.
+pub fn peak_memory_mib() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024.0)
+}
+
+/// Runs the GPU benchmarks and prints their figures.
+///
+/// # Errors
+/// When the GPU fails or a child process cannot be run.
+#[allow(clippy::too_many_lines)] // One straight report, section by section.
+pub fn run(gpu: &GpuContext, options: &BenchOptions) -> anyhow::Result<()> {
+    let (w, h, frames) = (options.width, options.height, options.frames);
+    println!("adapter: {}", gpu.adapter_summary());
+    println!("timing: {TIMING_METHOD}; {frames} frames after 5 warm-up frames");
+    println!();
+
+    let scene = Scene {
+        show_light_marker: false,
+        ..Scene::default()
+    };
+    let mut renderer = FloorRenderer::new(gpu);
+    let target = RenderTarget::new(&gpu.device, w, h);
+
+    // 1. The floor frame against the fill-rate limit.
+    let fill = FillPass::new(gpu);
+    let fill_stats = time_frames(gpu, 5, frames, || fill.render(gpu, &target));
+    let floor_stats = time_scene(gpu, &mut renderer, &scene, &target, frames)?;
+    println!("1. floor frame vs fill-limit pass at {w}×{h}");
+    println!("   fill pass:   {fill_stats}");
+    println!("   floor frame: {floor_stats}");
+    println!(
+        "   ratio floor / fill (medians): {:.3} (target ≤ 1.25)",
+        floor_stats.median_ms / fill_stats.median_ms
+    );
+    println!();
+
+    // 2. Specialized pipeline against the all-features pipeline, same scene.
+    let mut general = FloorRenderer::new(gpu);
+    general.all_features = true;
+    let general_stats = time_scene(gpu, &mut general, &scene, &target, frames)?;
+    let saved = general_stats.median_ms - floor_stats.median_ms;
+    println!("2. specialized vs all-features pipeline (chapter scene, Phong, textured)");
+    println!("   specialized:  {floor_stats}");
+    println!("   all-features: {general_stats}");
+    println!(
+        "   ratio specialized / all-features: {:.3}; saved {saved:.3} ms ({:.1} %)",
+        floor_stats.median_ms / general_stats.median_ms,
+        100.0 * saved / general_stats.median_ms
+    );
+    println!();
+
+    // Frame times of the chapter's scene at the two sizes users ask about.
+    println!("frame time of the chapter scene (Phong, textured), headless:");
+    for (sw, sh) in [(800, 600), (1920, 1080)] {
+        let t = RenderTarget::new(&gpu.device, sw, sh);
+        let stats = time_scene(gpu, &mut renderer, &scene, &t, frames)?;
+        println!("   {sw}×{sh}: {stats}");
+    }
+    println!();
+
+    // 5. Start to first rendered frame, when a display is there to open a window on.
+    println!("5. start to first rendered frame (this binary's app, one window)");
+    if std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some() {
+        let exe = std::env::current_exe().context("locating this binary")?;
+        let mut times = Vec::new();
+        for _ in 0..3 {
+            let out = Command::new(&exe)
+                .env("SPECULAR_LAB_EXIT_AFTER_FIRST_FRAME", "1")
+                .output()
+                .context("starting the app")?;
+            let text = String::from_utf8_lossy(&out.stdout);
+            if let Some(ms) = text
+                .lines()
+                .find_map(|l| l.strip_prefix("first frame after "))
+                .and_then(|l| l.trim_end_matches(" ms").parse::<f64>().ok())
+            {
+                times.push(ms);
+            }
+        }
+        let stats = FrameStats::from_samples(&mut times);
+        println!(
+            "   {} runs: median {:.0} ms (min {:.0}, max {:.0}) (target ≤ 1000 ms)",
+            stats.frames, stats.median_ms, stats.min_ms, stats.max_ms
+        );
+    } else {
+        println!("   skipped: no DISPLAY (run under Xvfb: xvfb-run -a specular-lab bench)");
+    }
+    println!();
+
+    // 6. A 4K export through the CLI, in a child process so its peak memory is its own.
+    println!("6. 4K export (3840×2160 PNG through `render`)");
+    let exe = std::env::current_exe().context("locating this binary")?;
+    let dir = tempfile::tempdir().context("creating a temporary folder")?;
+    let out_path = dir.path().join("4k.png");
+    let start = Instant::now();
+    let out = Command::new(&exe)
+        .args([
+            "render",
+            "--width",
+            "3840",
+            "--height",
+            "2160",
+            "--print-peak-memory",
+            "--out",
+        ])
+        .arg(&out_path)
+        .output()
+        .context("running the export")?;
+    let elapsed = start.elapsed().as_secs_f64();
+    if !out.status.success() {
+        anyhow::bail!(
+            "the 4K export failed: {}",
+            String::from_utf8_lossy(&out.stderr).trim()
+        );
+    }
+    let peak = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .find_map(|l| l.strip_prefix("peak memory: ").map(str::to_owned))
+        .unwrap_or_else(|| "unknown".to_owned());
+    println!(
+        "   wall time {elapsed:.2} s (process start to file written), peak memory {peak}, file {} KiB",
+        std::fs::metadata(Path::new(&out_path)).map_or(0, |m| m.len() / 1024)
+    );
+    Ok(())
+}
