@@ -8,26 +8,48 @@
 //! without a GPU ([`cpu_twin_outputs`]), and holds outputs against [`shading::light_terms`]
 //! evaluated in f64 on the very same f32 inputs ([`analyze`]).
 //!
+//! # Conditioning
+//! Some cases are ill-conditioned with respect to their f32 inputs themselves: Phong with
+//! n < 1 at V·R ≈ 0 (the lobe jumps from 0 to c^n ≈ 1 at c = 0), Blinn-Phong at high n with L
+//! and V grazing on opposite sides (H's direction amplifies any change of L/|L| + V/|V| by
+//! 1/|L/|L| + V/|V||), a light or viewer within rounding of the surface. There the f64
+//! reference itself moves by more than [`TOLERANCE`] when an input vector changes in its last
+//! bits, and no f32 evaluation can be held to the tolerance; it can only be held to what the
+//! reference does nearby. So each case's reference is also evaluated on its unit vectors
+//! perturbed componentwise by up to [`PERTURBATION`] (relative, about 2 f32 ulps: what f32
+//! normalization cannot avoid; see [`analyze`] for the model and the points sampled), which
+//! gives a range [lo, hi] of diffuse and of specular values. A case whose range is wider than
+//! [`TOLERANCE`] is **ill-conditioned**.
+//!
 //! # What a row measures
 //! One [`Row`] per model × form × decade of shininess:
-//! - **max abs err**: the larger of |diffuse − reference| and |specular − reference|. For a
-//!   normalized case both specular values are first divided by
-//!   [`shading::normalization_factor`], so that [`TOLERANCE`] means the same thing at n = 1e7
-//!   (factor ≈ 1.6e6) as at n = 1 (the naive form has no normalization: its output is compared
-//!   with the reference divided by the factor as it is).
-//! - **max rel err**: |specular − reference| / reference, only where the reference specular
-//!   exceeds [`REL_FLOOR`].
+//! - **ill-cond.**: the cases whose reference range is wider than [`TOLERANCE`].
+//! - **max abs err**: over the other (well-conditioned) cases, the larger of |diffuse −
+//!   reference| and |specular − reference|. For a normalized case both specular values are
+//!   first divided by [`shading::normalization_factor`], so that [`TOLERANCE`] means the same
+//!   thing at n = 1e7 (factor ≈ 1.6e6) as at n = 1 (the naive form has no normalization: its
+//!   output is compared with the reference divided by the factor as it is). This is the
+//!   figure the stable form is held to.
+//! - **max abs err (all)**: the same over every case, ill-conditioned ones included; shown,
+//!   not gated.
+//! - **max rel err**: |specular − reference| / reference over the well-conditioned cases, only
+//!   where the reference specular exceeds [`REL_FLOOR`].
+//! - **backward**: cases whose diffuse or specular output lies outside the reference's range
+//!   widened by [`TOLERANCE`], [lo − tolerance, hi + tolerance]: the output is not what the
+//!   reference gives on any nearby input, give or take the tolerance.
 //! - **NaN/Inf**: cases with a non-finite diffuse or specular output. They are left out of the
-//!   two maxima, which would otherwise be NaN.
+//!   maxima, which would otherwise be NaN, and of the backward count.
 //! - **monotonic**: every [`Sweep`] of that model and decade is non-increasing:
 //!   `spec[i + 1] <= spec[i] + MONOTONIC_SLACK` (see [`MONOTONIC_SLACK`]).
 //!
 //! Contract violations (stable form only) are cases whose geometry decides the result exactly
 //! (see the contract table in [`shading`]) and whose output differs from it; see [`analyze`].
+//! They are checked on every case, ill-conditioned or not.
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 use std::fmt::Write as _;
 use std::ops::Range;
+use std::sync::LazyLock;
 
 use glam::{DQuat, DVec3, Vec3};
 use rayon::prelude::*;
@@ -44,6 +66,10 @@ pub const MIN_CASES: usize = 1_000_000;
 /// Relative errors are taken only where the reference specular exceeds this.
 pub const REL_FLOOR: f64 = 1e-6;
 
+/// The relative size of the perturbations that probe a case's conditioning: 2·2^-24 = 2^-23,
+/// between one and two f32 ulps of a component (an ulp is 2^-23 to 2^-24 of the value).
+pub const PERTURBATION: f64 = 1.0 / 8_388_608.0;
+
 /// How much a sweep's output may rise from one case to the next and still count as
 /// non-increasing: 1e-7, just under two f32 ulps in [0.5, 1) (one ulp there is 2^-24 ≈ 6e-8),
 /// so that a last-bit rounding wobble of `exp` passes while any real rise fails.
@@ -52,7 +78,7 @@ pub const MONOTONIC_SLACK: f64 = 1e-7;
 /// How clearly a cosine (N·L, N·V or the model's c) must lie on one side of 0 before the
 /// contract's exact result is demanded of the case: a hundred and more f32 ulps at 1. Closer to
 /// 0 the f32 inputs themselves decide the side only up to rounding, and the case is held to
-/// the tolerance alone.
+/// the tolerance alone (to the reference's range where it is ill-conditioned; see [`analyze`]).
 pub const CONTRACT_MARGIN: f64 = 1e-5;
 
 /// How many contract violations a report spells out; one more line counts the rest.
@@ -291,6 +317,9 @@ pub fn decades() -> Vec<Decade> {
     out
 }
 
+// Built once: `decade_index` runs for every case of every analysis.
+static DECADES: LazyLock<Vec<Decade>> = LazyLock::new(decades);
+
 /// The index in [`decades`] of the bucket holding `n`, or `None` outside [0, 1e7] (and NaN).
 #[must_use]
 pub fn decade_index(n: f32) -> Option<usize> {
@@ -305,7 +334,7 @@ pub fn decade_index(n: f32) -> Option<usize> {
     }
     // Start from the decimal exponent and correct it, so that f32 rounding of the bounds is
     // decided by `Decade::contains` alone.
-    let all = decades();
+    let all = &*DECADES;
     let guess = (f64::from(n).log10().ceil() as i64 + 8).clamp(2, 15) as usize;
     (guess.saturating_sub(1)..=(guess + 1).min(15)).find(|&i| all[i].contains(n))
 }
@@ -321,10 +350,24 @@ pub struct Row {
     pub decade: Decade,
     /// Cases analyzed (sweep cases included).
     pub cases: usize,
-    /// Largest abs error of diffuse or specular (normalized cases divided by the factor).
+    /// Cases whose reference range under the input perturbations is wider than [`TOLERANCE`]
+    /// (a property of the case: the same for both forms).
+    pub ill_conditioned: usize,
+    /// Cases neither ill-conditioned nor with a NaN/Inf output: those [`Row::max_abs`] and
+    /// [`Row::max_rel`] are taken over.
+    pub well_conditioned: usize,
+    /// Largest abs error of diffuse or specular (normalized cases divided by the factor) over
+    /// the well-conditioned cases: the figure the stable form is held to.
     pub max_abs: f64,
-    /// Largest relative specular error where the reference exceeds [`REL_FLOOR`].
+    /// Largest abs error as [`Row::max_abs`], but over every case with a finite output,
+    /// ill-conditioned ones included; shown, not gated.
+    pub max_abs_all: f64,
+    /// Largest relative specular error over the well-conditioned cases where the reference
+    /// exceeds [`REL_FLOOR`].
     pub max_rel: f64,
+    /// Cases with a finite output outside the reference's range widened by [`TOLERANCE`], in
+    /// diffuse or in specular.
+    pub backward_errors: usize,
     /// Cases with a NaN or infinite output.
     pub nan_inf: usize,
     /// Every sweep of this model and decade is non-increasing (true when there is none).
@@ -345,13 +388,38 @@ pub struct StabilityReport {
     pub contract_violations: Vec<String>,
 }
 
+/// The columns of [`StabilityReport::to_table`].
+const COLUMNS: usize = 11;
+
+/// What the table's less obvious columns mean, one line each, printed below it.
+const COLUMN_NOTES: [&str; 5] = [
+    "ill-cond.: cases where a 2-ulp change of the f32 inputs (of their unit vectors, in \
+     direction and length) moves the f64 reference by more than 1/1024",
+    "max abs err: over the other (well-conditioned) cases; the stable form must stay within \
+     1/1024",
+    "max abs err (all): over every case, ill-conditioned ones included; shown, not gated",
+    "max rel err: over the well-conditioned cases whose reference specular exceeds 1e-6",
+    "backward: outputs outside the reference's 2-ulp range ± 1/1024; must be 0 for the stable \
+     form",
+];
+
 impl StabilityReport {
-    /// Whether the stable form passed: no NaN/Inf, max abs error within [`TOLERANCE`] and
-    /// monotonic in every stable row, every stable row reached by at least one case, no
-    /// contract violation, and at least [`MIN_CASES`] cases.
+    /// Whether the stable form passed: in every stable row no NaN/Inf, max abs error over the
+    /// well-conditioned cases within [`TOLERANCE`], no backward error, monotonic, at least one
+    /// well-conditioned case; no contract violation; at least [`MIN_CASES`] cases.
     #[must_use]
     pub fn passed(&self) -> bool {
         self.failures().is_empty()
+    }
+
+    /// Ill-conditioned cases in all (each case counted once, not once per form).
+    #[must_use]
+    pub fn ill_conditioned(&self) -> usize {
+        self.rows
+            .iter()
+            .filter(|r| r.form == Form::Stable)
+            .map(|r| r.ill_conditioned)
+            .sum()
     }
 
     /// Why the report fails, one reason per line; empty when it passes.
@@ -367,14 +435,25 @@ impl StabilityReport {
             let name = format!("{} {}", row.model.name(), row.decade.label);
             if row.cases == 0 {
                 out.push(format!("{name}: no case"));
+            } else if row.well_conditioned == 0 {
+                out.push(format!(
+                    "{name}: no well-conditioned case with a finite output"
+                ));
             }
             if row.nan_inf > 0 {
                 out.push(format!("{name}: {} NaN/Inf outputs", row.nan_inf));
             }
             if row.max_abs.is_nan() || row.max_abs > TOLERANCE {
                 out.push(format!(
-                    "{name}: max abs error {:.3e} over the tolerance {TOLERANCE:.3e}",
+                    "{name}: max abs error {:.3e} over the tolerance {TOLERANCE:.3e} on a \
+                     well-conditioned case",
                     row.max_abs
+                ));
+            }
+            if row.backward_errors > 0 {
+                out.push(format!(
+                    "{name}: {} outputs outside the reference's range ± the tolerance",
+                    row.backward_errors
                 ));
             }
             if !row.monotonic {
@@ -391,8 +470,9 @@ impl StabilityReport {
     }
 
     /// An aligned plain-text table (markdown-compatible pipes): a header line with the adapter
-    /// and the number of cases, one line per row (stable rows, then naive rows), the PASS or
-    /// FAIL line with the reasons, and the contract violations if any.
+    /// and the number of cases, one line per row (stable rows, then naive rows), a line per
+    /// less obvious column saying what it counts, the PASS or FAIL line with the reasons, and
+    /// the contract violations if any.
     #[must_use]
     pub fn to_table(&self) -> String {
         let header = [
@@ -400,12 +480,15 @@ impl StabilityReport {
             "form",
             "shininess",
             "cases",
+            "ill-cond.",
             "max abs err",
+            "max abs err (all)",
             "max rel err",
+            "backward",
             "NaN/Inf",
             "monotonic",
         ];
-        let cells: Vec<[String; 8]> = self.rows.iter().map(row_cells).collect();
+        let cells: Vec<[String; COLUMNS]> = self.rows.iter().map(row_cells).collect();
         let mut widths = header.map(str::len);
         for row in &cells {
             for (w, c) in widths.iter_mut().zip(row) {
@@ -413,14 +496,21 @@ impl StabilityReport {
             }
         }
         let mut out = format!(
-            "Stability report: adapter {}, {} cases, tolerance {TOLERANCE:.3e} (1/1024) abs\n\n",
-            self.adapter, self.total_cases
+            "Stability report: adapter {}, {} cases ({} ill-conditioned), tolerance \
+             {TOLERANCE:.3e} (1/1024) abs\n\n",
+            self.adapter,
+            self.total_cases,
+            self.ill_conditioned()
         );
         push_line(&mut out, &header.map(str::to_owned), &widths);
         let rule = widths.map(|w| "-".repeat(w));
         push_line(&mut out, &rule, &widths);
         for row in &cells {
             push_line(&mut out, row, &widths);
+        }
+        out.push('\n');
+        for note in COLUMN_NOTES {
+            let _ = writeln!(out, "{note}");
         }
         let failures = self.failures();
         if failures.is_empty() {
@@ -441,12 +531,13 @@ impl StabilityReport {
     #[must_use]
     pub fn to_csv(&self) -> String {
         let mut out = String::from(
-            "adapter,model,form,shininess,lo,hi,cases,max_abs_err,max_rel_err,nan_inf,monotonic\n",
+            "adapter,model,form,shininess,lo,hi,cases,ill_conditioned,well_conditioned,\
+             max_abs_err,max_abs_err_all,max_rel_err,backward_errors,nan_inf,monotonic\n",
         );
         for r in &self.rows {
             let _ = writeln!(
                 out,
-                "{},{},{},{},{:e},{:e},{},{:e},{:e},{},{}",
+                "{},{},{},{},{:e},{:e},{},{},{},{:e},{:e},{:e},{},{},{}",
                 csv_field(&self.adapter),
                 r.model.name(),
                 r.form.name(),
@@ -454,8 +545,12 @@ impl StabilityReport {
                 r.decade.lo,
                 r.decade.hi,
                 r.cases,
+                r.ill_conditioned,
+                r.well_conditioned,
                 r.max_abs,
+                r.max_abs_all,
                 r.max_rel,
+                r.backward_errors,
                 r.nan_inf,
                 r.monotonic
             );
@@ -464,10 +559,10 @@ impl StabilityReport {
     }
 }
 
-/// The table cells of one row.
-fn row_cells(r: &Row) -> [String; 8] {
-    let err = |x: f64| {
-        if r.cases > r.nan_inf {
+/// The table cells of one row; an error figure with no case to rest on shows as "-".
+fn row_cells(r: &Row) -> [String; COLUMNS] {
+    let err = |x: f64, over: usize| {
+        if over > 0 {
             format!("{x:.3e}")
         } else {
             "-".to_owned()
@@ -478,15 +573,18 @@ fn row_cells(r: &Row) -> [String; 8] {
         r.form.name().to_owned(),
         r.decade.label.clone(),
         r.cases.to_string(),
-        err(r.max_abs),
-        err(r.max_rel),
+        r.ill_conditioned.to_string(),
+        err(r.max_abs, r.well_conditioned),
+        err(r.max_abs_all, r.cases - r.nan_inf.min(r.cases)),
+        err(r.max_rel, r.well_conditioned),
+        r.backward_errors.to_string(),
         r.nan_inf.to_string(),
         if r.monotonic { "yes" } else { "no" }.to_owned(),
     ]
 }
 
 /// Appends `| a | b | … |` with every cell padded to its column's width.
-fn push_line(out: &mut String, cells: &[String; 8], widths: &[usize; 8]) {
+fn push_line(out: &mut String, cells: &[String; COLUMNS], widths: &[usize; COLUMNS]) {
     out.push('|');
     for (c, &w) in cells.iter().zip(widths) {
         let _ = write!(out, " {c:<w$} |");
@@ -571,18 +669,52 @@ fn naive_light_terms(
 #[derive(Clone, Copy, Debug, Default)]
 struct Acc {
     cases: usize,
+    ill_conditioned: usize,
+    well_conditioned: usize,
     max_abs: f64,
+    max_abs_all: f64,
     max_rel: f64,
+    backward_errors: usize,
     nan_inf: usize,
 }
 
 impl Acc {
     fn merge(mut self, o: Self) -> Self {
         self.cases += o.cases;
+        self.ill_conditioned += o.ill_conditioned;
+        self.well_conditioned += o.well_conditioned;
         self.max_abs = self.max_abs.max(o.max_abs);
+        self.max_abs_all = self.max_abs_all.max(o.max_abs_all);
         self.max_rel = self.max_rel.max(o.max_rel);
+        self.backward_errors += o.backward_errors;
         self.nan_inf += o.nan_inf;
         self
+    }
+
+    /// Adds one case: its output (already scaled, `None` when not finite) against its
+    /// reference.
+    fn add(&mut self, out: Option<[f64; 2]>, reference: &Reference) {
+        self.cases += 1;
+        let ill = reference.ill_conditioned();
+        if ill {
+            self.ill_conditioned += 1;
+        }
+        let Some(out) = out else {
+            self.nan_inf += 1;
+            return;
+        };
+        let (abs, rel) = errors(out, reference.value);
+        self.max_abs_all = self.max_abs_all.max(abs);
+        if !ill {
+            self.well_conditioned += 1;
+            self.max_abs = self.max_abs.max(abs);
+            if let Some(rel) = rel {
+                self.max_rel = self.max_rel.max(rel);
+            }
+        }
+        if !reference.admits(out) {
+            self.backward_errors += 1;
+        }
     }
 }
 
@@ -714,19 +846,205 @@ fn contract_complaint(expect: Expect, [d, s]: [f32; 2]) -> Option<String> {
     }
 }
 
-/// (abs error, rel error if the reference is large enough) of one output, or `None` when the
-/// output is not finite. `scale` divides the output's specular (the normalization factor for
-/// the stable form of a normalized case, else 1); the reference is already divided.
-fn errors(out: [f32; 2], scale: f64, reference: (f64, f64)) -> Option<(f64, Option<f64>)> {
+/// One output as f64, its specular divided by `scale` (the normalization factor for the
+/// stable form of a normalized case, else 1), or `None` when it is not finite.
+fn scaled(out: [f32; 2], scale: f64) -> Option<[f64; 2]> {
     let (d, s) = (f64::from(out[0]), f64::from(out[1]));
-    if !(d.is_finite() && s.is_finite()) {
+    (d.is_finite() && s.is_finite()).then(|| [d, s / scale])
+}
+
+/// (abs error, rel error if the reference is large enough) of one scaled output.
+fn errors(out: [f64; 2], reference: [f64; 2]) -> (f64, Option<f64>) {
+    let spec_err = (out[1] - reference[1]).abs();
+    let abs = (out[0] - reference[0]).abs().max(spec_err);
+    let rel = (reference[1] > REL_FLOOR).then(|| spec_err / reference[1]);
+    (abs, rel)
+}
+
+/// The f64 reference of one case, (diffuse, specular ÷ normalization factor), at its own
+/// inputs and over its perturbed inputs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Reference {
+    /// At the case's f32 inputs widened to f64.
+    value: [f64; 2],
+    /// The smallest diffuse and specular over the perturbed inputs (the unperturbed included).
+    lo: [f64; 2],
+    /// The largest, likewise.
+    hi: [f64; 2],
+}
+
+impl Reference {
+    fn include(&mut self, t: [f64; 2]) {
+        for ((lo, hi), t) in self.lo.iter_mut().zip(&mut self.hi).zip(t) {
+            *lo = lo.min(t);
+            *hi = hi.max(t);
+        }
+    }
+
+    /// How far the reference moves: the wider of the diffuse and the specular range.
+    fn spread(&self) -> f64 {
+        (self.hi[0] - self.lo[0]).max(self.hi[1] - self.lo[1])
+    }
+
+    fn ill_conditioned(&self) -> bool {
+        self.spread() > TOLERANCE
+    }
+
+    /// Whether a scaled output lies within the range widened by [`TOLERANCE`].
+    fn admits(&self, out: [f64; 2]) -> bool {
+        (0..2).all(|k| out[k] >= self.lo[k] - TOLERANCE && out[k] <= self.hi[k] + TOLERANCE)
+    }
+}
+
+/// What a case's stable specular output and reference are divided by: the normalization
+/// factor for a normalized case, else 1.
+fn lobe_factor(case: &ProbeCase) -> f64 {
+    if case.is_normalized() {
+        shading::normalization_factor(case.shading_model(), f64::from(case.shininess))
+    } else {
+        1.0
+    }
+}
+
+/// [`shading::light_terms`] on a case's inputs: (diffuse, specular ÷ `factor`).
+fn reference_value(case: &ProbeCase, factor: f64) -> [f64; 2] {
+    let (normal, to_light, to_view) = case.vectors();
+    let t = shading::light_terms(
+        normal.as_dvec3(),
+        to_light.as_dvec3(),
+        to_view.as_dvec3(),
+        case.shading_model(),
+        f64::from(case.shininess),
+        case.is_normalized(),
+    );
+    [t.diffuse, t.specular / factor]
+}
+
+/// The components of the unit vectors N̂, L̂ and V̂ (in that order) of a case.
+type Units = [f64; 9];
+
+/// The reference at one (perturbed) point, with what the search for its range needs.
+struct Sample {
+    /// (diffuse, specular ÷ normalization factor).
+    terms: [f64; 2],
+    /// N·L, N·V and x = 1 − c: the result is a monotonic function of each away from the
+    /// cut-offs.
+    geometry: [f64; 3],
+    /// The vector d with x = ‖d‖²/2 that [`shading::one_minus_cosine`] forms: V + L − 2(N·L)N
+    /// (Phong), N − H (Blinn-Phong).
+    d: DVec3,
+}
+
+/// The body of [`shading::light_terms`] after its normalization, on unit vectors taken as
+/// they are (a perturbed one is not renormalized).
+fn sample(case: &ProbeCase, factor: f64, p: &Units) -> Sample {
+    let model = case.shading_model();
+    let [n, l, v] = [0, 3, 6].map(|k| DVec3::from_slice(&p[k..k + 3]));
+    let (n_dot_l, n_dot_v) = (n.dot(l), n.dot(v));
+    let x = shading::one_minus_cosine(model, n, l, v);
+    // The same tests as `light_terms`, NaN included.
+    let terms = if n_dot_l <= 0.0 || n_dot_l.is_nan() {
+        [0.0, 0.0]
+    } else if n_dot_v <= 0.0 {
+        [n_dot_l, 0.0]
+    } else {
+        let spec = shading::lobe(model, x, f64::from(case.shininess), case.is_normalized());
+        [n_dot_l, spec / factor]
+    };
+    let d = match model {
+        Model::Phong => v + l - 2.0 * n_dot_l * n,
+        Model::BlinnPhong => n - shading::unit_or_zero(l + v),
+    };
+    Sample {
+        terms,
+        geometry: [n_dot_l, n_dot_v, x],
+        d,
+    }
+}
+
+/// The Gauss-Newton step toward x = 0: the least-norm η with d + Jη = 0 (J's columns the
+/// change of d per unit of each η component), or `None` when J vanishes.
+fn toward_peak(d: DVec3, jacobian: &[DVec3; 9]) -> Option<[f64; 9]> {
+    // J Jᵀ, lightly regularized so that a rank-deficient J (L̂ + V̂ = 0, zero components)
+    // still gives the least-squares step.
+    let mut m = glam::DMat3::ZERO;
+    for c in jacobian {
+        m += glam::DMat3::from_cols(*c * c.x, *c * c.y, *c * c.z);
+    }
+    let trace = m.x_axis.x + m.y_axis.y + m.z_axis.z;
+    if !(trace > 0.0 && trace.is_finite()) {
         return None;
     }
-    let (ref_d, ref_s) = reference;
-    let spec_err = (s / scale - ref_s).abs();
-    let abs = (d - ref_d).abs().max(spec_err);
-    let rel = (ref_s > REL_FLOOR).then(|| spec_err / ref_s);
-    Some((abs, rel))
+    m += glam::DMat3::from_diagonal(DVec3::splat(1e-9 * trace));
+    let det = m.determinant();
+    if !(det.is_normal() && det > 0.0) {
+        return None;
+    }
+    let w = m.inverse() * d;
+    Some(jacobian.map(|c| -c.dot(w)))
+}
+
+/// The reference of a case and its range when each component of the unit vectors N̂, L̂ and V̂
+/// (computed in f64 from the case's f32 inputs) may be multiplied by a factor in
+/// [1 − [`PERTURBATION`], 1 + [`PERTURBATION`]], without renormalizing; the model and the
+/// points sampled are described at [`analyze`].
+fn reference(case: &ProbeCase) -> Reference {
+    let factor = lobe_factor(case);
+    let value = reference_value(case, factor);
+    let (normal, to_light, to_view) = case.vectors();
+    let mut base = [0.0; 9];
+    for (k, v) in [normal, to_light, to_view].into_iter().enumerate() {
+        base[3 * k..3 * k + 3].copy_from_slice(&shading::unit_or_zero(v.as_dvec3()).to_array());
+    }
+    let mut r = Reference {
+        value,
+        lo: value,
+        hi: value,
+    };
+    let at = |eta: &[f64; 9]| {
+        let mut p = base;
+        for (x, e) in p.iter_mut().zip(eta) {
+            *x *= 1.0 + e * PERTURBATION;
+        }
+        sample(case, factor, &p)
+    };
+    // slopes[q][j]: how geometry quantity q changes as η_j goes from −1 to 1; jacobian[j]:
+    // half the change of d.
+    let mut slopes = [[0.0; 9]; 3];
+    let mut jacobian = [DVec3::ZERO; 9];
+    for j in 0..9 {
+        if base[j] == 0.0 {
+            continue;
+        }
+        let mut eta = [0.0; 9];
+        eta[j] = 1.0;
+        let up = at(&eta);
+        eta[j] = -1.0;
+        let down = at(&eta);
+        r.include(up.terms);
+        r.include(down.terms);
+        for ((slope, u), d) in slopes.iter_mut().zip(up.geometry).zip(down.geometry) {
+            slope[j] = u - d;
+        }
+        jacobian[j] = 0.5 * (up.d - down.d);
+    }
+    for slope in &slopes {
+        for direction in [1.0, -1.0] {
+            let eta = slope.map(|g| if g < 0.0 { -direction } else { direction });
+            r.include(at(&eta).terms);
+        }
+    }
+    let d = sample(case, factor, &base).d;
+    if let Some(step) = toward_peak(d, &jacobian) {
+        let largest = step.iter().fold(0.0_f64, |m, e| m.max(e.abs()));
+        if largest.is_finite() && largest > 0.0 {
+            r.include(at(&step.map(|e| e.clamp(-1.0, 1.0))).terms);
+            if largest > 1.0 {
+                r.include(at(&step.map(|e| e / largest)).terms);
+            }
+        }
+    }
+    r
 }
 
 /// Analyzes one case into `p`.
@@ -748,37 +1066,13 @@ fn analyze_case(
     };
     let model = case.shading_model();
     let normalized = case.is_normalized();
-    let n = f64::from(case.shininess);
-    let (normal, to_light, to_view) = case.vectors();
-    let t = shading::light_terms(
-        normal.as_dvec3(),
-        to_light.as_dvec3(),
-        to_view.as_dvec3(),
-        model,
-        n,
-        normalized,
-    );
-    let factor = if normalized {
-        shading::normalization_factor(model, n)
-    } else {
-        1.0
-    };
-    let reference = (t.diffuse, t.specular / factor);
+    let factor = lobe_factor(case);
+    let reference = reference(case);
     for (form, values, scale) in [
         (Form::Stable, out.stable, factor),
         (Form::Naive, out.naive, 1.0),
     ] {
-        let acc = &mut p.rows[row_index(model, form, decade)];
-        acc.cases += 1;
-        match errors(values, scale, reference) {
-            None => acc.nan_inf += 1,
-            Some((abs, rel)) => {
-                acc.max_abs = acc.max_abs.max(abs);
-                if let Some(rel) = rel {
-                    acc.max_rel = acc.max_rel.max(rel);
-                }
-            }
-        }
+        p.rows[row_index(model, form, decade)].add(scaled(values, scale), &reference);
     }
     if let Some(what) = contract_complaint(expectation(case), out.stable) {
         p.violation(index, || {
@@ -804,11 +1098,12 @@ fn sweep_monotonic(set: &CaseSet, outputs: &[ProbeOutput], sweep: &Sweep, form: 
             Form::Stable => outputs[i].stable[1],
             Form::Naive => outputs[i].naive[1],
         };
-        let mut v = f64::from(raw);
-        if form == Form::Stable && case.is_normalized() {
-            v /= shading::normalization_factor(case.shading_model(), f64::from(case.shininess));
+        let v = f64::from(raw);
+        if form == Form::Stable {
+            v / lobe_factor(case)
+        } else {
+            v
         }
-        v
     };
     let values: Vec<f64> = sweep.range.clone().map(value).collect();
     values.iter().all(|v| v.is_finite())
@@ -818,12 +1113,39 @@ fn sweep_monotonic(set: &CaseSet, outputs: &[ProbeOutput], sweep: &Sweep, form: 
 /// Holds `outputs` (one per case of `set`, as the probe wrote them) against the f64 mirror.
 ///
 /// The reference of each case is [`shading::light_terms`] in f64 on the case's f32 inputs
-/// widened to f64. Besides the rows, the stable form must give exactly what the contract says
-/// wherever the inputs decide it beyond rounding: L = 0, N = 0, N·L = 0 exactly or N·L ≤
-/// −[`CONTRACT_MARGIN`] → (0, 0); V = 0, N·V = 0 exactly, N·V ≤ −margin or c ≤ −margin →
-/// specular 0; n = 0 with c ≥ margin (not normalized) → specular exactly 1. Each violation, a
-/// shininess outside [0, 1e7] and a count of outputs that differs from the count of cases are
-/// reported in [`StabilityReport::contract_violations`].
+/// widened to f64. Its range is the same evaluation on unit vectors N̂, L̂, V̂ rounded in their
+/// last bits: each component of the f64 unit vectors multiplied by a factor in
+/// [1 − [`PERTURBATION`], 1 + [`PERTURBATION`]], not renormalized. That is what an f32
+/// evaluation cannot avoid: its unit vectors are off in direction (the directions a relative
+/// change of the f32 input components by up to [`PERTURBATION`] gives) and in length. The
+/// length matters: it moves x = ‖a − b‖²/2 by x·(δa + δb), so c by up to 2^-22 at c ≈ 0, and
+/// for Blinn-Phong it moves L̂ + V̂ along L̂, which turns H by up to 2^-22/|L̂ + V̂| when L and V
+/// are nearly opposite; a change of the inputs alone, renormalized exactly, can do neither.
+/// The range is sampled at up to 27 points, η ∈ [−1, 1]⁹ the factors' offsets in units of
+/// [`PERTURBATION`]:
+/// - the unit vectors themselves (η = 0);
+/// - each of the 9 components moved up and down alone (η = ±eⱼ);
+/// - the two opposite corners of the box along which each of N·L, N·V and x = 1 − c changes
+///   most to first order (η = ± the signs of the changes each component caused alone);
+/// - the Gauss-Newton step from η = 0 toward x = 0 (the lobe's peak), clamped into the box,
+///   and the same step scaled into it: where H or R turns by more than its angle to N or V
+///   under the perturbation, x is far from linear in η and the corners jump past its minimum.
+///
+/// Away from the contract's cut-offs the diffuse term is N·L and the specular a decreasing
+/// function of x, so where they are smooth at this scale the corners are where they are
+/// largest and smallest; at a cut-off the corners are what pushes the case furthest across
+/// it. A zero component stays zero, as it does in f32 arithmetic. The shininess is not
+/// perturbed: one ulp of n moves c^n by at most 2^-24 · max(n |ln c| c^n) ≈ 2.2e-8.
+///
+/// Besides the rows, the stable form must give exactly what the contract says wherever the
+/// inputs decide it beyond rounding, ill-conditioned or not: L = 0, N = 0, N·L = 0 exactly or
+/// N·L ≤ −[`CONTRACT_MARGIN`] → (0, 0); V = 0, N·V = 0 exactly, N·V ≤ −margin or c ≤ −margin
+/// → specular 0; n = 0 with c ≥ margin (not normalized) → specular exactly 1. Each violation,
+/// a shininess outside [0, 1e7] and a count of outputs that differs from the count of cases
+/// are reported in [`StabilityReport::contract_violations`].
+///
+/// About 28 f64 evaluations per case, in parallel: about 2 s for [`probe_cases`]'s
+/// 1 024 000 cases on 2 cores (opt-level 2).
 #[must_use]
 pub fn analyze(adapter: &str, set: &CaseSet, outputs: &[ProbeOutput]) -> StabilityReport {
     let total = set.cases.len().min(outputs.len());
@@ -860,8 +1182,12 @@ pub fn analyze(adapter: &str, set: &CaseSet, outputs: &[ProbeOutput]) -> Stabili
                     form,
                     decade: decade.clone(),
                     cases: acc.cases,
+                    ill_conditioned: acc.ill_conditioned,
+                    well_conditioned: acc.well_conditioned,
                     max_abs: acc.max_abs,
+                    max_abs_all: acc.max_abs_all,
                     max_rel: acc.max_rel,
+                    backward_errors: acc.backward_errors,
                     nan_inf: acc.nan_inf,
                     monotonic: monotonic[i],
                 });
@@ -891,6 +1217,96 @@ pub fn analyze(adapter: &str, set: &CaseSet, outputs: &[ProbeOutput]) -> Stabili
         total_cases: total,
         contract_violations,
     }
+}
+
+/// Cases whose range [`worst_cases`] works out at once, worst first.
+const WORST_BATCH: usize = 4096;
+
+/// The `k` well-conditioned cases on which the stable form strays furthest from the
+/// reference (abs error as in [`Row::max_abs`]), worst first, one line each: index, kind,
+/// model, shininess, the f32 inputs as stored, the output, the reference and its range under
+/// the perturbations of [`analyze`], and the error; for diagnostics. Cases with a NaN/Inf
+/// output or a shininess outside [0, 1e7] are left out (the report counts them); fewer than
+/// `k` lines come back when there are not as many well-conditioned cases.
+#[must_use]
+pub fn worst_cases(set: &CaseSet, outputs: &[ProbeOutput], k: usize) -> Vec<String> {
+    if k == 0 {
+        return Vec::new();
+    }
+    let total = set.cases.len().min(outputs.len());
+    // Rank by the error against the unperturbed reference (one evaluation per case), then work
+    // out the range, batch by batch, only until k well-conditioned cases are found: the worst
+    // errors are mostly on ill-conditioned cases, but there are few of those.
+    let mut ranked: Vec<(f64, usize)> = (0..total)
+        .into_par_iter()
+        .filter_map(|i| {
+            let case = &set.cases[i];
+            decade_index(case.shininess)?;
+            let factor = lobe_factor(case);
+            let out = scaled(outputs[i].stable, factor)?;
+            Some((errors(out, reference_value(case, factor)).0, i))
+        })
+        .collect();
+    ranked.par_sort_unstable_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    let mut lines = Vec::with_capacity(k);
+    for batch in ranked.chunks(WORST_BATCH) {
+        let references: Vec<Reference> = batch
+            .par_iter()
+            .map(|&(_, i)| reference(&set.cases[i]))
+            .collect();
+        for (&(err, i), r) in batch.iter().zip(&references) {
+            if r.ill_conditioned() {
+                continue;
+            }
+            let kind = set.kinds.get(i).copied().unwrap_or(CaseKind::Random);
+            lines.push(describe_case(i, kind, &set.cases[i], &outputs[i], r, err));
+            if lines.len() == k {
+                return lines;
+            }
+        }
+    }
+    lines
+}
+
+/// One line of [`worst_cases`].
+fn describe_case(
+    index: usize,
+    kind: CaseKind,
+    case: &ProbeCase,
+    out: &ProbeOutput,
+    r: &Reference,
+    err: f64,
+) -> String {
+    let factor = lobe_factor(case);
+    let divided = if case.is_normalized() {
+        format!(" (specular ÷ normalization factor {factor:e})")
+    } else {
+        String::new()
+    };
+    let xyz = |v: &[f32; 4]| [v[0], v[1], v[2]];
+    format!(
+        "case {index} ({kind:?}, {}, n = {:e}{}): N = {:?}, L = {:?}, V = {:?}; stable \
+         ({:e}, {:e}), reference ({:e}, {:e}){divided}, reference range diffuse [{:e}, {:e}] \
+         specular [{:e}, {:e}]; abs err {err:.3e}",
+        case.shading_model().name(),
+        case.shininess,
+        if case.is_normalized() {
+            ", normalized"
+        } else {
+            ""
+        },
+        xyz(&case.normal),
+        xyz(&case.to_light),
+        xyz(&case.to_view),
+        out.stable[0],
+        f64::from(out.stable[1]) / factor,
+        r.value[0],
+        r.value[1],
+        r.lo[0],
+        r.hi[0],
+        r.lo[1],
+        r.hi[1],
+    )
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1602,15 +2018,157 @@ mod tests {
         })
     }
 
-    // The brief's acceptance test. It fails today: the twin misses the tolerance on cases
-    // whose f64 reference is itself ill-conditioned at f32 input precision (Phong with |c|
-    // below ~1e-7 at n < 1; Blinn-Phong with |L/|L| + V/|V|| small, L and V grazing on
-    // opposite sides, at n >= 1e2). See the notes handed over with this module.
+    // The acceptance test: the twin of the WGSL passes, ill-conditioned cases held to the
+    // reference's range rather than to its value.
     #[test]
-    #[ignore = "the f32 twin misses the tolerance on ill-conditioned cases; decision pending"]
     fn cpu_twin_passes() {
         let report = twin_report();
         assert!(report.passed(), "{}", report.to_table());
+        for r in report.rows.iter().filter(|r| r.form == Form::Stable) {
+            assert!(r.max_abs <= TOLERANCE && r.backward_errors == 0, "{r:?}");
+        }
+    }
+
+    // The exemption must stay narrow: were many cases ill-conditioned, the gate would say
+    // little. Today 0.34 % are, at most 4.6 % of a row (Blinn-Phong at n > 1e6).
+    #[test]
+    fn ill_conditioned_cases_are_few() {
+        let report = twin_report();
+        let ill = report.ill_conditioned();
+        assert!(ill > 0 && ill * 100 < report.total_cases, "{ill}");
+        for r in report.rows.iter().filter(|r| r.form == Form::Stable) {
+            assert!(r.ill_conditioned * 10 < r.cases, "{r:?}");
+        }
+    }
+
+    // The range's sampling starts from the very value `light_terms` gives.
+    #[test]
+    fn unperturbed_sample_is_the_reference() {
+        let (set, _) = fixture();
+        let mismatch = set.cases.par_iter().position_any(|case| {
+            let factor = lobe_factor(case);
+            let (normal, to_light, to_view) = case.vectors();
+            let mut base = [0.0; 9];
+            for (k, v) in [normal, to_light, to_view].into_iter().enumerate() {
+                base[3 * k..3 * k + 3]
+                    .copy_from_slice(&shading::unit_or_zero(v.as_dvec3()).to_array());
+            }
+            let want = reference_value(case, factor);
+            let got = sample(case, factor, &base).terms;
+            got[0].to_bits() != want[0].to_bits() || got[1].to_bits() != want[1].to_bits()
+        });
+        assert_eq!(mismatch, None);
+    }
+
+    // L and V in the plane of N at `deg` from it on opposite sides, in the axis frame and
+    // rotated: H = N, but |L̂ + V̂| = 2 cos(deg).
+    fn opposite_cases(deg: f64, model: Model, shininess: f32) -> Vec<ProbeCase> {
+        let a = deg.to_radians();
+        let (l, v) = (
+            DVec3::new(a.sin(), a.cos(), 0.0),
+            DVec3::new(-a.sin(), a.cos(), 0.0),
+        );
+        let q = DQuat::from_euler(glam::EulerRot::XYZ, 0.3, -1.1, 2.0);
+        [DQuat::IDENTITY, q]
+            .map(|q| {
+                ProbeCase::new(
+                    (q * DVec3::Y).as_vec3(),
+                    (q * l).as_vec3(),
+                    (q * v).as_vec3(),
+                    model,
+                    shininess,
+                    false,
+                )
+            })
+            .to_vec()
+    }
+
+    #[test]
+    fn grazing_opposite_blinn_phong_is_ill_conditioned() {
+        let ill = opposite_cases(89.999, Model::BlinnPhong, 1e5);
+        let fine = opposite_cases(45.0, Model::BlinnPhong, 1e5);
+        for case in &ill {
+            let r = reference(case);
+            assert!(r.ill_conditioned(), "{case:?}: {r:?}");
+            // The reference at the inputs is near the peak, yet a 2-ulp change turns H far
+            // enough to lose much of the lobe.
+            assert!(r.hi[1] > 0.99 && r.lo[1] < 0.9, "{r:?}");
+        }
+        for case in &fine {
+            let r = reference(case);
+            assert!(!r.ill_conditioned() && r.spread() < 1e-6, "{case:?}: {r:?}");
+        }
+
+        let mut set = CaseSet::default();
+        set.cases.extend(ill.iter().chain(&fine));
+        set.kinds = vec![CaseKind::Degenerate; set.cases.len()];
+        let outputs = cpu_twin_outputs(&set.cases);
+        let report = analyze("test", &set, &outputs);
+        let r = row(&report, Model::BlinnPhong, Form::Stable, "(1e4, 1e5]");
+        assert_eq!(
+            (r.cases, r.ill_conditioned, r.well_conditioned),
+            (4, 2, 2),
+            "{r:?}"
+        );
+        // The twin is held to the range on the ill-conditioned pair and to the tolerance on
+        // the others.
+        assert_eq!(r.backward_errors, 0, "{r:?}");
+        assert!(r.max_abs <= TOLERANCE, "{r:?}");
+    }
+
+    #[test]
+    fn a_wrong_output_on_a_well_conditioned_case_fails() {
+        let (set, outputs) = fixture();
+        let (mut set, mut outputs) = (set.clone(), outputs.clone());
+        let i = set
+            .kinds
+            .iter()
+            .position(|&k| k == CaseKind::Random)
+            .expect("random case");
+        // Phong, n = 8, light at 30° incidence, viewer 20° from the mirror direction:
+        // cos^8 20° ≈ 0.61.
+        let (a, alpha) = (30f64.to_radians(), 20f64.to_radians());
+        let l = DVec3::new(a.sin(), a.cos(), 0.0);
+        let r = DVec3::new(-a.sin(), a.cos(), 0.0);
+        let v = r * alpha.cos() + DVec3::Z * alpha.sin();
+        let case = ProbeCase::new(Vec3::Y, l.as_vec3(), v.as_vec3(), Model::Phong, 8.0, false);
+        assert!(!reference(&case).ill_conditioned());
+        set.cases[i] = case;
+        let mut out = cpu_twin_outputs(&[case])[0];
+        out.stable[1] += 0.01;
+        outputs[i] = out;
+
+        let report = analyze("CPU twin", &set, &outputs);
+        assert!(!report.passed());
+        let r = row(&report, Model::Phong, Form::Stable, "(1e0, 1e1]");
+        assert!(r.max_abs > 0.009 && r.backward_errors == 1, "{r:?}");
+        assert!(report.to_table().contains("FAIL"));
+        let worst = worst_cases(&set, &outputs, 1);
+        assert!(worst[0].starts_with(&format!("case {i} ")), "{worst:?}");
+    }
+
+    #[test]
+    fn worst_cases_are_well_conditioned_and_ranked() {
+        let (set, outputs) = fixture();
+        let lines = worst_cases(set, outputs, 5);
+        assert_eq!(lines.len(), 5);
+        let errs: Vec<f64> = lines
+            .iter()
+            .map(|l| {
+                assert!(
+                    l.starts_with("case ") && l.contains("reference range"),
+                    "{l}"
+                );
+                l.rsplit("abs err ")
+                    .next()
+                    .expect("error")
+                    .parse()
+                    .expect("a number")
+            })
+            .collect();
+        assert!(errs.windows(2).all(|w| w[0] >= w[1]), "{errs:?}");
+        assert!(errs[0] <= TOLERANCE && errs[0] > 0.0, "{lines:?}");
+        assert!(worst_cases(set, outputs, 0).is_empty());
     }
 
     #[test]
@@ -1623,7 +2181,10 @@ mod tests {
             report.contract_violations
         );
         for r in report.rows.iter().filter(|r| r.form == Form::Stable) {
-            assert!(r.cases > 0 && r.nan_inf == 0 && r.monotonic, "{r:?}");
+            assert!(
+                r.cases > 0 && r.well_conditioned > 0 && r.nan_inf == 0 && r.monotonic,
+                "{r:?}"
+            );
         }
     }
 
@@ -1633,7 +2194,10 @@ mod tests {
         for model in Model::ALL {
             for label in ["(1e5, 1e6]", "(1e6, 1e7]"] {
                 let naive = row(report, model, Form::Naive, label);
-                assert!(naive.max_abs > 0.01, "{naive:?}");
+                assert!(
+                    naive.max_abs > 0.01 && naive.backward_errors > 0,
+                    "{naive:?}"
+                );
             }
         }
     }

@@ -1,6 +1,8 @@
 //! The eframe app: a side panel that edits the [`Scene`], the wgpu viewport of the floor, and the
 //! falloff plots beside it.
 
+mod compare;
+mod inspector;
 mod panel;
 mod plots;
 mod viewport;
@@ -15,8 +17,9 @@ use crate::gpu::{GpuContext, GpuError, context};
 use crate::scene::{Scene, ViewMode};
 use crate::shading::Model;
 
+pub use compare::MatchState;
 pub use plots::PlotSettings;
-pub use viewport::Viewport;
+pub use viewport::{Pick, Viewport, pick};
 
 /// The colour of Phong's curves and labels, everywhere in the app.
 pub const PHONG_COLOR: egui::Color32 = egui::Color32::from_rgb(235, 140, 45);
@@ -54,6 +57,10 @@ pub struct SpecularApp {
     pub screenshot_folder: PathBuf,
     /// What the last screenshot or render said (path or error).
     pub message: Option<String>,
+    /// The floor point under inspection.
+    pub inspected: Option<glam::DVec3>,
+    /// The last exponent fit.
+    pub matching: MatchState,
     /// Why there is no viewport, if there is none.
     gpu_problem: Option<String>,
     adapter: String,
@@ -98,6 +105,8 @@ impl SpecularApp {
             viewport,
             screenshot_folder: std::env::current_dir().unwrap_or_else(|_| PathBuf::from(".")),
             message: None,
+            inspected: None,
+            matching: MatchState::default(),
             gpu_problem,
             adapter,
             ui_ms: 0.0,
@@ -179,6 +188,22 @@ impl SpecularApp {
         }
     }
 
+    fn inspector_window(&mut self, ui: &egui::Ui) {
+        let Some(point) = self.inspected else {
+            return;
+        };
+        let inspection = crate::inspector::inspect(&self.scene, point);
+        let mut open = true;
+        egui::Window::new("Inspector")
+            .open(&mut open)
+            .default_pos(egui::pos2(320.0, 80.0))
+            .resizable(false)
+            .show(ui.ctx(), |ui| inspector::show(ui, &inspection));
+        if !open {
+            self.inspected = None;
+        }
+    }
+
     fn status_line(&self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
             ui.label(format!("adapter: {}", self.adapter));
@@ -215,12 +240,19 @@ impl eframe::App for SpecularApp {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     screenshot = panel::show(ui, &mut self.scene);
+                    ui.separator();
+                    compare::show(ui, &mut self.scene, &mut self.matching);
                 });
             });
         egui::Panel::right("plots")
             .resizable(true)
             .default_size(360.0)
-            .show(ui, |ui| plots::show(ui, &self.scene, &mut self.plots));
+            .show(ui, |ui| {
+                let inspection = self
+                    .inspected
+                    .map(|p| crate::inspector::inspect(&self.scene, p));
+                plots::show(ui, &self.scene, &mut self.plots, inspection.as_ref());
+            });
         // The link applies before the viewport renders, so the frame shows the linked exponent.
         self.scene.apply_link();
         let before_viewport = self.scene.clone();
@@ -239,6 +271,12 @@ impl eframe::App for SpecularApp {
         if screenshot {
             self.screenshot_clicked();
         }
+        match self.viewport.as_mut().and_then(Viewport::take_pick) {
+            Some(Pick::Floor(point)) => self.inspected = Some(point),
+            Some(Pick::Missed) => self.inspected = None,
+            None => {}
+        }
+        self.inspector_window(ui);
         self.report_first_frame(ui);
         if self.scene != before_viewport {
             // The camera moved in the viewport after the plots were drawn: draw them again at

@@ -1,10 +1,13 @@
 //! The falloff plots beside the viewport, both models overlaid in their fixed colours. Curves
-//! come from the f64 mirror through [`crate::falloff`], never from the GPU.
+//! come from the f64 mirror through [`crate::falloff`] and [`crate::polar`], never from the GPU.
 
 use eframe::egui;
-use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+use egui_plot::{Legend, Line, Plot, PlotPoints, Points, VLine};
 
 use crate::falloff::{self, Curve};
+use crate::inspector::{Inspection, profile_coordinate};
+use crate::matching::incidence_deg;
+use crate::polar;
 use crate::scene::Scene;
 use crate::shading::Model;
 
@@ -21,6 +24,14 @@ const LOG_FLOOR: f64 = 1e-12;
 pub struct PlotSettings {
     /// Plot log10 of the value and label the axis in powers of ten.
     pub log_y: bool,
+}
+
+fn to_y(value: f64, log_y: bool) -> f64 {
+    if log_y {
+        value.max(LOG_FLOOR).log10()
+    } else {
+        value
+    }
 }
 
 fn to_line(model: Model, curve: &Curve, log_y: bool) -> Line<'static> {
@@ -40,6 +51,13 @@ fn to_line(model: Model, curve: &Curve, log_y: bool) -> Line<'static> {
         .width(width)
 }
 
+fn marker(name: &str, model: Model, x: f64, y: f64) -> Points<'static> {
+    Points::new(name.to_owned(), vec![[x, y]])
+        .color(model_color(model))
+        .radius(5.0)
+        .shape(egui_plot::MarkerShape::Diamond)
+}
+
 fn y_label(log_y: bool) -> &'static str {
     if log_y {
         "log₁₀ specular"
@@ -56,30 +74,69 @@ fn format_y(value: f64, log_y: bool) -> String {
     }
 }
 
-/// Shows the angular falloff and the floor profile of both models.
-pub fn show(ui: &mut egui::Ui, scene: &Scene, settings: &mut PlotSettings) {
+/// Shows the angular falloff, the floor profile and the polar lobes of both models, with the
+/// inspected point marked.
+pub fn show(
+    ui: &mut egui::Ui,
+    scene: &Scene,
+    settings: &mut PlotSettings,
+    inspection: Option<&Inspection>,
+) {
     ui.horizontal(|ui| {
         ui.heading("Specular falloff");
         ui.checkbox(&mut settings.log_y, "log y");
     });
     let log_y = settings.log_y;
-    let normalized = scene.material.normalized;
-    let height = ((ui.available_height() - 60.0) / 2.0).max(120.0);
+    let height = ((ui.available_height() - 90.0) / 3.0).max(110.0);
 
+    angular_plot(ui, scene, log_y, height, inspection);
+    profile_plot(ui, scene, log_y, height, inspection);
+    polar_plot(ui, scene, height);
+}
+
+fn angular_plot(
+    ui: &mut egui::Ui,
+    scene: &Scene,
+    log_y: bool,
+    height: f32,
+    inspection: Option<&Inspection>,
+) {
+    let normalized = scene.material.normalized;
+    let shininess = |model: Model| f64::from(scene.material.shininess(model));
     ui.label("Angle α between V and the mirror direction R (plane of incidence)");
+    let hover_scene = scene.clone();
     Plot::new("angular falloff")
         .height(height)
         .legend(Legend::default())
         .x_axis_label("α (degrees)")
         .y_axis_label(y_label(log_y))
         .y_axis_formatter(move |mark, _| format_y(mark.value, log_y))
+        .label_formatter(move |hover| {
+            // Both models' values at the hovered angle, whichever curve is nearest.
+            let (egui_plot::HoverPosition::NearDataPoint { position, .. }
+            | egui_plot::HoverPosition::Elsewhere { position }) = hover;
+            let alpha = position.x.clamp(0.0, 180.0);
+            let value = |model: Model| {
+                falloff::angular_value(
+                    model,
+                    alpha,
+                    f64::from(hover_scene.material.shininess(model)),
+                    hover_scene.material.normalized,
+                )
+            };
+            Some(format!(
+                "α = {alpha:.3}°\nPhong {:.5}\nBlinn-Phong {:.5}",
+                value(Model::Phong),
+                value(Model::BlinnPhong)
+            ))
+        })
         .include_x(0.0)
         .include_x(180.0)
         .include_y(0.0)
         .show(ui, |plot| {
             for model in Model::ALL {
-                let n = f64::from(scene.material.shininess(model));
-                let curve = falloff::angular_falloff(model, n, normalized, MAX_POINTS);
+                let curve =
+                    falloff::angular_falloff(model, shininess(model), normalized, MAX_POINTS);
                 plot.line(to_line(model, &curve, log_y));
             }
             if let Some(cutoff) = falloff::cutoff_angle_deg(Model::Phong) {
@@ -89,8 +146,44 @@ pub fn show(ui: &mut egui::Ui, scene: &Scene, settings: &mut PlotSettings) {
                         .style(egui_plot::LineStyle::dashed_loose()),
                 );
             }
+            if let Some(i) = inspection {
+                // Each model's point sits on its own curve: Phong at α, Blinn-Phong at 2θh.
+                let phong = falloff::angular_value(
+                    Model::Phong,
+                    i.alpha_deg,
+                    shininess(Model::Phong),
+                    normalized,
+                );
+                let blinn_alpha = 2.0 * i.theta_h_deg;
+                let blinn = falloff::angular_value(
+                    Model::BlinnPhong,
+                    blinn_alpha,
+                    shininess(Model::BlinnPhong),
+                    normalized,
+                );
+                plot.points(marker(
+                    "inspected (Phong)",
+                    Model::Phong,
+                    i.alpha_deg,
+                    to_y(phong, log_y),
+                ));
+                plot.points(marker(
+                    "inspected (Blinn-Phong)",
+                    Model::BlinnPhong,
+                    blinn_alpha,
+                    to_y(blinn, log_y),
+                ));
+            }
         });
+}
 
+fn profile_plot(
+    ui: &mut egui::Ui,
+    scene: &Scene,
+    log_y: bool,
+    height: f32,
+    inspection: Option<&Inspection>,
+) {
     ui.label("Along the floor's centre line through the light's foot point");
     Plot::new("floor profile")
         .height(height)
@@ -105,5 +198,62 @@ pub fn show(ui: &mut egui::Ui, scene: &Scene, settings: &mut PlotSettings) {
                 plot.line(to_line(model, &curve, log_y));
             }
             plot.vline(VLine::new("light's foot point", 0.0).color(egui::Color32::GRAY));
+            if let Some(i) = inspection {
+                let s = profile_coordinate(scene, i.point);
+                plot.points(marker(
+                    "inspected (Phong)",
+                    Model::Phong,
+                    s,
+                    to_y(i.phong, log_y),
+                ));
+                plot.points(marker(
+                    "inspected (Blinn-Phong)",
+                    Model::BlinnPhong,
+                    s,
+                    to_y(i.blinn_phong, log_y),
+                ));
+            }
+        });
+}
+
+fn polar_plot(ui: &mut egui::Ui, scene: &Scene, height: f32) {
+    let normalized = scene.material.normalized;
+    let shininess = |model: Model| f64::from(scene.material.shininess(model));
+    let incidence = incidence_deg(scene);
+    ui.label(format!(
+        "Polar lobes in the plane of incidence, light at {incidence:.1}° from the normal"
+    ));
+    Plot::new("polar lobes")
+        .height(height)
+        .legend(Legend::default())
+        .data_aspect(1.0)
+        .x_axis_label("toward the mirror side")
+        .y_axis_label("along the normal")
+        .include_x(-1.0)
+        .include_x(1.0)
+        .include_y(0.0)
+        .include_y(1.0)
+        .show(ui, |plot| {
+            if !incidence.is_finite() || incidence >= 90.0 {
+                return;
+            }
+            for model in Model::ALL {
+                let lobe =
+                    polar::polar_lobe(model, shininess(model), normalized, incidence, MAX_POINTS);
+                plot.line(
+                    Line::new(model.name(), PlotPoints::from(lobe))
+                        .color(model_color(model))
+                        .width(2.0),
+                );
+            }
+            let [mx, my] = polar::mirror_direction(incidence);
+            plot.line(
+                Line::new(
+                    "mirror direction",
+                    PlotPoints::from(vec![[0.0, 0.0], [mx, my]]),
+                )
+                .color(egui::Color32::GRAY)
+                .style(egui_plot::LineStyle::dashed_loose()),
+            );
         });
 }

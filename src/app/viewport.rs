@@ -6,11 +6,13 @@ use std::time::Instant;
 
 use eframe::egui;
 use eframe::egui_wgpu;
+use glam::DVec3;
 
 use super::model_color;
 use crate::camera_control;
 use crate::gpu::floor::{difference_color, wipe_divider};
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
+use crate::inspector::pick_floor;
 use crate::reference::{self, DifferenceStats};
 use crate::scene::{Scene, ViewMode};
 use crate::shading::Model;
@@ -21,6 +23,15 @@ const ORBIT_DEG_PER_POINT: f32 = 0.3;
 const FLY_SPEED: f32 = 2.5;
 /// How near the wipe divider (points) a drag must start to move it.
 const WIPE_GRAB_POINTS: f32 = 8.0;
+
+/// The outcome of a click in the viewport.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Pick {
+    /// The floor point under the pointer.
+    Floor(DVec3),
+    /// The click missed the floor.
+    Missed,
+}
 
 /// Owns the renderer and target of the live view.
 pub struct Viewport {
@@ -34,6 +45,7 @@ pub struct Viewport {
     last_render_ms: f64,
     orbit_pivot: Option<glam::Vec3>,
     dragging_divider: bool,
+    picked: Option<Pick>,
     rect: egui::Rect,
     difference: Option<((Scene, [u32; 2]), DifferenceStats)>,
 }
@@ -56,6 +68,7 @@ impl Viewport {
             last_render_ms: 0.0,
             orbit_pivot: None,
             dragging_divider: false,
+            picked: None,
             rect: egui::Rect::NOTHING,
             difference: None,
         }
@@ -79,6 +92,11 @@ impl Viewport {
         self.target
             .as_ref()
             .map_or([0, 0], |t| [t.width(), t.height()])
+    }
+
+    /// What was picked since the last call, if anything.
+    pub fn take_pick(&mut self) -> Option<Pick> {
+        self.picked.take()
     }
 
     /// Where the viewport was last shown, in points.
@@ -126,6 +144,15 @@ impl Viewport {
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
         self.rect = rect;
         self.handle_input(ui, &response, scene);
+        // A click (or hovering with Shift held) inspects the floor point under the pointer.
+        let shift_hover = response.hovered() && ui.input(|i| i.modifiers.shift);
+        if (response.clicked() || shift_hover)
+            && let Some(pos) = response.hover_pos().or(response.interact_pointer_pos())
+        {
+            let pixel = (pos - rect.min) * ppp;
+            let point = pick(scene, pixels, [f64::from(pixel.x), f64::from(pixel.y)]);
+            self.picked = Some(point.map_or(Pick::Missed, Pick::Floor));
+        }
         self.ensure_target(pixels);
         let key = (scene.clone(), pixels);
         let mut result = Ok(());
@@ -351,4 +378,21 @@ fn paint_difference_legend(
         font,
         white,
     );
+}
+
+/// The floor point under pixel coordinate `pixel` of a viewport of `size` pixels, with the same
+/// camera math the renderer uses in each view mode (side by side: each half is its own view).
+#[must_use]
+pub fn pick(scene: &Scene, size: [u32; 2], pixel: [f64; 2]) -> Option<DVec3> {
+    let [w, h] = size;
+    if scene.view.mode == ViewMode::SideBySide {
+        let left = w / 2;
+        if pixel[0] < f64::from(left) {
+            pick_floor(scene, left, h, pixel)
+        } else {
+            pick_floor(scene, w - left, h, [pixel[0] - f64::from(left), pixel[1]])
+        }
+    } else {
+        pick_floor(scene, w, h, pixel)
+    }
 }
