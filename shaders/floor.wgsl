@@ -115,14 +115,21 @@ fn shade(albedo: vec3<f32>, world: vec3<f32>) -> vec4<f32> {
     return vec4<f32>(color, 1.0);
 }
 
+// The fragment's point on the floor. Interpolating the constant height across the triangle
+// rounds it in the last bit; with the light exactly on the floor that flips the sign of N.L and
+// so the contract's answer. The plane's height is known exactly: use it.
+fn on_floor(world: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(world.x, u.floor.y, world.z);
+}
+
 // A textured floor; an srgb scene's texture arrives decoded by the sampler.
 @fragment
 fn fs_textured(in: FloorVertex) -> @location(0) vec4<f32> {
-    return shade(textureSample(albedo_texture, albedo_sampler, in.uv).rgb, in.world);
+    return shade(textureSample(albedo_texture, albedo_sampler, in.uv).rgb, on_floor(in.world));
 }
 
 // An untextured floor (albedo 1): this entry point binds no texture and no sampler.
 @fragment
 fn fs_plain(in: FloorVertex) -> @location(0) vec4<f32> {
-    return shade(vec3<f32>(1.0), in.world);
+    return shade(vec3<f32>(1.0), on_floor(in.world));
 }

@@ -19,5 +19,6 @@ pub mod reference;
 pub mod scene;
 pub mod scene_file;
 pub mod shading;
+pub mod stability;
 pub mod texture;
 pub mod wood;

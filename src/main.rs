@@ -28,6 +28,30 @@ enum Command {
     /// GPU benchmarks: floor vs fill limit, specialized vs all-features, frame times, start-up,
     /// 4K export. Figures are ratios measured in one run.
     Bench(BenchArgs),
+    /// Run the shading functions on the GPU for over a million cases and hold them against the
+    /// f64 mirror. Exits 1 when any case breaks the contract.
+    Stability(StabilityArgs),
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum BackendArg {
+    Vulkan,
+    Gl,
+    Metal,
+    Dx12,
+}
+
+#[derive(Args)]
+struct StabilityArgs {
+    /// The backend to probe (default: `WGPU_BACKEND`, else the best adapter).
+    #[arg(long, value_enum)]
+    backend: Option<BackendArg>,
+    /// Also write the table as CSV.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    /// Overwrite the CSV file if it exists.
+    #[arg(long)]
+    force: bool,
 }
 
 #[derive(Args)]
@@ -172,6 +196,7 @@ fn main() -> ExitCode {
         None => specular_lab::app::run_native().map_err(Failure::Runtime),
         Some(Command::Render(args)) => render(&args),
         Some(Command::Bench(args)) => bench(&args),
+        Some(Command::Stability(args)) => stability(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -271,7 +296,11 @@ fn write_output(path: &Path, image: &image::RgbaImage, force: bool) -> Result<()
 }
 
 fn headless_gpu() -> Result<GpuContext, Failure> {
-    GpuContext::headless(None).map_err(|e| match e {
+    headless_gpu_on(None)
+}
+
+fn headless_gpu_on(backends: Option<wgpu::Backends>) -> Result<GpuContext, Failure> {
+    GpuContext::headless(backends).map_err(|e| match e {
         GpuError::UnknownBackend(_) => Failure::Usage(format!("WGPU_BACKEND: {e}")),
         other => Failure::Runtime(other.into()),
     })
@@ -298,4 +327,26 @@ fn bench(args: &BenchArgs) -> Result<(), Failure> {
         },
     )
     .map_err(Failure::Runtime)
+}
+
+fn stability(args: &StabilityArgs) -> Result<(), Failure> {
+    if let Some(path) = &args.csv {
+        export::check_destination(path, args.force)
+            .map_err(|e| Failure::Usage(format!("--csv: {e}")))?;
+    }
+    let backends = args.backend.map(|b| match b {
+        BackendArg::Vulkan => wgpu::Backends::VULKAN,
+        BackendArg::Gl => wgpu::Backends::GL,
+        BackendArg::Metal => wgpu::Backends::METAL,
+        BackendArg::Dx12 => wgpu::Backends::DX12,
+    });
+    let gpu = headless_gpu_on(backends)?;
+    let passed = cli::stability::run(&gpu, args.csv.as_deref(), args.force)?;
+    if passed {
+        Ok(())
+    } else {
+        Err(Failure::Runtime(anyhow::anyhow!(
+            "the GPU breaks the shading contract (see the table above)"
+        )))
+    }
 }

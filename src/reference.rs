@@ -95,7 +95,12 @@ impl Rays {
         }
         let t = (plane_y - near.y) / dir.y;
         // Within the clip volume: between the near plane (t = 0) and the far plane (t = 1).
-        (0.0..=1.0).contains(&t).then(|| near + t * dir)
+        // The point lies on the plane by construction: its height is set exactly, so that a
+        // light exactly on the floor gives N·L = 0 exactly, as in floor.wgsl.
+        (0.0..=1.0).contains(&t).then(|| {
+            let p = near + t * dir;
+            DVec3::new(p.x, plane_y, p.z)
+        })
     }
 
     /// The eye position.

@@ -5,6 +5,7 @@ mod compare;
 mod inspector;
 mod panel;
 mod plots;
+mod stability;
 mod viewport;
 
 use std::path::PathBuf;
@@ -61,6 +62,8 @@ pub struct SpecularApp {
     pub inspected: Option<glam::DVec3>,
     /// The last exponent fit.
     pub matching: MatchState,
+    /// The stability probe's window.
+    pub stability: stability::StabilityWindow,
     /// Why there is no viewport, if there is none.
     gpu_problem: Option<String>,
     adapter: String,
@@ -107,6 +110,7 @@ impl SpecularApp {
             message: None,
             inspected: None,
             matching: MatchState::default(),
+            stability: stability::StabilityWindow::default(),
             gpu_problem,
             adapter,
             ui_ms: 0.0,
@@ -242,6 +246,10 @@ impl eframe::App for SpecularApp {
                     screenshot = panel::show(ui, &mut self.scene);
                     ui.separator();
                     compare::show(ui, &mut self.scene, &mut self.matching);
+                    ui.separator();
+                    if ui.button("Stability…").clicked() {
+                        self.stability.open = true;
+                    }
                 });
             });
         egui::Panel::right("plots")
@@ -277,6 +285,8 @@ impl eframe::App for SpecularApp {
             None => {}
         }
         self.inspector_window(ui);
+        let gpu = self.viewport.as_ref().map(Viewport::gpu);
+        self.stability.show(ui.ctx(), gpu);
         self.report_first_frame(ui);
         if self.scene != before_viewport {
             // The camera moved in the viewport after the plots were drawn: draw them again at

@@ -4,6 +4,7 @@
 pub mod context;
 pub mod floor;
 pub mod marker;
+pub mod probe;
 pub mod target;
 pub mod timing;
 

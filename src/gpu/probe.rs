@@ -4,7 +4,7 @@
 use wgpu::util::DeviceExt as _;
 
 use super::{GpuContext, shading_module};
-use crate::stability::{ProbeCase, ProbeOutput};
+use crate::stability::{self, ProbeCase, ProbeOutput, StabilityReport};
 
 /// Cases per dispatch: small enough for every adapter's storage-buffer and dispatch limits.
 const CHUNK: usize = 1 << 16;
@@ -26,7 +26,11 @@ impl ShadingProbe {
     #[must_use]
     pub fn new(gpu: &GpuContext) -> Self {
         let device = &gpu.device;
-        let module = shading_module(device, "probe.wgsl", include_str!("../../shaders/probe.wgsl"));
+        let module = shading_module(
+            device,
+            "probe.wgsl",
+            include_str!("../../shaders/probe.wgsl"),
+        );
         let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
             binding,
             visibility: wgpu::ShaderStages::COMPUTE,
@@ -61,7 +65,11 @@ impl ShadingProbe {
     ///
     /// # Errors
     /// [`ProbeError`] when a readback fails.
-    pub fn run(&self, gpu: &GpuContext, cases: &[ProbeCase]) -> Result<Vec<ProbeOutput>, ProbeError> {
+    pub fn run(
+        &self,
+        gpu: &GpuContext,
+        cases: &[ProbeCase],
+    ) -> Result<Vec<ProbeOutput>, ProbeError> {
         let mut outputs = Vec::with_capacity(cases.len());
         for chunk in cases.chunks(CHUNK) {
             outputs.extend(self.run_chunk(gpu, chunk)?);
@@ -69,7 +77,11 @@ impl ShadingProbe {
         Ok(outputs)
     }
 
-    fn run_chunk(&self, gpu: &GpuContext, cases: &[ProbeCase]) -> Result<Vec<ProbeOutput>, ProbeError> {
+    fn run_chunk(
+        &self,
+        gpu: &GpuContext,
+        cases: &[ProbeCase],
+    ) -> Result<Vec<ProbeOutput>, ProbeError> {
         let device = &gpu.device;
         let input = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("probe cases"),
@@ -138,4 +150,17 @@ impl ShadingProbe {
         readback.unmap();
         Ok(results)
     }
+}
+
+/// The seed of the probe's case set: fixed, so that every run checks the same cases.
+pub const PROBE_SEED: u64 = 0x5EED;
+
+/// Runs the probe on `gpu` over the full case set and analyzes it against the f64 mirror.
+///
+/// # Errors
+/// [`ProbeError`] when the GPU work fails.
+pub fn probe_report(gpu: &GpuContext) -> Result<StabilityReport, ProbeError> {
+    let set = stability::probe_cases(PROBE_SEED);
+    let outputs = ShadingProbe::new(gpu).run(gpu, &set.cases)?;
+    Ok(stability::analyze(&gpu.adapter_summary(), &set, &outputs))
 }
