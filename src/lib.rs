@@ -16,6 +16,7 @@ pub mod png_scene;
 pub mod polar;
 pub mod presets;
 pub mod reference;
+pub mod report;
 pub mod scene;
 pub mod scene_file;
 pub mod shading;

@@ -2,16 +2,16 @@
 
 mod cli;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::Context as _;
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use glam::Vec3;
+use cli::Failure;
+use cli::args::parse_size;
+use cli::render::RenderArgs;
+use cli::scene::SceneCommand;
 use specular_lab::export;
-use specular_lab::gpu::{FloorRenderer, GpuContext, GpuError};
-use specular_lab::scene::{ColorMode, Scene};
-use specular_lab::shading::{Model, validate_shininess};
+use specular_lab::gpu::{GpuContext, GpuError};
 
 /// Explore Phong and Blinn-Phong specular lighting on the `LearnOpenGL` wooden floor.
 #[derive(Parser)]
@@ -23,8 +23,11 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Render a scene headless (no window, no display needed) to a PNG.
+    /// Render scenes headless (no window, no display needed) to PNGs that carry their scene.
     Render(RenderArgs),
+    /// Scene files: check one, list the presets.
+    #[command(subcommand)]
+    Scene(SceneCommand),
     /// GPU benchmarks: floor vs fill limit, specialized vs all-features, frame times, start-up,
     /// 4K export. Figures are ratios measured in one run.
     Bench(BenchArgs),
@@ -67,111 +70,6 @@ struct BenchArgs {
     frames: usize,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum ModelArg {
-    Phong,
-    BlinnPhong,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum GammaArg {
-    Legacy,
-    Srgb,
-}
-
-#[derive(Args)]
-struct RenderArgs {
-    /// Output PNG file.
-    #[arg(long, value_name = "FILE.png")]
-    out: PathBuf,
-    /// Specular model.
-    #[arg(long, value_enum, default_value = "phong")]
-    model: ModelArg,
-    /// Exponent of the chosen model, in [0, 1e7] (default: the chapter's, 8 or 32).
-    #[arg(long, value_name = "N", value_parser = parse_shininess, allow_negative_numbers = true)]
-    shininess: Option<f32>,
-    /// Light position.
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true)]
-    light: Option<Vec3>,
-    /// Image width in pixels.
-    #[arg(long, default_value_t = 800, value_parser = parse_size, allow_negative_numbers = true)]
-    width: u32,
-    /// Image height in pixels.
-    #[arg(long, default_value_t = 600, value_parser = parse_size, allow_negative_numbers = true)]
-    height: u32,
-    /// Floor texture (PNG or JPEG) instead of the embedded wood.
-    #[arg(long, value_name = "PATH")]
-    texture: Option<PathBuf>,
-    /// Colour handling: legacy (as the chapter) or srgb.
-    #[arg(long, value_enum, default_value = "legacy")]
-    gamma: GammaArg,
-    /// Overwrite the output file if it exists.
-    #[arg(long)]
-    force: bool,
-    /// Leave out the light marker.
-    #[arg(long)]
-    no_marker: bool,
-    /// Print this process's peak resident memory when done.
-    #[arg(long)]
-    print_peak_memory: bool,
-}
-
-fn parse_shininess(text: &str) -> Result<f32, String> {
-    let value: f64 = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("expected a number, found '{text}'"))?;
-    validate_shininess(value)
-        .map(|n| n as f32)
-        .map_err(|e| e.to_string())
-}
-
-fn parse_vec3(text: &str) -> Result<Vec3, String> {
-    let parts: Vec<&str> = text.split(',').collect();
-    if parts.len() != 3 {
-        return Err(format!("expected X,Y,Z, found '{text}'"));
-    }
-    let mut v = [0.0f32; 3];
-    for (slot, part) in v.iter_mut().zip(parts) {
-        let value: f32 = part
-            .trim()
-            .parse()
-            .map_err(|_| format!("expected a number, found '{part}'"))?;
-        if !value.is_finite() || value.abs() > specular_lab::scene::MAX_COORDINATE {
-            return Err(format!(
-                "expected finite coordinates within ±{}, found {value}",
-                specular_lab::scene::MAX_COORDINATE
-            ));
-        }
-        *slot = value;
-    }
-    Ok(Vec3::from_array(v))
-}
-
-fn parse_size(text: &str) -> Result<u32, String> {
-    let value: u32 = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("expected a whole number of pixels, found '{text}'"))?;
-    if value == 0 {
-        return Err("must be at least 1".to_owned());
-    }
-    Ok(value)
-}
-
-/// How a command failed: bad input (exit 2, one line naming the flag) or a runtime failure
-/// (exit 1).
-enum Failure {
-    Usage(String),
-    Runtime(anyhow::Error),
-}
-
-impl From<anyhow::Error> for Failure {
-    fn from(e: anyhow::Error) -> Self {
-        Self::Runtime(e)
-    }
-}
-
 fn main() -> ExitCode {
     specular_lab::app::mark_process_start();
     env_logger_init();
@@ -194,7 +92,8 @@ fn main() -> ExitCode {
     };
     let result = match cli.command {
         None => specular_lab::app::run_native().map_err(Failure::Runtime),
-        Some(Command::Render(args)) => render(&args),
+        Some(Command::Render(args)) => cli::render::run(&args, headless_gpu),
+        Some(Command::Scene(command)) => cli::scene::run(&command),
         Some(Command::Bench(args)) => bench(&args),
         Some(Command::Stability(args)) => stability(&args),
     };
@@ -214,85 +113,6 @@ fn main() -> ExitCode {
 fn env_logger_init() {
     // Quiet by default: wgpu and naga log warnings that mean nothing to a user.
     log::set_max_level(log::LevelFilter::Error);
-}
-
-fn scene_from_args(args: &RenderArgs) -> Scene {
-    let mut scene = Scene {
-        model: match args.model {
-            ModelArg::Phong => Model::Phong,
-            ModelArg::BlinnPhong => Model::BlinnPhong,
-        },
-        ..Scene::default()
-    };
-    if let Some(n) = args.shininess {
-        *scene.material.shininess_mut(scene.model) = n;
-    }
-    if let Some(light) = args.light {
-        scene.light.position = light;
-    }
-    scene.color_mode = match args.gamma {
-        GammaArg::Legacy => ColorMode::Legacy,
-        GammaArg::Srgb => ColorMode::Srgb,
-    };
-    scene.floor.texture_path.clone_from(&args.texture);
-    scene.show_light_marker = !args.no_marker;
-    scene
-}
-
-fn render(args: &RenderArgs) -> Result<(), Failure> {
-    let scene = scene_from_args(args);
-    scene
-        .validate()
-        .map_err(|e| Failure::Usage(e.to_string()))?;
-    // Check every input before the GPU starts: nothing is written on bad input.
-    export::check_destination(&args.out, args.force)
-        .map_err(|e| Failure::Usage(format!("--out: {e}")))?;
-    if let Some(path) = &args.texture {
-        specular_lab::assets::load_texture_file(path)
-            .map_err(|e| Failure::Usage(format!("--texture: {e}")))?;
-    }
-    let gpu = headless_gpu()?;
-    let max = gpu.max_texture_size();
-    for (flag, value) in [("--width", args.width), ("--height", args.height)] {
-        if value > max {
-            return Err(Failure::Usage(format!(
-                "{flag}: {value} exceeds this adapter's largest texture ({max} px)"
-            )));
-        }
-    }
-    let mut renderer = FloorRenderer::new(&gpu);
-    let image = renderer
-        .render_image(&gpu, &scene, args.width, args.height)
-        .context("rendering failed")?;
-    for warning in renderer.take_warnings() {
-        eprintln!("warning: {warning}");
-    }
-    write_output(&args.out, &image, args.force)?;
-    if args.print_peak_memory
-        && let Some(mib) = cli::bench::peak_memory_mib()
-    {
-        println!("peak memory: {mib:.0} MiB");
-    }
-    println!(
-        "wrote {} ({}×{}, {}, {} {}, adapter {})",
-        args.out.display(),
-        args.width,
-        args.height,
-        scene.color_mode.name(),
-        scene.model.name(),
-        scene.shininess(),
-        gpu.adapter_summary()
-    );
-    Ok(())
-}
-
-fn write_output(path: &Path, image: &image::RgbaImage, force: bool) -> Result<(), Failure> {
-    export::write_png(path, image, force).map_err(|e| match e {
-        export::ExportError::Exists(_) | export::ExportError::Folder { .. } => {
-            Failure::Usage(format!("--out: {e}"))
-        }
-        export::ExportError::Write { .. } => Failure::Runtime(e.into()),
-    })
 }
 
 fn headless_gpu() -> Result<GpuContext, Failure> {

@@ -218,3 +218,169 @@ fn an_unknown_backend_is_a_usage_error_and_no_adapter_names_the_fix() {
     assert!(!message.contains("panicked"));
     assert!(files_in(dir.path()).is_empty());
 }
+
+/// The bad-input corpus through the CLI: every file gives its named error and exit 2, one line,
+/// no panic, and no file written.
+#[test]
+fn the_bad_input_corpus_exits_2_with_named_errors() {
+    let corpus = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/bad");
+    let table = std::fs::read_to_string(corpus.join("README.md")).expect("corpus table");
+    let mut checked = 0;
+    for line in table.lines().filter(|l| l.starts_with("| `")) {
+        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+        let file = cells[1].trim_matches('`');
+        let dir = tempfile::tempdir().expect("tempdir");
+        let path = corpus.join(file);
+        let out = specular_lab(
+            &[
+                "render",
+                "--scene",
+                path.to_str().expect("utf-8"),
+                "--out",
+                "out.png",
+            ],
+            dir.path(),
+        );
+        let message = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{file}: {message}");
+        if cells[2] == "texture" {
+            // The scene loads; its texture file is the one named.
+            assert!(message.contains("--scene: texture '"), "{file}: {message}");
+        } else {
+            assert!(
+                message.contains(file),
+                "{file}: the error names the file: {message}"
+            );
+        }
+        assert_eq!(message.trim().lines().count(), 1, "{file}: {message}");
+        assert!(!message.contains("panicked"), "{file}: {message}");
+        assert!(
+            files_in(dir.path()).is_empty(),
+            "{file}: wrote {:?}",
+            files_in(dir.path())
+        );
+        checked += 1;
+    }
+    eprintln!("{checked} corpus files refused with exit 2");
+    assert!(checked >= 30, "only {checked} corpus entries");
+}
+
+#[test]
+fn exported_pngs_carry_their_scene_and_rerender_identically() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = specular_lab(
+        &[
+            "render",
+            "--scene",
+            "phong8-vs-blinn32",
+            "--light",
+            "0.5,0.3,-1",
+            "--out",
+            "a.png",
+            "--width",
+            "320",
+            "--height",
+            "200",
+        ],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    // The PNG is a scene: render it again and get the same pixels.
+    let out = specular_lab(
+        &[
+            "render", "--scene", "a.png", "--out", "b.png", "--width", "320", "--height", "200",
+        ],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let a = image::open(dir.path().join("a.png"))
+        .expect("a")
+        .into_rgba8();
+    let b = image::open(dir.path().join("b.png"))
+        .expect("b")
+        .into_rgba8();
+    assert_eq!(a, b);
+    let scene = specular_lab::png_scene::load_scene_from_png(&dir.path().join("b.png"))
+        .expect("a scene chunk");
+    assert_eq!(scene.light.position, glam::Vec3::new(0.5, 0.3, -1.0));
+}
+
+#[test]
+fn a_batch_renders_each_scene_into_the_folder() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = specular_lab(
+        &[
+            "render",
+            "--scene",
+            "chapter-default",
+            "--scene",
+            "cutoff",
+            "--scene",
+            "shininess-0.5",
+            "--out-dir",
+            "shots",
+            "--width",
+            "160",
+            "--height",
+            "100",
+        ],
+        dir.path(),
+    );
+    std::fs::create_dir(dir.path().join("x")).ok();
+    let message = stderr(&out);
+    // The folder must exist first: a batch into a missing folder is refused, nothing written.
+    assert_eq!(out.status.code(), Some(2), "{message}");
+    std::fs::create_dir(dir.path().join("shots")).expect("mkdir");
+    let out = specular_lab(
+        &[
+            "render",
+            "--scene",
+            "chapter-default",
+            "--scene",
+            "cutoff",
+            "--scene",
+            "shininess-0.5",
+            "--out-dir",
+            "shots",
+            "--width",
+            "160",
+            "--height",
+            "100",
+        ],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_eq!(
+        files_in(&dir.path().join("shots")),
+        ["chapter-default.png", "cutoff.png", "shininess-0.5.png"]
+    );
+}
+
+#[test]
+fn scene_check_prints_the_resolved_scene_and_names_errors() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    std::fs::write(
+        dir.path().join("s.toml"),
+        "[light]\nposition = [1.0, 2.0, 3.0]\n",
+    )
+    .expect("w");
+    let out = specular_lab(&["scene", "check", "s.toml"], dir.path());
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("valid") && text.contains("[camera]"),
+        "{text}"
+    );
+    std::fs::write(
+        dir.path().join("bad.toml"),
+        "[light]\nposition = [1.0, nan, 3.0]\n",
+    )
+    .expect("w");
+    let out = specular_lab(&["scene", "check", "bad.toml"], dir.path());
+    let message = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{message}");
+    assert!(
+        message.contains("bad.toml:2:") && message.contains("light.position.y"),
+        "{message}"
+    );
+}

@@ -1,0 +1,265 @@
+//! `specular-lab render`: one scene to one PNG, or a batch of scenes into a folder. Every PNG
+//! carries its scene in a text chunk.
+
+use std::path::{Path, PathBuf};
+
+use clap::{Args, ValueEnum};
+use glam::Vec3;
+use specular_lab::export::{self, ExportError};
+use specular_lab::gpu::{FloorRenderer, GpuContext};
+use specular_lab::png_scene;
+use specular_lab::presets;
+use specular_lab::scene::{ColorMode, Scene};
+use specular_lab::shading::Model;
+
+use super::Failure;
+use super::args::{parse_shininess, parse_size, parse_vec3};
+
+/// A specular model on the command line.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum ModelArg {
+    /// Phong.
+    Phong,
+    /// Blinn-Phong.
+    BlinnPhong,
+}
+
+/// A colour mode on the command line.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum GammaArg {
+    /// As the chapter: lit texel values written unencoded.
+    Legacy,
+    /// Decode the texture, light in linear, encode the output.
+    Srgb,
+}
+
+/// Flags of `render`.
+#[derive(Args)]
+pub struct RenderArgs {
+    /// Output PNG file (one scene).
+    #[arg(long, value_name = "FILE.png")]
+    pub out: Option<PathBuf>,
+    /// Output folder: each scene is written as `<name>.png` (several scenes).
+    #[arg(long, value_name = "DIR")]
+    pub out_dir: Option<PathBuf>,
+    /// A scene file (.toml), a PNG exported by this tool, or a preset name; repeat for a batch.
+    /// The other flags override what the scene says.
+    #[arg(long, value_name = "FILE|PRESET")]
+    pub scene: Vec<String>,
+    /// Specular model (default: the scene's, Phong for the chapter).
+    #[arg(long, value_enum)]
+    pub model: Option<ModelArg>,
+    /// Exponent of the chosen model, in [0, 1e7] (default: the scene's; the chapter's 8 or 32).
+    #[arg(long, value_name = "N", value_parser = parse_shininess, allow_negative_numbers = true)]
+    pub shininess: Option<f32>,
+    /// Light position.
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true)]
+    pub light: Option<Vec3>,
+    /// Image width in pixels [default: 800].
+    #[arg(long, value_parser = parse_size, allow_negative_numbers = true)]
+    pub width: Option<u32>,
+    /// Image height in pixels [default: 600].
+    #[arg(long, value_parser = parse_size, allow_negative_numbers = true)]
+    pub height: Option<u32>,
+    /// Floor texture (PNG or JPEG) instead of the scene's (the embedded wood by default).
+    #[arg(long, value_name = "PATH")]
+    pub texture: Option<PathBuf>,
+    /// Colour handling: legacy (as the chapter) or srgb (default: the scene's).
+    #[arg(long, value_enum)]
+    pub gamma: Option<GammaArg>,
+    /// Overwrite output files that exist.
+    #[arg(long)]
+    pub force: bool,
+    /// Leave out the light marker.
+    #[arg(long)]
+    pub no_marker: bool,
+    /// Print this process's peak resident memory when done.
+    #[arg(long)]
+    pub print_peak_memory: bool,
+}
+
+/// Applies the flags that override a scene.
+fn apply_overrides(scene: &mut Scene, args: &RenderArgs) {
+    if let Some(model) = args.model {
+        scene.model = match model {
+            ModelArg::Phong => Model::Phong,
+            ModelArg::BlinnPhong => Model::BlinnPhong,
+        };
+    }
+    if let Some(n) = args.shininess {
+        *scene.material.shininess_mut(scene.model) = n;
+    }
+    if let Some(light) = args.light {
+        scene.light.position = light;
+    }
+    if let Some(gamma) = args.gamma {
+        scene.color_mode = match gamma {
+            GammaArg::Legacy => ColorMode::Legacy,
+            GammaArg::Srgb => ColorMode::Srgb,
+        };
+    }
+    if let Some(texture) = &args.texture {
+        scene.floor.texture_path = Some(texture.clone());
+        scene.floor.textured = true;
+    }
+    if args.no_marker {
+        scene.show_light_marker = false;
+    }
+    scene.apply_link();
+}
+
+/// The name a batch gives a scene's output: the preset name or the file's stem.
+fn output_name(arg: &str) -> String {
+    if presets::preset(arg).is_some() && !Path::new(arg).exists() {
+        return arg.to_owned();
+    }
+    Path::new(arg)
+        .file_stem()
+        .map_or_else(|| arg.to_owned(), |s| s.to_string_lossy().into_owned())
+}
+
+/// One scene to render and where it goes.
+struct Job {
+    scene: Scene,
+    out: PathBuf,
+}
+
+/// Resolves the scenes and outputs, checking everything before the GPU starts: nothing is
+/// written on bad input.
+fn plan(args: &RenderArgs) -> Result<Vec<Job>, Failure> {
+    let sources: Vec<Option<&str>> = if args.scene.is_empty() {
+        vec![None]
+    } else {
+        args.scene.iter().map(|s| Some(s.as_str())).collect()
+    };
+    let outs: Vec<PathBuf> = match (&args.out, &args.out_dir) {
+        (Some(_), Some(_)) => {
+            return Err(Failure::Usage(
+                "--out and --out-dir: give one of them, not both".to_owned(),
+            ));
+        }
+        (Some(out), None) if sources.len() == 1 => vec![out.clone()],
+        (Some(_), None) => {
+            return Err(Failure::Usage(format!(
+                "--out: {} scenes need --out-dir DIR, one file each",
+                sources.len()
+            )));
+        }
+        (None, Some(dir)) => {
+            let mut names: Vec<String> = sources
+                .iter()
+                .map(|s| s.map_or_else(|| "chapter-default".to_owned(), output_name))
+                .collect();
+            // Two scenes with the same stem must not write over each other.
+            for i in 0..names.len() {
+                if names[..i].contains(&names[i]) {
+                    names[i] = format!("{}-{}", names[i], i + 1);
+                }
+            }
+            names.iter().map(|n| dir.join(format!("{n}.png"))).collect()
+        }
+        (None, None) => {
+            return Err(Failure::Usage(
+                "--out: missing; say where the PNG goes (or --out-dir DIR for a batch)".to_owned(),
+            ));
+        }
+    };
+    let mut jobs = Vec::with_capacity(sources.len());
+    for (source, out) in sources.into_iter().zip(outs) {
+        let mut scene = match source {
+            Some(arg) => presets::resolve_scene_arg(arg)
+                .map_err(|e| Failure::Usage(format!("--scene: {e}")))?,
+            None => Scene::default(),
+        };
+        apply_overrides(&mut scene, args);
+        scene
+            .validate()
+            .map_err(|e| Failure::Usage(e.to_string()))?;
+        if let Some(path) = &scene.floor.texture_path
+            && scene.floor.textured
+        {
+            specular_lab::assets::load_texture_file(path).map_err(|e| {
+                let flag = if args.texture.is_some() {
+                    "--texture"
+                } else {
+                    "--scene"
+                };
+                Failure::Usage(format!("{flag}: {e}"))
+            })?;
+        }
+        export::check_destination(&out, args.force).map_err(|e| {
+            let flag = if args.out.is_some() {
+                "--out"
+            } else {
+                "--out-dir"
+            };
+            Failure::Usage(format!("{flag}: {e}"))
+        })?;
+        jobs.push(Job { scene, out });
+    }
+    Ok(jobs)
+}
+
+/// Runs `render`.
+///
+/// # Errors
+/// [`Failure::Usage`] for bad input (nothing written), [`Failure::Runtime`] for GPU failures.
+pub fn run(
+    args: &RenderArgs,
+    gpu: impl FnOnce() -> Result<GpuContext, Failure>,
+) -> Result<(), Failure> {
+    let jobs = plan(args)?;
+    let width = args.width.unwrap_or(800);
+    let height = args.height.unwrap_or(600);
+    let gpu = gpu()?;
+    let max = gpu.max_texture_size();
+    for (flag, value) in [("--width", width), ("--height", height)] {
+        if value > max {
+            return Err(Failure::Usage(format!(
+                "{flag}: {value} exceeds this adapter's largest texture ({max} px); \
+                 render smaller or on an adapter with larger textures"
+            )));
+        }
+    }
+    let mut renderer = FloorRenderer::new(&gpu);
+    for job in &jobs {
+        let image = renderer
+            .render_image(&gpu, &job.scene, width, height)
+            .map_err(|e| Failure::Runtime(anyhow::anyhow!("rendering failed: {e}")))?;
+        for warning in renderer.take_warnings() {
+            eprintln!("warning: {warning}");
+        }
+        write_output(&job.out, &image, &job.scene, args.force)?;
+        println!(
+            "wrote {} ({width}×{height}, {}, {}, {} {}, adapter {})",
+            job.out.display(),
+            job.scene.view.mode.name(),
+            job.scene.color_mode.name(),
+            job.scene.model.name(),
+            job.scene.shininess(),
+            gpu.adapter_summary()
+        );
+    }
+    if args.print_peak_memory
+        && let Some(mib) = super::bench::peak_memory_mib()
+    {
+        println!("peak memory: {mib:.0} MiB");
+    }
+    Ok(())
+}
+
+fn write_output(
+    path: &Path,
+    image: &image::RgbaImage,
+    scene: &Scene,
+    force: bool,
+) -> Result<(), Failure> {
+    let bytes = png_scene::encode_png_with_scene(image, scene)
+        .map_err(|e| Failure::Runtime(anyhow::anyhow!("encoding {}: {e}", path.display())))?;
+    export::write_atomic(path, &bytes, force).map_err(|e| match e {
+        ExportError::Exists(_) | ExportError::Folder { .. } => {
+            Failure::Usage(format!("--out: {e}"))
+        }
+        ExportError::Write { .. } => Failure::Runtime(e.into()),
+    })
+}
