@@ -134,23 +134,23 @@ pub fn write_png(
     write_atomic(path, &bytes, overwrite)
 }
 
-/// Writes `image` into `folder` as `<stem>-NNNN.png` with the first free number, never
+/// Writes `bytes` into `folder` as `<stem>-NNNN.<extension>` with the first free number, never
 /// overwriting; returns the path written.
 ///
 /// # Errors
 /// As [`write_atomic`], or when 10 000 names are taken.
-pub fn write_png_new_name(
+pub fn write_new_name(
     folder: &Path,
     stem: &str,
-    image: &image::RgbaImage,
+    extension: &str,
+    bytes: &[u8],
 ) -> Result<PathBuf, ExportError> {
-    let bytes = encode_png(image, &folder.join(stem))?;
     for index in 1..10_000 {
-        let path = folder.join(format!("{stem}-{index:04}.png"));
+        let path = folder.join(format!("{stem}-{index:04}.{extension}"));
         if path.exists() {
             continue;
         }
-        match write_atomic(&path, &bytes, false) {
+        match write_atomic(&path, bytes, false) {
             Ok(()) => return Ok(path),
             // Taken between the check and the rename: try the next name.
             Err(ExportError::Exists(_)) => {}

@@ -280,6 +280,21 @@ struct FloorLine {
 }
 
 impl FloorLine {
+    fn new(scene: &Scene, model: Model, shininess: f64) -> Self {
+        let light = scene.light.position.as_dvec3();
+        let height = f64::from(scene.floor.height);
+        Self {
+            foot: DVec3::new(light.x, height, light.z),
+            dir: profile_direction(&scene.camera),
+            light,
+            eye: scene.camera.position.as_dvec3(),
+            model,
+            shininess,
+            normalized: scene.material.normalized,
+            strength: f64::from(scene.material.specular_strength),
+        }
+    }
+
     fn point(&self, s: f64) -> DVec3 {
         self.foot + self.dir * s
     }
@@ -394,9 +409,21 @@ impl FloorLine {
     }
 }
 
+/// The specular contribution of `model` at signed distance `s` along the floor profile's line
+/// (the value [`floor_profile`] samples there), or 0 for a refused shininess.
+#[must_use]
+pub fn profile_value(scene: &Scene, model: Model, s: f64) -> f64 {
+    match shading::validate_shininess(f64::from(scene.material.shininess(model))) {
+        Ok(n) => FloorLine::new(scene, model, n).value(s),
+        Err(_) => 0.0,
+    }
+}
+
 /// The floor's centre line direction: the camera's viewing direction projected onto the floor,
-/// or +x when the camera looks (all but) straight down or up.
-fn floor_direction(camera: &Camera) -> DVec3 {
+/// or +x when the camera looks (all but) straight down or up. [`floor_profile`] samples the line
+/// through the light's foot point along it.
+#[must_use]
+pub fn profile_direction(camera: &Camera) -> DVec3 {
     let front = camera.front_f64();
     let flat = DVec3::new(front.x, 0.0, front.z);
     let length = flat.length();
@@ -484,18 +511,7 @@ pub fn floor_profile(scene: &Scene, model: Model, samples: usize) -> Curve {
         return Curve::default();
     };
     let budget = samples.clamp(MIN_POINTS, MAX_POINTS);
-    let light = scene.light.position.as_dvec3();
-    let height = f64::from(scene.floor.height);
-    let line = FloorLine {
-        foot: DVec3::new(light.x, height, light.z),
-        dir: floor_direction(&scene.camera),
-        light,
-        eye: scene.camera.position.as_dvec3(),
-        model,
-        shininess,
-        normalized: scene.material.normalized,
-        strength: f64::from(scene.material.specular_strength),
-    };
+    let line = FloorLine::new(scene, model, shininess);
     let Some((s0, s1)) = clip_to_square(line.foot, line.dir, 0.5 * f64::from(scene.floor.size))
     else {
         return Curve::default();
@@ -503,7 +519,8 @@ pub fn floor_profile(scene: &Scene, model: Model, samples: usize) -> Curve {
 
     // With the light or the eye on or below the floor the contract makes the specular 0
     // everywhere: there is no highlight to look for.
-    let lit = light.y > height && line.eye.y > height;
+    let height = line.foot.y;
+    let lit = line.light.y > height && line.eye.y > height;
     let peak = if lit {
         line.brightest(s0, s1)
     } else {
@@ -974,7 +991,7 @@ mod tests {
                 let light = scene.light.position.as_dvec3();
                 let line = FloorLine {
                     foot: DVec3::new(light.x, -0.5, light.z),
-                    dir: floor_direction(&scene.camera),
+                    dir: profile_direction(&scene.camera),
                     light,
                     eye: scene.camera.position.as_dvec3(),
                     model,
@@ -1002,9 +1019,9 @@ mod tests {
             pitch_deg: -90.0,
             ..Camera::default()
         };
-        assert_eq!(floor_direction(&camera), DVec3::X);
+        assert_eq!(profile_direction(&camera), DVec3::X);
         camera.pitch_deg = -89.0;
-        assert!((floor_direction(&camera) - DVec3::NEG_Z).length() < 1e-9);
+        assert!((profile_direction(&camera) - DVec3::NEG_Z).length() < 1e-9);
         // A light below the floor gives no specular anywhere.
         let mut scene = Scene::default();
         scene.light.position.y = -1.0;

@@ -4,7 +4,7 @@
 use glam::DVec3;
 
 use crate::reference::Rays;
-use crate::scene::{Camera, Scene};
+use crate::scene::Scene;
 use crate::shading::{self, Model};
 
 /// Everything the inspector shows about one floor point.
@@ -117,23 +117,6 @@ pub fn inspect(scene: &Scene, point: DVec3) -> Inspection {
     }
 }
 
-/// The direction of the floor-profile line: the camera's viewing direction projected onto the
-/// floor, or +x when the camera looks (all but) straight down or up.
-///
-/// This replicates `falloff`'s private `floor_direction` exactly (same projection, same 1e-9
-/// threshold, same fallback), so that [`profile_coordinate`] agrees with
-/// [`crate::falloff::floor_profile`]'s x axis.
-fn profile_direction(camera: &Camera) -> DVec3 {
-    let front = camera.front_f64();
-    let flat = DVec3::new(front.x, 0.0, front.z);
-    let length = flat.length();
-    if length > 1e-9 && length.is_finite() {
-        flat / length
-    } else {
-        DVec3::X
-    }
-}
-
 /// The signed distance along the floor-profile line of `point`'s orthogonal projection onto it:
 /// the x coordinate at which [`crate::falloff::floor_profile`] plots that point.
 ///
@@ -144,7 +127,7 @@ fn profile_direction(camera: &Camera) -> DVec3 {
 #[must_use]
 pub fn profile_coordinate(scene: &Scene, point: DVec3) -> f64 {
     let light = scene.light.position.as_dvec3();
-    let dir = profile_direction(&scene.camera);
+    let dir = crate::falloff::profile_direction(&scene.camera);
     (point.x - light.x) * dir.x + (point.z - light.z) * dir.z
 }
 

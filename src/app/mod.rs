@@ -2,6 +2,7 @@
 //! falloff plots beside it.
 
 mod compare;
+mod files;
 mod inspector;
 mod panel;
 mod plots;
@@ -19,6 +20,7 @@ use crate::scene::{Scene, ViewMode};
 use crate::shading::Model;
 
 pub use compare::MatchState;
+pub use files::{FileAction, FileState, plot_csv};
 pub use plots::PlotSettings;
 pub use viewport::{Pick, Viewport, pick};
 
@@ -45,6 +47,19 @@ pub fn mark_process_start() {
 
 /// The storage key of the persisted scene.
 const SCENE_KEY: &str = "specular-lab.scene";
+/// The storage key of the file state (recent scenes, export size).
+const FILES_KEY: &str = "specular-lab.files";
+/// The storage key of the plot options.
+const PLOTS_KEY: &str = "specular-lab.plots";
+
+fn new_undoer() -> egui::util::undoer::Undoer<Scene> {
+    egui::util::undoer::Undoer::with_settings(egui::util::undoer::Settings {
+        max_undos: 200,
+        // A change becomes an undo step once the scene has rested this long with no button held.
+        stable_time: 0.25,
+        auto_save_interval: 30.0,
+    })
+}
 
 /// The app's state: the scene being edited and everything that shows it.
 pub struct SpecularApp {
@@ -64,6 +79,10 @@ pub struct SpecularApp {
     pub matching: MatchState,
     /// The stability probe's window.
     pub stability: stability::StabilityWindow,
+    /// Scene files, recent scenes and exports.
+    pub files: FileState,
+    /// Undo and redo of scene edits: one step per finished edit, not per frame.
+    pub undoer: egui::util::undoer::Undoer<Scene>,
     /// Why there is no viewport, if there is none.
     gpu_problem: Option<String>,
     adapter: String,
@@ -72,7 +91,8 @@ pub struct SpecularApp {
 }
 
 impl SpecularApp {
-    /// Creates the app on eframe's wgpu device, restoring the last scene if one was saved.
+    /// Creates the app on eframe's wgpu device, restoring the last session's scene, view mode,
+    /// recent scenes and plot options if they were saved.
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         let scene = cc
@@ -80,7 +100,16 @@ impl SpecularApp {
             .and_then(|s| eframe::get_value::<Scene>(s, SCENE_KEY))
             .filter(|s| s.validate().is_ok())
             .unwrap_or_default();
-        Self::with_scene(cc, scene)
+        let mut app = Self::with_scene(cc, scene);
+        if let Some(storage) = cc.storage {
+            if let Some(files) = eframe::get_value::<FileState>(storage, FILES_KEY) {
+                app.files = files;
+            }
+            if let Some(plots) = eframe::get_value::<PlotSettings>(storage, PLOTS_KEY) {
+                app.plots = plots;
+            }
+        }
+        app
     }
 
     /// Creates the app on eframe's wgpu device with a given scene.
@@ -111,6 +140,8 @@ impl SpecularApp {
             inspected: None,
             matching: MatchState::default(),
             stability: stability::StabilityWindow::default(),
+            files: FileState::default(),
+            undoer: new_undoer(),
             gpu_problem,
             adapter,
             ui_ms: 0.0,
@@ -118,7 +149,8 @@ impl SpecularApp {
         }
     }
 
-    /// Saves the viewport as a new PNG in the screenshot folder; returns its path.
+    /// Saves the viewport as a new PNG (carrying the scene) in the screenshot folder; returns
+    /// its path.
     ///
     /// # Errors
     /// When nothing was rendered yet, or the readback or write failed.
@@ -128,9 +160,27 @@ impl SpecularApp {
             .as_mut()
             .ok_or_else(|| anyhow::anyhow!("no viewport to save"))?;
         let image = viewport.read_image()?;
-        let path =
-            crate::export::write_png_new_name(&self.screenshot_folder, "specular-lab", &image)?;
-        Ok(path)
+        files::save_png_new_name(&self.screenshot_folder, "specular-lab", &image, &self.scene)
+    }
+
+    /// Renders the scene offscreen at `width` × `height` (independent of the window) with the
+    /// viewport's renderer and saves it as a new PNG carrying the scene. Sizes beyond the
+    /// adapter's largest texture are refused with a message naming the limit.
+    ///
+    /// # Errors
+    /// When the size is too large, or the render or write fails.
+    pub fn export_image(&mut self, width: u32, height: u32) -> anyhow::Result<PathBuf> {
+        let viewport = self
+            .viewport
+            .as_mut()
+            .ok_or_else(|| anyhow::anyhow!("no GPU to render on"))?;
+        let image = viewport.render_offscreen(&self.scene, width, height)?;
+        files::save_png_new_name(
+            &self.screenshot_folder,
+            &format!("specular-lab-{width}x{height}"),
+            &image,
+            &self.scene,
+        )
     }
 
     fn handle_keys(&mut self, ui: &egui::Ui) {
@@ -138,12 +188,21 @@ impl SpecularApp {
         if ui.ctx().egui_wants_keyboard_input() {
             return;
         }
-        let (toggle, save) = ui.input(|i| {
+        let (toggle, save, undo, redo) = ui.input(|i| {
+            let z = i.modifiers.command && i.key_pressed(egui::Key::Z);
             (
                 i.key_pressed(egui::Key::B) && !i.modifiers.command,
                 i.modifiers.command && i.key_pressed(egui::Key::S),
+                z && !i.modifiers.shift,
+                (z && i.modifiers.shift) || (i.modifiers.command && i.key_pressed(egui::Key::Y)),
             )
         });
+        if undo && let Some(previous) = self.undoer.undo(&self.scene) {
+            self.scene = previous.clone();
+        }
+        if redo && let Some(next) = self.undoer.redo(&self.scene) {
+            self.scene = next.clone();
+        }
         if toggle {
             self.scene.model = self.scene.model.toggled();
         }
@@ -238,11 +297,24 @@ impl eframe::App for SpecularApp {
         self.handle_keys(ui);
         egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
         let mut screenshot = false;
+        let mut file_action = None;
+        if let Some(message) = files::handle_drop(ui, &mut self.files, &mut self.scene) {
+            self.message = Some(message);
+        }
         egui::Panel::left("controls")
             .resizable(true)
             .default_size(270.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
+                    ui.heading("specular-lab");
+                    let (message, action) =
+                        self.files
+                            .show(ui, &mut self.scene, &self.screenshot_folder);
+                    if message.is_some() {
+                        self.message = message;
+                    }
+                    file_action = action;
+                    ui.separator();
                     screenshot = panel::show(ui, &mut self.scene);
                     ui.separator();
                     compare::show(ui, &mut self.scene, &mut self.matching);
@@ -279,6 +351,17 @@ impl eframe::App for SpecularApp {
         if screenshot {
             self.screenshot_clicked();
         }
+        if let Some(FileAction::ExportImage([w, h])) = file_action {
+            self.message = Some(match self.export_image(w, h) {
+                Ok(path) => format!("saved {}", path.display()),
+                Err(e) => format!("export failed: {e:#}"),
+            });
+        }
+        // Undo steps: only while no button is held, so a slider drag becomes one step.
+        if !ui.input(|i| i.pointer.any_down()) {
+            let time = ui.input(|i| i.time);
+            self.undoer.feed_state(time, &self.scene);
+        }
         match self.viewport.as_mut().and_then(Viewport::take_pick) {
             Some(Pick::Floor(point)) => self.inspected = Some(point),
             Some(Pick::Missed) => self.inspected = None,
@@ -298,6 +381,8 @@ impl eframe::App for SpecularApp {
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         eframe::set_value(storage, SCENE_KEY, &self.scene);
+        eframe::set_value(storage, FILES_KEY, &self.files);
+        eframe::set_value(storage, PLOTS_KEY, &self.plots);
     }
 }
 

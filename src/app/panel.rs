@@ -10,8 +10,6 @@ use super::model_color;
 
 /// Shows the controls; returns true when "Save screenshot" was clicked.
 pub fn show(ui: &mut egui::Ui, scene: &mut Scene) -> bool {
-    ui.heading("specular-lab");
-    ui.add_space(4.0);
     view_controls(ui, &mut scene.view);
     ui.separator();
     model_controls(ui, scene);

@@ -189,6 +189,11 @@ fn profile_plot(
         .height(height)
         .legend(Legend::default())
         .x_axis_label("distance from the light's foot point")
+        // The line may only graze the floor (a light far off it): keep the axes from
+        // collapsing to a point, which egui_plot refuses.
+        .include_x(-1.0)
+        .include_x(1.0)
+        .include_y(f64::from(scene.material.specular_strength).max(1e-3))
         .y_axis_label(y_label(log_y))
         .y_axis_formatter(move |mark, _| format_y(mark.value, log_y))
         .include_y(0.0)

@@ -99,6 +99,20 @@ impl Viewport {
         self.picked.take()
     }
 
+    /// Renders `scene` offscreen at any size with the viewport's own renderer (its pipelines are
+    /// reused) and reads it back.
+    ///
+    /// # Errors
+    /// [`RenderError::TooLarge`] beyond the adapter's texture limit, or the render's error.
+    pub fn render_offscreen(
+        &mut self,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+    ) -> Result<image::RgbaImage, RenderError> {
+        self.renderer.render_image(&self.gpu, scene, width, height)
+    }
+
     /// Where the viewport was last shown, in points.
     #[must_use]
     pub fn rect(&self) -> egui::Rect {

@@ -1,0 +1,302 @@
+//! Keeping what was found: open and save scenes, recent scenes, drag-and-drop, image exports at
+//! any resolution, a whole-window screenshot and the plot data as CSV. Every PNG carries its
+//! scene; nothing existing is overwritten without a confirmation.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+use eframe::egui;
+
+use crate::export;
+use crate::falloff;
+use crate::png_scene;
+use crate::presets;
+use crate::scene::Scene;
+use crate::scene_file;
+use crate::shading::Model;
+
+use super::plots::MAX_POINTS;
+
+/// How many recent scenes the list keeps.
+const RECENT: usize = 8;
+
+/// The file controls' state; `recent`, `path_text` and `export_size` persist across runs.
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct FileState {
+    /// The path field: where Open reads and Save as writes.
+    pub path_text: String,
+    /// The file the scene came from or was last saved to.
+    pub current: Option<PathBuf>,
+    /// Recently opened or saved scenes, newest first.
+    pub recent: Vec<PathBuf>,
+    /// Size of "Export image", independent of the window.
+    pub export_size: [u32; 2],
+    /// A Save as that waits for the user to confirm overwriting.
+    #[serde(skip)]
+    pub pending_overwrite: Option<PathBuf>,
+    #[serde(skip)]
+    window_shot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
+}
+
+impl Default for FileState {
+    fn default() -> Self {
+        Self {
+            path_text: String::new(),
+            current: None,
+            recent: Vec::new(),
+            export_size: [3840, 2160],
+            pending_overwrite: None,
+            window_shot: Arc::default(),
+        }
+    }
+}
+
+/// What the user asked the file section to do this frame (done by the app, which owns the GPU).
+#[derive(Clone, Debug, PartialEq)]
+pub enum FileAction {
+    /// Render the scene offscreen at this size and save it.
+    ExportImage([u32; 2]),
+}
+
+impl FileState {
+    fn remember(&mut self, path: &Path) {
+        let path = path.to_path_buf();
+        self.recent.retain(|p| *p != path);
+        self.recent.insert(0, path);
+        self.recent.truncate(RECENT);
+    }
+
+    /// Opens a scene file (.toml), an exported PNG or a preset name into `scene`.
+    ///
+    /// # Errors
+    /// The loader's message, naming the file, line, column and field.
+    pub fn open(&mut self, arg: &str, scene: &mut Scene) -> Result<String, String> {
+        let loaded = presets::resolve_scene_arg(arg).map_err(|e| e.to_string())?;
+        *scene = loaded;
+        let path = Path::new(arg);
+        if path.exists() {
+            let is_png = png_scene::looks_like_png(&std::fs::read(path).unwrap_or_default());
+            self.remember(path);
+            // Saving an opened PNG must not write TOML over it: only a .toml becomes current.
+            self.current = (!is_png).then(|| path.to_path_buf());
+        } else {
+            self.current = None;
+        }
+        arg.clone_into(&mut self.path_text);
+        Ok(format!("opened {arg}"))
+    }
+
+    /// Saves `scene` as TOML at `path`; `overwrite` only after the user confirmed.
+    ///
+    /// # Errors
+    /// The writer's message; nothing is left half-written.
+    pub fn save(&mut self, path: &Path, scene: &Scene, overwrite: bool) -> Result<String, String> {
+        scene_file::save_scene(path, scene, overwrite).map_err(|e| e.to_string())?;
+        self.current = Some(path.to_path_buf());
+        self.path_text = path.display().to_string();
+        self.remember(path);
+        Ok(format!("saved {}", path.display()))
+    }
+
+    /// Save as: to the path field; asks first when the file exists.
+    fn save_as(&mut self, scene: &Scene) -> Result<String, String> {
+        let text = self.path_text.trim();
+        if text.is_empty() {
+            return Err("type a file name into the path field first".to_owned());
+        }
+        let path = PathBuf::from(text);
+        if path.exists() {
+            self.pending_overwrite = Some(path.clone());
+            return Ok(format!("{} exists: confirm to overwrite", path.display()));
+        }
+        self.save(&path, scene, false)
+    }
+
+    /// Shows the file section; returns a message for the status line and an action for the app.
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        scene: &mut Scene,
+        folder: &Path,
+    ) -> (Option<String>, Option<FileAction>) {
+        let mut message = None;
+        let mut action = None;
+        egui::CollapsingHeader::new("Scene file and export")
+            .default_open(false)
+            .show(ui, |ui| {
+                ui.add(
+                    egui::TextEdit::singleline(&mut self.path_text)
+                        .hint_text("scene.toml, an exported .png, or a preset")
+                        .desired_width(f32::INFINITY),
+                );
+                ui.horizontal(|ui| {
+                    if ui.button("Open").clicked() {
+                        let arg = self.path_text.trim().to_owned();
+                        message = Some(self.open(&arg, scene).unwrap_or_else(|e| e));
+                    }
+                    let save = ui.add_enabled(self.current.is_some(), egui::Button::new("Save"));
+                    if save.clicked()
+                        && let Some(path) = self.current.clone()
+                    {
+                        // Save writes back to the file being edited: that is what it means.
+                        message = Some(self.save(&path, scene, true).unwrap_or_else(|e| e));
+                    }
+                    if ui.button("Save as").clicked() {
+                        message = Some(self.save_as(scene).unwrap_or_else(|e| e));
+                    }
+                });
+                if let Some(path) = self.pending_overwrite.clone() {
+                    ui.horizontal(|ui| {
+                        ui.colored_label(
+                            egui::Color32::YELLOW,
+                            format!("Overwrite {}?", path.display()),
+                        );
+                        if ui.button("Overwrite").clicked() {
+                            self.pending_overwrite = None;
+                            message = Some(self.save(&path, scene, true).unwrap_or_else(|e| e));
+                        }
+                        if ui.button("Cancel").clicked() {
+                            self.pending_overwrite = None;
+                        }
+                    });
+                }
+                ui.horizontal_wrapped(|ui| {
+                    ui.label("Presets:");
+                    for p in presets::PRESETS {
+                        if ui.button(p.title).on_hover_text(p.description).clicked() {
+                            message = Some(self.open(p.name, scene).unwrap_or_else(|e| e));
+                        }
+                    }
+                });
+                if !self.recent.is_empty() {
+                    ui.label("Recent:");
+                    for path in self.recent.clone() {
+                        let name = path.display().to_string();
+                        if ui.small_button(&name).clicked() {
+                            message = Some(self.open(&name, scene).unwrap_or_else(|e| e));
+                        }
+                    }
+                }
+                ui.separator();
+                ui.horizontal(|ui| {
+                    let width = ui.label("Export");
+                    ui.add(egui::DragValue::new(&mut self.export_size[0]).range(1..=16384))
+                        .labelled_by(width.id);
+                    let height = ui.label("×");
+                    ui.add(egui::DragValue::new(&mut self.export_size[1]).range(1..=16384))
+                        .labelled_by(height.id);
+                    if ui.button("Export image").clicked() {
+                        action = Some(FileAction::ExportImage(self.export_size));
+                    }
+                });
+                ui.horizontal(|ui| {
+                    if ui.button("Window screenshot").clicked() {
+                        let slot = Arc::clone(&self.window_shot);
+                        let ctx = ui.ctx().clone();
+                        ui.ctx()
+                            .send_viewport_cmd(egui::ViewportCommand::Screenshot(
+                                egui::ScreenshotCallback::new(move |image| {
+                                    if let Ok(mut slot) = slot.lock() {
+                                        *slot = Some(image);
+                                    }
+                                    ctx.request_repaint();
+                                }),
+                            ));
+                        message = Some("taking a window screenshot…".to_owned());
+                    }
+                    if ui.button("Export plot CSV").clicked() {
+                        message = Some(match write_plot_csv(folder, scene) {
+                            Ok((a, b)) => format!("saved {} and {}", a.display(), b.display()),
+                            Err(e) => format!("CSV export failed: {e}"),
+                        });
+                    }
+                });
+            });
+        if let Some(shot) = self.window_shot.lock().ok().and_then(|mut s| s.take()) {
+            message = Some(match save_window_shot(folder, &shot, scene) {
+                Ok(path) => format!("saved {}", path.display()),
+                Err(e) => format!("window screenshot failed: {e}"),
+            });
+        }
+        (message, action)
+    }
+}
+
+/// Opens a file dropped on the window, if any.
+pub fn handle_drop(ui: &egui::Ui, files: &mut FileState, scene: &mut Scene) -> Option<String> {
+    let dropped = ui.input(|i| i.raw.dropped_files.clone());
+    let path = dropped.first()?.path().to_path_buf();
+    let arg = path.display().to_string();
+    Some(files.open(&arg, scene).unwrap_or_else(|e| e))
+}
+
+/// Writes a PNG with the scene in its text chunk into `folder` under a new name.
+///
+/// # Errors
+/// When the scene cannot be encoded or the write fails.
+pub fn save_png_new_name(
+    folder: &Path,
+    stem: &str,
+    image: &image::RgbaImage,
+    scene: &Scene,
+) -> anyhow::Result<PathBuf> {
+    let bytes = png_scene::encode_png_with_scene(image, scene)?;
+    Ok(export::write_new_name(folder, stem, "png", &bytes)?)
+}
+
+fn save_window_shot(
+    folder: &Path,
+    shot: &egui::ColorImage,
+    scene: &Scene,
+) -> anyhow::Result<PathBuf> {
+    let [w, h] = shot.size;
+    let pixels: Vec<u8> = shot
+        .pixels
+        .iter()
+        .flat_map(egui::Color32::to_array)
+        .collect();
+    let image = image::RgbaImage::from_raw(w as u32, h as u32, pixels)
+        .ok_or_else(|| anyhow::anyhow!("the screenshot has the wrong size"))?;
+    save_png_new_name(folder, "specular-lab-window", &image, scene)
+}
+
+/// The plots' data as CSV: the angular falloff (angle, phong, blinn-phong) and the floor profile
+/// (position, phong, blinn-phong), each model evaluated on the union of both curves' samples.
+#[must_use]
+pub fn plot_csv(scene: &Scene) -> (String, String) {
+    let normalized = scene.material.normalized;
+    let n = |m: Model| f64::from(scene.material.shininess(m));
+    let xs = |curves: [falloff::Curve; 2]| {
+        let mut xs: Vec<f64> = curves
+            .iter()
+            .flat_map(|c| c.points.iter().map(|p| p[0]))
+            .collect();
+        xs.sort_by(f64::total_cmp);
+        xs.dedup();
+        xs
+    };
+    let angles = xs(Model::ALL.map(|m| falloff::angular_falloff(m, n(m), normalized, MAX_POINTS)));
+    let mut angular = String::from("angle_deg,phong,blinn_phong\n");
+    for a in angles {
+        let p = falloff::angular_value(Model::Phong, a, n(Model::Phong), normalized);
+        let b = falloff::angular_value(Model::BlinnPhong, a, n(Model::BlinnPhong), normalized);
+        let _ = writeln!(angular, "{a},{p},{b}");
+    }
+    let positions = xs(Model::ALL.map(|m| falloff::floor_profile(scene, m, MAX_POINTS)));
+    let mut profile = String::from("position,phong,blinn_phong\n");
+    for s in positions {
+        let p = falloff::profile_value(scene, Model::Phong, s);
+        let b = falloff::profile_value(scene, Model::BlinnPhong, s);
+        let _ = writeln!(profile, "{s},{p},{b}");
+    }
+    (angular, profile)
+}
+
+fn write_plot_csv(folder: &Path, scene: &Scene) -> anyhow::Result<(PathBuf, PathBuf)> {
+    let (angular, profile) = plot_csv(scene);
+    let a = export::write_new_name(folder, "specular-lab-angular", "csv", angular.as_bytes())?;
+    let b = export::write_new_name(folder, "specular-lab-profile", "csv", profile.as_bytes())?;
+    Ok((a, b))
+}
