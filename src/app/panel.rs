@@ -3,7 +3,7 @@
 
 use eframe::egui;
 
-use crate::scene::{Camera, ColorMode, Light, Material, Scene, View, ViewMode};
+use crate::scene::{Camera, ColorMode, Floor, Light, Material, Scene, View, ViewMode};
 use crate::shading::{MAX_SHININESS, Model};
 
 use super::model_color;
@@ -16,13 +16,18 @@ pub fn show(ui: &mut egui::Ui, scene: &mut Scene) -> bool {
     ui.separator();
     light_controls(ui, &mut scene.light);
     ui.separator();
-    ui.label("Colour");
-    ui.horizontal(|ui| {
-        for mode in ColorMode::ALL {
-            ui.selectable_value(&mut scene.color_mode, mode, mode.name());
-        }
-    });
+    // The heat map is written unencoded: the colour mode does not apply to it.
+    if scene.view.mode != ViewMode::Difference {
+        ui.label("Colour");
+        ui.horizontal(|ui| {
+            for mode in ColorMode::ALL {
+                ui.selectable_value(&mut scene.color_mode, mode, mode.name());
+            }
+        });
+    }
     ui.checkbox(&mut scene.show_light_marker, "Show light marker");
+    ui.separator();
+    floor_controls(ui, &mut scene.floor);
     ui.separator();
     material_controls(ui, &mut scene.material);
     ui.separator();
@@ -79,12 +84,18 @@ fn model_controls(ui: &mut egui::Ui, scene: &mut Scene) {
             ui.selectable_value(&mut scene.model, model, text);
         }
     });
-    for model in Model::ALL {
+    // Only the exponents of the models the scene shows: a Blinn-Phong-only view has no Phong
+    // exponent to set (B brings it back).
+    let shown = scene.models_shown();
+    for model in Model::ALL.into_iter().filter(|m| shown.contains(m)) {
         let label =
             egui::RichText::new(format!("{} shininess", model.name())).color(model_color(model));
         ui.add_enabled_ui(model == Model::Phong || !scene.material.link, |ui| {
             shininess_slider(ui, scene.material.shininess_mut(model), label);
         });
+    }
+    if shown.len() < 2 {
+        return;
     }
     ui.horizontal(|ui| {
         ui.checkbox(&mut scene.material.link, "link: Blinn-Phong =");
@@ -148,4 +159,47 @@ fn material_controls(ui: &mut egui::Ui, material: &mut Material) {
                 *material = Material::default();
             }
         });
+}
+
+fn floor_controls(ui: &mut egui::Ui, floor: &mut Floor) {
+    ui.checkbox(&mut floor.textured, "Textured floor");
+    // An untextured floor has no texture to choose: its rows stay hidden.
+    if !floor.textured {
+        return;
+    }
+    ui.horizontal(|ui| {
+        let label = ui.label("Texture");
+        // The text being typed lives in egui's memory until the field loses focus; only then
+        // does it enter the scene (so half a path never reaches the renderer).
+        let id = ui.make_persistent_id("texture path");
+        let mut text = ui
+            .data_mut(|d| d.get_temp::<String>(id))
+            .unwrap_or_else(|| {
+                floor
+                    .texture_path
+                    .as_ref()
+                    .map(|p| p.display().to_string())
+                    .unwrap_or_default()
+            });
+        let edit = ui
+            .add(
+                egui::TextEdit::singleline(&mut text)
+                    .hint_text("embedded wood")
+                    .desired_width(150.0),
+            )
+            .labelled_by(label.id);
+        if edit.lost_focus() {
+            let trimmed = text.trim();
+            floor.texture_path = (!trimmed.is_empty()).then(|| std::path::PathBuf::from(trimmed));
+            ui.data_mut(|d| d.remove::<String>(id));
+        } else if edit.has_focus() {
+            ui.data_mut(|d| d.insert_temp(id, text));
+        }
+    });
+    ui.add(
+        egui::Slider::new(&mut floor.texture_repeat, 0.5..=50.0)
+            .logarithmic(true)
+            .text("texture repeats")
+            .clamping(egui::SliderClamping::Always),
+    );
 }
