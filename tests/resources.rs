@@ -1,5 +1,8 @@
 //! What each scene builds on the GPU: pipelines by key, and only the resources it needs.
 
+// Each scene is the default with one thing changed: say which, field by field.
+#![allow(clippy::field_reassign_with_default)]
+
 mod common;
 
 use common::gpu;
