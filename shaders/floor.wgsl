@@ -12,6 +12,11 @@ override SHADE: u32 = 0u;
 override SRGB_OUTPUT: bool = false;
 // Multiply the lobes by their energy-normalization factors.
 override NORMALIZED: bool = false;
+// The form of c^n: 0 the stable exp(n ln(1 - x)), 1 the chapter's pow(max(c, 0), n),
+// 2 Schlick's rational approximation. Only the report uses 1 and 2.
+override SPEC_FORM: u32 = 0u;
+// Write only the specular contribution (unencoded), for the report's specular-only error.
+override SPECULAR_ONLY: bool = false;
 
 struct FloorUniforms {
     view_proj: mat4x4<f32>,
@@ -73,14 +78,16 @@ fn specular_of(model: u32, world: vec3<f32>, normalized: bool) -> LightTerms {
     if (model == MODEL_BLINN_PHONG) {
         shininess = u.blinn_phong_shininess;
     }
-    return light_terms(
-        vec3<f32>(0.0, 1.0, 0.0),
-        u.light.xyz - world,
-        u.eye.xyz - world,
-        model,
-        shininess,
-        normalized,
-    );
+    let n = vec3<f32>(0.0, 1.0, 0.0);
+    let to_light = u.light.xyz - world;
+    let to_view = u.eye.xyz - world;
+    if (SPEC_FORM == 1u) {
+        return naive_light_terms(n, to_light, to_view, model, shininess);
+    }
+    if (SPEC_FORM == 2u) {
+        return schlick_light_terms(n, to_light, to_view, model, shininess);
+    }
+    return light_terms(n, to_light, to_view, model, shininess, normalized);
 }
 
 // The heat map of d in [-1, 1]: Phong's orange where Phong is brighter, Blinn-Phong's blue
@@ -90,6 +97,18 @@ fn difference_color(d: f32) -> vec3<f32> {
     let phong = vec3<f32>(235.0, 140.0, 45.0) / 255.0;
     let blinn = vec3<f32>(70.0, 150.0, 240.0) / 255.0;
     return select(blinn * -t, phong * t, t >= 0.0);
+}
+
+// The lit colour from albedo and the light terms, encoded as the colour mode asks.
+fn combine(albedo: vec3<f32>, diffuse: f32, specular: f32, srgb: bool) -> vec4<f32> {
+    if (SPECULAR_ONLY) {
+        return vec4<f32>(vec3<f32>(u.specular_strength * specular), 1.0);
+    }
+    let color = (u.ambient + diffuse) * albedo + vec3<f32>(u.specular_strength * specular);
+    if (srgb) {
+        return vec4<f32>(linear_to_srgb(color), 1.0);
+    }
+    return vec4<f32>(color, 1.0);
 }
 
 fn shade(albedo: vec3<f32>, world: vec3<f32>) -> vec4<f32> {
@@ -108,11 +127,7 @@ fn shade(albedo: vec3<f32>, world: vec3<f32>) -> vec4<f32> {
         srgb = u.srgb != 0u;
     }
     let terms = specular_of(model, world, normalized);
-    let color = (u.ambient + terms.diffuse) * albedo + vec3<f32>(u.specular_strength * terms.specular);
-    if (srgb) {
-        return vec4<f32>(linear_to_srgb(color), 1.0);
-    }
-    return vec4<f32>(color, 1.0);
+    return combine(albedo, terms.diffuse, terms.specular, srgb);
 }
 
 // The fragment's point on the floor. Interpolating the constant height across the triangle
@@ -132,4 +147,42 @@ fn fs_textured(in: FloorVertex) -> @location(0) vec4<f32> {
 @fragment
 fn fs_plain(in: FloorVertex) -> @location(0) vec4<f32> {
     return shade(vec3<f32>(1.0), on_floor(in.world));
+}
+
+// Gouraud (per-vertex) shading, the classic cheap alternative, for the report: the floor is
+// tessellated into GOURAUD_QUADS × GOURAUD_QUADS quads and lit at the vertices only.
+override GOURAUD_QUADS: u32 = 1u;
+
+struct GouraudVertex {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) uv: vec2<f32>,
+    @location(1) terms: vec2<f32>,
+}
+
+@vertex
+fn vs_gouraud(@builtin(vertex_index) index: u32) -> GouraudVertex {
+    let quad = index / 6u;
+    let corner = CORNERS[index % 6u];
+    let q = vec2<f32>(f32(quad % GOURAUD_QUADS), f32(quad / GOURAUD_QUADS));
+    // Corner signs (-1 or 1) to the quad's corner in [0, 1] across the floor.
+    let t = (q + 0.5 + 0.5 * corner) / f32(GOURAUD_QUADS);
+    let xz = (2.0 * t - 1.0) * u.floor.x;
+    let world = vec3<f32>(xz.x, u.floor.y, xz.y);
+    let terms = specular_of(select(SHADE, u.model, SHADE == 3u), world, NORMALIZED);
+    var out: GouraudVertex;
+    out.clip = u.view_proj * vec4<f32>(world, 1.0);
+    out.uv = vec2<f32>(t.x, 1.0 - t.y) * u.floor.z;
+    out.terms = vec2<f32>(terms.diffuse, terms.specular);
+    return out;
+}
+
+@fragment
+fn fs_gouraud_textured(in: GouraudVertex) -> @location(0) vec4<f32> {
+    let albedo = textureSample(albedo_texture, albedo_sampler, in.uv).rgb;
+    return combine(albedo, in.terms.x, in.terms.y, SRGB_OUTPUT);
+}
+
+@fragment
+fn fs_gouraud_plain(in: GouraudVertex) -> @location(0) vec4<f32> {
+    return combine(vec3<f32>(1.0), in.terms.x, in.terms.y, SRGB_OUTPUT);
 }

@@ -132,3 +132,35 @@ fn naive_light_terms(
     }
     return LightTerms(max(dot(n, l), 0.0), pow(max(c, 0.0), shininess));
 }
+
+// Schlick's rational approximation of c^n, c / (n - n c + c) (Schlick 1994): cheap, exact at
+// c = 0 and c = 1, too wide in between. For the error-against-run-time report only.
+fn schlick_light_terms(
+    normal: vec3<f32>,
+    to_light: vec3<f32>,
+    to_view: vec3<f32>,
+    model: u32,
+    shininess: f32,
+) -> LightTerms {
+    var terms = LightTerms(0.0, 0.0);
+    let n = unit_or_zero(normal);
+    let l = unit_or_zero(to_light);
+    let v = unit_or_zero(to_view);
+    let n_dot_l = dot(n, l);
+    if (!(n_dot_l > 0.0)) {
+        return terms;
+    }
+    terms.diffuse = n_dot_l;
+    if (!(dot(n, v) > 0.0)) {
+        return terms;
+    }
+    var c: f32;
+    if (model == MODEL_PHONG) {
+        c = dot(v, 2.0 * n_dot_l * n - l);
+    } else {
+        c = dot(n, unit_or_zero(l + v));
+    }
+    c = clamp(c, 0.0, 1.0);
+    terms.specular = c / max(shininess - shininess * c + c, 1e-30);
+    return terms;
+}

@@ -7,6 +7,7 @@
 pub mod app;
 pub mod assets;
 pub mod camera_control;
+pub mod error_report;
 pub mod export;
 pub mod falloff;
 pub mod gpu;

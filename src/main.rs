@@ -25,6 +25,8 @@ struct Cli {
 enum Command {
     /// Render scenes headless (no window, no display needed) to PNGs that carry their scene.
     Render(RenderArgs),
+    /// Error against run time of every shading variant: report.md, report.csv, report.png.
+    Report(cli::report::ReportArgs),
     /// Scene files: check one, list the presets.
     #[command(subcommand)]
     Scene(SceneCommand),
@@ -94,6 +96,7 @@ fn main() -> ExitCode {
         None => specular_lab::app::run_native().map_err(Failure::Runtime),
         Some(Command::Render(args)) => cli::render::run(&args, headless_gpu),
         Some(Command::Scene(command)) => cli::scene::run(&command),
+        Some(Command::Report(args)) => cli::report::run(&args, headless_gpu),
         Some(Command::Bench(args)) => bench(&args),
         Some(Command::Stability(args)) => stability(&args),
     };

@@ -3,6 +3,7 @@
 pub mod args;
 pub mod bench;
 pub mod render;
+pub mod report;
 pub mod scene;
 pub mod stability;
 

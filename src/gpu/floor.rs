@@ -90,6 +90,43 @@ impl Shade {
     }
 }
 
+/// How c^n is evaluated: the shipped stable form, or a form the report compares against.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum SpecForm {
+    /// exp(n · ln(1 − x)), as shipped.
+    #[default]
+    Stable,
+    /// The chapter's `pow(max(c, 0), n)`.
+    NaivePow,
+    /// Schlick's rational approximation c / (n − n·c + c).
+    Schlick,
+}
+
+/// A way of rendering the same scene, for the error-against-run-time report. The default is
+/// what the app and the CLI render.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct RenderVariant {
+    /// How c^n is evaluated.
+    pub form: SpecForm,
+    /// Per-vertex (Gouraud) shading on a floor of this many quads per side; None: per pixel.
+    pub gouraud_quads: Option<u32>,
+    /// MSAA samples per pixel (the target must have as many).
+    pub msaa: u32,
+    /// Write the specular contribution only.
+    pub specular_only: bool,
+}
+
+impl Default for RenderVariant {
+    fn default() -> Self {
+        Self {
+            form: SpecForm::Stable,
+            gouraud_quads: None,
+            msaa: 1,
+            specular_only: false,
+        }
+    }
+}
+
 /// Everything a floor pipeline is specialized on; pipelines are cached by it and built once.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct PipelineKey {
@@ -101,6 +138,8 @@ pub struct PipelineKey {
     pub srgb: bool,
     /// Whether the lobes are energy-normalized.
     pub normalized: bool,
+    /// The report's variant (the default for everything the app shows).
+    pub variant: RenderVariant,
 }
 
 /// One draw of a frame: which uniforms slot, what it shades, and where (x, y, w, h in pixels).
@@ -119,7 +158,13 @@ pub struct Draw {
 /// The draws that show `scene` in a `width` × `height` target, by its view mode: one for single
 /// and difference, two (left and right halves, or the two sides of the wipe divider) otherwise.
 #[must_use]
-pub fn plan_draws(scene: &Scene, width: u32, height: u32, all_features: bool) -> Vec<Draw> {
+pub fn plan_draws(
+    scene: &Scene,
+    width: u32,
+    height: u32,
+    all_features: bool,
+    variant: RenderVariant,
+) -> Vec<Draw> {
     let textured = scene.floor.textured;
     let key = |shade: Shade| PipelineKey {
         shade: if all_features { Shade::Runtime } else { shade },
@@ -127,6 +172,7 @@ pub fn plan_draws(scene: &Scene, width: u32, height: u32, all_features: bool) ->
         textured: textured && shade != Shade::Difference,
         srgb: scene.color_mode == ColorMode::Srgb,
         normalized: scene.material.normalized,
+        variant,
     };
     let full = [0, 0, width, height];
     match scene.view.mode {
@@ -309,6 +355,8 @@ pub struct FloorRenderer {
     draws: Vec<Draw>,
     /// Use the unspecialized all-features pipeline (for benchmarks).
     pub all_features: bool,
+    /// How to render (the report's variants); the default is what the app shows.
+    pub variant: RenderVariant,
 }
 
 fn uniform_entry() -> wgpu::BindGroupLayoutEntry {
@@ -389,6 +437,7 @@ impl FloorRenderer {
             warnings: Vec::new(),
             draws: Vec::new(),
             all_features: false,
+            variant: RenderVariant::default(),
         }
     }
 
@@ -425,7 +474,17 @@ impl FloorRenderer {
         scene: &Scene,
         target: &RenderTarget,
     ) -> Result<(), RenderError> {
-        let draws = plan_draws(scene, target.width(), target.height(), self.all_features);
+        let variant = RenderVariant {
+            msaa: target.samples(),
+            ..self.variant
+        };
+        let draws = plan_draws(
+            scene,
+            target.width(),
+            target.height(),
+            self.all_features,
+            variant,
+        );
         if draws.iter().any(|d| d.key.textured) {
             self.ensure_albedo(gpu, scene)?;
         }
@@ -466,9 +525,9 @@ impl FloorRenderer {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("floor"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &target.color_view,
+                view: target.msaa_view.as_ref().unwrap_or(&target.color_view),
                 depth_slice: None,
-                resolve_target: None,
+                resolve_target: target.msaa_view.as_ref().map(|_| &target.color_view),
                 ops: wgpu::Operations {
                     load: wgpu::LoadOp::Clear(wgpu::Color {
                         r: grey,
@@ -506,7 +565,8 @@ impl FloorRenderer {
             pass.set_scissor_rect(sx, sy, sw, sh);
             pass.set_pipeline(pipeline);
             pass.set_bind_group(0, &slot.bind_group, &[]);
-            pass.draw(0..6, 0..1);
+            let quads = draw.key.variant.gouraud_quads.unwrap_or(1);
+            pass.draw(0..6 * quads * quads, 0..1);
             if scene.show_light_marker {
                 self.marker.draw(&mut pass, draw.slot);
             }
@@ -573,11 +633,28 @@ impl FloorRenderer {
             return;
         }
         let (_, layout) = self.layout(device, key.textured);
-        let constants = [
+        let variant = key.variant;
+        let form = match variant.form {
+            SpecForm::Stable => 0.0,
+            SpecForm::NaivePow => 1.0,
+            SpecForm::Schlick => 2.0,
+        };
+        let mut constants = vec![
             ("SHADE", key.shade.constant()),
             ("SRGB_OUTPUT", f64::from(u8::from(key.srgb))),
             ("NORMALIZED", f64::from(u8::from(key.normalized))),
+            ("SPEC_FORM", form),
+            ("SPECULAR_ONLY", f64::from(u8::from(variant.specular_only))),
         ];
+        if let Some(quads) = variant.gouraud_quads {
+            constants.push(("GOURAUD_QUADS", f64::from(quads)));
+        }
+        let (vertex_entry, fragment_entry) = match (variant.gouraud_quads, key.textured) {
+            (None, true) => ("vs_floor", "fs_textured"),
+            (None, false) => ("vs_floor", "fs_plain"),
+            (Some(_), true) => ("vs_gouraud", "fs_gouraud_textured"),
+            (Some(_), false) => ("vs_gouraud", "fs_gouraud_plain"),
+        };
         let options = wgpu::PipelineCompilationOptions {
             constants: &constants,
             zero_initialize_workgroup_memory: false,
@@ -587,7 +664,7 @@ impl FloorRenderer {
             layout: Some(&layout),
             vertex: wgpu::VertexState {
                 module: &self.module,
-                entry_point: Some("vs_floor"),
+                entry_point: Some(vertex_entry),
                 compilation_options: options.clone(),
                 buffers: &[],
             },
@@ -603,14 +680,13 @@ impl FloorRenderer {
                 stencil: wgpu::StencilState::default(),
                 bias: wgpu::DepthBiasState::default(),
             }),
-            multisample: wgpu::MultisampleState::default(),
+            multisample: wgpu::MultisampleState {
+                count: variant.msaa.max(1),
+                ..wgpu::MultisampleState::default()
+            },
             fragment: Some(wgpu::FragmentState {
                 module: &self.module,
-                entry_point: Some(if key.textured {
-                    "fs_textured"
-                } else {
-                    "fs_plain"
-                }),
+                entry_point: Some(fragment_entry),
                 compilation_options: options,
                 targets: &[Some(COLOR_FORMAT.into())],
             }),

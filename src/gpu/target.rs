@@ -9,10 +9,13 @@ pub struct RenderTarget {
     pub color: wgpu::Texture,
     /// View of the whole colour texture.
     pub color_view: wgpu::TextureView,
-    /// View of the depth texture.
+    /// View of the depth texture (multisampled when the target is).
     pub depth_view: wgpu::TextureView,
+    /// The multisampled colour view rendered into and resolved to `color` (MSAA targets only).
+    pub msaa_view: Option<wgpu::TextureView>,
     width: u32,
     height: u32,
+    samples: u32,
 }
 
 /// A readback failed (the device was lost, or the mapping was refused).
@@ -24,6 +27,13 @@ impl RenderTarget {
     /// Creates a target of `width` × `height` pixels (both at least 1).
     #[must_use]
     pub fn new(device: &wgpu::Device, width: u32, height: u32) -> Self {
+        Self::with_samples(device, width, height, 1)
+    }
+
+    /// Creates a target rendered with `samples` MSAA samples per pixel and resolved into the
+    /// single-sampled colour texture (1 = no MSAA).
+    #[must_use]
+    pub fn with_samples(device: &wgpu::Device, width: u32, height: u32, samples: u32) -> Self {
         let width = width.max(1);
         let height = height.max(1);
         let size = wgpu::Extent3d {
@@ -43,11 +53,26 @@ impl RenderTarget {
                 | wgpu::TextureUsages::COPY_SRC,
             view_formats: &[],
         });
+        let samples = samples.max(1);
+        let msaa_view = (samples > 1).then(|| {
+            device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some("viewport colour (MSAA)"),
+                    size,
+                    mip_level_count: 1,
+                    sample_count: samples,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: COLOR_FORMAT,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    view_formats: &[],
+                })
+                .create_view(&wgpu::TextureViewDescriptor::default())
+        });
         let depth = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("viewport depth"),
             size,
             mip_level_count: 1,
-            sample_count: 1,
+            sample_count: samples,
             dimension: wgpu::TextureDimension::D2,
             format: DEPTH_FORMAT,
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
@@ -57,9 +82,17 @@ impl RenderTarget {
             color_view: color.create_view(&wgpu::TextureViewDescriptor::default()),
             depth_view: depth.create_view(&wgpu::TextureViewDescriptor::default()),
             color,
+            msaa_view,
             width,
             height,
+            samples,
         }
+    }
+
+    /// MSAA samples per pixel (1 without MSAA).
+    #[must_use]
+    pub fn samples(&self) -> u32 {
+        self.samples
     }
 
     /// Width in pixels.

@@ -205,6 +205,14 @@ pub fn naive_specular(model: Model, n: DVec3, l: DVec3, v: DVec3, shininess: f64
     c.max(0.0).powf(shininess)
 }
 
+/// Schlick's rational approximation of c^n, c / (n − n·c + c), as `shading.wgsl`'s
+/// `schlick_light_terms` computes it: the fast approximation the report measures for contrast.
+#[must_use]
+pub fn schlick_pow(c: f64, n: f64) -> f64 {
+    let c = c.clamp(0.0, 1.0);
+    c / (n - n * c + c).max(1e-30)
+}
+
 /// sRGB transfer function: linear [0, 1] to encoded [0, 1] (IEC 61966-2-1).
 #[must_use]
 pub fn linear_to_srgb(c: f64) -> f64 {

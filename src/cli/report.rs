@@ -1,0 +1,88 @@
+//! `specular-lab report`: error against run time for every shading variant, as report.md,
+//! report.csv and report.png.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use specular_lab::error_report::{ReportOptions, run_report};
+use specular_lab::gpu::GpuContext;
+use specular_lab::presets;
+use specular_lab::report::{error_time_chart, write_report_files};
+
+use super::Failure;
+use super::args::parse_size;
+
+/// Flags of `report`.
+#[derive(Args)]
+pub struct ReportArgs {
+    /// The scene: a file (.toml or exported .png) or a preset name [default: the chapter's].
+    #[arg(long, value_name = "FILE|PRESET")]
+    pub scene: Option<String>,
+    /// Image width.
+    #[arg(long, default_value_t = 1920, value_parser = parse_size)]
+    pub width: u32,
+    /// Image height.
+    #[arg(long, default_value_t = 1080, value_parser = parse_size)]
+    pub height: u32,
+    /// Frames timed per variant (after 3 warm-up frames).
+    #[arg(long, default_value_t = 30)]
+    pub frames: usize,
+    /// Output folder for report.md, report.csv and report.png.
+    #[arg(long, default_value = "report")]
+    pub out: PathBuf,
+    /// Overwrite report files that exist.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// Runs `report`.
+///
+/// # Errors
+/// [`Failure::Usage`] for bad input, [`Failure::Runtime`] when the GPU work fails.
+pub fn run(
+    args: &ReportArgs,
+    gpu: impl FnOnce() -> Result<GpuContext, Failure>,
+) -> Result<(), Failure> {
+    let scene = match &args.scene {
+        Some(arg) => {
+            presets::resolve_scene_arg(arg).map_err(|e| Failure::Usage(format!("--scene: {e}")))?
+        }
+        None => specular_lab::scene::Scene::default(),
+    };
+    if args.frames < 30 {
+        return Err(Failure::Usage(format!(
+            "--frames: at least 30 frames give a median and spread worth reporting, found {}",
+            args.frames
+        )));
+    }
+    for name in ["report.md", "report.csv", "report.png"] {
+        specular_lab::export::check_destination(&args.out.join(name), args.force).or_else(|e| {
+            match e {
+                // A missing folder is created.
+                specular_lab::export::ExportError::Folder { .. } if !args.out.exists() => Ok(()),
+                other => Err(Failure::Usage(format!("--out: {other}"))),
+            }
+        })?;
+    }
+    let gpu = gpu()?;
+    let options = ReportOptions {
+        width: args.width,
+        height: args.height,
+        frames: args.frames,
+        ..ReportOptions::default()
+    };
+    let report = run_report(&gpu, &scene, &options, |fraction, stage| {
+        eprintln!("[{:>3.0}%] {stage}", 100.0 * fraction);
+    })
+    .map_err(|e| Failure::Runtime(e.into()))?;
+    let (chart, _) = error_time_chart(&report, 900, 600);
+    let png = specular_lab::export::encode_png(&chart, &args.out.join("report.png"))
+        .map_err(|e| Failure::Runtime(e.into()))?;
+    let written = write_report_files(&args.out, &report, Some(&png), args.force)
+        .map_err(|e| Failure::Runtime(e.into()))?;
+    println!("{}", report.to_markdown());
+    for path in written {
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,299 @@
+//! Runs the error-against-run-time report: every shading variant on the GPU, timed, against an
+//! f64 reference with 8×8 supersampling at the same resolution.
+
+use crate::gpu::floor::{RenderVariant, SpecForm};
+use crate::gpu::timing::{TIMING_METHOD, time_frames};
+use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
+use crate::reference::{ReferenceImage, render_reference};
+use crate::report::{Report, Timing, VariantResult, full_image_error, specular_error};
+use crate::scene::{Scene, ViewMode};
+use crate::texture::MipChain;
+
+/// Settings of a report run.
+#[derive(Clone, Copy, Debug)]
+pub struct ReportOptions {
+    /// Image width.
+    pub width: u32,
+    /// Image height.
+    pub height: u32,
+    /// Frames timed per variant, after warm-up.
+    pub frames: usize,
+    /// Supersampling of the reference per axis (8 → 8×8 samples per pixel).
+    pub reference_samples: u32,
+}
+
+impl Default for ReportOptions {
+    fn default() -> Self {
+        Self {
+            width: 1920,
+            height: 1080,
+            frames: 30,
+            reference_samples: 8,
+        }
+    }
+}
+
+/// One way of rendering the scene, as the report lists it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VariantSpec {
+    /// Its name in the table.
+    pub name: String,
+    /// How the renderer draws it.
+    pub render: RenderVariant,
+    /// Supersampling per axis (rendered k times larger, box-filtered down); 1 for none.
+    pub supersample: u32,
+    /// What the table's note says.
+    pub note: &'static str,
+}
+
+/// The variants the report measures, in table order.
+#[must_use]
+pub fn variants() -> Vec<VariantSpec> {
+    let base = RenderVariant::default();
+    let mut list = vec![VariantSpec {
+        name: "per-pixel (shipped)".to_owned(),
+        render: base,
+        supersample: 1,
+        note: "f32, stable exp(n·ln(1−x))",
+    }];
+    for quads in [1, 4, 16, 64, 256] {
+        list.push(VariantSpec {
+            name: format!("Gouraud {quads}×{quads}"),
+            render: RenderVariant {
+                gouraud_quads: Some(quads),
+                ..base
+            },
+            supersample: 1,
+            note: "lit per vertex, interpolated",
+        });
+    }
+    for k in [2, 4] {
+        list.push(VariantSpec {
+            name: format!("supersampled {k}×{k}"),
+            render: base,
+            supersample: k,
+            note: "rendered k× larger per axis, box-filtered (resolve on the CPU, not timed)",
+        });
+    }
+    list.push(VariantSpec {
+        name: "MSAA 4×".to_owned(),
+        render: RenderVariant { msaa: 4, ..base },
+        supersample: 1,
+        note: "shades once per pixel: edges only",
+    });
+    list.push(VariantSpec {
+        name: "naive pow".to_owned(),
+        render: RenderVariant {
+            form: SpecForm::NaivePow,
+            ..base
+        },
+        supersample: 1,
+        note: "the chapter's pow(max(c, 0), n)",
+    });
+    list.push(VariantSpec {
+        name: "Schlick approx.".to_owned(),
+        render: RenderVariant {
+            form: SpecForm::Schlick,
+            ..base
+        },
+        supersample: 1,
+        note: "c / (n − n·c + c)",
+    });
+    list
+}
+
+/// Box-filters an image by `k` per axis (averaging the stored 8-bit values, as a resolve does),
+/// rounding to 8 bits.
+#[must_use]
+pub fn downsample(image: &image::RgbaImage, k: u32) -> image::RgbaImage {
+    if k <= 1 {
+        return image.clone();
+    }
+    let (w, h) = (image.width() / k, image.height() / k);
+    let count = f64::from(k * k);
+    image::RgbaImage::from_fn(w, h, |x, y| {
+        let mut sum = [0.0f64; 4];
+        for dy in 0..k {
+            for dx in 0..k {
+                let p = image.get_pixel(x * k + dx, y * k + dy);
+                for c in 0..4 {
+                    sum[c] += f64::from(p[c]);
+                }
+            }
+        }
+        image::Rgba(sum.map(|s| (s / count).round() as u8))
+    })
+}
+
+/// The scene as the report renders it: single view of its model, no light marker.
+#[must_use]
+pub fn report_scene(scene: &Scene) -> Scene {
+    let mut s = scene.clone();
+    s.view.mode = ViewMode::Single;
+    s.show_light_marker = false;
+    s
+}
+
+/// The reference image of `scene` at `width` × `height` with `samples`² samples per pixel.
+///
+/// # Errors
+/// When the floor's texture cannot be loaded.
+pub fn reference_image(
+    scene: &Scene,
+    width: u32,
+    height: u32,
+    samples: u32,
+) -> Result<ReferenceImage, crate::assets::TextureError> {
+    let chain = if scene.floor.textured {
+        let image = crate::assets::load_albedo(&scene.floor)?;
+        Some(MipChain::new(
+            &image,
+            crate::gpu::floor::color_space(scene.color_mode),
+        ))
+    } else {
+        None
+    };
+    Ok(render_reference(
+        scene,
+        chain.as_ref(),
+        width,
+        height,
+        samples,
+    ))
+}
+
+/// A report run failed.
+#[derive(Debug, thiserror::Error)]
+pub enum ReportRunError {
+    /// A render failed.
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    /// The texture could not be loaded.
+    #[error(transparent)]
+    Texture(#[from] crate::assets::TextureError),
+    /// The requested size is beyond the adapter for a supersampled variant.
+    #[error("{0}")]
+    TooLarge(String),
+}
+
+fn render_variant(
+    gpu: &GpuContext,
+    renderer: &mut FloorRenderer,
+    scene: &Scene,
+    spec: &VariantSpec,
+    options: &ReportOptions,
+    specular_only: bool,
+) -> Result<(image::RgbaImage, Timing), ReportRunError> {
+    let k = spec.supersample.max(1);
+    let (w, h) = (options.width * k, options.height * k);
+    let max = gpu.max_texture_size();
+    if w > max || h > max {
+        return Err(ReportRunError::TooLarge(format!(
+            "{}: {w}×{h} exceeds this adapter's largest texture ({max} px)",
+            spec.name
+        )));
+    }
+    renderer.variant = RenderVariant {
+        specular_only,
+        ..spec.render
+    };
+    let target = RenderTarget::with_samples(&gpu.device, w, h, spec.render.msaa);
+    // The first frame builds the pipeline: outside the timing.
+    renderer.render(gpu, scene, &target)?;
+    let mut failed = None;
+    let frames = if specular_only { 0 } else { options.frames };
+    let stats = time_frames(gpu, usize::from(frames > 0) * 3, frames, || {
+        if let Err(e) = renderer.render(gpu, scene, &target) {
+            failed = Some(e);
+        }
+    });
+    if let Some(e) = failed {
+        return Err(e.into());
+    }
+    let image = downsample(&target.read_rgba(gpu).map_err(RenderError::from)?, k);
+    renderer.variant = RenderVariant::default();
+    Ok((
+        image,
+        Timing {
+            median_ms: stats.median_ms,
+            min_ms: stats.min_ms,
+            max_ms: stats.max_ms,
+            frames: stats.frames,
+            method: TIMING_METHOD.to_owned(),
+        },
+    ))
+}
+
+/// Runs every variant of [`variants`] on `scene` and measures it against the reference.
+/// `progress` gets a fraction in [0, 1] and what is being done.
+///
+/// # Errors
+/// [`ReportRunError`] when a render fails or a size exceeds the adapter.
+pub fn run_report(
+    gpu: &GpuContext,
+    scene: &Scene,
+    options: &ReportOptions,
+    mut progress: impl FnMut(f32, &str),
+) -> Result<Report, ReportRunError> {
+    let scene = report_scene(scene);
+    let specs = variants();
+    let steps = specs.len() as f32 + 1.0;
+    progress(0.0, "reference (f64, supersampled)");
+    let reference = reference_image(
+        &scene,
+        options.width,
+        options.height,
+        options.reference_samples,
+    )?;
+    let mut renderer = FloorRenderer::new(gpu);
+    let mut results = Vec::with_capacity(specs.len());
+    for (i, spec) in specs.iter().enumerate() {
+        progress((i as f32 + 1.0) / steps, &spec.name);
+        let (image, timing) = render_variant(gpu, &mut renderer, &scene, spec, options, false)?;
+        let (spec_image, _) = render_variant(gpu, &mut renderer, &scene, spec, options, true)?;
+        let specular: Vec<f64> = spec_image
+            .pixels()
+            .map(|p| f64::from(p[0]) / 255.0)
+            .collect();
+        results.push(VariantResult {
+            name: spec.name.clone(),
+            timing,
+            full: full_image_error(&image, &reference),
+            specular: specular_error(&specular, &reference),
+            note: spec.note.to_owned(),
+        });
+    }
+    progress(1.0, "done");
+    let m = &scene.material;
+    Ok(Report {
+        title: "specular-lab: error against run time".to_owned(),
+        scene_description: format!(
+            "{} at shininess {}, light at ({}, {}, {}), camera at ({}, {}, {}), {} colour, \
+             {} floor, ambient {}, specular strength {}",
+            scene.model.name(),
+            scene.shininess(),
+            scene.light.position.x,
+            scene.light.position.y,
+            scene.light.position.z,
+            scene.camera.position.x,
+            scene.camera.position.y,
+            scene.camera.position.z,
+            scene.color_mode.name(),
+            if scene.floor.textured {
+                "textured"
+            } else {
+                "untextured"
+            },
+            m.ambient,
+            m.specular_strength,
+        ),
+        adapter: gpu.adapter_summary(),
+        width: options.width,
+        height: options.height,
+        reference: format!(
+            "f64 CPU reference, {0}×{0} supersampled per pixel",
+            options.reference_samples
+        ),
+        variants: results,
+    })
+}
