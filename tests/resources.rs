@@ -7,7 +7,7 @@ mod common;
 
 use common::gpu;
 use specular_lab::gpu::FloorRenderer;
-use specular_lab::gpu::floor::{PipelineKey, ResourceReport, Shade};
+use specular_lab::gpu::floor::{PipelineKey, RenderVariant, ResourceReport, Shade};
 use specular_lab::scene::{ColorMode, Scene, ViewMode};
 use specular_lab::shading::Model;
 
@@ -25,6 +25,7 @@ fn key(shade: Shade, textured: bool) -> PipelineKey {
         textured,
         srgb: false,
         normalized: false,
+        variant: RenderVariant::default(),
     }
 }
 
