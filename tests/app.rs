@@ -238,3 +238,30 @@ fn an_idle_app_renders_nothing() {
         .any(|v| v.repaint_delay.is_zero());
     assert!(!repaint, "an idle frame requested an immediate repaint");
 }
+
+#[test]
+fn the_report_window_runs_in_the_background_and_the_viewport_shows_a_variant() {
+    let mut harness = harness();
+    harness.run();
+    harness.get_by_label("Report…").click();
+    harness.run();
+    harness.get_by_label("Run report").click();
+    harness.step();
+    // The UI keeps stepping while the report runs on its thread.
+    let start = std::time::Instant::now();
+    while harness.query_by_label_contains("ms min–max").is_none() {
+        assert!(start.elapsed().as_secs() < 300, "the report did not finish");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+        harness.step();
+    }
+    let before = viewport_image(&mut harness);
+    // The picker's button comes first; the plot legend and the table name it too.
+    harness
+        .get_all_by_label("Gouraud 4×4")
+        .next()
+        .expect("the picker offers the variant")
+        .click();
+    harness.run();
+    let after = viewport_image(&mut harness);
+    assert_ne!(before, after, "the viewport shows the Gouraud variant");
+}

@@ -6,6 +6,7 @@ mod files;
 mod inspector;
 mod panel;
 mod plots;
+mod report;
 mod stability;
 mod viewport;
 
@@ -79,6 +80,10 @@ pub struct SpecularApp {
     pub matching: MatchState,
     /// The stability probe's window.
     pub stability: stability::StabilityWindow,
+    /// The error-against-run-time report window.
+    pub report: report::ReportWindow,
+    /// The status line's on-demand error of the current view.
+    pub error_readout: report::ErrorReadout,
     /// Scene files, recent scenes and exports.
     pub files: FileState,
     /// Undo and redo of scene edits: one step per finished edit, not per frame.
@@ -140,6 +145,8 @@ impl SpecularApp {
             inspected: None,
             matching: MatchState::default(),
             stability: stability::StabilityWindow::default(),
+            report: report::ReportWindow::default(),
+            error_readout: report::ErrorReadout::default(),
             files: FileState::default(),
             undoer: new_undoer(),
             gpu_problem,
@@ -267,7 +274,7 @@ impl SpecularApp {
         }
     }
 
-    fn status_line(&self, ui: &mut egui::Ui) {
+    fn status_line(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
             ui.label(format!("adapter: {}", self.adapter));
             ui.separator();
@@ -276,13 +283,16 @@ impl SpecularApp {
             if let Some(v) = &self.viewport {
                 ui.separator();
                 ui.label(format!(
-                    "render {:.2} ms ({} renders, {}×{})",
+                    "GPU frame {:.2} ms ({} renders, {}×{})",
                     v.last_render_ms(),
                     v.render_count(),
                     v.size()[0],
                     v.size()[1]
-                ));
+                ))
+                .on_hover_text("wall clock from submit to idle; the view renders only on change");
             }
+            self.error_readout
+                .show(ui, self.viewport.as_mut(), &self.scene);
             if let Some(message) = &self.message {
                 ui.separator();
                 ui.label(message);
@@ -319,9 +329,14 @@ impl eframe::App for SpecularApp {
                     ui.separator();
                     compare::show(ui, &mut self.scene, &mut self.matching);
                     ui.separator();
-                    if ui.button("Stability…").clicked() {
-                        self.stability.open = true;
-                    }
+                    ui.horizontal(|ui| {
+                        if ui.button("Stability…").clicked() {
+                            self.stability.open = true;
+                        }
+                        if ui.button("Report…").clicked() {
+                            self.report.open = true;
+                        }
+                    });
                 });
             });
         egui::Panel::right("plots")
@@ -339,6 +354,8 @@ impl eframe::App for SpecularApp {
         egui::CentralPanel::default().show(ui, |ui| {
             match (&mut self.viewport, &self.gpu_problem) {
                 (Some(viewport), _) => {
+                    let variant = self.report.shown_variant.as_ref().map(|v| v.render);
+                    viewport.set_variant(variant.unwrap_or_default());
                     if let Err(e) = viewport.show(ui, &mut self.scene) {
                         self.message = Some(format!("render failed: {e}"));
                     }
@@ -370,6 +387,7 @@ impl eframe::App for SpecularApp {
         self.inspector_window(ui);
         let gpu = self.viewport.as_ref().map(Viewport::gpu);
         self.stability.show(ui.ctx(), gpu);
+        self.report.show(ui.ctx(), gpu, &self.scene);
         self.report_first_frame(ui);
         if self.scene != before_viewport {
             // The camera moved in the viewport after the plots were drawn: draw them again at

@@ -10,7 +10,7 @@ use glam::DVec3;
 
 use super::model_color;
 use crate::camera_control;
-use crate::gpu::floor::{difference_color, wipe_divider};
+use crate::gpu::floor::{RenderVariant, difference_color, wipe_divider};
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
 use crate::inspector::pick_floor;
 use crate::reference::{self, DifferenceStats};
@@ -80,7 +80,7 @@ impl Viewport {
         self.renders
     }
 
-    /// CPU time of the last render call (encode and submit), in milliseconds.
+    /// GPU time of the last render (wall clock from submit to idle), in milliseconds.
     #[must_use]
     pub fn last_render_ms(&self) -> f64 {
         self.last_render_ms
@@ -111,6 +111,17 @@ impl Viewport {
         height: u32,
     ) -> Result<image::RgbaImage, RenderError> {
         self.renderer.render_image(&self.gpu, scene, width, height)
+    }
+
+    /// Shows a report variant instead of the shipped rendering (MSAA variants render into a
+    /// multisampled target).
+    pub fn set_variant(&mut self, variant: RenderVariant) {
+        if self.renderer.variant != variant {
+            self.renderer.variant = variant;
+            self.rendered = None;
+            // The target's sample count follows the variant.
+            self.target = None;
+        }
     }
 
     /// Where the viewport was last shown, in points.
@@ -174,6 +185,10 @@ impl Viewport {
             if let Some(target) = &self.target {
                 let start = Instant::now();
                 result = self.renderer.render(&self.gpu, scene, target).map(|_| ());
+                // Wait for the GPU: the status line shows the frame's GPU time (wall clock
+                // from submit to idle). It renders only on change, so the wait costs no
+                // idle frames.
+                self.gpu.wait_idle();
                 self.last_render_ms = start.elapsed().as_secs_f64() * 1000.0;
                 self.renders += 1;
             }
@@ -256,7 +271,12 @@ impl Viewport {
         if self.size() == pixels {
             return;
         }
-        let target = RenderTarget::new(&self.gpu.device, pixels[0], pixels[1]);
+        let target = RenderTarget::with_samples(
+            &self.gpu.device,
+            pixels[0],
+            pixels[1],
+            self.renderer.variant.msaa,
+        );
         let mut egui_renderer = self.egui_renderer.write();
         match self.texture {
             Some(id) => egui_renderer.update_egui_texture_from_wgpu_texture(
