@@ -245,12 +245,16 @@ pub fn run_report(
         options.height,
         options.reference_samples,
     )?;
-    let mut renderer = FloorRenderer::new(gpu);
     let mut results = Vec::with_capacity(specs.len());
     for (i, spec) in specs.iter().enumerate() {
         progress((i as f32 + 1.0) / steps, &spec.name);
+        // A fresh renderer per variant, and the GPU idle between them: each variant's large
+        // targets are freed before the next allocates its own.
+        let mut renderer = FloorRenderer::new(gpu);
         let (image, timing) = render_variant(gpu, &mut renderer, &scene, spec, options, false)?;
+        gpu.wait_idle();
         let (spec_image, _) = render_variant(gpu, &mut renderer, &scene, spec, options, true)?;
+        gpu.wait_idle();
         let specular: Vec<f64> = spec_image
             .pixels()
             .map(|p| f64::from(p[0]) / 255.0)
