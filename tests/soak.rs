@@ -1,0 +1,173 @@
+//! A randomized soak of the app: 10 000 kittest steps of random edits, in a test binary of its
+//! own so that its memory figures are its own.
+
+use eframe::egui;
+use egui_kittest::Harness;
+use specular_lab::app::SpecularApp;
+use specular_lab::scene::{Scene, ViewMode};
+use specular_lab::shading::Model;
+
+fn harness(size: egui::Vec2) -> Harness<'static, SpecularApp> {
+    Harness::builder()
+        .with_size(size)
+        .wgpu()
+        .build_eframe(|cc| SpecularApp::with_scene(cc, Scene::default()))
+}
+
+fn a_changed_scene() -> Scene {
+    let mut scene = Scene::default();
+    scene.light.position = glam::Vec3::new(1.25, 0.75, -2.5);
+    scene.material.phong_shininess = 3.5;
+    scene.model = Model::BlinnPhong;
+    scene.view.mode = ViewMode::Wipe;
+    scene.view.wipe_position = 0.3;
+    scene
+}
+
+/// Current resident memory of this process, MiB.
+fn rss_mib() -> f64 {
+    let status = std::fs::read_to_string("/proc/self/status").expect("proc");
+    let line = status
+        .lines()
+        .find(|l| l.starts_with("VmRSS:"))
+        .expect("VmRSS");
+    line.split_whitespace()
+        .nth(1)
+        .and_then(|v| v.parse::<f64>().ok())
+        .expect("a number")
+        / 1024.0
+}
+
+#[test]
+#[allow(clippy::too_many_lines)] // One scripted run: setup, the random steps, the verdict.
+fn soak_ten_thousand_random_steps() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene_file = dir.path().join("soak.toml");
+    specular_lab::scene_file::save_scene(&scene_file, &a_changed_scene(), false).expect("save");
+    let mut harness = harness(egui::vec2(900.0, 560.0));
+    harness.state_mut().screenshot_folder = dir.path().to_path_buf();
+    harness.run();
+    // A small deterministic generator: the same steps on every run.
+    let mut seed = 0x9E37_79B9_7F4A_7C15_u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    let sizes = [
+        egui::vec2(900.0, 560.0),
+        egui::vec2(1280.0, 800.0),
+        egui::vec2(640.0, 400.0),
+        // So narrow that the viewport gets 0×0 or 1×1 points.
+        egui::vec2(560.0, 300.0),
+        egui::vec2(1.0, 1.0),
+    ];
+    let keys = [
+        egui::Key::B,
+        egui::Key::Num1,
+        egui::Key::Num2,
+        egui::Key::Num3,
+        egui::Key::Num4,
+        egui::Key::W,
+        egui::Key::A,
+    ];
+    let mut warm_rss = 0.0;
+    let mut early_rss = 0.0;
+    let steps = 10_000;
+    for step in 0..steps {
+        let r = next();
+        match r % 10 {
+            0 => {
+                let s = &mut harness.state_mut().scene;
+                s.light.position.x = ((r >> 8) % 4000) as f32 / 100.0 - 20.0;
+                s.light.position.y = ((r >> 20) % 2200) as f32 / 100.0 - 2.0;
+            }
+            1 => {
+                // A typed shininess anywhere in the accepted range, 0 and 1e7 included.
+                let e = ((r >> 8) % 15) as i32 - 7;
+                let n = if r % 7 == 0 { 0.0 } else { 10f32.powi(e) };
+                *harness
+                    .state_mut()
+                    .scene
+                    .material
+                    .shininess_mut(Model::ALL[(r >> 4) as usize % 2]) = n;
+            }
+            2 => harness.key_press(keys[(r >> 8) as usize % keys.len()]),
+            3 => {
+                harness.set_size(sizes[(r >> 8) as usize % sizes.len()]);
+            }
+            4 => {
+                let arg = if r % 3 == 0 {
+                    scene_file.display().to_string()
+                } else {
+                    [
+                        "cutoff",
+                        "shininess-0.5",
+                        "phong8-vs-blinn32",
+                        "chapter-default",
+                    ][(r >> 8) as usize % 4]
+                        .to_owned()
+                };
+                let app = harness.state_mut();
+                let mut scene = app.scene.clone();
+                app.files.open(&arg, &mut scene).expect("opens");
+                app.scene = scene;
+            }
+            5 => {
+                let s = &mut harness.state_mut().scene;
+                s.view.wipe_position = ((r >> 8) % 1001) as f32 / 1000.0;
+                s.material.normalized = r % 2 == 0;
+                s.color_mode = specular_lab::scene::ColorMode::ALL[(r >> 12) as usize % 2];
+            }
+            6 => {
+                let pos = egui::pos2(((r >> 8) % 900) as f32, ((r >> 20) % 560) as f32);
+                harness.drag_at(pos);
+                harness.step();
+                harness.drop_at(pos + egui::vec2(((r >> 30) % 40) as f32 - 20.0, 5.0));
+            }
+            7 => harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z),
+            _ => {}
+        }
+        harness.step();
+        let scene = &harness.state().scene;
+        assert!(
+            scene.validate().is_ok(),
+            "step {step}: {:?}",
+            scene.validate()
+        );
+        // Warm-up: every kind of edit, load and resize has been seen many times over, and
+        // one-time growth (egui's glyph atlas doubling, a new target size class) is behind us.
+        if step == 7000 {
+            warm_rss = rss_mib();
+        }
+        if step == 2000 {
+            early_rss = rss_mib();
+        }
+        if step % 1000 == 999 {
+            eprintln!("soak: step {}: RSS {:.1} MiB", step + 1, rss_mib());
+        }
+    }
+    let end_rss = rss_mib();
+    let renders = harness
+        .state()
+        .viewport
+        .as_ref()
+        .expect("viewport")
+        .render_count();
+    eprintln!(
+        "soak: {steps} steps, {renders} viewport renders, RSS {warm_rss:.1} MiB after warm-up, {end_rss:.1} MiB at the end"
+    );
+    // Bounded over the whole run, and flat (allocator noise only) over the last 3000 steps: a
+    // leak of even 3 KiB a step would show there.
+    assert!(
+        end_rss - early_rss < 64.0,
+        "memory grew {:.1} MiB after step 2000",
+        end_rss - early_rss
+    );
+    assert!(
+        end_rss - warm_rss < 8.0,
+        "memory grew {:.1} MiB",
+        end_rss - warm_rss
+    );
+}
