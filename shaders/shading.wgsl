@@ -72,6 +72,26 @@ fn normalization_factor(model: u32, n: f32) -> f32 {
     return (n + 2.0) * (n + 4.0) / (8.0 * SHADING_PI * (exp2(-0.5 * n) + n));
 }
 
+// The unit vectors at a point and what the contract says of them: `lit` when the light is above
+// the surface (N.L > 0; L = 0 and N = 0 give N.L = 0, no contribution), `seen` when the viewer
+// is too (N.V > 0). Every form of the specular term starts here.
+struct LightFrame {
+    n: vec3<f32>,
+    l: vec3<f32>,
+    v: vec3<f32>,
+    n_dot_l: f32,
+    lit: bool,
+    seen: bool,
+}
+
+fn light_frame(normal: vec3<f32>, to_light: vec3<f32>, to_view: vec3<f32>) -> LightFrame {
+    let n = unit_or_zero(normal);
+    let l = unit_or_zero(to_light);
+    let v = unit_or_zero(to_view);
+    let n_dot_l = dot(n, l);
+    return LightFrame(n, l, v, n_dot_l, n_dot_l > 0.0, dot(n, v) > 0.0);
+}
+
 // Diffuse and specular factors of a light, stable for every shininess in [0, 1e7].
 // `normal`, `to_light` (light position - point) and `to_view` (eye - point) need not be unit.
 fn light_terms(
@@ -83,18 +103,18 @@ fn light_terms(
     normalized: bool,
 ) -> LightTerms {
     var terms = LightTerms(0.0, 0.0);
-    let n = unit_or_zero(normal);
-    let l = unit_or_zero(to_light);
-    let v = unit_or_zero(to_view);
-    let n_dot_l = dot(n, l);
-    // L = 0 and N = 0 both give n_dot_l = 0: no contribution.
-    if (!(n_dot_l > 0.0)) {
+    let f = light_frame(normal, to_light, to_view);
+    if (!f.lit) {
         return terms;
     }
-    terms.diffuse = n_dot_l;
-    if (!(dot(n, v) > 0.0)) {
+    terms.diffuse = f.n_dot_l;
+    if (!f.seen) {
         return terms;
     }
+    let n = f.n;
+    let l = f.l;
+    let v = f.v;
+    let n_dot_l = f.n_dot_l;
     // 1 - c as half the squared distance of two unit vectors: exact where c itself rounds to 1.
     var d: vec3<f32>;
     if (model == MODEL_PHONG) {
@@ -143,22 +163,19 @@ fn schlick_light_terms(
     shininess: f32,
 ) -> LightTerms {
     var terms = LightTerms(0.0, 0.0);
-    let n = unit_or_zero(normal);
-    let l = unit_or_zero(to_light);
-    let v = unit_or_zero(to_view);
-    let n_dot_l = dot(n, l);
-    if (!(n_dot_l > 0.0)) {
+    let f = light_frame(normal, to_light, to_view);
+    if (!f.lit) {
         return terms;
     }
-    terms.diffuse = n_dot_l;
-    if (!(dot(n, v) > 0.0)) {
+    terms.diffuse = f.n_dot_l;
+    if (!f.seen) {
         return terms;
     }
     var c: f32;
     if (model == MODEL_PHONG) {
-        c = dot(v, 2.0 * n_dot_l * n - l);
+        c = dot(f.v, 2.0 * f.n_dot_l * f.n - f.l);
     } else {
-        c = dot(n, unit_or_zero(l + v));
+        c = dot(f.n, unit_or_zero(f.l + f.v));
     }
     c = clamp(c, 0.0, 1.0);
     terms.specular = c / max(shininess - shininess * c + c, 1e-30);

@@ -18,25 +18,8 @@ pub enum ColorSpace {
     Srgb,
 }
 
-/// Decodes an sRGB-encoded value in 0..1 to linear (IEC 61966-2-1).
-#[must_use]
-pub fn srgb_to_linear(c: f64) -> f64 {
-    if c <= 0.040_45 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
-
-/// Encodes a linear value in 0..1 to sRGB (IEC 61966-2-1).
-#[must_use]
-pub fn linear_to_srgb(l: f64) -> f64 {
-    if l <= 0.003_130_8 {
-        l * 12.92
-    } else {
-        1.055 * l.powf(1.0 / 2.4) - 0.055
-    }
-}
+// The transfer functions are the shading mirror's: one definition for the whole tool.
+pub use crate::shading::{linear_to_srgb, srgb_to_linear};
 
 /// The 256 byte values decoded from sRGB, computed once: decoding is the hot path of both the
 /// box filter and the sampler.

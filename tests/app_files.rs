@@ -5,6 +5,8 @@
 // Undo restores exact values: compared exactly on purpose.
 #![allow(clippy::float_cmp)]
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -13,24 +15,10 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use specular_lab::app::SpecularApp;
 use specular_lab::png_scene;
-use specular_lab::scene::{Scene, ViewMode};
-use specular_lab::shading::Model;
+use specular_lab::scene::Scene;
 
 fn harness(size: egui::Vec2) -> Harness<'static, SpecularApp> {
-    Harness::builder()
-        .with_size(size)
-        .wgpu()
-        .build_eframe(|cc| SpecularApp::with_scene(cc, Scene::default()))
-}
-
-fn a_changed_scene() -> Scene {
-    let mut scene = Scene::default();
-    scene.light.position = glam::Vec3::new(1.25, 0.75, -2.5);
-    scene.material.phong_shininess = 3.5;
-    scene.model = Model::BlinnPhong;
-    scene.view.mode = ViewMode::Wipe;
-    scene.view.wipe_position = 0.3;
-    scene
+    common::app_harness(size)
 }
 
 /// A file dropped on the window, as the desktop hands it over.
@@ -53,7 +41,7 @@ fn save_as_then_open_restores_the_scene_and_never_overwrites_unasked() {
     let path = dir.path().join("mine.toml");
     let mut harness = harness(egui::vec2(1280.0, 800.0));
     harness.run();
-    let scene = a_changed_scene();
+    let scene = common::a_changed_scene();
     harness.state_mut().scene = scene.clone();
     let message = harness
         .state_mut()
@@ -93,7 +81,7 @@ fn dropping_an_exported_png_restores_its_scene() {
     let dir = tempfile::tempdir().expect("tempdir");
     let mut harness = harness(egui::vec2(1280.0, 800.0));
     harness.state_mut().screenshot_folder = dir.path().to_path_buf();
-    let scene = a_changed_scene();
+    let scene = common::a_changed_scene();
     harness.state_mut().scene = scene.clone();
     harness.run();
     let shot = harness.state_mut().save_screenshot().expect("screenshot");
@@ -205,7 +193,7 @@ impl eframe::Storage for MemoryStorage {
 fn the_session_is_persisted() {
     let mut harness = harness(egui::vec2(1280.0, 800.0));
     harness.run();
-    let scene = a_changed_scene();
+    let scene = common::a_changed_scene();
     harness.state_mut().scene = scene.clone();
     harness.state_mut().files.recent = vec![PathBuf::from("/somewhere/a.toml")];
     let mut storage = MemoryStorage::default();

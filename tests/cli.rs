@@ -308,47 +308,27 @@ fn exported_pngs_carry_their_scene_and_rerender_identically() {
 #[test]
 fn a_batch_renders_each_scene_into_the_folder() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let out = specular_lab(
-        &[
-            "render",
-            "--scene",
-            "chapter-default",
-            "--scene",
-            "cutoff",
-            "--scene",
-            "shininess-0.5",
-            "--out-dir",
-            "shots",
-            "--width",
-            "160",
-            "--height",
-            "100",
-        ],
-        dir.path(),
-    );
-    std::fs::create_dir(dir.path().join("x")).ok();
-    let message = stderr(&out);
+    let batch = [
+        "render",
+        "--scene",
+        "chapter-default",
+        "--scene",
+        "cutoff",
+        "--scene",
+        "shininess-0.5",
+        "--out-dir",
+        "shots",
+        "--width",
+        "160",
+        "--height",
+        "100",
+    ];
     // The folder must exist first: a batch into a missing folder is refused, nothing written.
-    assert_eq!(out.status.code(), Some(2), "{message}");
+    let out = specular_lab(&batch, dir.path());
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(files_in(dir.path()).is_empty());
     std::fs::create_dir(dir.path().join("shots")).expect("mkdir");
-    let out = specular_lab(
-        &[
-            "render",
-            "--scene",
-            "chapter-default",
-            "--scene",
-            "cutoff",
-            "--scene",
-            "shininess-0.5",
-            "--out-dir",
-            "shots",
-            "--width",
-            "160",
-            "--height",
-            "100",
-        ],
-        dir.path(),
-    );
+    let out = specular_lab(&batch, dir.path());
     assert!(out.status.success(), "{}", stderr(&out));
     assert_eq!(
         files_in(&dir.path().join("shots")),

@@ -1,27 +1,15 @@
 //! A randomized soak of the app: 10 000 kittest steps of random edits, in a test binary of its
 //! own so that its memory figures are its own.
 
+mod common;
+
 use eframe::egui;
 use egui_kittest::Harness;
 use specular_lab::app::SpecularApp;
-use specular_lab::scene::{Scene, ViewMode};
 use specular_lab::shading::Model;
 
 fn harness(size: egui::Vec2) -> Harness<'static, SpecularApp> {
-    Harness::builder()
-        .with_size(size)
-        .wgpu()
-        .build_eframe(|cc| SpecularApp::with_scene(cc, Scene::default()))
-}
-
-fn a_changed_scene() -> Scene {
-    let mut scene = Scene::default();
-    scene.light.position = glam::Vec3::new(1.25, 0.75, -2.5);
-    scene.material.phong_shininess = 3.5;
-    scene.model = Model::BlinnPhong;
-    scene.view.mode = ViewMode::Wipe;
-    scene.view.wipe_position = 0.3;
-    scene
+    common::app_harness(size)
 }
 
 /// Current resident memory of this process, MiB.
@@ -43,7 +31,8 @@ fn rss_mib() -> f64 {
 fn soak_ten_thousand_random_steps() {
     let dir = tempfile::tempdir().expect("tempdir");
     let scene_file = dir.path().join("soak.toml");
-    specular_lab::scene_file::save_scene(&scene_file, &a_changed_scene(), false).expect("save");
+    specular_lab::scene_file::save_scene(&scene_file, &common::a_changed_scene(), false)
+        .expect("save");
     let mut harness = harness(egui::vec2(900.0, 560.0));
     harness.state_mut().screenshot_folder = dir.path().to_path_buf();
     harness.run();

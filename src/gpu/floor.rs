@@ -522,34 +522,13 @@ impl FloorRenderer {
         } else {
             clear_value(scene.color_mode)
         };
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("floor"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: target.msaa_view.as_ref().unwrap_or(&target.color_view),
-                depth_slice: None,
-                resolve_target: target.msaa_view.as_ref().map(|_| &target.color_view),
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color {
-                        r: grey,
-                        g: grey,
-                        b: grey,
-                        a: 1.0,
-                    }),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &target.depth_view,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let clear = wgpu::Color {
+            r: grey,
+            g: grey,
+            b: grey,
+            a: 1.0,
+        };
+        let mut pass = target.begin_pass(encoder, "floor", clear);
         for draw in &self.draws {
             let (Some(pipeline), Some(slot)) =
                 (self.pipelines.get(&draw.key), self.slots.get(draw.slot))

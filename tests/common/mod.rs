@@ -55,3 +55,24 @@ pub fn channel_differences(a: &image::RgbaImage, b: &image::RgbaImage, mask: &[b
 pub fn share_within(values: &[u8], limit: u8) -> f64 {
     values.iter().filter(|&&v| v <= limit).count() as f64 / values.len().max(1) as f64
 }
+
+/// The app in a kittest harness of `size` points, on kittest's wgpu renderer (lavapipe on CI).
+pub fn app_harness(
+    size: eframe::egui::Vec2,
+) -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
+    egui_kittest::Harness::builder()
+        .with_size(size)
+        .wgpu()
+        .build_eframe(|cc| specular_lab::app::SpecularApp::with_scene(cc, Scene::default()))
+}
+
+/// A scene that differs from the default in every section a file or a PNG must carry.
+pub fn a_changed_scene() -> Scene {
+    let mut scene = Scene::default();
+    scene.light.position = glam::Vec3::new(1.25, 0.75, -2.5);
+    scene.material.phong_shininess = 3.5;
+    scene.model = specular_lab::shading::Model::BlinnPhong;
+    scene.view.mode = specular_lab::scene::ViewMode::Wipe;
+    scene.view.wipe_position = 0.3;
+    scene
+}
