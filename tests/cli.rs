@@ -364,3 +364,32 @@ fn scene_check_prints_the_resolved_scene_and_names_errors() {
         "{message}"
     );
 }
+
+/// A write that fails after the data is written (here the rename onto a folder) leaves no
+/// partial file and no temporary file behind.
+#[test]
+fn a_failed_export_leaves_nothing_behind() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let target = dir.path().join("taken.png");
+    std::fs::create_dir(&target).expect("a folder where the file should go");
+    let result = specular_lab::export::write_atomic(&target, b"bytes", true);
+    assert!(result.is_err(), "renaming onto a folder fails");
+    assert_eq!(files_in(dir.path()), ["taken.png"]);
+    assert!(target.is_dir(), "the folder is untouched");
+    // Through the CLI: the same failure is reported and nothing is left.
+    let out = specular_lab(
+        &[
+            "render",
+            "--out",
+            "taken.png",
+            "--force",
+            "--width",
+            "32",
+            "--height",
+            "24",
+        ],
+        dir.path(),
+    );
+    assert_ne!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(files_in(dir.path()), ["taken.png"]);
+}
