@@ -7,7 +7,7 @@ use common::chapter_scene;
 use specular_lab::app::pick;
 use specular_lab::inspector::inspect;
 use specular_lab::reference::render_reference;
-use specular_lab::scene::{Scene, ViewMode};
+use specular_lab::scene::{Scene, View, ViewMode};
 use specular_lab::shading::Model;
 
 const W: u32 = 200;
@@ -49,7 +49,7 @@ fn side_by_side_picks_in_each_half_with_its_own_view() {
     let mut scene = chapter_scene();
     scene.view.mode = ViewMode::SideBySide;
     let half = Scene {
-        view: Default::default(),
+        view: View::default(),
         ..scene.clone()
     };
     // The same pixel of each half is the same floor point.
