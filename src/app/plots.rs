@@ -18,6 +18,18 @@ pub const MAX_POINTS: usize = 2000;
 /// Values below this are drawn at this height on the log axis.
 const LOG_FLOOR: f64 = 1e-12;
 
+/// Samples angular falloff curves for egui's frame cache (kept while drawn every frame).
+#[derive(Default)]
+struct AngularCurves;
+
+impl egui::cache::ComputerMut<(Model, u64, bool), Curve> for AngularCurves {
+    fn compute(&mut self, (model, shininess_bits, normalized): (Model, u64, bool)) -> Curve {
+        falloff::angular_falloff(model, f64::from_bits(shininess_bits), normalized, MAX_POINTS)
+    }
+}
+
+type AngularCache = egui::cache::FrameCache<Curve, AngularCurves>;
+
 /// Plot options.
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
@@ -135,8 +147,12 @@ fn angular_plot(
         .include_y(0.0)
         .show(ui, |plot| {
             for model in Model::ALL {
-                let curve =
-                    falloff::angular_falloff(model, shininess(model), normalized, MAX_POINTS);
+                // The angular curves depend on the exponent alone: a light or camera drag
+                // reuses them from egui's frame cache instead of sampling them again.
+                let key = (model, shininess(model).to_bits(), normalized);
+                let curve = plot
+                    .ctx()
+                    .memory_mut(|m| m.caches.cache::<AngularCache>().get(key).clone());
                 plot.line(to_line(model, &curve, log_y));
             }
             if let Some(cutoff) = falloff::cutoff_angle_deg(Model::Phong) {
