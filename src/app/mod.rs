@@ -443,7 +443,9 @@ pub fn run_native() -> anyhow::Result<()> {
         eframe::Error::Wgpu(_) => anyhow::anyhow!(
             "{}",
             GpuError::NoAdapter {
-                tried: format!("{:?}", context::backends_from_env().unwrap_or_default())
+                tried: context::backend_names(
+                    context::backends_from_env().unwrap_or(wgpu::Backends::all())
+                )
             }
         ),
         eframe::Error::Winit(_) | eframe::Error::WinitEventLoop(_) => anyhow::anyhow!(

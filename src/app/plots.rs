@@ -24,7 +24,12 @@ struct AngularCurves;
 
 impl egui::cache::ComputerMut<(Model, u64, bool), Curve> for AngularCurves {
     fn compute(&mut self, (model, shininess_bits, normalized): (Model, u64, bool)) -> Curve {
-        falloff::angular_falloff(model, f64::from_bits(shininess_bits), normalized, MAX_POINTS)
+        falloff::angular_falloff(
+            model,
+            f64::from_bits(shininess_bits),
+            normalized,
+            MAX_POINTS,
+        )
     }
 }
 

@@ -166,7 +166,9 @@ pub fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'sta
     }
 }
 
-fn backend_names(backends: wgpu::Backends) -> String {
+/// The names of `backends` as `WGPU_BACKEND` spells them, comma-separated.
+#[must_use]
+pub fn backend_names(backends: wgpu::Backends) -> String {
     let mut names = String::new();
     for (flag, name) in [
         (wgpu::Backends::VULKAN, "vulkan"),
