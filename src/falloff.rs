@@ -454,7 +454,7 @@ fn clip_to_square(origin: DVec3, dir: DVec3, half: f64) -> Option<(f64, f64)> {
 }
 
 /// `count` evenly spaced values from `a` to `b`, both included (`a` alone when `count` is 1).
-fn linspace(a: f64, b: f64, count: usize) -> impl Iterator<Item = f64> {
+pub(crate) fn linspace(a: f64, b: f64, count: usize) -> impl Iterator<Item = f64> {
     let last = count.saturating_sub(1);
     (0..count).map(move |i| {
         if i == last && i > 0 {

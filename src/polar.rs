@@ -16,7 +16,7 @@
 
 use glam::DVec3;
 
-use crate::falloff::{MAX_POINTS, MIN_POINTS, STEP_GAP_DEG};
+use crate::falloff::{MAX_POINTS, MIN_POINTS, STEP_GAP_DEG, linspace};
 use crate::shading::{self, Model};
 
 // exp(−746) is 0 in f64: beyond the angle where n·(−ln c) reaches this the lobe is exactly 0,
@@ -60,20 +60,6 @@ pub fn mirror_direction(incidence_deg: f64) -> [f64; 2] {
         }
         None => [f64::NAN; 2],
     }
-}
-
-/// `count` evenly spaced values from `a` to `b`, both included (`a` alone when `count` is 1).
-fn linspace(a: f64, b: f64, count: usize) -> impl Iterator<Item = f64> {
-    let last = count.saturating_sub(1);
-    (0..count).map(move |i| {
-        if i == last && i > 0 {
-            b
-        } else if last == 0 {
-            a
-        } else {
-            a + (b - a) * (i as f64 / last as f64)
-        }
-    })
 }
 
 /// The angle α in degrees between V and R beyond which the lobe is exactly 0 in f64 (or the end

@@ -622,43 +622,14 @@ pub fn cpu_twin_outputs(cases: &[ProbeCase]) -> Vec<ProbeOutput> {
                 case.shininess,
                 case.is_normalized(),
             );
-            let (nd, ns) = naive_light_terms(normal, to_light, to_view, model, case.shininess);
+            let (nd, ns) =
+                shading::twin::naive_light_terms(normal, to_light, to_view, model, case.shininess);
             ProbeOutput {
                 stable: [d, s],
                 naive: [nd, ns],
             }
         })
         .collect()
-}
-
-/// WGSL `normalize`, whose accuracy the spec defines as that of `x / length(x)`: NaN for a
-/// zero vector, as on most GPUs.
-fn wgsl_normalize(v: Vec3) -> Vec3 {
-    v / v.dot(v).sqrt()
-}
-
-/// WGSL `pow`, which the spec defines as `exp2(y * log2(x))`: NaN for x = 0 and y = 0.
-fn wgsl_pow(x: f32, y: f32) -> f32 {
-    (y * x.log2()).exp2()
-}
-
-/// The f32 copy of the WGSL `naive_light_terms`: (diffuse, specular).
-fn naive_light_terms(
-    normal: Vec3,
-    to_light: Vec3,
-    to_view: Vec3,
-    model: Model,
-    shininess: f32,
-) -> (f32, f32) {
-    let n = wgsl_normalize(normal);
-    let l = wgsl_normalize(to_light);
-    let v = wgsl_normalize(to_view);
-    let c = match model {
-        // WGSL reflect(e1, e2) = e1 − 2 dot(e2, e1) e2.
-        Model::Phong => v.dot(-l - 2.0 * n.dot(-l) * n),
-        Model::BlinnPhong => n.dot(wgsl_normalize(l + v)),
-    };
-    (n.dot(l).max(0.0), wgsl_pow(c.max(0.0), shininess))
 }
 
 // ---------------------------------------------------------------------------------------------

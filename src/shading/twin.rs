@@ -1,7 +1,8 @@
 //! A line-by-line f32 copy of `shaders/shading.wgsl`, so that property tests can exercise the
 //! GPU's formulation on the CPU (the GPU probe then checks the real WGSL on the adapter).
 //!
-//! Only the stable form is copied; names follow the WGSL.
+//! The stable form and the chapter's naive form (for the stability report's contrast) are
+//! copied; names follow the WGSL.
 
 // `!(a > 0.0)` is the WGSL's way of sending NaN down the zero branch; keep it word for word.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -91,4 +92,35 @@ pub fn light_terms(
         spec *= normalization_factor(model, shininess);
     }
     (n_dot_l, spec)
+}
+
+/// WGSL `normalize`, whose accuracy the spec defines as that of `x / length(x)`: NaN for a
+/// zero vector, as on most GPUs.
+fn wgsl_normalize(v: Vec3) -> Vec3 {
+    v / v.dot(v).sqrt()
+}
+
+/// WGSL `pow`, which the spec defines as `exp2(y * log2(x))`: NaN for x = 0 and y = 0.
+fn wgsl_pow(x: f32, y: f32) -> f32 {
+    (y * x.log2()).exp2()
+}
+
+/// The f32 copy of the WGSL `naive_light_terms`: (diffuse, specular).
+#[must_use]
+pub fn naive_light_terms(
+    normal: Vec3,
+    to_light: Vec3,
+    to_view: Vec3,
+    model: Model,
+    shininess: f32,
+) -> (f32, f32) {
+    let n = wgsl_normalize(normal);
+    let l = wgsl_normalize(to_light);
+    let v = wgsl_normalize(to_view);
+    let c = match model {
+        // WGSL reflect(e1, e2) = e1 − 2 dot(e2, e1) e2.
+        Model::Phong => v.dot(-l - 2.0 * n.dot(-l) * n),
+        Model::BlinnPhong => n.dot(wgsl_normalize(l + v)),
+    };
+    (n.dot(l).max(0.0), wgsl_pow(c.max(0.0), shininess))
 }
