@@ -143,12 +143,12 @@ pub fn reference_image(
     width: u32,
     height: u32,
     samples: u32,
-) -> Result<ReferenceImage, crate::assets::TextureError> {
+) -> Result<ReferenceImage, crate::texture::TextureError> {
     let chain = if scene.floor.textured {
-        let image = crate::assets::load_albedo(&scene.floor)?;
+        let image = crate::texture::load_albedo(&scene.floor)?;
         Some(MipChain::new(
             &image,
-            crate::gpu::floor::color_space(scene.color_mode),
+            crate::texture::ColorSpace::of_mode(scene.color_mode),
         ))
     } else {
         None
@@ -170,7 +170,7 @@ pub enum ReportRunError {
     Render(#[from] RenderError),
     /// The texture could not be loaded.
     #[error(transparent)]
-    Texture(#[from] crate::assets::TextureError),
+    Texture(#[from] crate::texture::TextureError),
     /// The requested size is beyond the adapter for a supersampled variant.
     #[error("{0}")]
     TooLarge(String),

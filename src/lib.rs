@@ -5,21 +5,17 @@
 //! ([`falloff`]); the app edits a scene and the CLI loads one.
 
 pub mod app;
-pub mod assets;
-pub mod camera_control;
 pub mod error_report;
 pub mod export;
 pub mod falloff;
 pub mod gpu;
 pub mod inspector;
 pub mod matching;
-pub mod png_scene;
 pub mod polar;
-pub mod presets;
 pub mod reference;
 pub mod report;
 pub mod scene;
-pub mod scene_file;
+pub mod scene_io;
 pub mod shading;
 pub mod stability;
 pub mod texture;

@@ -5,10 +5,9 @@
 use glam::{DMat4, DVec2, DVec3, DVec4};
 use rayon::prelude::*;
 
-use crate::gpu::floor::{clear_value, color_space};
 use crate::scene::{ColorMode, Scene, floor_uv};
 use crate::shading::{self, linear_to_srgb};
-use crate::texture::MipChain;
+use crate::texture::{ColorSpace, MipChain};
 
 /// A reference render: per pixel the output colour before quantization, the specular
 /// contribution, and whether the floor covers the pixel centre.
@@ -133,7 +132,7 @@ pub fn render_reference(
     let mut color = vec![[0.0; 3]; n];
     let mut specular = vec![0.0; n];
     let mut floor = vec![false; n];
-    let background = clear_value(scene.color_mode);
+    let background = scene.color_mode.clear_value();
     color
         .par_chunks_mut(width as usize)
         .zip(specular.par_chunks_mut(width as usize))
@@ -187,7 +186,7 @@ fn shade_sample(
     let texel = match albedo {
         Some(chain) if scene.floor.textured => {
             let lod = texture_lod(scene, chain, rays, x, y, samples);
-            let t = chain.sample(hit.uv.x, hit.uv.y, lod, color_space(scene.color_mode));
+            let t = chain.sample(hit.uv.x, hit.uv.y, lod, ColorSpace::of_mode(scene.color_mode));
             [t[0], t[1], t[2]]
         }
         _ => [1.0; 3],

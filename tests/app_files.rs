@@ -14,8 +14,8 @@ use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use specular_lab::app::SpecularApp;
-use specular_lab::png_scene;
 use specular_lab::scene::Scene;
+use specular_lab::scene_io::png_scene;
 
 fn harness(size: egui::Vec2) -> Harness<'static, SpecularApp> {
     common::app_harness(size)

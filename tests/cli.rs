@@ -300,7 +300,7 @@ fn exported_pngs_carry_their_scene_and_rerender_identically() {
         .expect("b")
         .into_rgba8();
     assert_eq!(a, b);
-    let scene = specular_lab::png_scene::load_scene_from_png(&dir.path().join("b.png"))
+    let scene = specular_lab::scene_io::png_scene::load_scene_from_png(&dir.path().join("b.png"))
         .expect("a scene chunk");
     assert_eq!(scene.light.position, glam::Vec3::new(0.5, 0.3, -1.0));
 }

@@ -7,10 +7,11 @@
 use std::path::{Path, PathBuf};
 
 use glam::Vec3;
-use specular_lab::png_scene::{self, PngSceneError, SCENE_KEYWORD};
-use specular_lab::presets::{self, PRESETS};
+use specular_lab::scene_io::png_scene::{self, PngSceneError, SCENE_KEYWORD};
+use specular_lab::scene::presets::{self, PRESETS};
+use specular_lab::scene_io::scene_source::{self, SceneSourceError};
 use specular_lab::scene::{ColorMode, Scene, ViewMode};
-use specular_lab::scene_file::{self, SceneFileError};
+use specular_lab::scene_io::scene_file::{self, SceneFileError};
 use specular_lab::shading::Model;
 
 fn manifest_dir() -> &'static Path {
@@ -320,7 +321,7 @@ fn scene_args_resolve_to_files_then_presets() {
     scene_file::save_scene(&toml_path, &scene, false).expect("saved");
     let arg = |p: &Path| p.to_str().expect("UTF-8 temp path").to_owned();
     assert_eq!(
-        presets::resolve_scene_arg(&arg(&toml_path)).expect("loads"),
+        scene_source::resolve_scene_arg(&arg(&toml_path)).expect("loads"),
         scene
     );
     let png =
@@ -328,26 +329,26 @@ fn scene_args_resolve_to_files_then_presets() {
     let png_path = dir.path().join("shot.png");
     std::fs::write(&png_path, &png).expect("write");
     assert_eq!(
-        presets::resolve_scene_arg(&arg(&png_path)).expect("loads"),
+        scene_source::resolve_scene_arg(&arg(&png_path)).expect("loads"),
         scene
     );
     // A PNG is known by its signature too, whatever its name.
     let renamed = dir.path().join("shot.bin");
     std::fs::write(&renamed, &png).expect("write");
     assert_eq!(
-        presets::resolve_scene_arg(&arg(&renamed)).expect("loads"),
+        scene_source::resolve_scene_arg(&arg(&renamed)).expect("loads"),
         scene
     );
     for p in PRESETS {
         assert_eq!(
-            presets::resolve_scene_arg(p.name).expect("a preset"),
+            scene_source::resolve_scene_arg(p.name).expect("a preset"),
             presets::preset_scene(p.name).expect("a preset"),
             "{}",
             p.name
         );
     }
-    let e = presets::resolve_scene_arg("cutof").expect_err("a typo");
-    assert!(matches!(e, SceneFileError::Unknown { .. }), "{e}");
+    let e = scene_source::resolve_scene_arg("cutof").expect_err("a typo");
+    assert!(matches!(e, SceneSourceError::Unknown { .. }), "{e}");
     assert!(e.to_string().contains("chapter-default"), "{e}");
 }
 
@@ -358,7 +359,7 @@ fn shipped_preset_files_match_the_presets() {
     let write = std::env::var_os("SPECULAR_LAB_WRITE_PRESETS").is_some();
     for p in PRESETS {
         let path = folder.join(format!("{}.toml", p.name));
-        let text = presets::preset_file_text(p).expect("valid");
+        let text = scene_source::preset_file_text(p).expect("valid");
         if write {
             std::fs::create_dir_all(&folder).expect("folder");
             std::fs::write(&path, &text).expect("write");
@@ -440,7 +441,7 @@ fn every_bad_input_is_refused_with_its_message() {
     for row in corpus() {
         let path = folder.join(&row.file);
         let arg = path.to_str().expect("UTF-8 path");
-        let result = presets::resolve_scene_arg(arg);
+        let result = scene_source::resolve_scene_arg(arg);
         match row.kind.as_str() {
             "error" => {
                 let msg = result
@@ -470,7 +471,7 @@ fn every_bad_input_is_refused_with_its_message() {
                 let scene = result.unwrap_or_else(|e| panic!("{}: {e}", row.file));
                 let texture = scene.floor.texture_path.expect("names a texture");
                 assert_eq!(texture.parent(), Some(folder.as_path()), "{}", row.file);
-                let msg = specular_lab::assets::load_texture_file(&texture)
+                let msg = specular_lab::texture::load_texture_file(&texture)
                     .map(|_| ())
                     .expect_err(&format!("the texture of {} must fail", row.file))
                     .to_string();

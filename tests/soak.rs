@@ -31,7 +31,7 @@ fn rss_mib() -> f64 {
 fn soak_ten_thousand_random_steps() {
     let dir = tempfile::tempdir().expect("tempdir");
     let scene_file = dir.path().join("soak.toml");
-    specular_lab::scene_file::save_scene(&scene_file, &common::a_changed_scene(), false)
+    specular_lab::scene_io::scene_file::save_scene(&scene_file, &common::a_changed_scene(), false)
         .expect("save");
     let mut harness = harness(egui::vec2(900.0, 560.0));
     harness.state_mut().screenshot_folder = dir.path().to_path_buf();

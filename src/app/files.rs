@@ -10,10 +10,11 @@ use eframe::egui;
 
 use crate::export;
 use crate::falloff;
-use crate::png_scene;
-use crate::presets;
+use crate::scene_io::png_scene;
+use crate::scene::presets;
+use crate::scene_io::scene_source;
 use crate::scene::Scene;
-use crate::scene_file;
+use crate::scene_io::scene_file;
 use crate::shading::Model;
 
 use super::plots::MAX_POINTS;
@@ -73,7 +74,7 @@ impl FileState {
     /// # Errors
     /// The loader's message, naming the file, line, column and field.
     pub fn open(&mut self, arg: &str, scene: &mut Scene) -> Result<String, String> {
-        let loaded = presets::resolve_scene_arg(arg).map_err(|e| e.to_string())?;
+        let loaded = scene_source::resolve_scene_arg(arg).map_err(|e| e.to_string())?;
         *scene = loaded;
         let path = Path::new(arg);
         if path.exists() {

@@ -9,7 +9,7 @@ use eframe::egui_wgpu;
 use glam::DVec3;
 
 use super::model_color;
-use crate::camera_control;
+use crate::scene::camera_control;
 use crate::gpu::floor::{RenderVariant, difference_color, wipe_divider};
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
 use crate::inspector::pick_floor;

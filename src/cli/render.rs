@@ -7,9 +7,10 @@ use clap::{Args, ValueEnum};
 use glam::Vec3;
 use specular_lab::export::{self, ExportError};
 use specular_lab::gpu::{FloorRenderer, GpuContext};
-use specular_lab::png_scene;
-use specular_lab::presets;
+use specular_lab::scene::presets;
 use specular_lab::scene::{ColorMode, Scene};
+use specular_lab::scene_io::png_scene;
+use specular_lab::scene_io::scene_source;
 use specular_lab::shading::Model;
 
 use super::Failure;
@@ -167,7 +168,7 @@ fn plan(args: &RenderArgs) -> Result<Vec<Job>, Failure> {
     let mut jobs = Vec::with_capacity(sources.len());
     for (source, out) in sources.into_iter().zip(outs) {
         let mut scene = match source {
-            Some(arg) => presets::resolve_scene_arg(arg)
+            Some(arg) => scene_source::resolve_scene_arg(arg)
                 .map_err(|e| Failure::Usage(format!("--scene: {e}")))?,
             None => Scene::default(),
         };
@@ -178,7 +179,7 @@ fn plan(args: &RenderArgs) -> Result<Vec<Job>, Failure> {
         if let Some(path) = &scene.floor.texture_path
             && scene.floor.textured
         {
-            specular_lab::assets::load_texture_file(path).map_err(|e| {
+            specular_lab::texture::load_texture_file(path).map_err(|e| {
                 let flag = if args.texture.is_some() {
                     "--texture"
                 } else {

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::Args;
 use specular_lab::error_report::{ReportOptions, run_report};
 use specular_lab::gpu::GpuContext;
-use specular_lab::presets;
+use specular_lab::scene_io::scene_source;
 use specular_lab::report::{error_time_chart, write_report_files};
 
 use super::Failure;
@@ -45,7 +45,7 @@ pub fn run(
 ) -> Result<(), Failure> {
     let scene = match &args.scene {
         Some(arg) => {
-            presets::resolve_scene_arg(arg).map_err(|e| Failure::Usage(format!("--scene: {e}")))?
+            scene_source::resolve_scene_arg(arg).map_err(|e| Failure::Usage(format!("--scene: {e}")))?
         }
         None => specular_lab::scene::Scene::default(),
     };

@@ -1,7 +1,8 @@
 //! `specular-lab scene check FILE`: validate a scene and print it as the tool resolves it.
 
 use clap::Subcommand;
-use specular_lab::{presets, scene_file};
+use specular_lab::scene::presets;
+use specular_lab::scene_io::{scene_file, scene_source};
 
 use super::Failure;
 
@@ -27,7 +28,7 @@ pub fn run(command: &SceneCommand) -> Result<(), Failure> {
     match command {
         SceneCommand::Check { file } => {
             let scene =
-                presets::resolve_scene_arg(file).map_err(|e| Failure::Usage(e.to_string()))?;
+                scene_source::resolve_scene_arg(file).map_err(|e| Failure::Usage(e.to_string()))?;
             let text = scene_file::to_toml(&scene).map_err(|e| Failure::Usage(e.to_string()))?;
             println!("# {file}: valid");
             print!("{text}");

@@ -9,14 +9,9 @@ use wgpu::util::DeviceExt as _;
 use super::marker::LightMarker;
 use super::target::{ReadbackError, RenderTarget};
 use super::{COLOR_FORMAT, DEPTH_FORMAT, GpuContext, shading_module};
-use crate::assets::{self, TextureError};
-use crate::scene::{ColorMode, Scene, ViewMode};
+use crate::scene::{CLEAR_GREY, ColorMode, Scene, ViewMode};
 use crate::shading::Model;
-use crate::shading::linear_to_srgb;
-use crate::texture::{ColorSpace, MipChain};
-
-/// The chapter's clear colour, 0.1 grey.
-pub const CLEAR_GREY: f64 = 0.1;
+use crate::texture::{self, ColorSpace, MipChain, TextureError};
 
 /// A render that could not be made. Each variant names what failed.
 #[derive(Debug, thiserror::Error)]
@@ -37,24 +32,6 @@ pub enum RenderError {
         /// The adapter's limit.
         max: u32,
     },
-}
-
-/// The floor's colour space for a scene's colour mode.
-#[must_use]
-pub fn color_space(mode: ColorMode) -> ColorSpace {
-    match mode {
-        ColorMode::Legacy => ColorSpace::Stored,
-        ColorMode::Srgb => ColorSpace::Srgb,
-    }
-}
-
-/// The clear colour of a scene's colour mode, as written to the target.
-#[must_use]
-pub fn clear_value(mode: ColorMode) -> f64 {
-    match mode {
-        ColorMode::Legacy => CLEAR_GREY,
-        ColorMode::Srgb => linear_to_srgb(CLEAR_GREY),
-    }
 }
 
 /// What a floor draw computes; the specialization constant `SHADE` of `floor.wgsl`.
@@ -520,7 +497,7 @@ impl FloorRenderer {
             // The heat map's zero is black; the background is the chapter's grey, unencoded.
             CLEAR_GREY
         } else {
-            clear_value(scene.color_mode)
+            scene.color_mode.clear_value()
         };
         let clear = wgpu::Color {
             r: grey,
@@ -737,7 +714,7 @@ impl FloorRenderer {
             return Ok(());
         }
         let base = self.base_image(gpu, key.path.as_ref())?;
-        let chain = MipChain::new(base, color_space(key.color_mode));
+        let chain = MipChain::new(base, ColorSpace::of_mode(key.color_mode));
         let texture = upload_mip_chain(gpu, &chain, key.color_mode);
         // The chapter's filtering: repeat, linear magnification, trilinear minification.
         self.sampler.get_or_insert_with(|| {
@@ -772,10 +749,10 @@ impl FloorRenderer {
             .is_none_or(|(p, _)| p.as_ref() != path)
         {
             let image = match path {
-                Some(p) => assets::load_texture_file(p)?,
-                None => assets::embedded_wood()?,
+                Some(p) => texture::load_texture_file(p)?,
+                None => texture::embedded_wood()?,
             };
-            let (image, shrunk) = assets::fit_to_limit(image, gpu.max_texture_size());
+            let (image, shrunk) = texture::fit_to_limit(image, gpu.max_texture_size());
             if shrunk {
                 let name =
                     path.map_or_else(|| "<embedded wood>".to_owned(), |p| p.display().to_string());

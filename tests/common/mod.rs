@@ -4,9 +4,8 @@
 use std::sync::OnceLock;
 
 use specular_lab::gpu::GpuContext;
-use specular_lab::gpu::floor::color_space;
 use specular_lab::scene::Scene;
-use specular_lab::texture::MipChain;
+use specular_lab::texture::{ColorSpace, MipChain};
 
 /// The headless GPU every test shares. A machine without an adapter fails the test: a GPU test
 /// that skips itself asserts nothing.
@@ -32,8 +31,8 @@ pub fn chapter_scene() -> Scene {
 /// The floor's mip chain in the scene's colour space, as the GPU gets it.
 pub fn albedo_chain(scene: &Scene) -> Option<MipChain> {
     scene.floor.textured.then(|| {
-        let image = specular_lab::assets::load_albedo(&scene.floor).expect("texture loads");
-        MipChain::new(&image, color_space(scene.color_mode))
+        let image = specular_lab::texture::load_albedo(&scene.floor).expect("texture loads");
+        MipChain::new(&image, ColorSpace::of_mode(scene.color_mode))
     })
 }
 

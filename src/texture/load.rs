@@ -6,7 +6,7 @@ use crate::scene::Floor;
 
 /// `assets/wood.png`, drawn by `examples/gen_wood.rs` and embedded so the binary runs from any
 /// folder with no files beside it.
-pub const WOOD_PNG: &[u8] = include_bytes!("../assets/wood.png");
+pub const WOOD_PNG: &[u8] = include_bytes!("../../assets/wood.png");
 
 /// A texture that could not be used. The message names the file.
 #[derive(Debug, thiserror::Error)]

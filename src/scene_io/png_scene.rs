@@ -5,7 +5,7 @@ use std::io::Cursor;
 use std::path::Path;
 
 use crate::scene::Scene;
-use crate::scene_file::{self, SceneFileError};
+use crate::scene_io::scene_file::{self, SceneFileError};
 
 /// Keyword of the text chunk that holds the scene.
 pub const SCENE_KEYWORD: &str = "specular-lab:scene";

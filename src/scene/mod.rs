@@ -9,7 +9,13 @@ use std::path::PathBuf;
 use glam::{DMat4, DVec3, Mat4, Vec3};
 use serde::{Deserialize, Serialize};
 
-use crate::shading::{MAX_SHININESS, Model};
+use crate::shading::{MAX_SHININESS, Model, linear_to_srgb};
+
+pub mod camera_control;
+pub mod presets;
+
+/// The chapter's clear colour, 0.1 grey.
+pub const CLEAR_GREY: f64 = 0.1;
 
 /// How colours are treated on their way through the lighting.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -32,6 +38,15 @@ impl ColorMode {
         match self {
             Self::Legacy => "legacy",
             Self::Srgb => "srgb",
+        }
+    }
+
+    /// The clear colour of this mode, as written to the target.
+    #[must_use]
+    pub fn clear_value(self) -> f64 {
+        match self {
+            Self::Legacy => CLEAR_GREY,
+            Self::Srgb => linear_to_srgb(CLEAR_GREY),
         }
     }
 }

@@ -1,14 +1,12 @@
 //! Named scenes: the figures of the chapter, ready to load by name.
 //!
-//! Each preset is also shipped as `assets/scenes/<name>.toml`, made by [`preset_file_text`]; a
-//! test holds the files and the code together.
-
-use std::path::Path;
+//! Each preset is also shipped as `assets/scenes/<name>.toml`, made by
+//! [`crate::scene_io::scene_source::preset_file_text`]; a test holds the files and the code
+//! together.
 
 use glam::Vec3;
 
 use crate::scene::{Scene, ViewMode};
-use crate::scene_file::{self, SceneFileError};
 use crate::shading::Model;
 
 /// A named scene.
@@ -103,31 +101,6 @@ pub fn preset_scene(name: &str) -> Option<Scene> {
     Some(scene)
 }
 
-/// The text of `assets/scenes/<name>.toml`: the preset's title and description as comments,
-/// then its scene.
-///
-/// # Errors
-/// As [`scene_file::to_toml`], and [`SceneFileError::Unknown`] for a preset without a scene
-/// (which a test rules out for [`PRESETS`]).
-pub fn preset_file_text(preset: &Preset) -> Result<String, SceneFileError> {
-    let scene = preset_scene(preset.name).ok_or_else(|| SceneFileError::Unknown {
-        arg: preset.name.to_owned(),
-        presets: preset_names(),
-    })?;
-    let mut text = format!("# {}: {}\n#\n", preset.name, preset.title);
-    for line in wrap(preset.description, 96) {
-        text.push_str("# ");
-        text.push_str(&line);
-        text.push('\n');
-    }
-    text.push_str(
-        "#\n# Made from src/presets.rs (SPECULAR_LAB_WRITE_PRESETS=1 cargo test \
-         --test scene_files); do not edit.\n\n",
-    );
-    text.push_str(&scene_file::to_toml(&scene)?);
-    Ok(text)
-}
-
 /// The preset names, comma separated.
 #[must_use]
 pub fn preset_names() -> String {
@@ -136,72 +109,6 @@ pub fn preset_names() -> String {
         .map(|p| p.name)
         .collect::<Vec<_>>()
         .join(", ")
-}
-
-/// The scene named by a command-line argument: the file at `arg` if it exists (a PNG, by its
-/// signature or extension, for the scene it carries; anything else as TOML), else the preset
-/// called `arg`.
-///
-/// # Errors
-/// The errors of [`scene_file::load_scene`] or of
-/// [`crate::png_scene::load_scene_from_png`] for a file, and [`SceneFileError::Unknown`] when
-/// `arg` is neither a file nor a preset.
-pub fn resolve_scene_arg(arg: &str) -> Result<Scene, SceneFileError> {
-    let path = Path::new(arg);
-    if path.exists() {
-        return if is_png(path) {
-            Ok(crate::png_scene::load_scene_from_png(path)?)
-        } else {
-            scene_file::load_scene(path)
-        };
-    }
-    if let Some(scene) = preset_scene(arg) {
-        return Ok(scene);
-    }
-    let looks_like_a_file = arg.contains(std::path::MAIN_SEPARATOR)
-        || path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("toml") || e.eq_ignore_ascii_case("png"));
-    if looks_like_a_file {
-        // Name the missing file with the operating system's reason.
-        return scene_file::load_scene(path);
-    }
-    Err(SceneFileError::Unknown {
-        arg: arg.to_owned(),
-        presets: preset_names(),
-    })
-}
-
-/// Whether the file at `path` is to be read as a PNG: by extension, or by its first bytes.
-fn is_png(path: &Path) -> bool {
-    let by_name = path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
-    by_name || {
-        let mut head = [0_u8; 8];
-        std::fs::File::open(path)
-            .and_then(|mut f| std::io::Read::read_exact(&mut f, &mut head))
-            .is_ok_and(|()| crate::png_scene::looks_like_png(&head))
-    }
-}
-
-/// `text` broken into lines of at most `width` characters at spaces.
-fn wrap(text: &str, width: usize) -> Vec<String> {
-    let mut lines = Vec::new();
-    let mut line = String::new();
-    for word in text.split_whitespace() {
-        if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > width {
-            lines.push(std::mem::take(&mut line));
-        }
-        if !line.is_empty() {
-            line.push(' ');
-        }
-        line.push_str(word);
-    }
-    if !line.is_empty() {
-        lines.push(line);
-    }
-    lines
 }
 
 #[cfg(test)]
@@ -300,28 +207,5 @@ mod tests {
         }
         assert!(edge_points >= 10, "{edge_points} edge points");
         assert!(brightest > 0.4, "brightest next to the edge: {brightest}");
-    }
-
-    #[test]
-    fn unknown_names_list_the_presets() {
-        let e = resolve_scene_arg("no-such-thing").expect_err("unknown");
-        let msg = e.to_string();
-        assert!(
-            msg.contains("no-such-thing") && msg.contains("phong8-vs-blinn32"),
-            "{msg}"
-        );
-        let e = resolve_scene_arg("missing/scene.toml").expect_err("missing");
-        assert!(matches!(e, SceneFileError::Read { .. }), "{e}");
-    }
-
-    #[test]
-    fn wrapping_keeps_every_word() {
-        let text = PRESETS[1].description;
-        let lines = wrap(text, 96);
-        assert!(lines.iter().all(|l| l.chars().count() <= 96));
-        assert_eq!(
-            lines.join(" "),
-            text.split_whitespace().collect::<Vec<_>>().join(" ")
-        );
     }
 }

@@ -7,6 +7,8 @@
 
 use image::RgbaImage;
 
+use crate::scene::ColorMode;
+
 /// How texel bytes map to the values that lighting uses ("shading space").
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum ColorSpace {
@@ -16,6 +18,17 @@ pub enum ColorSpace {
     /// Texels are sRGB-encoded and decoded to linear before filtering, like an
     /// `Rgba8UnormSrgb` texture. Alpha is always linear.
     Srgb,
+}
+
+impl ColorSpace {
+    /// The floor's colour space for a scene's colour mode.
+    #[must_use]
+    pub fn of_mode(mode: ColorMode) -> Self {
+        match mode {
+            ColorMode::Legacy => Self::Stored,
+            ColorMode::Srgb => Self::Srgb,
+        }
+    }
 }
 
 // The transfer functions are the shading mirror's: one definition for the whole tool.

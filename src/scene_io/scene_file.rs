@@ -113,17 +113,6 @@ pub enum SceneFileError {
     /// Writing the file failed; nothing was left behind.
     #[error(transparent)]
     Save(#[from] ExportError),
-    /// An argument that is neither an existing file nor a preset name.
-    #[error("'{arg}' is neither a scene file (.toml or .png) nor a preset; presets: {presets}")]
-    Unknown {
-        /// The argument as given.
-        arg: String,
-        /// The preset names, comma separated.
-        presets: String,
-    },
-    /// A PNG whose scene could not be read (not a PNG, corrupt, or without a scene chunk).
-    #[error(transparent)]
-    Png(Box<crate::png_scene::PngSceneError>),
 }
 
 impl SceneFileError {
@@ -135,21 +124,7 @@ impl SceneFileError {
             | Self::Syntax { at, .. }
             | Self::Field { at, .. }
             | Self::Value { at, .. } => Some(at),
-            Self::Png(e) => match e.as_ref() {
-                crate::png_scene::PngSceneError::Scene(inner) => inner.location(),
-                _ => None,
-            },
             _ => None,
-        }
-    }
-}
-
-impl From<crate::png_scene::PngSceneError> for SceneFileError {
-    fn from(e: crate::png_scene::PngSceneError) -> Self {
-        match e {
-            // A scene error inside a PNG already names the PNG and its chunk: pass it on as is.
-            crate::png_scene::PngSceneError::Scene(inner) => inner,
-            other => Self::Png(Box::new(other)),
         }
     }
 }
