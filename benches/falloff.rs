@@ -4,7 +4,8 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use specular_lab::falloff::{angular_falloff, floor_profile};
+use specular_lab::analysis::falloff::angular_falloff;
+use specular_lab::analysis::profile::floor_profile;
 use specular_lab::scene::Scene;
 use specular_lab::shading::Model;
 

@@ -4,7 +4,7 @@
 use crate::gpu::floor::{RenderVariant, SpecForm};
 use crate::gpu::timing::{TIMING_METHOD, time_frames};
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
-use crate::reference::{ReferenceImage, render_reference};
+use crate::cpu::reference::{ReferenceImage, render_reference};
 use crate::report::{Report, Timing, VariantResult, full_image_error, specular_error};
 use crate::scene::{Scene, ViewMode};
 use crate::texture::MipChain;

@@ -4,15 +4,12 @@
 //! ([`gpu::FloorRenderer`]), the CPU reference ([`reference`]) and the falloff curves
 //! ([`falloff`]); the app edits a scene and the CLI loads one.
 
+pub mod analysis;
 pub mod app;
+pub mod cpu;
 pub mod error_report;
 pub mod export;
-pub mod falloff;
 pub mod gpu;
-pub mod inspector;
-pub mod matching;
-pub mod polar;
-pub mod reference;
 pub mod report;
 pub mod scene;
 pub mod scene_io;

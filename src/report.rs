@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 use rayon::prelude::*;
 
 use crate::export::{ExportError, check_destination, write_atomic};
-use crate::reference::ReferenceImage;
+use crate::cpu::reference::ReferenceImage;
 
 /// Error figures of one image against the reference, in 8-bit units.
 ///

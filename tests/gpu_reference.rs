@@ -3,8 +3,8 @@
 mod common;
 
 use common::{albedo_chain, channel_differences, chapter_scene, gpu, share_within};
+use specular_lab::cpu::reference::render_reference;
 use specular_lab::gpu::FloorRenderer;
-use specular_lab::reference::render_reference;
 use specular_lab::scene::{ColorMode, Scene};
 use specular_lab::shading::Model;
 

@@ -4,9 +4,9 @@
 mod common;
 
 use common::chapter_scene;
+use specular_lab::analysis::inspector::inspect;
 use specular_lab::app::pick;
-use specular_lab::inspector::inspect;
-use specular_lab::reference::render_reference;
+use specular_lab::cpu::reference::render_reference;
 use specular_lab::scene::{Scene, View, ViewMode};
 use specular_lab::shading::Model;
 

@@ -7,7 +7,7 @@ use common::{albedo_chain, channel_differences, chapter_scene, gpu, share_within
 use glam::Vec3;
 use specular_lab::gpu::probe::probe_report;
 use specular_lab::gpu::{FloorRenderer, GpuContext};
-use specular_lab::reference::render_reference;
+use specular_lab::cpu::reference::render_reference;
 use specular_lab::scene::Scene;
 use specular_lab::shading::Model;
 use specular_lab::stability::MIN_CASES;

@@ -5,7 +5,7 @@ mod common;
 use common::{chapter_scene, gpu};
 use specular_lab::gpu::FloorRenderer;
 use specular_lab::gpu::floor::{difference_color, wipe_divider};
-use specular_lab::reference::{quantize, render_reference, specular_difference};
+use specular_lab::cpu::reference::{quantize, render_reference, specular_difference};
 use specular_lab::scene::{Scene, ViewMode};
 use specular_lab::shading::Model;
 

@@ -3,7 +3,7 @@
 
 use eframe::egui;
 
-use crate::matching::{self, Fit};
+use crate::analysis::matching::{self, Fit};
 use crate::scene::Scene;
 
 /// Pixel grid the floor-pixel fit samples (the camera's view at this size).

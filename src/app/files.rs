@@ -8,13 +8,13 @@ use std::sync::{Arc, Mutex};
 
 use eframe::egui;
 
+use crate::analysis::{falloff, profile};
 use crate::export;
-use crate::falloff;
-use crate::scene_io::png_scene;
-use crate::scene::presets;
-use crate::scene_io::scene_source;
 use crate::scene::Scene;
+use crate::scene::presets;
+use crate::scene_io::png_scene;
 use crate::scene_io::scene_file;
+use crate::scene_io::scene_source;
 use crate::shading::Model;
 
 use super::plots::MAX_POINTS;
@@ -285,11 +285,11 @@ pub fn plot_csv(scene: &Scene) -> (String, String) {
         let b = falloff::angular_value(Model::BlinnPhong, a, n(Model::BlinnPhong), normalized);
         let _ = writeln!(angular, "{a},{p},{b}");
     }
-    let positions = xs(Model::ALL.map(|m| falloff::floor_profile(scene, m, MAX_POINTS)));
+    let positions = xs(Model::ALL.map(|m| profile::floor_profile(scene, m, MAX_POINTS)));
     let mut profile = String::from("position,phong,blinn_phong\n");
     for s in positions {
-        let p = falloff::profile_value(scene, Model::Phong, s);
-        let b = falloff::profile_value(scene, Model::BlinnPhong, s);
+        let p = profile::profile_value(scene, Model::Phong, s);
+        let b = profile::profile_value(scene, Model::BlinnPhong, s);
         let _ = writeln!(profile, "{s},{p},{b}");
     }
     (angular, profile)

@@ -3,7 +3,7 @@
 
 use eframe::egui;
 
-use crate::inspector::Inspection;
+use crate::analysis::inspector::Inspection;
 use crate::shading::Model;
 
 use super::model_color;

@@ -262,7 +262,7 @@ impl SpecularApp {
         let Some(point) = self.inspected else {
             return;
         };
-        let inspection = crate::inspector::inspect(&self.scene, point);
+        let inspection = crate::analysis::inspector::inspect(&self.scene, point);
         let mut open = true;
         egui::Window::new("Inspector")
             .open(&mut open)
@@ -345,7 +345,7 @@ impl eframe::App for SpecularApp {
             .show(ui, |ui| {
                 let inspection = self
                     .inspected
-                    .map(|p| crate::inspector::inspect(&self.scene, p));
+                    .map(|p| crate::analysis::inspector::inspect(&self.scene, p));
                 plots::show(ui, &self.scene, &mut self.plots, inspection.as_ref());
             });
         // The link applies before the viewport renders, so the frame shows the linked exponent.

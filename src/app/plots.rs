@@ -1,13 +1,14 @@
 //! The falloff plots beside the viewport, both models overlaid in their fixed colours. Curves
-//! come from the f64 mirror through [`crate::falloff`] and [`crate::polar`], never from the GPU.
+//! come from the f64 mirror through [`crate::analysis::falloff`] and [`crate::analysis::polar`], never from the GPU.
 
 use eframe::egui;
 use egui_plot::{Legend, Line, Plot, PlotPoints, Points, VLine};
 
-use crate::falloff::{self, Curve};
-use crate::inspector::{Inspection, profile_coordinate};
-use crate::matching::incidence_deg;
-use crate::polar;
+use crate::analysis::falloff::{self, Curve};
+use crate::analysis::profile;
+use crate::analysis::inspector::{Inspection, profile_coordinate};
+use crate::analysis::matching::incidence_deg;
+use crate::analysis::polar;
 use crate::scene::Scene;
 use crate::shading::Model;
 
@@ -220,7 +221,7 @@ fn profile_plot(
         .include_y(0.0)
         .show(ui, |plot| {
             for model in Model::ALL {
-                let curve = falloff::floor_profile(scene, model, MAX_POINTS);
+                let curve = profile::floor_profile(scene, model, MAX_POINTS);
                 plot.line(to_line(model, &curve, log_y));
             }
             plot.vline(VLine::new("light's foot point", 0.0).color(egui::Color32::GRAY));

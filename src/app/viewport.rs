@@ -12,8 +12,8 @@ use super::model_color;
 use crate::scene::camera_control;
 use crate::gpu::floor::{RenderVariant, difference_color, wipe_divider};
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
-use crate::inspector::pick_floor;
-use crate::reference::{self, DifferenceStats};
+use crate::analysis::inspector::pick_floor;
+use crate::cpu::reference::{self, DifferenceStats};
 use crate::scene::{Scene, ViewMode};
 use crate::shading::Model;
 

@@ -16,7 +16,8 @@
 
 use glam::DVec3;
 
-use crate::falloff::{MAX_POINTS, MIN_POINTS, STEP_GAP_DEG, linspace};
+use super::falloff::{MAX_POINTS, MIN_POINTS, STEP_GAP_DEG};
+use super::numeric::linspace;
 use crate::shading::{self, Model};
 
 // exp(−746) is 0 in f64: beyond the angle where n·(−ln c) reaches this the lobe is exactly 0,
@@ -41,9 +42,10 @@ pub fn plane_direction(deg: f64) -> DVec3 {
     )
 }
 
-/// The incidence as this module uses it: |θi| clamped to [0°, 90°] (the sign of the incidence
-/// only mirrors the plot); None for NaN.
-fn clamp_incidence(incidence_deg: f64) -> Option<f64> {
+/// The incidence as the polar plot and the angular fit use it: |θi| clamped to [0°, 90°] (the
+/// sign of the incidence only mirrors the plot); None for NaN.
+#[must_use]
+pub fn clamp_incidence(incidence_deg: f64) -> Option<f64> {
     (!incidence_deg.is_nan()).then(|| incidence_deg.abs().min(90.0))
 }
 

@@ -57,8 +57,9 @@
 use glam::DVec3;
 use rayon::prelude::*;
 
-use crate::polar::plane_direction;
-use crate::reference::Rays;
+use super::numeric::golden_section;
+use super::polar::{clamp_incidence, plane_direction};
+use crate::cpu::reference::Rays;
 use crate::scene::Scene;
 use crate::shading::{self, Model};
 
@@ -74,10 +75,6 @@ pub const SCAN_POINTS: usize = 241;
 
 // How many of the scan's local minima are refined; the lowest refined one wins.
 const REFINED_MINIMA: usize = 3;
-
-// Golden-section iterations inside the two scan cells around a minimum (ln 10 / 12 wide): 80
-// shrink them by 0.618^80, far below the rounding of ln m.
-const GOLDEN_ITERATIONS: usize = 80;
 
 // The angular sweep's panels: 1° apart everywhere, plus panels whose edges double in distance
 // from the mirror direction (and from Phong's cutoff) starting at this many degrees, so that a
@@ -221,38 +218,6 @@ fn minimise_log(objective: impl Fn(f64) -> f64 + Sync) -> Option<f64> {
     Some(best.0.exp().clamp(MIN_EXPONENT, MAX_EXPONENT))
 }
 
-/// Golden-section search for the minimum of `f` on [a, b]: the best point found and its value.
-fn golden_section(f: &impl Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
-    // 1/φ, the golden-section ratio.
-    let r = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut a, mut b) = (a, b);
-    let mut c = b - r * (b - a);
-    let mut d = a + r * (b - a);
-    let mut fc = f(c);
-    let mut fd = f(d);
-    for _ in 0..GOLDEN_ITERATIONS {
-        if fc <= fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - r * (b - a);
-            fc = f(c);
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + r * (b - a);
-            fd = f(d);
-        }
-    }
-    if fc <= fd { (c, fc) } else { (d, fd) }
-}
-
-/// The incidence as the angular fit uses it: |θi| clamped to [0°, 90°]; None for NaN.
-fn clamp_incidence(incidence_deg: f64) -> Option<f64> {
-    (!incidence_deg.is_nan()).then(|| incidence_deg.abs().min(90.0))
-}
-
 /// The view angles φ of the angular sweep (degrees from the normal, positive on the mirror
 /// side) and their midpoint-rule weights, for a light at `incidence` degrees.
 fn sweep_nodes(incidence: f64) -> Vec<(f64, f64)> {
@@ -305,7 +270,7 @@ fn angular_problem(n: f64, incidence: f64) -> Problem {
 /// `phong_shininess` in the plane of incidence, for a light at `incidence_deg` from the normal.
 ///
 /// The viewer sweeps the plane of incidence from −90° to 90° about the normal (positive on the
-/// mirror side, as in [`crate::polar`]); the sum of squares of Blinn-Phong(m) − Phong(n),
+/// mirror side, as in [`crate::analysis::polar`]); the sum of squares of Blinn-Phong(m) − Phong(n),
 /// weighted by view angle (the midpoint rule on panels 1° apart, graded down to 1e-5° around
 /// the mirror direction and Phong's cutoff), is minimised over m as the module docs describe.
 /// Both lobes come from [`shading::light_terms`] without normalization. `rms` is the residual's

@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use crate::reference::Rays;
+use crate::cpu::reference::Rays;
 use crate::scene::Scene;
 use crate::shading::{self, Model};
 
@@ -118,7 +118,7 @@ pub fn inspect(scene: &Scene, point: DVec3) -> Inspection {
 }
 
 /// The signed distance along the floor-profile line of `point`'s orthogonal projection onto it:
-/// the x coordinate at which [`crate::falloff::floor_profile`] plots that point.
+/// the x coordinate at which [`crate::analysis::profile::floor_profile`] plots that point.
 ///
 /// The line is `floor_profile`'s: in the floor plane, through the light's foot point
 /// (light.x, light.z), along the camera's viewing direction projected onto the floor (+x when
@@ -127,7 +127,7 @@ pub fn inspect(scene: &Scene, point: DVec3) -> Inspection {
 #[must_use]
 pub fn profile_coordinate(scene: &Scene, point: DVec3) -> f64 {
     let light = scene.light.position.as_dvec3();
-    let dir = crate::falloff::profile_direction(&scene.camera);
+    let dir = crate::analysis::profile::profile_direction(&scene.camera);
     (point.x - light.x) * dir.x + (point.z - light.z) * dir.z
 }
 
@@ -137,8 +137,8 @@ mod tests {
 
     use super::*;
 
-    use crate::falloff;
-    use crate::matching::mirror_point;
+    use crate::analysis::matching::mirror_point;
+    use crate::analysis::profile;
 
     const WIDTH: u32 = 800;
     const HEIGHT: u32 = 600;
@@ -293,7 +293,7 @@ mod tests {
         assert_eq!(profile_coordinate(&scene, DVec3::new(3.0, -0.5, -2.0)), 2.0);
         // The floor profile's brightest sample sits at the mirror point's coordinate.
         for model in Model::ALL {
-            let curve = falloff::floor_profile(&scene, model, 2000);
+            let curve = profile::floor_profile(&scene, model, 2000);
             let peak = curve
                 .points
                 .iter()

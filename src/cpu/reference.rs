@@ -186,7 +186,12 @@ fn shade_sample(
     let texel = match albedo {
         Some(chain) if scene.floor.textured => {
             let lod = texture_lod(scene, chain, rays, x, y, samples);
-            let t = chain.sample(hit.uv.x, hit.uv.y, lod, ColorSpace::of_mode(scene.color_mode));
+            let t = chain.sample(
+                hit.uv.x,
+                hit.uv.y,
+                lod,
+                ColorSpace::of_mode(scene.color_mode),
+            );
             [t[0], t[1], t[2]]
         }
         _ => [1.0; 3],
