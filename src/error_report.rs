@@ -1,7 +1,8 @@
 //! Runs the error-against-run-time report: every shading variant on the GPU, timed, against an
 //! f64 reference with 8×8 supersampling at the same resolution.
 
-use crate::gpu::floor::{RenderVariant, SpecForm};
+use crate::gpu::floor::RenderVariant;
+use crate::shading::SpecForm;
 use crate::gpu::timing::{TIMING_METHOD, time_frames};
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
 use crate::cpu::reference::{ReferenceImage, render_reference};

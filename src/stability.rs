@@ -2,8 +2,8 @@
 //! shininess by decade.
 //!
 //! The GPU compute probe evaluates the WGSL `light_terms` (the stable form) and
-//! `naive_light_terms` (the chapter's `pow(max(c, 0), n)`) on a buffer of [`ProbeCase`]s and
-//! writes one [`ProbeOutput`] per case. This module builds the cases ([`probe_cases`]: over a
+//! `naive_light_terms` (the chapter's `pow(max(c, 0), n)`) on a buffer of [`StabilityCase`]s and
+//! writes one [`StabilityOutput`] per case. This module builds the cases ([`stability_cases`]: over a
 //! million, deterministic given a seed), evaluates the same two forms on the CPU for tests
 //! without a GPU ([`cpu_twin_outputs`]), and holds outputs against [`shading::light_terms`]
 //! evaluated in f64 on the very same f32 inputs ([`analyze`]).
@@ -55,7 +55,9 @@ use glam::{DQuat, DVec3, Vec3};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::shading::{self, Model};
+use crate::gpu::GpuContext;
+use crate::gpu::stability::{StabilityCase, StabilityOutput, StabilityPass, StabilityPassError};
+use crate::shading::{self, Model, SpecForm};
 
 /// The largest abs error (in units of the un-normalized lobe) the stable form may show.
 pub const TOLERANCE: f64 = 1.0 / 1024.0;
@@ -102,102 +104,6 @@ const BATTERY_VALUES: usize = 7;
 /// Frames (rotations, lengths) each edge angle is tried in.
 const EDGE_REPS: usize = 6;
 
-/// One probe input, laid out as the GPU reads it (std430-compatible, 16-byte aligned vec4s):
-///
-/// ```wgsl
-/// struct ProbeCase {
-///     normal: vec4<f32>,    // xyz used, w = 0
-///     to_light: vec4<f32>,  // xyz used, w = 0
-///     to_view: vec4<f32>,   // xyz used, w = 0
-///     shininess: f32,
-///     model: u32,           // Model::gpu_id: 0 Phong, 1 Blinn-Phong
-///     normalized: u32,      // 0 or 1
-///     _pad: u32,
-/// }
-/// ```
-/// 64 bytes, so an array of them has no padding between elements.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct ProbeCase {
-    /// Surface normal (xyz; need not be unit), w = 0.
-    pub normal: [f32; 4],
-    /// Light position − point (xyz; need not be unit), w = 0.
-    pub to_light: [f32; 4],
-    /// Eye − point (xyz; need not be unit), w = 0.
-    pub to_view: [f32; 4],
-    /// Shininess n, in [0, 1e7].
-    pub shininess: f32,
-    /// [`Model::gpu_id`]; the WGSL treats every value but 0 as Blinn-Phong.
-    pub model: u32,
-    /// 1 to multiply the lobe by its normalization factor, 0 not to.
-    pub normalized: u32,
-    /// Padding to 64 bytes; 0.
-    // The name is the one the probe and the WGSL struct use; it is public so that the probe can
-    // build cases with a struct literal.
-    #[allow(clippy::pub_underscore_fields)]
-    pub _pad: u32,
-}
-
-impl ProbeCase {
-    /// A case from its vectors and shading parameters.
-    #[must_use]
-    pub fn new(
-        normal: Vec3,
-        to_light: Vec3,
-        to_view: Vec3,
-        model: Model,
-        shininess: f32,
-        normalized: bool,
-    ) -> Self {
-        Self {
-            normal: normal.extend(0.0).to_array(),
-            to_light: to_light.extend(0.0).to_array(),
-            to_view: to_view.extend(0.0).to_array(),
-            shininess,
-            model: model.gpu_id(),
-            normalized: u32::from(normalized),
-            _pad: 0,
-        }
-    }
-
-    /// The model as the WGSL reads `model`: 0 is Phong, anything else Blinn-Phong.
-    #[must_use]
-    pub fn shading_model(&self) -> Model {
-        if self.model == Model::Phong.gpu_id() {
-            Model::Phong
-        } else {
-            Model::BlinnPhong
-        }
-    }
-
-    /// Whether the case asks for the normalized lobe (`normalized != 0`, as the WGSL reads it).
-    #[must_use]
-    pub fn is_normalized(&self) -> bool {
-        self.normalized != 0
-    }
-
-    /// The normal, light and view vectors.
-    #[must_use]
-    pub fn vectors(&self) -> (Vec3, Vec3, Vec3) {
-        (
-            Vec3::from_slice(&self.normal[..3]),
-            Vec3::from_slice(&self.to_light[..3]),
-            Vec3::from_slice(&self.to_view[..3]),
-        )
-    }
-}
-
-/// One probe output as the GPU writes it: stable (diffuse, specular) and naive (diffuse,
-/// specular). WGSL: `struct ProbeOutput { stable: vec2<f32>, naive: vec2<f32> }`, 16 bytes.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct ProbeOutput {
-    /// `light_terms`: (diffuse, specular).
-    pub stable: [f32; 2],
-    /// `naive_light_terms`: (diffuse, specular).
-    pub naive: [f32; 2],
-}
-
 /// Why a case is in the set; for bookkeeping and for the messages of the report.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
 pub enum CaseKind {
@@ -230,34 +136,11 @@ pub struct Sweep {
 #[derive(Clone, Debug, Default)]
 pub struct CaseSet {
     /// The cases, in the order the probe evaluates them.
-    pub cases: Vec<ProbeCase>,
+    pub cases: Vec<StabilityCase>,
     /// Why each case is there (same length as `cases`).
     pub kinds: Vec<CaseKind>,
     /// The sweeps among the cases.
     pub sweeps: Vec<Sweep>,
-}
-
-/// Which WGSL function produced an output.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
-pub enum Form {
-    /// `light_terms`, the stable form the floor is shaded with.
-    Stable,
-    /// `naive_light_terms`, the chapter's `pow(max(c, 0), n)`; shown for comparison.
-    Naive,
-}
-
-impl Form {
-    /// Both forms, in the order the report lists them.
-    pub const ALL: [Self; 2] = [Self::Stable, Self::Naive];
-
-    /// The name shown in the report.
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Stable => "stable",
-            Self::Naive => "naive",
-        }
-    }
 }
 
 /// A bucket of shininess: exactly 0, or a half-open decade (lo, hi].
@@ -345,7 +228,7 @@ pub struct Row {
     /// The specular model.
     pub model: Model,
     /// Which WGSL function.
-    pub form: Form,
+    pub form: SpecForm,
     /// The shininess bucket.
     pub decade: Decade,
     /// Cases analyzed (sweep cases included).
@@ -417,7 +300,7 @@ impl StabilityReport {
     pub fn ill_conditioned(&self) -> usize {
         self.rows
             .iter()
-            .filter(|r| r.form == Form::Stable)
+            .filter(|r| r.form == SpecForm::Stable)
             .map(|r| r.ill_conditioned)
             .sum()
     }
@@ -431,7 +314,7 @@ impl StabilityReport {
                 self.total_cases
             ));
         }
-        for row in self.rows.iter().filter(|r| r.form == Form::Stable) {
+        for row in self.rows.iter().filter(|r| r.form == SpecForm::Stable) {
             let name = format!("{} {}", row.model.name(), row.decade.label);
             if row.cases == 0 {
                 out.push(format!("{name}: no case"));
@@ -608,7 +491,7 @@ fn csv_field(s: &str) -> String {
 /// Evaluates both forms on the CPU: [`shading::twin::light_terms`] (the f32 twin of the WGSL
 /// stable form) and an f32 copy of the WGSL `naive_light_terms`; for tests without a GPU.
 #[must_use]
-pub fn cpu_twin_outputs(cases: &[ProbeCase]) -> Vec<ProbeOutput> {
+pub fn cpu_twin_outputs(cases: &[StabilityCase]) -> Vec<StabilityOutput> {
     cases
         .par_iter()
         .map(|case| {
@@ -624,7 +507,7 @@ pub fn cpu_twin_outputs(cases: &[ProbeCase]) -> Vec<ProbeOutput> {
             );
             let (nd, ns) =
                 shading::twin::naive_light_terms(normal, to_light, to_view, model, case.shininess);
-            ProbeOutput {
+            StabilityOutput {
                 stable: [d, s],
                 naive: [nd, ns],
             }
@@ -692,14 +575,14 @@ impl Acc {
 /// Rows are indexed model × form × decade.
 const ROWS: usize = 2 * 2 * 16;
 
-fn row_index(model: Model, form: Form, decade: usize) -> usize {
+fn row_index(model: Model, form: SpecForm, decade: usize) -> usize {
     let m = match model {
         Model::Phong => 0,
         Model::BlinnPhong => 1,
     };
     let f = match form {
-        Form::Stable => 0,
-        Form::Naive => 1,
+        SpecForm::Stable => 0,
+        SpecForm::NaivePow => 1,
     };
     (f * 2 + m) * 16 + decade
 }
@@ -755,7 +638,7 @@ enum Expect {
 }
 
 /// Decides [`Expect`] for a case, in f64 on its f32 inputs.
-fn expectation(case: &ProbeCase) -> Expect {
+fn expectation(case: &StabilityCase) -> Expect {
     let (normal, to_light, to_view) = case.vectors();
     let (nn, ll, vv) = (normal.as_dvec3(), to_light.as_dvec3(), to_view.as_dvec3());
     if ll == DVec3::ZERO {
@@ -869,7 +752,7 @@ impl Reference {
 
 /// What a case's stable specular output and reference are divided by: the normalization
 /// factor for a normalized case, else 1.
-fn lobe_factor(case: &ProbeCase) -> f64 {
+fn lobe_factor(case: &StabilityCase) -> f64 {
     if case.is_normalized() {
         shading::normalization_factor(case.shading_model(), f64::from(case.shininess))
     } else {
@@ -878,7 +761,7 @@ fn lobe_factor(case: &ProbeCase) -> f64 {
 }
 
 /// [`shading::light_terms`] on a case's inputs: (diffuse, specular ÷ `factor`).
-fn reference_value(case: &ProbeCase, factor: f64) -> [f64; 2] {
+fn reference_value(case: &StabilityCase, factor: f64) -> [f64; 2] {
     let (normal, to_light, to_view) = case.vectors();
     let t = shading::light_terms(
         normal.as_dvec3(),
@@ -908,7 +791,7 @@ struct Sample {
 
 /// The body of [`shading::light_terms`] after its normalization, on unit vectors taken as
 /// they are (a perturbed one is not renormalized).
-fn sample(case: &ProbeCase, factor: f64, p: &Units) -> Sample {
+fn sample(case: &StabilityCase, factor: f64, p: &Units) -> Sample {
     let model = case.shading_model();
     let [n, l, v] = [0, 3, 6].map(|k| DVec3::from_slice(&p[k..k + 3]));
     let (n_dot_l, n_dot_v) = (n.dot(l), n.dot(v));
@@ -959,7 +842,7 @@ fn toward_peak(d: DVec3, jacobian: &[DVec3; 9]) -> Option<[f64; 9]> {
 /// (computed in f64 from the case's f32 inputs) may be multiplied by a factor in
 /// [1 − [`PERTURBATION`], 1 + [`PERTURBATION`]], without renormalizing; the model and the
 /// points sampled are described at [`analyze`].
-fn reference(case: &ProbeCase) -> Reference {
+fn reference(case: &StabilityCase) -> Reference {
     let factor = lobe_factor(case);
     let value = reference_value(case, factor);
     let (normal, to_light, to_view) = case.vectors();
@@ -1022,9 +905,9 @@ fn reference(case: &ProbeCase) -> Reference {
 fn analyze_case(
     p: &mut Partial,
     index: usize,
-    case: &ProbeCase,
+    case: &StabilityCase,
     kind: CaseKind,
-    out: &ProbeOutput,
+    out: &StabilityOutput,
 ) {
     let Some(decade) = decade_index(case.shininess) else {
         p.violation(index, || {
@@ -1040,8 +923,8 @@ fn analyze_case(
     let factor = lobe_factor(case);
     let reference = reference(case);
     for (form, values, scale) in [
-        (Form::Stable, out.stable, factor),
-        (Form::Naive, out.naive, 1.0),
+        (SpecForm::Stable, out.stable, factor),
+        (SpecForm::NaivePow, out.naive, 1.0),
     ] {
         p.rows[row_index(model, form, decade)].add(scaled(values, scale), &reference);
     }
@@ -1059,18 +942,18 @@ fn analyze_case(
 
 /// Whether one form's specular output is non-increasing along a sweep (within
 /// [`MONOTONIC_SLACK`], normalized cases divided by their factor, NaN never).
-fn sweep_monotonic(set: &CaseSet, outputs: &[ProbeOutput], sweep: &Sweep, form: Form) -> bool {
+fn sweep_monotonic(set: &CaseSet, outputs: &[StabilityOutput], sweep: &Sweep, form: SpecForm) -> bool {
     if sweep.range.end > outputs.len().min(set.cases.len()) {
         return false;
     }
     let value = |i: usize| {
         let case = &set.cases[i];
         let raw = match form {
-            Form::Stable => outputs[i].stable[1],
-            Form::Naive => outputs[i].naive[1],
+            SpecForm::Stable => outputs[i].stable[1],
+            SpecForm::NaivePow => outputs[i].naive[1],
         };
         let v = f64::from(raw);
-        if form == Form::Stable {
+        if form == SpecForm::Stable {
             v / lobe_factor(case)
         } else {
             v
@@ -1115,10 +998,10 @@ fn sweep_monotonic(set: &CaseSet, outputs: &[ProbeOutput], sweep: &Sweep, form: 
 /// a shininess outside [0, 1e7] and a count of outputs that differs from the count of cases
 /// are reported in [`StabilityReport::contract_violations`].
 ///
-/// About 28 f64 evaluations per case, in parallel: about 2 s for [`probe_cases`]'s
+/// About 28 f64 evaluations per case, in parallel: about 2 s for [`stability_cases`]'s
 /// 1 024 000 cases on 2 cores (opt-level 2).
 #[must_use]
-pub fn analyze(adapter: &str, set: &CaseSet, outputs: &[ProbeOutput]) -> StabilityReport {
+pub fn analyze(adapter: &str, set: &CaseSet, outputs: &[StabilityOutput]) -> StabilityReport {
     let total = set.cases.len().min(outputs.len());
     let kind = |i: usize| set.kinds.get(i).copied().unwrap_or(CaseKind::Random);
     let partial = (0..total)
@@ -1134,7 +1017,7 @@ pub fn analyze(adapter: &str, set: &CaseSet, outputs: &[ProbeOutput]) -> Stabili
         let Some(decade) = decade_index(sweep.shininess) else {
             continue;
         };
-        for form in Form::ALL {
+        for form in SpecForm::PROBED {
             if !sweep_monotonic(set, outputs, sweep, form) {
                 monotonic[row_index(sweep.model, form, decade)] = false;
             }
@@ -1143,7 +1026,7 @@ pub fn analyze(adapter: &str, set: &CaseSet, outputs: &[ProbeOutput]) -> Stabili
 
     let all = decades();
     let mut rows = Vec::with_capacity(ROWS);
-    for form in Form::ALL {
+    for form in SpecForm::PROBED {
         for model in Model::ALL {
             for (d, decade) in all.iter().enumerate() {
                 let i = row_index(model, form, d);
@@ -1191,6 +1074,19 @@ pub fn analyze(adapter: &str, set: &CaseSet, outputs: &[ProbeOutput]) -> Stabili
 }
 
 /// Cases whose range [`worst_cases`] works out at once, worst first.
+/// The seed of the probe's case set: fixed, so that every run checks the same cases.
+pub const STABILITY_SEED: u64 = 0x5EED;
+
+/// Runs the probe on `gpu` over the full case set and analyzes it against the f64 mirror.
+///
+/// # Errors
+/// [`StabilityPassError`] when the GPU work fails.
+pub fn run_stability(gpu: &GpuContext) -> Result<StabilityReport, StabilityPassError> {
+    let set = stability_cases(STABILITY_SEED);
+    let outputs = StabilityPass::new(gpu).run(gpu, &set.cases)?;
+    Ok(analyze(&gpu.adapter_summary(), &set, &outputs))
+}
+
 const WORST_BATCH: usize = 4096;
 
 /// The `k` well-conditioned cases on which the stable form strays furthest from the
@@ -1200,7 +1096,7 @@ const WORST_BATCH: usize = 4096;
 /// output or a shininess outside [0, 1e7] are left out (the report counts them); fewer than
 /// `k` lines come back when there are not as many well-conditioned cases.
 #[must_use]
-pub fn worst_cases(set: &CaseSet, outputs: &[ProbeOutput], k: usize) -> Vec<String> {
+pub fn worst_cases(set: &CaseSet, outputs: &[StabilityOutput], k: usize) -> Vec<String> {
     if k == 0 {
         return Vec::new();
     }
@@ -1243,8 +1139,8 @@ pub fn worst_cases(set: &CaseSet, outputs: &[ProbeOutput], k: usize) -> Vec<Stri
 fn describe_case(
     index: usize,
     kind: CaseKind,
-    case: &ProbeCase,
-    out: &ProbeOutput,
+    case: &StabilityCase,
+    out: &StabilityOutput,
     r: &Reference,
     err: f64,
 ) -> String {
@@ -1357,7 +1253,7 @@ impl Rng {
 
 /// The shading parameters of a case.
 #[derive(Clone, Copy, Debug)]
-struct Shade {
+struct Lobe {
     model: Model,
     shininess: f32,
     normalized: bool,
@@ -1474,30 +1370,30 @@ fn random_axes(rng: &mut Rng) -> ([usize; 3], [f32; 3]) {
 
 /// Collects the cases of one model × decade.
 struct Chunk {
-    cases: Vec<ProbeCase>,
+    cases: Vec<StabilityCase>,
     kinds: Vec<CaseKind>,
     sweeps: Vec<Sweep>,
 }
 
 impl Chunk {
-    fn push(&mut self, kind: CaseKind, shade: Shade, normal: Vec3, light: Vec3, view: Vec3) {
-        self.cases.push(ProbeCase::new(
+    fn push(&mut self, kind: CaseKind, lobe: Lobe, normal: Vec3, light: Vec3, view: Vec3) {
+        self.cases.push(StabilityCase::new(
             normal,
             light,
             view,
-            shade.model,
-            shade.shininess,
-            shade.normalized,
+            lobe.model,
+            lobe.shininess,
+            lobe.normalized,
         ));
         self.kinds.push(kind);
     }
 
     /// Places a local configuration and rounds it to f32.
-    fn place(&mut self, kind: CaseKind, shade: Shade, local: Local, place: Place) {
+    fn place(&mut self, kind: CaseKind, lobe: Lobe, local: Local, place: Place) {
         let q = place.rotation;
         self.push(
             kind,
-            shade,
+            lobe,
             (q * (DVec3::Y * place.normal)).as_vec3(),
             (q * (local.l * place.light)).as_vec3(),
             (q * (local.v * place.view)).as_vec3(),
@@ -1523,10 +1419,10 @@ fn edge_angles(model: Model, shininess: f32) -> Vec<f64> {
 
 /// Each edge angle in [`EDGE_REPS`] frames: one axis-aligned at unit lengths, the others
 /// rotated, with L or V scaled to 1e-6 or 1e6, and N to a random length.
-fn edge_battery(rng: &mut Rng, chunk: &mut Chunk, shade: Shade) {
-    for angle in edge_angles(shade.model, shade.shininess) {
+fn edge_battery(rng: &mut Rng, chunk: &mut Chunk, lobe: Lobe) {
+    for angle in edge_angles(lobe.model, lobe.shininess) {
         for rep in 0..EDGE_REPS {
-            let local = at_angle(rng, shade.model, angle);
+            let local = at_angle(rng, lobe.model, angle);
             let mut place = Place::UNIT;
             if rep > 0 {
                 place.rotation = rng.rotation();
@@ -1539,24 +1435,24 @@ fn edge_battery(rng: &mut Rng, chunk: &mut Chunk, shade: Shade) {
                 5 => place.normal = rng.log_uniform(1e-3, 1e3),
                 _ => {}
             }
-            let shade = Shade {
+            let lobe = Lobe {
                 normalized: rng.chance(NORMALIZED_SHARE),
-                ..shade
+                ..lobe
             };
-            chunk.place(CaseKind::AngleEdge, shade, local, place);
+            chunk.place(CaseKind::AngleEdge, lobe, local, place);
         }
     }
 }
 
 /// The contract's special cases, in rotated frames, plus exact ones in axis-permuted frames.
-fn degenerate_battery(rng: &mut Rng, chunk: &mut Chunk, shade: Shade) {
+fn degenerate_battery(rng: &mut Rng, chunk: &mut Chunk, lobe: Lobe) {
     const KIND: CaseKind = CaseKind::Degenerate;
     let grazing = (89.999_f64).to_radians();
-    let width = lobe_width(shade.model, shade.shininess);
+    let width = lobe_width(lobe.model, lobe.shininess);
     for _ in 0..3 {
-        let shade = Shade {
+        let lobe = Lobe {
             normalized: rng.chance(NORMALIZED_SHARE),
-            ..shade
+            ..lobe
         };
         let place = Place {
             rotation: rng.rotation(),
@@ -1591,7 +1487,7 @@ fn degenerate_battery(rng: &mut Rng, chunk: &mut Chunk, shade: Shade) {
         }
         // Light grazing at 89.999°: viewer in the mirror direction (α = 0, or H = N) and
         // anywhere above.
-        locals.push(match shade.model {
+        locals.push(match lobe.model {
             Model::Phong => phong_at(rng, 0.0, grazing.cos()),
             Model::BlinnPhong => blinn_at(rng, 0.0, grazing.cos()),
         });
@@ -1619,26 +1515,26 @@ fn degenerate_battery(rng: &mut Rng, chunk: &mut Chunk, shade: Shade) {
             } else {
                 place
             };
-            chunk.place(KIND, shade, local, place);
+            chunk.place(KIND, lobe, local, place);
         }
         // Extreme lengths of L and V (and N), at the lobe's width.
         let angle = width.min(0.1);
         for (light, view) in [(1e-6, 1e6), (1e6, 1e-6), (1e-6, 1e-6), (1e6, 1e6)] {
-            let local = at_angle(rng, shade.model, angle);
-            chunk.place(KIND, shade, local, place.with_lengths(light, view));
+            let local = at_angle(rng, lobe.model, angle);
+            chunk.place(KIND, lobe, local, place.with_lengths(light, view));
         }
         for normal in [1e-6, 1e6] {
-            let local = at_angle(rng, shade.model, angle);
-            chunk.place(KIND, shade, local, Place { normal, ..place });
+            let local = at_angle(rng, lobe.model, angle);
+            chunk.place(KIND, lobe, local, Place { normal, ..place });
         }
     }
-    exact_surface_cases(rng, chunk, shade);
+    exact_surface_cases(rng, chunk, lobe);
 }
 
 /// Light, then viewer, exactly in the tangent plane, built so that N·L (N·V) is exactly 0 in
 /// f32 and in f64 even after normalization: N on an axis with L free of that axis, or
 /// N ∝ (1, 1, 0) with L ∝ (−1, 1, c), in a randomly signed and permuted frame.
-fn exact_surface_cases(rng: &mut Rng, chunk: &mut Chunk, shade: Shade) {
+fn exact_surface_cases(rng: &mut Rng, chunk: &mut Chunk, lobe: Lobe) {
     for diagonal in [false, true] {
         for viewer in [false, true] {
             let (perm, signs) = random_axes(rng);
@@ -1663,7 +1559,7 @@ fn exact_surface_cases(rng: &mut Rng, chunk: &mut Chunk, shade: Shade) {
             };
             chunk.push(
                 CaseKind::Degenerate,
-                shade,
+                lobe,
                 permute(normal, perm, signs),
                 permute(light, perm, signs),
                 permute(view, perm, signs),
@@ -1697,7 +1593,7 @@ fn random_cases(rng: &mut Rng, chunk: &mut Chunk, model: Model, decade: &Decade,
         } else {
             random_shininess(rng, decade)
         };
-        let shade = Shade {
+        let lobe = Lobe {
             model,
             shininess,
             normalized: rng.chance(NORMALIZED_SHARE),
@@ -1729,7 +1625,7 @@ fn random_cases(rng: &mut Rng, chunk: &mut Chunk, model: Model, decade: &Decade,
             light: rng.log_uniform(1e-3, 1e3),
             view: rng.log_uniform(1e-3, 1e3),
         };
-        chunk.place(CaseKind::Random, shade, local, place);
+        chunk.place(CaseKind::Random, lobe, local, place);
     }
 }
 
@@ -1748,7 +1644,7 @@ fn sweep(
     axes: ([usize; 3], [f32; 3]),
 ) {
     let start = chunk.cases.len();
-    let shade = Shade {
+    let lobe = Lobe {
         model,
         shininess,
         normalized: false,
@@ -1786,7 +1682,7 @@ fn sweep(
         };
         chunk.push(
             CaseKind::Sweep,
-            shade,
+            lobe,
             permute(normal, perm, signs),
             permute(light, perm, signs),
             permute(view, perm, signs),
@@ -1818,13 +1714,13 @@ fn build_chunk(seed: u64, model: Model, index: usize, decade: &Decade) -> Chunk 
         }
     }
     for &shininess in &values {
-        let shade = Shade {
+        let lobe = Lobe {
             model,
             shininess,
             normalized: false,
         };
-        edge_battery(&mut rng, &mut chunk, shade);
-        degenerate_battery(&mut rng, &mut chunk, shade);
+        edge_battery(&mut rng, &mut chunk, lobe);
+        degenerate_battery(&mut rng, &mut chunk, lobe);
     }
     let rest = CASES_PER_ROW.saturating_sub(chunk.cases.len() + SWEEPS_PER_ROW * SWEEP_LEN);
     random_cases(&mut rng, &mut chunk, model, decade, rest);
@@ -1851,7 +1747,7 @@ fn build_chunk(seed: u64, model: Model, index: usize, decade: &Decade) -> Chunk 
 /// About 5 % of the non-sweep cases ask for the normalized lobe. Generated per model × bucket in
 /// parallel from independent splitmix64 streams, then concatenated in order.
 #[must_use]
-pub fn probe_cases(seed: u64) -> CaseSet {
+pub fn stability_cases(seed: u64) -> CaseSet {
     let all = decades();
     let jobs: Vec<(Model, usize)> = Model::ALL
         .iter()
@@ -1884,12 +1780,12 @@ mod tests {
     const SEED: u64 = 0x5EED;
 
     // One case set and its CPU outputs for all tests: building them twice would double the time.
-    fn fixture() -> &'static (CaseSet, Vec<ProbeOutput>) {
-        static FIXTURE: OnceLock<(CaseSet, Vec<ProbeOutput>)> = OnceLock::new();
+    fn fixture() -> &'static (CaseSet, Vec<StabilityOutput>) {
+        static FIXTURE: OnceLock<(CaseSet, Vec<StabilityOutput>)> = OnceLock::new();
         FIXTURE.get_or_init(|| {
             let t = Instant::now();
-            let set = probe_cases(SEED);
-            eprintln!("probe_cases: {:?}", t.elapsed());
+            let set = stability_cases(SEED);
+            eprintln!("stability_cases: {:?}", t.elapsed());
             let t = Instant::now();
             let outputs = cpu_twin_outputs(&set.cases);
             eprintln!("cpu_twin_outputs: {:?}", t.elapsed());
@@ -1897,7 +1793,7 @@ mod tests {
         })
     }
 
-    fn row<'a>(report: &'a StabilityReport, model: Model, form: Form, label: &str) -> &'a Row {
+    fn row<'a>(report: &'a StabilityReport, model: Model, form: SpecForm, label: &str) -> &'a Row {
         report
             .rows
             .iter()
@@ -1907,11 +1803,11 @@ mod tests {
 
     #[test]
     fn layouts_match_the_wgsl_structs() {
-        assert_eq!(std::mem::size_of::<ProbeCase>(), 64);
-        assert_eq!(std::mem::align_of::<ProbeCase>(), 4);
-        assert_eq!(std::mem::offset_of!(ProbeCase, to_light), 16);
-        assert_eq!(std::mem::offset_of!(ProbeCase, shininess), 48);
-        assert_eq!(std::mem::size_of::<ProbeOutput>(), 16);
+        assert_eq!(std::mem::size_of::<StabilityCase>(), 64);
+        assert_eq!(std::mem::align_of::<StabilityCase>(), 4);
+        assert_eq!(std::mem::offset_of!(StabilityCase, to_light), 16);
+        assert_eq!(std::mem::offset_of!(StabilityCase, shininess), 48);
+        assert_eq!(std::mem::size_of::<StabilityOutput>(), 16);
     }
 
     #[test]
@@ -1942,9 +1838,9 @@ mod tests {
         let (set, _) = fixture();
         assert!(set.cases.len() >= MIN_CASES, "{}", set.cases.len());
         assert_eq!(set.kinds.len(), set.cases.len());
-        let again = probe_cases(SEED);
+        let again = stability_cases(SEED);
         assert!(again.cases == set.cases && again.sweeps == set.sweeps);
-        assert_ne!(probe_cases(SEED + 1).cases[..100], set.cases[..100]);
+        assert_ne!(stability_cases(SEED + 1).cases[..100], set.cases[..100]);
 
         let mut seen = [[0usize; 16]; 2];
         for case in &set.cases {
@@ -1995,7 +1891,7 @@ mod tests {
     fn cpu_twin_passes() {
         let report = twin_report();
         assert!(report.passed(), "{}", report.to_table());
-        for r in report.rows.iter().filter(|r| r.form == Form::Stable) {
+        for r in report.rows.iter().filter(|r| r.form == SpecForm::Stable) {
             assert!(r.max_abs <= TOLERANCE && r.backward_errors == 0, "{r:?}");
         }
     }
@@ -2007,7 +1903,7 @@ mod tests {
         let report = twin_report();
         let ill = report.ill_conditioned();
         assert!(ill > 0 && ill * 100 < report.total_cases, "{ill}");
-        for r in report.rows.iter().filter(|r| r.form == Form::Stable) {
+        for r in report.rows.iter().filter(|r| r.form == SpecForm::Stable) {
             assert!(r.ill_conditioned * 10 < r.cases, "{r:?}");
         }
     }
@@ -2033,7 +1929,7 @@ mod tests {
 
     // L and V in the plane of N at `deg` from it on opposite sides, in the axis frame and
     // rotated: H = N, but |L̂ + V̂| = 2 cos(deg).
-    fn opposite_cases(deg: f64, model: Model, shininess: f32) -> Vec<ProbeCase> {
+    fn opposite_cases(deg: f64, model: Model, shininess: f32) -> Vec<StabilityCase> {
         let a = deg.to_radians();
         let (l, v) = (
             DVec3::new(a.sin(), a.cos(), 0.0),
@@ -2042,7 +1938,7 @@ mod tests {
         let q = DQuat::from_euler(glam::EulerRot::XYZ, 0.3, -1.1, 2.0);
         [DQuat::IDENTITY, q]
             .map(|q| {
-                ProbeCase::new(
+                StabilityCase::new(
                     (q * DVec3::Y).as_vec3(),
                     (q * l).as_vec3(),
                     (q * v).as_vec3(),
@@ -2075,7 +1971,7 @@ mod tests {
         set.kinds = vec![CaseKind::Degenerate; set.cases.len()];
         let outputs = cpu_twin_outputs(&set.cases);
         let report = analyze("test", &set, &outputs);
-        let r = row(&report, Model::BlinnPhong, Form::Stable, "(1e4, 1e5]");
+        let r = row(&report, Model::BlinnPhong, SpecForm::Stable, "(1e4, 1e5]");
         assert_eq!(
             (r.cases, r.ill_conditioned, r.well_conditioned),
             (4, 2, 2),
@@ -2102,7 +1998,7 @@ mod tests {
         let l = DVec3::new(a.sin(), a.cos(), 0.0);
         let r = DVec3::new(-a.sin(), a.cos(), 0.0);
         let v = r * alpha.cos() + DVec3::Z * alpha.sin();
-        let case = ProbeCase::new(Vec3::Y, l.as_vec3(), v.as_vec3(), Model::Phong, 8.0, false);
+        let case = StabilityCase::new(Vec3::Y, l.as_vec3(), v.as_vec3(), Model::Phong, 8.0, false);
         assert!(!reference(&case).ill_conditioned());
         set.cases[i] = case;
         let mut out = cpu_twin_outputs(&[case])[0];
@@ -2111,7 +2007,7 @@ mod tests {
 
         let report = analyze("CPU twin", &set, &outputs);
         assert!(!report.passed());
-        let r = row(&report, Model::Phong, Form::Stable, "(1e0, 1e1]");
+        let r = row(&report, Model::Phong, SpecForm::Stable, "(1e0, 1e1]");
         assert!(r.max_abs > 0.009 && r.backward_errors == 1, "{r:?}");
         assert!(report.to_table().contains("FAIL"));
         let worst = worst_cases(&set, &outputs, 1);
@@ -2151,7 +2047,7 @@ mod tests {
             "{:?}",
             report.contract_violations
         );
-        for r in report.rows.iter().filter(|r| r.form == Form::Stable) {
+        for r in report.rows.iter().filter(|r| r.form == SpecForm::Stable) {
             assert!(
                 r.cases > 0 && r.well_conditioned > 0 && r.nan_inf == 0 && r.monotonic,
                 "{r:?}"
@@ -2164,7 +2060,7 @@ mod tests {
         let report = twin_report();
         for model in Model::ALL {
             for label in ["(1e5, 1e6]", "(1e6, 1e7]"] {
-                let naive = row(report, model, Form::Naive, label);
+                let naive = row(report, model, SpecForm::NaivePow, label);
                 assert!(
                     naive.max_abs > 0.01 && naive.backward_errors > 0,
                     "{naive:?}"
@@ -2186,7 +2082,7 @@ mod tests {
         let report = analyze("CPU twin", set, &outputs);
         let case = &set.cases[i];
         let label = &decades()[decade_index(case.shininess).expect("valid")].label;
-        let r = row(&report, case.shading_model(), Form::Stable, label);
+        let r = row(&report, case.shading_model(), SpecForm::Stable, label);
         assert_eq!(r.nan_inf, 1);
         assert!(!report.passed());
         assert!(report.to_table().contains("FAIL"));
@@ -2218,7 +2114,7 @@ mod tests {
     fn short_output_and_bad_shininess_are_reported() {
         let mut set = CaseSet::default();
         for n in [8.0, -1.0] {
-            set.cases.push(ProbeCase::new(
+            set.cases.push(StabilityCase::new(
                 Vec3::Y,
                 Vec3::Y,
                 Vec3::Y,
@@ -2251,7 +2147,7 @@ mod tests {
         outputs[i].stable[1] = outputs[i - 1].stable[1] + 1e-6;
         let report = analyze("CPU twin", set, &outputs);
         let label = &decades()[decade_index(sweep.shininess).expect("valid")].label;
-        assert!(!row(&report, sweep.model, Form::Stable, label).monotonic);
+        assert!(!row(&report, sweep.model, SpecForm::Stable, label).monotonic);
     }
 
     #[test]

@@ -5,7 +5,7 @@ mod common;
 
 use common::{albedo_chain, channel_differences, chapter_scene, gpu, share_within};
 use glam::Vec3;
-use specular_lab::gpu::probe::probe_report;
+use specular_lab::stability::run_stability;
 use specular_lab::gpu::{FloorRenderer, GpuContext};
 use specular_lab::cpu::reference::render_reference;
 use specular_lab::scene::Scene;
@@ -14,7 +14,7 @@ use specular_lab::stability::MIN_CASES;
 
 fn probe_on(backends: wgpu::Backends) {
     let gpu = GpuContext::headless(Some(backends)).unwrap_or_else(|e| panic!("{e}"));
-    let report = probe_report(&gpu).expect("the probe runs");
+    let report = run_stability(&gpu).expect("the probe runs");
     eprintln!("{}", report.to_table());
     assert!(
         report.total_cases >= 1_000_000 && report.total_cases >= MIN_CASES,

@@ -3,9 +3,10 @@
 mod common;
 
 use common::{chapter_scene, gpu};
-use specular_lab::gpu::FloorRenderer;
-use specular_lab::gpu::floor::{difference_color, wipe_divider};
 use specular_lab::cpu::reference::{quantize, render_reference, specular_difference};
+use specular_lab::gpu::FloorRenderer;
+use specular_lab::scene::model_colors::difference_color;
+use specular_lab::scene::wipe_divider;
 use specular_lab::scene::{Scene, ViewMode};
 use specular_lab::shading::Model;
 

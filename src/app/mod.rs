@@ -17,7 +17,7 @@ use std::time::Instant;
 use eframe::egui;
 
 use crate::gpu::{GpuContext, GpuError, context};
-use crate::scene::{Scene, ViewMode};
+use crate::scene::{Scene, ViewMode, model_colors};
 use crate::shading::Model;
 
 pub use compare::MatchState;
@@ -25,18 +25,14 @@ pub use files::{FileAction, FileState, plot_csv};
 pub use plots::PlotSettings;
 pub use viewport::{Pick, Viewport, pick};
 
-/// The colour of Phong's curves and labels, everywhere in the app.
-pub const PHONG_COLOR: egui::Color32 = egui::Color32::from_rgb(235, 140, 45);
-/// The colour of Blinn-Phong's curves and labels, everywhere in the app.
-pub const BLINN_PHONG_COLOR: egui::Color32 = egui::Color32::from_rgb(70, 150, 240);
+const fn rgb([r, g, b]: [u8; 3]) -> egui::Color32 {
+    egui::Color32::from_rgb(r, g, b)
+}
 
-/// The fixed colour of a model.
+/// The fixed colour of a model's curves and labels, everywhere in the app.
 #[must_use]
 pub fn model_color(model: Model) -> egui::Color32 {
-    match model {
-        Model::Phong => PHONG_COLOR,
-        Model::BlinnPhong => BLINN_PHONG_COLOR,
-    }
+    rgb(model_colors::model_rgb(model))
 }
 
 static PROCESS_START: std::sync::OnceLock<Instant> = std::sync::OnceLock::new();

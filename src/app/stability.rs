@@ -6,7 +6,7 @@ use std::sync::{Arc, Mutex};
 use eframe::egui;
 
 use crate::gpu::GpuContext;
-use crate::gpu::probe::probe_report;
+use crate::stability::run_stability;
 use crate::stability::StabilityReport;
 
 /// The probe's state: not run, running, or its result.
@@ -32,7 +32,7 @@ impl StabilityWindow {
         let ctx = ctx.clone();
         let slot = Arc::clone(&self.result);
         std::thread::spawn(move || {
-            let result = probe_report(&gpu).map_err(|e| e.to_string());
+            let result = run_stability(&gpu).map_err(|e| e.to_string());
             if let Ok(mut slot) = slot.lock() {
                 *slot = Some(result);
             }

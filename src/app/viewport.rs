@@ -10,7 +10,9 @@ use glam::DVec3;
 
 use super::model_color;
 use crate::scene::camera_control;
-use crate::gpu::floor::{RenderVariant, difference_color, wipe_divider};
+use crate::gpu::floor::RenderVariant;
+use crate::scene::model_colors::difference_color;
+use crate::scene::wipe_divider;
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
 use crate::analysis::inspector::pick_floor;
 use crate::cpu::reference::{self, DifferenceStats};

@@ -5,7 +5,8 @@ use std::process::Command;
 use std::time::Instant;
 
 use anyhow::Context as _;
-use specular_lab::gpu::timing::{FillPass, FrameStats, TIMING_METHOD, time_frames};
+use specular_lab::gpu::fill::FillPass;
+use specular_lab::gpu::timing::{FrameStats, TIMING_METHOD, time_frames};
 use specular_lab::gpu::{FloorRenderer, GpuContext, RenderTarget};
 use specular_lab::scene::Scene;
 

@@ -3,7 +3,7 @@
 use bytemuck::Zeroable as _;
 use wgpu::util::DeviceExt as _;
 
-use super::{COLOR_FORMAT, DEPTH_FORMAT};
+use super::pipeline::{PipelineSpec, pipeline_layout, render_pipeline, uniform_entry};
 use crate::scene::Scene;
 
 /// Radius of the marker as a fraction of the target height: the same look at any resolution.
@@ -62,49 +62,23 @@ impl LightMarker {
         });
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("marker"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
+            entries: &[uniform_entry(0, wgpu::ShaderStages::VERTEX)],
         });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("marker"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("marker"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
+        let pipeline_layout = pipeline_layout(device, "marker", Some(&layout));
+        let pipeline = render_pipeline(
+            device,
+            &PipelineSpec {
+                label: "marker",
+                layout: &pipeline_layout,
                 module: &module,
-                entry_point: Some("vs_marker"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                buffers: &[],
+                vertex_entry: "vs_marker",
+                fragment_entry: "fs_marker",
+                constants: &[],
+                // Drawn after the floor at the same depth where it touches it.
+                depth_compare: wgpu::CompareFunction::LessEqual,
+                samples: 1,
             },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::LessEqual),
-                stencil: wgpu::StencilState::default(),
-                bias: wgpu::DepthBiasState::default(),
-            }),
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_marker"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                targets: &[Some(COLOR_FORMAT.into())],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        );
         (pipeline, layout)
     }
 

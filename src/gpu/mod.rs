@@ -1,10 +1,13 @@
-//! Everything that talks to wgpu: the device, the offscreen target, the floor renderer and the
-//! compute probe. The same objects serve the app's viewport, the CLI and the tests.
+//! Everything that talks to wgpu: the device, the offscreen target, the floor renderer, the
+//! light marker, the fill pass, the stability compute pass and frame timing. The same objects
+//! serve the app's viewport, the CLI and the tests.
 
 pub mod context;
+pub mod fill;
 pub mod floor;
 pub mod marker;
-pub mod probe;
+pub mod pipeline;
+pub mod stability;
 pub mod target;
 pub mod timing;
 

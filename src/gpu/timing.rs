@@ -2,8 +2,7 @@
 
 use std::time::Instant;
 
-use super::target::RenderTarget;
-use super::{COLOR_FORMAT, DEPTH_FORMAT, GpuContext};
+use super::GpuContext;
 
 /// Median and spread of a set of frame times, in milliseconds.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
@@ -74,70 +73,4 @@ pub fn time_frames(
         samples.push(start.elapsed().as_secs_f64() * 1000.0);
     }
     FrameStats::from_samples(&mut samples)
-}
-
-/// The fill-limit pass: a constant colour over the whole target, with the same attachments as
-/// the floor pass.
-pub struct FillPass {
-    pipeline: wgpu::RenderPipeline,
-}
-
-impl FillPass {
-    /// Builds the pipeline.
-    #[must_use]
-    pub fn new(gpu: &GpuContext) -> Self {
-        let device = &gpu.device;
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("fill.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/fill.wgsl").into()),
-        });
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("fill"),
-            bind_group_layouts: &[],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("fill"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_fill"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                buffers: &[],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: wgpu::StencilState::default(),
-                bias: wgpu::DepthBiasState::default(),
-            }),
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_fill"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                targets: &[Some(COLOR_FORMAT.into())],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
-        Self { pipeline }
-    }
-
-    /// Submits one fill frame into `target`.
-    pub fn render(&self, gpu: &GpuContext, target: &RenderTarget) {
-        let mut encoder = gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("fill"),
-            });
-        {
-            let mut pass = target.begin_pass(&mut encoder, "fill", wgpu::Color::BLACK);
-            pass.set_pipeline(&self.pipeline);
-            pass.draw(0..3, 0..1);
-        }
-        gpu.queue.submit([encoder.finish()]);
-    }
 }

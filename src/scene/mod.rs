@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::shading::{MAX_SHININESS, Model, linear_to_srgb};
 
 pub mod camera_control;
+pub mod model_colors;
 pub mod presets;
 
 /// The chapter's clear colour, 0.1 grey.
@@ -102,6 +103,12 @@ impl Default for View {
             difference_scale: 0.3,
         }
     }
+}
+
+/// The pixel column of the wipe divider: columns left of it show Phong.
+#[must_use]
+pub fn wipe_divider(position: f32, width: u32) -> u32 {
+    ((f64::from(position.clamp(0.0, 1.0)) * f64::from(width)).round() as u32).min(width)
 }
 
 /// A fly camera as in the chapter: a position and Euler angles (degrees).

@@ -76,6 +76,34 @@ impl Model {
     }
 }
 
+/// How c^n is evaluated: the shipped stable form, or a form the report and the stability
+/// probe compare against.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub enum SpecForm {
+    /// exp(n · ln(1 − x)), as shipped.
+    #[default]
+    Stable,
+    /// The chapter's `pow(max(c, 0), n)`.
+    NaivePow,
+    /// Schlick's rational approximation c / (n − n·c + c).
+    Schlick,
+}
+
+impl SpecForm {
+    /// The forms the stability probe evaluates, in the order its table lists them.
+    pub const PROBED: [Self; 2] = [Self::Stable, Self::NaivePow];
+
+    /// The name the stability table shows.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Stable => "stable",
+            Self::NaivePow => "naive",
+            Self::Schlick => "schlick",
+        }
+    }
+}
+
 /// A shininess outside [0, 1e7], or not a number.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 #[error("expected a finite number in [0, 1e7], found {0}")]

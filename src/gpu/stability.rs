@@ -1,10 +1,109 @@
-//! The compute probe: runs `shading.wgsl`'s `light_terms` and `naive_light_terms` on the GPU for
-//! a buffer of inputs and reads the results back.
+//! `StabilityPass`: the stability probe's compute pass. It runs `shading.wgsl`'s `light_terms`
+//! and `naive_light_terms` on the GPU for a buffer of [`StabilityCase`]s and reads back one
+//! [`StabilityOutput`] per case; the experiment that builds the cases and judges the outputs is
+//! [`crate::experiments::stability`].
 
+use glam::Vec3;
 use wgpu::util::DeviceExt as _;
 
 use super::{GpuContext, shading_module};
-use crate::stability::{self, ProbeCase, ProbeOutput, StabilityReport};
+use crate::shading::Model;
+
+/// One probe input, laid out as the GPU reads it (std430-compatible, 16-byte aligned vec4s):
+///
+/// ```wgsl
+/// struct StabilityCase {
+///     normal: vec4<f32>,    // xyz used, w = 0
+///     to_light: vec4<f32>,  // xyz used, w = 0
+///     to_view: vec4<f32>,   // xyz used, w = 0
+///     shininess: f32,
+///     model: u32,           // Model::gpu_id: 0 Phong, 1 Blinn-Phong
+///     normalized: u32,      // 0 or 1
+///     _pad: u32,
+/// }
+/// ```
+/// 64 bytes, so an array of them has no padding between elements.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct StabilityCase {
+    /// Surface normal (xyz; need not be unit), w = 0.
+    pub normal: [f32; 4],
+    /// Light position − point (xyz; need not be unit), w = 0.
+    pub to_light: [f32; 4],
+    /// Eye − point (xyz; need not be unit), w = 0.
+    pub to_view: [f32; 4],
+    /// Shininess n, in [0, 1e7].
+    pub shininess: f32,
+    /// [`Model::gpu_id`]; the WGSL treats every value but 0 as Blinn-Phong.
+    pub model: u32,
+    /// 1 to multiply the lobe by its normalization factor, 0 not to.
+    pub normalized: u32,
+    /// Padding to 64 bytes; 0.
+    // The name is the one the probe and the WGSL struct use; it is public so that the probe can
+    // build cases with a struct literal.
+    #[allow(clippy::pub_underscore_fields)]
+    pub _pad: u32,
+}
+
+impl StabilityCase {
+    /// A case from its vectors and shading parameters.
+    #[must_use]
+    pub fn new(
+        normal: Vec3,
+        to_light: Vec3,
+        to_view: Vec3,
+        model: Model,
+        shininess: f32,
+        normalized: bool,
+    ) -> Self {
+        Self {
+            normal: normal.extend(0.0).to_array(),
+            to_light: to_light.extend(0.0).to_array(),
+            to_view: to_view.extend(0.0).to_array(),
+            shininess,
+            model: model.gpu_id(),
+            normalized: u32::from(normalized),
+            _pad: 0,
+        }
+    }
+
+    /// The model as the WGSL reads `model`: 0 is Phong, anything else Blinn-Phong.
+    #[must_use]
+    pub fn shading_model(&self) -> Model {
+        if self.model == Model::Phong.gpu_id() {
+            Model::Phong
+        } else {
+            Model::BlinnPhong
+        }
+    }
+
+    /// Whether the case asks for the normalized lobe (`normalized != 0`, as the WGSL reads it).
+    #[must_use]
+    pub fn is_normalized(&self) -> bool {
+        self.normalized != 0
+    }
+
+    /// The normal, light and view vectors.
+    #[must_use]
+    pub fn vectors(&self) -> (Vec3, Vec3, Vec3) {
+        (
+            Vec3::from_slice(&self.normal[..3]),
+            Vec3::from_slice(&self.to_light[..3]),
+            Vec3::from_slice(&self.to_view[..3]),
+        )
+    }
+}
+
+/// One probe output as the GPU writes it: stable (diffuse, specular) and naive (diffuse,
+/// specular). WGSL: `struct StabilityOutput { stable: vec2<f32>, naive: vec2<f32> }`, 16 bytes.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct StabilityOutput {
+    /// `light_terms`: (diffuse, specular).
+    pub stable: [f32; 2],
+    /// `naive_light_terms`: (diffuse, specular).
+    pub naive: [f32; 2],
+}
 
 /// Cases per dispatch: small enough for every adapter's storage-buffer and dispatch limits.
 const CHUNK: usize = 1 << 16;
@@ -13,23 +112,23 @@ const WORKGROUP: usize = 64;
 /// A probe failed on the GPU.
 #[derive(Debug, thiserror::Error)]
 #[error("the GPU probe failed: {0}")]
-pub struct ProbeError(String);
+pub struct StabilityPassError(String);
 
 /// The probe pipeline on one device.
-pub struct ShadingProbe {
+pub struct StabilityPass {
     pipeline: wgpu::ComputePipeline,
     layout: wgpu::BindGroupLayout,
 }
 
-impl ShadingProbe {
-    /// Builds the probe pipeline: `shading.wgsl` followed by `probe.wgsl`.
+impl StabilityPass {
+    /// Builds the probe pipeline: `shading.wgsl` followed by `stability.wgsl`.
     #[must_use]
     pub fn new(gpu: &GpuContext) -> Self {
         let device = &gpu.device;
         let module = shading_module(
             device,
-            "probe.wgsl",
-            include_str!("../../shaders/probe.wgsl"),
+            "stability.wgsl",
+            include_str!("../../shaders/stability.wgsl"),
         );
         let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
             binding,
@@ -64,12 +163,12 @@ impl ShadingProbe {
     /// Evaluates every case on the GPU, in order.
     ///
     /// # Errors
-    /// [`ProbeError`] when a readback fails.
+    /// [`StabilityPassError`] when a readback fails.
     pub fn run(
         &self,
         gpu: &GpuContext,
-        cases: &[ProbeCase],
-    ) -> Result<Vec<ProbeOutput>, ProbeError> {
+        cases: &[StabilityCase],
+    ) -> Result<Vec<StabilityOutput>, StabilityPassError> {
         let mut outputs = Vec::with_capacity(cases.len());
         for chunk in cases.chunks(CHUNK) {
             outputs.extend(self.run_chunk(gpu, chunk)?);
@@ -80,16 +179,16 @@ impl ShadingProbe {
     fn run_chunk(
         &self,
         gpu: &GpuContext,
-        cases: &[ProbeCase],
-    ) -> Result<Vec<ProbeOutput>, ProbeError> {
+        cases: &[StabilityCase],
+    ) -> Result<Vec<StabilityOutput>, StabilityPassError> {
         let device = &gpu.device;
         let input = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("probe cases"),
             contents: bytemuck::cast_slice(cases),
             usage: wgpu::BufferUsages::STORAGE,
         });
-        let size = std::mem::size_of_val(cases) as u64 / std::mem::size_of::<ProbeCase>() as u64
-            * std::mem::size_of::<ProbeOutput>() as u64;
+        let size = std::mem::size_of_val(cases) as u64 / std::mem::size_of::<StabilityCase>() as u64
+            * std::mem::size_of::<StabilityOutput>() as u64;
         let output = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("probe outputs"),
             size,
@@ -136,31 +235,18 @@ impl ShadingProbe {
         });
         device
             .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| ProbeError(e.to_string()))?;
+            .map_err(|e| StabilityPassError(e.to_string()))?;
         receiver
             .recv()
-            .map_err(|e| ProbeError(e.to_string()))?
-            .map_err(|e| ProbeError(e.to_string()))?;
+            .map_err(|e| StabilityPassError(e.to_string()))?
+            .map_err(|e| StabilityPassError(e.to_string()))?;
         let results = {
             let view = readback
                 .get_mapped_range(..)
-                .map_err(|e| ProbeError(e.to_string()))?;
-            bytemuck::pod_collect_to_vec::<u8, ProbeOutput>(&view)
+                .map_err(|e| StabilityPassError(e.to_string()))?;
+            bytemuck::pod_collect_to_vec::<u8, StabilityOutput>(&view)
         };
         readback.unmap();
         Ok(results)
     }
-}
-
-/// The seed of the probe's case set: fixed, so that every run checks the same cases.
-pub const PROBE_SEED: u64 = 0x5EED;
-
-/// Runs the probe on `gpu` over the full case set and analyzes it against the f64 mirror.
-///
-/// # Errors
-/// [`ProbeError`] when the GPU work fails.
-pub fn probe_report(gpu: &GpuContext) -> Result<StabilityReport, ProbeError> {
-    let set = stability::probe_cases(PROBE_SEED);
-    let outputs = ShadingProbe::new(gpu).run(gpu, &set.cases)?;
-    Ok(stability::analyze(&gpu.adapter_summary(), &set, &outputs))
 }

@@ -1,7 +1,7 @@
-// probe.wgsl: evaluates shading.wgsl's functions (prepended) on a buffer of inputs, so the
-// stability report measures the very code the floor runs.
+// stability.wgsl: the stability probe. Evaluates shading.wgsl's functions (prepended) on a
+// buffer of inputs, so the stability report measures the very code the floor runs.
 
-struct ProbeCase {
+struct StabilityCase {
     normal: vec4<f32>,
     to_light: vec4<f32>,
     to_view: vec4<f32>,
@@ -11,13 +11,13 @@ struct ProbeCase {
     _pad: u32,
 }
 
-struct ProbeOutput {
+struct StabilityOutput {
     stable: vec2<f32>,
     naive: vec2<f32>,
 }
 
-@group(0) @binding(0) var<storage, read> cases: array<ProbeCase>;
-@group(0) @binding(1) var<storage, read_write> outputs: array<ProbeOutput>;
+@group(0) @binding(0) var<storage, read> cases: array<StabilityCase>;
+@group(0) @binding(1) var<storage, read_write> outputs: array<StabilityOutput>;
 
 @compute @workgroup_size(64)
 fn probe(@builtin(global_invocation_id) id: vec3<u32>) {
@@ -29,7 +29,7 @@ fn probe(@builtin(global_invocation_id) id: vec3<u32>) {
     let stable = light_terms(
         c.normal.xyz, c.to_light.xyz, c.to_view.xyz, c.model, c.shininess, c.normalized != 0u);
     let naive = naive_light_terms(c.normal.xyz, c.to_light.xyz, c.to_view.xyz, c.model, c.shininess);
-    outputs[i] = ProbeOutput(
+    outputs[i] = StabilityOutput(
         vec2<f32>(stable.diffuse, stable.specular),
         vec2<f32>(naive.diffuse, naive.specular),
     );

@@ -1,0 +1,300 @@
+//! `FloorRenderer`: the lit, textured floor. One renderer serves the app's viewport, headless
+//! renders, screenshots and the tests, so what the tests check is what the user sees.
+//!
+//! A frame is planned as draws ([`draws`]), each needing a specialized pipeline
+//! ([`pipelines`]), a uniform block ([`uniforms`]) and, when textured, the albedo
+//! ([`albedo`]); all of them are created on first use, for what the scenes rendered need.
+
+pub mod albedo;
+pub mod draws;
+pub mod pipelines;
+pub mod uniforms;
+
+use albedo::FloorAlbedo;
+pub use draws::{Draw, PipelineKey, RenderVariant, Shade, plan_draws};
+use pipelines::FloorPipelines;
+use uniforms::FloorUniforms;
+
+use super::GpuContext;
+use super::marker::LightMarker;
+use super::target::{ReadbackError, RenderTarget};
+use crate::scene::{CLEAR_GREY, Scene, ViewMode};
+use crate::shading::Model;
+use crate::texture::TextureError;
+
+/// A render that could not be made. Each variant names what failed.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    /// The floor texture could not be loaded.
+    #[error(transparent)]
+    Texture(#[from] TextureError),
+    /// The image could not be read back.
+    #[error(transparent)]
+    Readback(#[from] ReadbackError),
+    /// The requested size exceeds what the adapter can render in one target.
+    #[error("{width}×{height} exceeds this adapter's largest texture ({max}×{max})")]
+    TooLarge {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+        /// The adapter's limit.
+        max: u32,
+    },
+}
+
+/// What a [`FloorRenderer`] has created on the GPU: for tests that check a scene builds only
+/// what it needs.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct ResourceReport {
+    /// Keys of the pipelines built, sorted.
+    pub pipeline_keys: Vec<PipelineKey>,
+    /// How many pipelines were built in all (equals the number of keys: each is built once).
+    pub pipelines_built: usize,
+    /// The albedo texture: width, height and mip levels.
+    pub albedo_texture: Option<(u32, u32, u32)>,
+    /// Whether the texture sampler exists.
+    pub sampler: bool,
+    /// Uniform slots (one per draw of the largest frame so far).
+    pub uniform_slots: usize,
+    /// Whether the light-marker pipeline was built.
+    pub marker: bool,
+}
+
+/// One draw's uniforms and bind group.
+struct Slot {
+    uniforms: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    // The albedo generation the bind group holds, None for the plain layout.
+    bound: Option<u64>,
+}
+
+/// Renders a [`Scene`]'s floor (and the light marker) into a [`RenderTarget`], in any view mode.
+pub struct FloorRenderer {
+    pipelines: FloorPipelines,
+    albedo: FloorAlbedo,
+    slots: Vec<Slot>,
+    marker: LightMarker,
+    warnings: Vec<String>,
+    draws: Vec<Draw>,
+    /// Use the unspecialized all-features pipeline (for benchmarks).
+    pub all_features: bool,
+    /// How to render (the report's variants); the default is what the app shows.
+    pub variant: RenderVariant,
+}
+
+impl FloorRenderer {
+    /// Compiles the floor shader. Pipelines, textures and uniforms are created on first use, for
+    /// what the scenes rendered actually need.
+    #[must_use]
+    pub fn new(gpu: &GpuContext) -> Self {
+        Self {
+            pipelines: FloorPipelines::new(&gpu.device),
+            albedo: FloorAlbedo::default(),
+            slots: Vec::new(),
+            marker: LightMarker::new(),
+            warnings: Vec::new(),
+            draws: Vec::new(),
+            all_features: false,
+            variant: RenderVariant::default(),
+        }
+    }
+
+    /// Warnings raised while preparing (e.g. a texture downscaled to fit the adapter), drained.
+    pub fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.warnings)
+    }
+
+    /// What this renderer has created so far.
+    #[must_use]
+    pub fn resources(&self) -> ResourceReport {
+        ResourceReport {
+            pipeline_keys: self.pipelines.keys(),
+            pipelines_built: self.pipelines.built(),
+            albedo_texture: self.albedo.texture_size(),
+            sampler: self.albedo.has_sampler(),
+            uniform_slots: self.slots.len(),
+            marker: self.marker.is_built(),
+        }
+    }
+
+    /// Uploads the scene's uniforms and creates what its draws need (pipelines, texture).
+    ///
+    /// # Errors
+    /// [`RenderError::Texture`] when the floor's texture file cannot be used.
+    pub fn prepare(
+        &mut self,
+        gpu: &GpuContext,
+        scene: &Scene,
+        target: &RenderTarget,
+    ) -> Result<(), RenderError> {
+        let variant = RenderVariant {
+            msaa: target.samples(),
+            ..self.variant
+        };
+        let draws = plan_draws(
+            scene,
+            target.width(),
+            target.height(),
+            self.all_features,
+            variant,
+        );
+        if draws.iter().any(|d| d.key.textured) {
+            self.albedo.ensure(gpu, scene, &mut self.warnings)?;
+        }
+        for draw in &draws {
+            self.pipelines.ensure(&gpu.device, draw.key);
+            self.ensure_slot(&gpu.device, draw.slot, draw.key.textured);
+            let [_, _, w, h] = draw.viewport;
+            let aspect = f64::from(w.max(1)) / f64::from(h.max(1));
+            let model = match draw.key.shade {
+                Shade::BlinnPhong => Model::BlinnPhong,
+                Shade::Runtime if draw.slot == 1 => Model::BlinnPhong,
+                Shade::Runtime if scene.view.mode == ViewMode::Single => scene.model,
+                _ => Model::Phong,
+            };
+            let uniforms = FloorUniforms::new(scene, aspect, model);
+            gpu.queue.write_buffer(
+                &self.slots[draw.slot].uniforms,
+                0,
+                bytemuck::bytes_of(&uniforms),
+            );
+            if scene.show_light_marker {
+                self.marker
+                    .prepare(&gpu.device, &gpu.queue, draw.slot, scene, aspect);
+            }
+        }
+        self.draws = draws;
+        Ok(())
+    }
+
+    /// Records the frame (clear, the draws of [`Self::prepare`], markers) into `encoder`.
+    pub fn record(&self, encoder: &mut wgpu::CommandEncoder, scene: &Scene, target: &RenderTarget) {
+        let grey = if scene.view.mode == ViewMode::Difference {
+            // The heat map's zero is black; the background is the chapter's grey, unencoded.
+            CLEAR_GREY
+        } else {
+            scene.color_mode.clear_value()
+        };
+        let clear = wgpu::Color {
+            r: grey,
+            g: grey,
+            b: grey,
+            a: 1.0,
+        };
+        let mut pass = target.begin_pass(encoder, "floor", clear);
+        for draw in &self.draws {
+            let (Some(pipeline), Some(slot)) =
+                (self.pipelines.get(&draw.key), self.slots.get(draw.slot))
+            else {
+                continue;
+            };
+            let [x, y, w, h] = draw.viewport;
+            let [sx, sy, sw, sh] = draw.scissor;
+            if w == 0 || h == 0 || sw == 0 || sh == 0 {
+                continue;
+            }
+            pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+            pass.set_scissor_rect(sx, sy, sw, sh);
+            pass.set_pipeline(pipeline);
+            pass.set_bind_group(0, &slot.bind_group, &[]);
+            let quads = draw.key.variant.gouraud_quads.unwrap_or(1);
+            pass.draw(0..6 * quads * quads, 0..1);
+            if scene.show_light_marker {
+                self.marker.draw(&mut pass, draw.slot);
+            }
+        }
+    }
+
+    /// Prepares, records and submits one frame into `target`.
+    ///
+    /// # Errors
+    /// As [`Self::prepare`].
+    pub fn render(
+        &mut self,
+        gpu: &GpuContext,
+        scene: &Scene,
+        target: &RenderTarget,
+    ) -> Result<wgpu::SubmissionIndex, RenderError> {
+        self.prepare(gpu, scene, target)?;
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("floor frame"),
+            });
+        self.record(&mut encoder, scene, target);
+        Ok(gpu.queue.submit([encoder.finish()]))
+    }
+
+    /// Renders `scene` offscreen at `width` × `height` and reads it back.
+    ///
+    /// # Errors
+    /// [`RenderError::TooLarge`] beyond the adapter's texture limit, and as [`Self::render`].
+    pub fn render_image(
+        &mut self,
+        gpu: &GpuContext,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+    ) -> Result<image::RgbaImage, RenderError> {
+        let max = gpu.max_texture_size();
+        if width > max || height > max {
+            return Err(RenderError::TooLarge { width, height, max });
+        }
+        let target = RenderTarget::new(&gpu.device, width, height);
+        self.render(gpu, scene, &target)?;
+        Ok(target.read_rgba(gpu)?)
+    }
+
+    fn ensure_slot(&mut self, device: &wgpu::Device, index: usize, textured: bool) {
+        let wanted = if textured {
+            self.albedo.generation()
+        } else {
+            None
+        };
+        if let Some(slot) = self.slots.get(index)
+            && slot.bound == wanted
+        {
+            return;
+        }
+        let uniforms = match self.slots.get(index) {
+            Some(slot) => slot.uniforms.clone(),
+            None => device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("floor uniforms"),
+                size: std::mem::size_of::<FloorUniforms>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }),
+        };
+        let (layout, _) = self.pipelines.layout(device, textured);
+        let mut entries = vec![wgpu::BindGroupEntry {
+            binding: 0,
+            resource: uniforms.as_entire_binding(),
+        }];
+        if let (true, Some((view, sampler))) = (textured, self.albedo.binding()) {
+            entries.push(wgpu::BindGroupEntry {
+                binding: 1,
+                resource: wgpu::BindingResource::TextureView(view),
+            });
+            entries.push(wgpu::BindGroupEntry {
+                binding: 2,
+                resource: wgpu::BindingResource::Sampler(sampler),
+            });
+        }
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("floor"),
+            layout: &layout,
+            entries: &entries,
+        });
+        let slot = Slot {
+            uniforms,
+            bind_group,
+            bound: wanted,
+        };
+        if index < self.slots.len() {
+            self.slots[index] = slot;
+        } else {
+            self.slots.push(slot);
+        }
+    }
+}

@@ -1,0 +1,59 @@
+//! The floor's uniform block, laid out as `shaders/floor.wgsl`'s `FloorUniforms` (a test holds
+//! the size and every offset against naga's layout of the WGSL struct).
+
+use crate::scene::{ColorMode, Scene};
+use crate::shading::Model;
+
+/// The floor's uniforms, as `floor.wgsl` declares them: 16-byte aligned vectors first, then
+/// scalars, 144 bytes in all.
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct FloorUniforms {
+    /// The camera's view-projection matrix, column-major.
+    pub view_proj: [[f32; 4]; 4],
+    /// Camera position, w = 1.
+    pub eye: [f32; 4],
+    /// Light position, w = 1.
+    pub light: [f32; 4],
+    /// x: half edge, y: height, z: texture repeat, w: padding.
+    pub floor: [f32; 4],
+    /// Ambient factor.
+    pub ambient: f32,
+    /// Specular strength.
+    pub specular_strength: f32,
+    /// Phong's exponent.
+    pub phong_shininess: f32,
+    /// Blinn-Phong's exponent.
+    pub blinn_phong_shininess: f32,
+    /// [`Model::gpu_id`] of the model a run-time pipeline shades.
+    pub model: u32,
+    /// 1 when the output is sRGB-encoded.
+    pub srgb: u32,
+    /// 1 when the lobes are energy-normalized.
+    pub normalized: u32,
+    /// The specular difference that maps to full colour in the heat map.
+    pub difference_scale: f32,
+}
+
+impl FloorUniforms {
+    /// The uniforms of one draw of `scene` through a viewport of `aspect`, shaded by `model`.
+    #[must_use]
+    pub fn new(scene: &Scene, aspect: f64, model: Model) -> Self {
+        let f = &scene.floor;
+        let m = &scene.material;
+        Self {
+            view_proj: scene.camera.view_projection(aspect).to_cols_array_2d(),
+            eye: scene.camera.position.extend(1.0).to_array(),
+            light: scene.light.position.extend(1.0).to_array(),
+            floor: [0.5 * f.size, f.height, f.texture_repeat, 0.0],
+            ambient: m.ambient,
+            specular_strength: m.specular_strength,
+            phong_shininess: m.phong_shininess,
+            blinn_phong_shininess: m.blinn_phong_shininess,
+            model: model.gpu_id(),
+            srgb: u32::from(scene.color_mode == ColorMode::Srgb),
+            normalized: u32::from(m.normalized),
+            difference_scale: scene.view.difference_scale,
+        }
+    }
+}

@@ -1,0 +1,34 @@
+//! The two models' colours, one definition for the plots, the legends, the panel and the
+//! difference heat map. `shaders/floor.wgsl`'s `difference_color` holds the same numbers; a test
+//! holds the two together.
+
+use crate::shading::Model;
+
+/// Phong's colour (orange), sRGB bytes.
+pub const PHONG_RGB: [u8; 3] = [235, 140, 45];
+
+/// Blinn-Phong's colour (blue), sRGB bytes.
+pub const BLINN_PHONG_RGB: [u8; 3] = [70, 150, 240];
+
+/// The colour of `model`, sRGB bytes.
+#[must_use]
+pub fn model_rgb(model: Model) -> [u8; 3] {
+    match model {
+        Model::Phong => PHONG_RGB,
+        Model::BlinnPhong => BLINN_PHONG_RGB,
+    }
+}
+
+/// The heat-map colour of a normalized difference d (clamped to [−1, 1]), as `floor.wgsl`'s
+/// `difference_color`: Phong's orange where Phong is brighter, Blinn-Phong's blue otherwise.
+#[must_use]
+pub fn difference_color(d: f64) -> [f64; 3] {
+    let t = d.clamp(-1.0, 1.0);
+    let phong = PHONG_RGB.map(|c| f64::from(c) / 255.0);
+    let blinn = BLINN_PHONG_RGB.map(|c| f64::from(c) / 255.0);
+    if t >= 0.0 {
+        phong.map(|c| c * t)
+    } else {
+        blinn.map(|c| -c * t)
+    }
+}
