@@ -7,13 +7,10 @@
 pub mod analysis;
 pub mod app;
 pub mod cpu;
-pub mod error_report;
+pub mod experiments;
 pub mod export;
 pub mod gpu;
-pub mod report;
 pub mod scene;
 pub mod scene_io;
 pub mod shading;
-pub mod stability;
 pub mod texture;
-pub mod wood;

@@ -3,8 +3,8 @@
 mod common;
 
 use common::gpu;
-use specular_lab::error_report::{ReportOptions, reference_image, report_scene, run_report};
-use specular_lab::report::{Report, error_time_chart, write_report_files};
+use specular_lab::experiments::report::{Report, error_time_chart, write_report_files};
+use specular_lab::experiments::report::{ReportOptions, reference_image, report_scene, run_report};
 use specular_lab::scene::Scene;
 
 const W: u32 = 96;

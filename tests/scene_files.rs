@@ -7,27 +7,29 @@
 use std::path::{Path, PathBuf};
 
 use glam::Vec3;
-use specular_lab::scene_io::png_scene::{self, PngSceneError, SCENE_KEYWORD};
+use rand_core::{Rng as _, SeedableRng as _};
+use rand_xoshiro::SplitMix64;
 use specular_lab::scene::presets::{self, PRESETS};
-use specular_lab::scene_io::scene_source::{self, SceneSourceError};
 use specular_lab::scene::{ColorMode, Scene, ViewMode};
+use specular_lab::scene_io::png_scene::{self, PngSceneError, SCENE_KEYWORD};
 use specular_lab::scene_io::scene_file::{self, SceneFileError};
+use specular_lab::scene_io::scene_source::{self, SceneSourceError};
 use specular_lab::shading::Model;
 
 fn manifest_dir() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// A small deterministic generator (`SplitMix64`).
-struct Rng(u64);
+/// A small deterministic generator (`SplitMix64`) with the draws a random scene needs.
+struct Rng(SplitMix64);
 
 impl Rng {
+    fn new(seed: u64) -> Self {
+        Self(SplitMix64::seed_from_u64(seed))
+    }
+
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     /// Uniform in [0, 1) with 24 random bits: most values need 8 or 9 significant digits.
@@ -118,7 +120,7 @@ fn random_scene(rng: &mut Rng, index: usize) -> Scene {
 }
 
 fn random_scenes() -> Vec<Scene> {
-    let mut rng = Rng(0x5eed_cafe);
+    let mut rng = Rng::new(0x5eed_cafe);
     (0..300).map(|i| random_scene(&mut rng, i)).collect()
 }
 
@@ -254,7 +256,7 @@ fn an_oversized_file_is_refused() {
 fn save_is_atomic_refuses_to_overwrite_and_round_trips() {
     let dir = tempfile::tempdir().expect("temp dir");
     let path = dir.path().join("s.toml");
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     let mut scene = random_scene(&mut rng, 1);
     scene.floor.texture_path = None;
     scene_file::save_scene(&path, &scene, false).expect("saved");
@@ -314,7 +316,7 @@ fn texture_paths_are_relative_to_the_scene_file() {
 #[test]
 fn scene_args_resolve_to_files_then_presets() {
     let dir = tempfile::tempdir().expect("temp dir");
-    let mut rng = Rng(11);
+    let mut rng = Rng::new(11);
     let mut scene = random_scene(&mut rng, 3);
     scene.floor.texture_path = None;
     let toml_path = dir.path().join("a.toml");

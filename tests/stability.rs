@@ -5,12 +5,12 @@ mod common;
 
 use common::{albedo_chain, channel_differences, chapter_scene, gpu, share_within};
 use glam::Vec3;
-use specular_lab::stability::run_stability;
-use specular_lab::gpu::{FloorRenderer, GpuContext};
 use specular_lab::cpu::reference::render_reference;
+use specular_lab::experiments::stability::MIN_CASES;
+use specular_lab::experiments::stability::run_stability;
+use specular_lab::gpu::{FloorRenderer, GpuContext};
 use specular_lab::scene::Scene;
 use specular_lab::shading::Model;
-use specular_lab::stability::MIN_CASES;
 
 fn probe_on(backends: wgpu::Backends) {
     let gpu = GpuContext::headless(Some(backends)).unwrap_or_else(|e| panic!("{e}"));

@@ -7,9 +7,9 @@ use std::sync::{Arc, Mutex};
 use eframe::egui;
 use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
 
-use crate::error_report::{ReportOptions, VariantSpec, run_report, variants};
+use crate::experiments::report::{ReportOptions, VariantSpec, run_report, variants};
 use crate::gpu::GpuContext;
-use crate::report::{Report, pareto_front};
+use crate::experiments::report::{Report, pareto_front};
 use crate::scene::Scene;
 
 /// Size the in-app report renders at: small enough to finish in seconds on a CPU rasterizer.
@@ -258,14 +258,14 @@ impl ErrorReadout {
                     self.running = true;
                     let (scene, slot, ctx) = (measured, Arc::clone(&self.result), ui.ctx().clone());
                     std::thread::spawn(move || {
-                        let text = match crate::error_report::reference_image(
+                        let text = match crate::experiments::report::reference_image(
                             &scene,
                             image.width(),
                             image.height(),
                             8,
                         ) {
                             Ok(reference) => {
-                                let e = crate::report::full_image_error(&image, &reference);
+                                let e = crate::experiments::report::full_image_error(&image, &reference);
                                 format!(
                                     "RMSE {:.3} LSB, max {:.1} against the 8×8 reference",
                                     e.rmse, e.max_abs

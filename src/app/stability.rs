@@ -6,8 +6,8 @@ use std::sync::{Arc, Mutex};
 use eframe::egui;
 
 use crate::gpu::GpuContext;
-use crate::stability::run_stability;
-use crate::stability::StabilityReport;
+use crate::experiments::stability::run_stability;
+use crate::experiments::stability::StabilityReport;
 
 /// The probe's state: not run, running, or its result.
 #[derive(Default)]

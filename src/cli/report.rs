@@ -4,10 +4,10 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use specular_lab::error_report::{ReportOptions, run_report};
+use specular_lab::experiments::report::{ReportOptions, run_report};
+use specular_lab::experiments::report::{error_time_chart, write_report_files};
 use specular_lab::gpu::GpuContext;
 use specular_lab::scene_io::scene_source;
-use specular_lab::report::{error_time_chart, write_report_files};
 
 use super::Failure;
 use super::args::parse_size;
@@ -44,9 +44,8 @@ pub fn run(
     gpu: impl FnOnce() -> Result<GpuContext, Failure>,
 ) -> Result<(), Failure> {
     let scene = match &args.scene {
-        Some(arg) => {
-            scene_source::resolve_scene_arg(arg).map_err(|e| Failure::Usage(format!("--scene: {e}")))?
-        }
+        Some(arg) => scene_source::resolve_scene_arg(arg)
+            .map_err(|e| Failure::Usage(format!("--scene: {e}")))?,
         None => specular_lab::scene::Scene::default(),
     };
     if args.frames < 30 {

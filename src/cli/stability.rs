@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use specular_lab::gpu::GpuContext;
-use specular_lab::stability::run_stability;
+use specular_lab::experiments::stability::run_stability;
 
 /// Prints the report, writes the CSV if asked, and says whether the contract holds.
 ///

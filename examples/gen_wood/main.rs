@@ -13,7 +13,9 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use image::ImageFormat;
-use specular_lab::wood::{WOOD_SIZE, generate_wood};
+mod wood;
+
+use wood::{WOOD_SIZE, generate_wood};
 
 /// Exit status for usage errors and for refusing to overwrite.
 const EXIT_REFUSED: u8 = 2;

@@ -1,13 +1,13 @@
 //! Runs the error-against-run-time report: every shading variant on the GPU, timed, against an
 //! f64 reference with 8×8 supersampling at the same resolution.
 
+use super::{Report, ReportError, Timing, VariantResult, full_image_error, specular_error};
+use crate::cpu::reference::{ReferenceImage, render_reference};
 use crate::gpu::floor::RenderVariant;
-use crate::shading::SpecForm;
 use crate::gpu::timing::{TIMING_METHOD, time_frames};
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
-use crate::cpu::reference::{ReferenceImage, render_reference};
-use crate::report::{Report, Timing, VariantResult, full_image_error, specular_error};
 use crate::scene::{Scene, ViewMode};
+use crate::shading::SpecForm;
 use crate::texture::MipChain;
 
 /// Settings of a report run.
@@ -163,20 +163,6 @@ pub fn reference_image(
     ))
 }
 
-/// A report run failed.
-#[derive(Debug, thiserror::Error)]
-pub enum ReportRunError {
-    /// A render failed.
-    #[error(transparent)]
-    Render(#[from] RenderError),
-    /// The texture could not be loaded.
-    #[error(transparent)]
-    Texture(#[from] crate::texture::TextureError),
-    /// The requested size is beyond the adapter for a supersampled variant.
-    #[error("{0}")]
-    TooLarge(String),
-}
-
 fn render_variant(
     gpu: &GpuContext,
     renderer: &mut FloorRenderer,
@@ -184,12 +170,12 @@ fn render_variant(
     spec: &VariantSpec,
     options: &ReportOptions,
     specular_only: bool,
-) -> Result<(image::RgbaImage, Timing), ReportRunError> {
+) -> Result<(image::RgbaImage, Timing), ReportError> {
     let k = spec.supersample.max(1);
     let (w, h) = (options.width * k, options.height * k);
     let max = gpu.max_texture_size();
     if w > max || h > max {
-        return Err(ReportRunError::TooLarge(format!(
+        return Err(ReportError::TooLarge(format!(
             "{}: {w}×{h} exceeds this adapter's largest texture ({max} px)",
             spec.name
         )));
@@ -229,13 +215,13 @@ fn render_variant(
 /// `progress` gets a fraction in [0, 1] and what is being done.
 ///
 /// # Errors
-/// [`ReportRunError`] when a render fails or a size exceeds the adapter.
+/// [`ReportError`] when a render fails or a size exceeds the adapter.
 pub fn run_report(
     gpu: &GpuContext,
     scene: &Scene,
     options: &ReportOptions,
     mut progress: impl FnMut(f32, &str),
-) -> Result<Report, ReportRunError> {
+) -> Result<Report, ReportError> {
     let scene = report_scene(scene);
     let specs = variants();
     let steps = specs.len() as f32 + 1.0;

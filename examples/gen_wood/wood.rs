@@ -15,6 +15,8 @@
 //! Everything is deterministic: the only randomness is a hash of fixed seeds.
 
 use image::RgbaImage;
+use rand_core::{Rng as _, SeedableRng as _};
+use rand_xoshiro::SplitMix64;
 use rayon::prelude::*;
 
 /// Edge length in texels of the wood texture the app embeds.
@@ -160,12 +162,15 @@ fn smoothstep(e0: f64, e1: f64, x: f64) -> f64 {
 }
 
 /// A small deterministic generator for the layout (`SplitMix64`).
-struct Rng(u64);
+struct Rng(SplitMix64);
 
 impl Rng {
+    fn new(seed: u64) -> Self {
+        Self(SplitMix64::seed_from_u64(seed))
+    }
+
     fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        mix64(self.0)
+        self.0.next_u64()
     }
 
     /// Uniform in 0..1.
@@ -357,7 +362,7 @@ impl Plank {
 
 impl Layout {
     fn new() -> Self {
-        let mut rng = Rng(SEED);
+        let mut rng = Rng::new(SEED);
         let mut rows: Vec<Row> = Vec::with_capacity(ROWS);
         for r in 0..ROWS {
             let joints = Self::pick_joints(&mut rng, r, &rows);

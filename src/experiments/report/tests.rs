@@ -1,0 +1,426 @@
+//! Tests of the metrics, the front, the text forms, the files and the chart.
+
+#![allow(clippy::float_cmp)]
+
+use std::path::Path;
+
+use super::chart::PALETTE;
+use super::table::CSV_HEADER;
+use super::*;
+use crate::cpu::reference::ReferenceImage;
+
+/// A `w` × `h` reference whose colour is exactly `level` / 255 in every channel, with the
+/// left half of the columns on the floor.
+fn flat_reference(w: u32, h: u32, level: f64) -> ReferenceImage {
+    let n = (w * h) as usize;
+    ReferenceImage {
+        width: w,
+        height: h,
+        color: vec![[level / 255.0; 3]; n],
+        specular: vec![0.0; n],
+        floor: (0..n).map(|i| (i as u32 % w) < w / 2).collect(),
+    }
+}
+
+fn flat_image(w: u32, h: u32, value: u8) -> image::RgbaImage {
+    image::RgbaImage::from_pixel(w, h, image::Rgba([value, value, value, 255]))
+}
+
+fn variant(name: &str, ms: f64, rmse: f64) -> VariantResult {
+    VariantResult {
+        name: name.to_owned(),
+        timing: Timing {
+            median_ms: ms,
+            min_ms: ms * 0.9,
+            max_ms: ms * 1.2,
+            frames: 100,
+            method: "GPU timestamps".to_owned(),
+        },
+        full: ErrorMetrics {
+            rmse,
+            max_abs: rmse * 3.0,
+            psnr_db: psnr_db(rmse),
+            share_over_1_lsb: 0.25,
+        },
+        specular: ErrorMetrics {
+            rmse: rmse / 2.0,
+            max_abs: rmse,
+            psnr_db: psnr_db(rmse / 2.0),
+            share_over_1_lsb: 0.125,
+        },
+        note: String::new(),
+    }
+}
+
+fn sample_report() -> Report {
+    let mut exact = variant("per-pixel f32", 1.0, 0.0);
+    exact.note = "as shipped | default".to_owned();
+    Report {
+        title: "Error against run time".to_owned(),
+        scene_description: "Chapter floor, Blinn-Phong, shininess 32.".to_owned(),
+        adapter: "Test adapter".to_owned(),
+        width: 64,
+        height: 48,
+        reference: "f64 CPU, 8×8 supersampled".to_owned(),
+        variants: vec![
+            exact,
+            variant("Gouraud 4×4", 0.5, 12.0),
+            variant("SSAA 4×4", 9.0, 0.0),
+            variant("naive pow", 1.5, 0.5),
+        ],
+    }
+}
+
+#[test]
+fn identical_images_have_no_error() {
+    let reference = flat_reference(7, 5, 100.0);
+    let m = full_image_error(&flat_image(7, 5, 100), &reference);
+    assert_eq!(m.rmse, 0.0);
+    assert_eq!(m.max_abs, 0.0);
+    assert_eq!(m.psnr_db, f64::INFINITY);
+    assert_eq!(m.share_over_1_lsb, 0.0);
+    // Exactly 1 LSB off is not "more than 1 LSB".
+    let m = full_image_error(&flat_image(7, 5, 101), &reference);
+    assert!((m.rmse - 1.0).abs() < 1e-9);
+    assert_eq!(m.share_over_1_lsb, 0.0);
+}
+
+#[test]
+fn constant_offset_of_two_lsb() {
+    let reference = flat_reference(9, 4, 60.0);
+    let m = full_image_error(&flat_image(9, 4, 62), &reference);
+    assert!((m.rmse - 2.0).abs() < 1e-9, "{m:?}");
+    assert!((m.max_abs - 2.0).abs() < 1e-9, "{m:?}");
+    assert_eq!(m.share_over_1_lsb, 1.0);
+    assert!((m.psnr_db - 20.0 * 127.5f64.log10()).abs() < 1e-9);
+}
+
+#[test]
+fn known_psnr_and_mixed_errors() {
+    // 25.5 LSB everywhere: PSNR = 20 log10(255 / 25.5) = 20 dB.
+    let reference = flat_reference(4, 4, 74.5);
+    let m = full_image_error(&flat_image(4, 4, 100), &reference);
+    assert!((m.rmse - 25.5).abs() < 1e-9);
+    assert!((m.psnr_db - 20.0).abs() < 1e-9);
+    assert_eq!(psnr_db(2.55), 40.0);
+    assert_eq!(psnr_db(0.0), f64::INFINITY);
+
+    // One channel of one pixel 3 LSB off, the rest exact; alpha plays no part.
+    let reference = flat_reference(2, 2, 10.0);
+    let mut img = flat_image(2, 2, 10);
+    img.put_pixel(1, 1, image::Rgba([10, 13, 10, 0]));
+    let m = full_image_error(&img, &reference);
+    assert!((m.rmse - (9.0f64 / 12.0).sqrt()).abs() < 1e-9);
+    assert!((m.max_abs - 3.0).abs() < 1e-9);
+    assert_eq!(m.share_over_1_lsb, 1.0 / 12.0);
+
+    // A continuous reference: a correctly rounded image is at most 0.5 off.
+    let reference = flat_reference(3, 3, 100.4);
+    let m = full_image_error(&flat_image(3, 3, 100), &reference);
+    assert!((m.max_abs - 0.4).abs() < 1e-9);
+}
+
+#[test]
+fn empty_image_reports_no_error() {
+    let reference = flat_reference(0, 0, 0.0);
+    let m = full_image_error(&flat_image(0, 0, 0), &reference);
+    assert_eq!(m.rmse, 0.0);
+    assert_eq!(m.psnr_db, f64::INFINITY);
+    assert_eq!(specular_error(&[], &reference), m);
+}
+
+#[test]
+#[should_panic(expected = "differ in size")]
+fn size_mismatch_panics() {
+    let _ = full_image_error(&flat_image(3, 3, 0), &flat_reference(3, 4, 0.0));
+}
+
+#[test]
+fn specular_error_counts_floor_pixels_only() {
+    let (w, h) = (8, 3);
+    let mut reference = flat_reference(w, h, 0.0);
+    for (i, s) in reference.specular.iter_mut().enumerate() {
+        *s = (i % 5) as f64 / 50.0;
+    }
+    // On the floor (left half) 4 LSB too bright; off the floor wildly wrong, which must
+    // not count.
+    let specular: Vec<f64> = reference
+        .specular
+        .iter()
+        .zip(&reference.floor)
+        .map(|(&s, &f)| if f { s + 4.0 / 255.0 } else { s + 0.9 })
+        .collect();
+    let m = specular_error(&specular, &reference);
+    assert!((m.rmse - 4.0).abs() < 1e-9, "{m:?}");
+    assert!((m.max_abs - 4.0).abs() < 1e-9);
+    assert_eq!(m.share_over_1_lsb, 1.0);
+
+    // Half the floor pixels exact, half 2 LSB off.
+    let mut specular = reference.specular.clone();
+    let floor: Vec<usize> = (0..specular.len())
+        .filter(|&i| reference.floor[i])
+        .collect();
+    for &i in floor.iter().step_by(2) {
+        specular[i] += 2.0 / 255.0;
+    }
+    for (i, s) in specular.iter_mut().enumerate() {
+        if !reference.floor[i] {
+            *s = 1.0;
+        }
+    }
+    let m = specular_error(&specular, &reference);
+    assert_eq!(floor.len(), 12);
+    assert!((m.rmse - 2.0f64.sqrt()).abs() < 1e-9, "{m:?}");
+    assert_eq!(m.share_over_1_lsb, 0.5);
+}
+
+#[test]
+fn pareto_front_of_a_hand_made_set() {
+    let variants = vec![
+        variant("a", 1.0, 5.0),
+        variant("b", 2.0, 3.0),
+        // The same point as b: neither dominates the other.
+        variant("b-twin", 2.0, 3.0),
+        // Slower than b at the same error: dominated.
+        variant("slow-b", 3.0, 3.0),
+        variant("fastest", 0.5, 10.0),
+        variant("best", 4.0, 1.0),
+        // As fast as best but worse: dominated.
+        variant("worse-best", 4.0, 2.0),
+        // Dominated by b on both counts.
+        variant("bad", 5.0, 5.0),
+        // Cannot be compared.
+        variant("nan", f64::NAN, 0.0),
+    ];
+    assert_eq!(pareto_front(&variants), vec![4, 0, 1, 2, 5]);
+    assert!(pareto_front(&[]).is_empty());
+    assert_eq!(pareto_front(&variants[..1]), vec![0]);
+}
+
+#[test]
+fn markdown_lists_every_variant_and_the_front() {
+    let report = sample_report();
+    let md = report.to_markdown();
+    for v in &report.variants {
+        assert!(md.contains(&v.name), "{} missing", v.name);
+    }
+    assert!(md.starts_with("# Error against run time\n"));
+    assert!(md.contains("Test adapter"));
+    assert!(md.contains("64 × 48 px"));
+    assert!(md.contains("f64 CPU, 8×8 supersampled"));
+    assert!(md.contains("- Timing: GPU timestamps\n"));
+    assert!(md.contains("Pareto front (time vs full-image RMSE): Gouraud 4×4 → per-pixel f32\n"));
+    // The pipe in the note must not split the table cell.
+    assert!(md.contains("as shipped \\| default"));
+    assert!(md.contains("| inf |"));
+    assert!(md.contains("- #e69f00: per-pixel f32\n"));
+    assert!(md.contains("- #56b4e9: Gouraud 4×4\n"));
+    // Every table row has the 13 columns of the header.
+    let rows: Vec<&str> = md.lines().filter(|l| l.starts_with("| ")).collect();
+    assert_eq!(rows.len(), 1 + report.variants.len());
+    for row in rows {
+        assert_eq!(row.replace("\\|", "").matches('|').count(), 14, "{row}");
+    }
+}
+
+#[test]
+fn csv_round_trip() {
+    let mut report = sample_report();
+    report.variants[1].name = "Gouraud, \"coarse\" 4×4".to_owned();
+    report.variants[1].note = "two\nlines, with comma".to_owned();
+    report.variants[2].timing.median_ms = 1.0 / 3.0;
+    report.variants[2].full.max_abs = 1e-300;
+    let csv = report.to_csv();
+    assert!(csv.starts_with("variant,median_ms,"));
+    assert!(csv.contains(",inf,"));
+    let back = Report::from_csv(&csv).expect("parses");
+    assert_eq!(back, report.variants);
+    // Windows line ends read back the same.
+    let crlf = csv.replace('\n', "\r\n");
+    let back = Report::from_csv(&crlf).expect("parses");
+    assert_eq!(back[0], report.variants[0]);
+    assert_eq!(back[1].name, report.variants[1].name);
+    // The pareto column marks the front: the 1/3 ms exact variant dominates all others.
+    assert_eq!(pareto_front(&report.variants), vec![2]);
+    assert_eq!(csv.matches(",true,").count(), 1);
+    assert_eq!(csv.matches(",false,").count(), 3);
+    // NaN survives too, though it never compares equal.
+    report.variants[0].full.rmse = f64::NAN;
+    let back = Report::from_csv(&report.to_csv()).expect("parses");
+    assert!(back[0].full.rmse.is_nan());
+    assert!(
+        Report::from_csv(&Report::default().to_csv())
+            .expect("header only")
+            .is_empty()
+    );
+}
+
+#[test]
+fn csv_errors_name_the_line_and_problem() {
+    let csv = sample_report().to_csv();
+    let err = |text: &str| match Report::from_csv(text) {
+        Err(ReportError::Csv { line, reason }) => (line, reason),
+        other => panic!("expected a CSV error, got {other:?}"),
+    };
+    assert_eq!(err("").0, 1);
+    assert_eq!(err("name,ms\n").0, 1);
+    let bad = csv.replacen(",1,0.9,", ",one,0.9,", 1);
+    let (line, reason) = err(&bad);
+    assert_eq!(line, 2);
+    assert!(reason.contains("median_ms"), "{reason}");
+    let short = format!("{}x,1\n", CSV_HEADER.join(",") + "\n");
+    assert!(err(&short).1.contains("2 fields"));
+    assert!(err(&format!("{csv}\"open")).1.contains("never closed"));
+    assert!(
+        err(&csv.replacen(",true,", ",yes,", 1))
+            .1
+            .contains("pareto")
+    );
+    let message = ReportError::Csv {
+        line: 3,
+        reason: "x".to_owned(),
+    }
+    .to_string();
+    assert_eq!(message, "report CSV, line 3: x");
+}
+
+fn dir_names(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("readable")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn report_files_are_written_refused_and_overwritten() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let dir = tmp.path().join("nested").join("report");
+    let report = sample_report();
+    let png = b"not really a png";
+    let paths = write_report_files(&dir, &report, Some(png), false).expect("written");
+    assert_eq!(
+        paths,
+        vec![
+            dir.join("report.md"),
+            dir.join("report.csv"),
+            dir.join("report.png")
+        ]
+    );
+    assert_eq!(dir_names(&dir), ["report.csv", "report.md", "report.png"]);
+    let csv = std::fs::read_to_string(dir.join("report.csv")).expect("csv");
+    assert_eq!(Report::from_csv(&csv).expect("parses"), report.variants);
+    assert_eq!(std::fs::read(dir.join("report.png")).expect("png"), png);
+
+    // Only the CSV exists: nothing may be written, the CSV stays as it was.
+    let other = tmp.path().join("other");
+    std::fs::create_dir(&other).expect("dir");
+    std::fs::write(other.join("report.csv"), "old").expect("old csv");
+    match write_report_files(&other, &report, Some(png), false) {
+        Err(ReportError::Export(ExportError::Exists(p))) => {
+            assert_eq!(p, other.join("report.csv"));
+        }
+        result => panic!("expected Exists, got {result:?}"),
+    }
+    assert_eq!(dir_names(&other), ["report.csv"]);
+    assert_eq!(
+        std::fs::read_to_string(other.join("report.csv")).expect("csv"),
+        "old"
+    );
+
+    // With overwrite everything is (re)written; without a plot no PNG appears.
+    let paths = write_report_files(&other, &report, None, true).expect("overwritten");
+    assert_eq!(paths.len(), 2);
+    assert_eq!(dir_names(&other), ["report.csv", "report.md"]);
+    assert_eq!(
+        std::fs::read_to_string(other.join("report.csv")).expect("csv"),
+        report.to_csv()
+    );
+    assert_eq!(
+        std::fs::read_to_string(other.join("report.md")).expect("md"),
+        report.to_markdown()
+    );
+    // Refused again without overwrite once the files exist, and no temporary file left.
+    assert!(write_report_files(&dir, &report, Some(png), false).is_err());
+    assert_eq!(dir_names(&dir), ["report.csv", "report.md", "report.png"]);
+}
+
+#[test]
+fn report_folder_that_is_a_file_is_an_error() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let file = tmp.path().join("plain");
+    std::fs::write(&file, "x").expect("file");
+    let err = write_report_files(&file, &sample_report(), None, true).expect_err("a file");
+    assert!(matches!(err, ReportError::Folder { .. }));
+    assert!(err.to_string().contains("plain"), "{err}");
+}
+
+#[test]
+fn chart_draws_points_front_and_axes() {
+    let (w, h) = (400, 300);
+    let report = Report {
+        variants: vec![
+            variant("slow exact", 10.0, 0.1),
+            variant("middle", 10f64.powf(0.4), 10f64.powf(-0.4)),
+            variant("fast rough", 1.0, 1.0),
+            variant("dominated", 10.0, 1.0),
+            // On the front (nothing is faster) but not on a log axis: left out.
+            variant("not drawn", 0.0, 5.0),
+        ],
+        ..Report::default()
+    };
+    assert_eq!(pareto_front(&report.variants), vec![4, 2, 1, 0]);
+    let (img, palette) = error_time_chart(&report, w, h);
+    assert_eq!(img.dimensions(), (w, h));
+    assert_eq!(palette.len(), report.variants.len());
+    assert_eq!(palette[0], PALETTE[0]);
+    let rgb = |x: u32, y: u32| {
+        let p = img.get_pixel(x, y).0;
+        [p[0], p[1], p[2]]
+    };
+    // Plot area 60..=339 × 60..=239; x spans 10^0..10^1 ms, y 10^-1..10^0 RMSE.
+    assert_eq!(rgb(339, 239), palette[0]);
+    // 10^0.4 ms, 10^-0.4 RMSE: x = 60 + 0.4 × 279 ≈ 172, y = 239 − 0.6 × 179 ≈ 132.
+    assert_eq!(rgb(172, 132), palette[1]);
+    assert_eq!(rgb(60, 60), palette[2]);
+    assert_eq!(rgb(339, 60), palette[3]);
+    // Discs of radius 5.
+    assert_eq!(rgb(177, 132), palette[1]);
+    assert_eq!(rgb(172, 127), palette[1]);
+    assert_eq!(rgb(179, 132), [30, 30, 30]);
+    // The front is white between the points, the plot is background away from it.
+    assert_eq!(rgb(116, 96), [255, 255, 255]);
+    assert_eq!(rgb(100, 200), [30, 30, 30]);
+    // The axes and a decade tick below the x axis; the margin is background.
+    assert_eq!(rgb(60, 180), [190, 190, 190]);
+    assert_eq!(rgb(250, 239), [190, 190, 190]);
+    assert_eq!(rgb(339, 245), [190, 190, 190]);
+    assert_eq!(rgb(20, 20), [30, 30, 30]);
+    // A minor tick at 2 ms: 60 + log10(2) × 279 ≈ 144.
+    assert_eq!(rgb(144, 242), [190, 190, 190]);
+    assert_eq!(rgb(144, 246), [30, 30, 30]);
+}
+
+#[test]
+fn chart_copes_with_odd_sizes_and_many_variants() {
+    let report = Report {
+        variants: (0..20)
+            .map(|i| variant(&format!("v{i}"), 0.01 * f64::from(i + 1), 1e-6))
+            .collect(),
+        ..Report::default()
+    };
+    let (img, palette) = error_time_chart(&report, 0, 0);
+    assert_eq!(img.dimensions(), (0, 0));
+    let mut unique = palette.clone();
+    unique.sort_unstable();
+    unique.dedup();
+    assert_eq!(unique.len(), 20);
+    let (img, _) = error_time_chart(&report, 30, 7);
+    assert_eq!(img.dimensions(), (30, 7));
+    // RMSE below 1e-3 is drawn at 1e-3: on the bottom axis (margins 60 and 50 px here).
+    // x spans 10^-2..10^0 ms over 60..=239: 0.2 ms lands at 60 + 0.6505 × 179 ≈ 176.
+    let (img, palette) = error_time_chart(&report, 300, 200);
+    let p = img.get_pixel(176, 149).0;
+    assert_eq!([p[0], p[1], p[2]], palette[19]);
+}
