@@ -1,14 +1,15 @@
 //! The eframe app: a side panel that edits the [`Scene`], the wgpu viewport of the floor, and the
 //! falloff plots beside it.
 
-mod compare;
+mod camera_control;
+mod error_readout;
 mod files;
-mod inspector;
+mod job;
+mod matching;
 mod panel;
 mod plots;
-mod report;
-mod stability;
 mod viewport;
+mod windows;
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -20,8 +21,8 @@ use crate::gpu::{GpuContext, GpuError, context};
 use crate::scene::{Scene, ViewMode, model_colors};
 use crate::shading::Model;
 
-pub use compare::MatchState;
 pub use files::{FileAction, FileState, plot_csv};
+pub use matching::MatchState;
 pub use plots::PlotSettings;
 pub use viewport::{Pick, Viewport, pick};
 
@@ -70,16 +71,16 @@ pub struct SpecularApp {
     pub screenshot_folder: PathBuf,
     /// What the last screenshot or render said (path or error).
     pub message: Option<String>,
-    /// The floor point under inspection.
-    pub inspected: Option<glam::DVec3>,
+    /// The floor point under inspection and its window.
+    pub inspector: windows::inspector::InspectorWindow,
     /// The last exponent fit.
     pub matching: MatchState,
     /// The stability probe's window.
-    pub stability: stability::StabilityWindow,
+    pub stability: windows::stability::StabilityWindow,
     /// The error-against-run-time report window.
-    pub report: report::ReportWindow,
+    pub report: windows::report::ReportWindow,
     /// The status line's on-demand error of the current view.
-    pub error_readout: report::ErrorReadout,
+    pub error_readout: error_readout::ErrorReadout,
     /// Scene files, recent scenes and exports.
     pub files: FileState,
     /// Undo and redo of scene edits: one step per finished edit, not per frame.
@@ -138,11 +139,11 @@ impl SpecularApp {
             viewport,
             screenshot_folder: std::env::current_dir().unwrap_or_else(|_| PathBuf::from(".")),
             message: None,
-            inspected: None,
+            inspector: windows::inspector::InspectorWindow::default(),
             matching: MatchState::default(),
-            stability: stability::StabilityWindow::default(),
-            report: report::ReportWindow::default(),
-            error_readout: report::ErrorReadout::default(),
+            stability: windows::stability::StabilityWindow::default(),
+            report: windows::report::ReportWindow::default(),
+            error_readout: error_readout::ErrorReadout::default(),
             files: FileState::default(),
             undoer: new_undoer(),
             gpu_problem,
@@ -254,22 +255,6 @@ impl SpecularApp {
         }
     }
 
-    fn inspector_window(&mut self, ui: &egui::Ui) {
-        let Some(point) = self.inspected else {
-            return;
-        };
-        let inspection = crate::analysis::inspector::inspect(&self.scene, point);
-        let mut open = true;
-        egui::Window::new("Inspector")
-            .open(&mut open)
-            .default_pos(egui::pos2(320.0, 80.0))
-            .resizable(false)
-            .show(ui.ctx(), |ui| inspector::show(ui, &inspection));
-        if !open {
-            self.inspected = None;
-        }
-    }
-
     fn status_line(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
             ui.label(format!("adapter: {}", self.adapter));
@@ -323,7 +308,7 @@ impl eframe::App for SpecularApp {
                     ui.separator();
                     screenshot = panel::show(ui, &mut self.scene);
                     ui.separator();
-                    compare::show(ui, &mut self.scene, &mut self.matching);
+                    matching::show(ui, &mut self.scene, &mut self.matching);
                     ui.separator();
                     ui.horizontal(|ui| {
                         if ui.button("Stability…").clicked() {
@@ -339,9 +324,7 @@ impl eframe::App for SpecularApp {
             .resizable(true)
             .default_size(360.0)
             .show(ui, |ui| {
-                let inspection = self
-                    .inspected
-                    .map(|p| crate::analysis::inspector::inspect(&self.scene, p));
+                let inspection = self.inspector.inspection(&self.scene);
                 plots::show(ui, &self.scene, &mut self.plots, inspection.as_ref());
             });
         // The link applies before the viewport renders, so the frame shows the linked exponent.
@@ -376,14 +359,17 @@ impl eframe::App for SpecularApp {
             self.undoer.feed_state(time, &self.scene);
         }
         match self.viewport.as_mut().and_then(Viewport::take_pick) {
-            Some(Pick::Floor(point)) => self.inspected = Some(point),
-            Some(Pick::Missed) => self.inspected = None,
+            Some(Pick::Floor(point)) => self.inspector.point = Some(point),
+            Some(Pick::Missed) => self.inspector.point = None,
             None => {}
         }
-        self.inspector_window(ui);
-        let gpu = self.viewport.as_ref().map(Viewport::gpu);
-        self.stability.show(ui.ctx(), gpu);
-        self.report.show(ui.ctx(), gpu, &self.scene);
+        let env = windows::WindowEnv {
+            scene: &self.scene,
+            gpu: self.viewport.as_ref().map(Viewport::gpu),
+        };
+        self.inspector.show(ui, &env);
+        self.stability.show(ui, &env);
+        self.report.show(ui, &env);
         self.report_first_frame(ui);
         if self.scene != before_viewport {
             // The camera moved in the viewport after the plots were drawn: draw them again at

@@ -8,14 +8,14 @@ use eframe::egui;
 use eframe::egui_wgpu;
 use glam::DVec3;
 
+use super::camera_control;
 use super::model_color;
-use crate::scene::camera_control;
-use crate::gpu::floor::RenderVariant;
-use crate::scene::model_colors::difference_color;
-use crate::scene::wipe_divider;
-use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
 use crate::analysis::inspector::pick_floor;
 use crate::cpu::reference::{self, DifferenceStats};
+use crate::gpu::floor::RenderVariant;
+use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
+use crate::scene::model_colors::difference_color;
+use crate::scene::wipe_divider;
 use crate::scene::{Scene, ViewMode};
 use crate::shading::Model;
 

@@ -11,7 +11,6 @@ use serde::{Deserialize, Serialize};
 
 use crate::shading::{MAX_SHININESS, Model, linear_to_srgb};
 
-pub mod camera_control;
 pub mod model_colors;
 pub mod presets;
 

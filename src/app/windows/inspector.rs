@@ -3,10 +3,10 @@
 
 use eframe::egui;
 
-use crate::analysis::inspector::Inspection;
+use super::WindowEnv;
+use crate::analysis::inspector::{Inspection, inspect};
+use crate::app::model_color;
 use crate::shading::Model;
-
-use super::model_color;
 
 const NAMES: [&str; 5] = ["N", "L", "V", "R", "H"];
 
@@ -20,8 +20,39 @@ fn vector_color(i: usize) -> egui::Color32 {
     }
 }
 
-/// Shows the inspection of a point in `ui`.
-pub fn show(ui: &mut egui::Ui, inspection: &Inspection) {
+/// The inspector: the floor point under inspection, if any.
+#[derive(Default)]
+pub struct InspectorWindow {
+    /// The picked floor point; None closes the window.
+    pub point: Option<glam::DVec3>,
+}
+
+impl InspectorWindow {
+    /// The inspection of the picked point in the current scene, for the window and the plots.
+    #[must_use]
+    pub fn inspection(&self, scene: &crate::scene::Scene) -> Option<Inspection> {
+        self.point.map(|p| inspect(scene, p))
+    }
+
+    /// Shows the window while a point is picked; closing it drops the point.
+    pub fn show(&mut self, ui: &egui::Ui, env: &WindowEnv<'_>) {
+        let Some(inspection) = self.inspection(env.scene) else {
+            return;
+        };
+        let mut open = true;
+        egui::Window::new("Inspector")
+            .open(&mut open)
+            .default_pos(egui::pos2(320.0, 80.0))
+            .resizable(false)
+            .show(ui.ctx(), |ui| contents(ui, &inspection));
+        if !open {
+            self.point = None;
+        }
+    }
+}
+
+/// The inspection of a point, drawn in `ui`.
+fn contents(ui: &mut egui::Ui, inspection: &Inspection) {
     let p = inspection.point;
     ui.label(format!("point ({:.3}, {:.3}, {:.3})", p.x, p.y, p.z));
     ui.label(format!(

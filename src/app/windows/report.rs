@@ -2,80 +2,53 @@
 //! background thread with a progress bar, shown as a table and a log-log plot; any measured
 //! variant can be shown in the viewport.
 
-use std::sync::{Arc, Mutex};
-
 use eframe::egui;
 use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
 
-use crate::experiments::report::{ReportOptions, VariantSpec, run_report, variants};
+use super::WindowEnv;
+use crate::app::job::{Job, is_running};
+use crate::experiments::report::{
+    Report, ReportOptions, VariantSpec, pareto_front, run_report, variants,
+};
 use crate::gpu::GpuContext;
-use crate::experiments::report::{Report, pareto_front};
 use crate::scene::Scene;
 
 /// Size the in-app report renders at: small enough to finish in seconds on a CPU rasterizer.
 const APP_REPORT_SIZE: [u32; 2] = [480, 270];
-
-#[derive(Default)]
-struct Shared {
-    progress: f32,
-    stage: String,
-    result: Option<Result<Report, String>>,
-}
 
 /// The report window's state.
 #[derive(Default)]
 pub struct ReportWindow {
     /// Whether the window is shown.
     pub open: bool,
-    shared: Arc<Mutex<Shared>>,
-    running: bool,
+    job: Option<Job<Result<Report, String>>>,
     /// The variant the viewport shows (None: the shipped per-pixel rendering).
     pub shown_variant: Option<VariantSpec>,
 }
 
 impl ReportWindow {
     fn start(&mut self, gpu: &GpuContext, scene: &Scene, ctx: &egui::Context) {
-        if self.running {
+        if is_running(self.job.as_ref()) {
             return;
         }
-        self.running = true;
-        if let Ok(mut shared) = self.shared.lock() {
-            *shared = Shared::default();
-        }
-        let (gpu, scene, ctx, shared) = (
-            gpu.clone(),
-            scene.clone(),
-            ctx.clone(),
-            Arc::clone(&self.shared),
-        );
-        std::thread::spawn(move || {
+        let (gpu, scene) = (gpu.clone(), scene.clone());
+        self.job = Some(Job::spawn(ctx, move |progress| {
             let options = ReportOptions {
                 width: APP_REPORT_SIZE[0],
                 height: APP_REPORT_SIZE[1],
                 ..ReportOptions::default()
             };
-            let progress_ctx = ctx.clone();
-            let progress_shared = Arc::clone(&shared);
-            let result = run_report(&gpu, &scene, &options, move |f, stage| {
-                if let Ok(mut s) = progress_shared.lock() {
-                    s.progress = f;
-                    stage.clone_into(&mut s.stage);
-                }
-                progress_ctx.request_repaint();
-            })
-            .map_err(|e| e.to_string());
-            if let Ok(mut s) = shared.lock() {
-                s.result = Some(result);
-            }
-            ctx.request_repaint();
-        });
+            run_report(&gpu, &scene, &options, |f, stage| progress.report(f, stage))
+                .map_err(|e| e.to_string())
+        }));
     }
 
     /// Shows the window if open.
-    pub fn show(&mut self, ctx: &egui::Context, gpu: Option<&GpuContext>, scene: &Scene) {
+    pub fn show(&mut self, ui: &egui::Ui, env: &WindowEnv<'_>) {
         if !self.open {
             return;
         }
+        let (ctx, gpu, scene) = (ui.ctx(), env.gpu, env.scene);
         let mut open = self.open;
         egui::Window::new("Report")
             .open(&mut open)
@@ -87,41 +60,36 @@ impl ReportWindow {
                      1920×1080).",
                     APP_REPORT_SIZE[0], APP_REPORT_SIZE[1]
                 ));
+                let running = is_running(self.job.as_ref());
                 ui.horizontal(|ui| {
-                    let run = ui.add_enabled(
-                        gpu.is_some() && !self.running,
-                        egui::Button::new("Run report"),
-                    );
+                    let run =
+                        ui.add_enabled(gpu.is_some() && !running, egui::Button::new("Run report"));
                     if run.clicked()
                         && let Some(gpu) = gpu
                     {
                         self.start(gpu, scene, ctx);
                     }
                 });
-                let shared = Arc::clone(&self.shared);
-                let Ok(shared) = shared.lock() else {
+                let Some(job) = self.job.take() else {
                     return;
                 };
-                if self.running {
-                    if shared.result.is_some() {
-                        self.running = false;
-                    } else {
-                        ui.add(egui::ProgressBar::new(shared.progress).text(shared.stage.clone()));
-                    }
+                if !job.is_done() {
+                    let progress = job.progress();
+                    ui.add(egui::ProgressBar::new(progress.fraction).text(progress.stage));
                 }
-                match &shared.result {
-                    Some(Ok(report)) => {
+                job.with_result(|result| match result {
+                    Ok(report) => {
                         self.show_variant_picker(ui, report);
                         report_plot(ui, report);
                         egui::ScrollArea::both().max_height(220.0).show(ui, |ui| {
                             report_table(ui, report);
                         });
                     }
-                    Some(Err(e)) => {
+                    Err(e) => {
                         ui.colored_label(egui::Color32::LIGHT_RED, e);
                     }
-                    None => {}
-                }
+                });
+                self.job = Some(job);
             });
         self.open = open;
     }
@@ -220,81 +188,4 @@ fn report_plot(ui: &mut egui::Ui, report: &Report) {
                 Line::new("Pareto front", PlotPoints::from(front)).color(egui::Color32::WHITE),
             );
         });
-}
-
-/// "Measure error": the current view's RMSE against the 8×8-supersampled reference at the view's
-/// size, computed on a background thread.
-#[derive(Default)]
-pub struct ErrorReadout {
-    result: Arc<Mutex<Option<String>>>,
-    running: bool,
-}
-
-impl ErrorReadout {
-    /// The button and the last figure, in the status line.
-    pub fn show(
-        &mut self,
-        ui: &mut egui::Ui,
-        viewport: Option<&mut super::Viewport>,
-        scene: &Scene,
-    ) {
-        ui.separator();
-        let single = scene.view.mode == crate::scene::ViewMode::Single;
-        let button = ui
-            .add_enabled(
-                single && !self.running && viewport.is_some(),
-                egui::Button::new("measure error"),
-            )
-            .on_disabled_hover_text("in single view");
-        if button.clicked()
-            && let Some(viewport) = viewport
-        {
-            // The reference draws no light marker: measure the same view without it.
-            let mut measured = scene.clone();
-            measured.show_light_marker = false;
-            let [w, h] = viewport.size();
-            match viewport.render_offscreen(&measured, w.max(1), h.max(1)) {
-                Ok(image) => {
-                    self.running = true;
-                    let (scene, slot, ctx) = (measured, Arc::clone(&self.result), ui.ctx().clone());
-                    std::thread::spawn(move || {
-                        let text = match crate::experiments::report::reference_image(
-                            &scene,
-                            image.width(),
-                            image.height(),
-                            8,
-                        ) {
-                            Ok(reference) => {
-                                let e = crate::experiments::report::full_image_error(&image, &reference);
-                                format!(
-                                    "RMSE {:.3} LSB, max {:.1} against the 8×8 reference",
-                                    e.rmse, e.max_abs
-                                )
-                            }
-                            Err(e) => format!("cannot measure: {e}"),
-                        };
-                        if let Ok(mut slot) = slot.lock() {
-                            *slot = Some(text);
-                        }
-                        ctx.request_repaint();
-                    });
-                }
-                Err(e) => {
-                    if let Ok(mut slot) = self.result.lock() {
-                        *slot = Some(format!("cannot measure: {e}"));
-                    }
-                }
-            }
-        }
-        if let Ok(slot) = self.result.lock() {
-            if self.running && slot.is_some() {
-                self.running = false;
-            }
-            if self.running {
-                ui.spinner();
-            } else if let Some(text) = slot.as_ref() {
-                ui.label(text);
-            }
-        }
-    }
 }

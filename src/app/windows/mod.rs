@@ -1,0 +1,21 @@
+//! The app's floating windows. Each is a struct with one `show(ui, env)`: it draws itself (when
+//! open) over the root `ui` and reads the scene and the GPU from [`WindowEnv`].
+//!
+//! - [`inspector::InspectorWindow`]: the picked floor point's vectors, angles and values.
+//! - [`stability::StabilityWindow`]: the stability probe, run in the background.
+//! - [`report::ReportWindow`]: the error-against-run-time report, run in the background.
+
+pub mod inspector;
+pub mod report;
+pub mod stability;
+
+use crate::gpu::GpuContext;
+use crate::scene::Scene;
+
+/// What every window reads: the scene and the viewport's GPU (None without one).
+pub struct WindowEnv<'a> {
+    /// The scene being edited.
+    pub scene: &'a Scene,
+    /// The viewport's GPU, shared by background jobs.
+    pub gpu: Option<&'a GpuContext>,
+}
