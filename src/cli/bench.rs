@@ -5,19 +5,46 @@ use std::process::Command;
 use std::time::Instant;
 
 use anyhow::Context as _;
+use clap::Args;
 use specular_lab::gpu::fill::FillPass;
 use specular_lab::gpu::timing::{FrameStats, TIMING_METHOD, time_frames};
 use specular_lab::gpu::{FloorRenderer, GpuContext, RenderTarget};
 use specular_lab::scene::Scene;
 
-/// Options of the bench command.
-pub struct BenchOptions {
+use super::Failure;
+use super::args::parse_size;
+
+/// The arguments of `bench`.
+#[derive(Args)]
+pub struct BenchArgs {
     /// Frame width.
+    #[arg(long, default_value_t = 1920, value_parser = parse_size)]
     pub width: u32,
     /// Frame height.
+    #[arg(long, default_value_t = 1080, value_parser = parse_size)]
     pub height: u32,
-    /// Frames timed per case.
+    /// Frames timed per case (after 5 warm-up frames).
+    #[arg(long, default_value_t = 60)]
     pub frames: usize,
+}
+
+/// Checks the arguments and runs the benchmarks on the headless GPU.
+///
+/// # Errors
+/// [`Failure::Usage`] for a size beyond the adapter or zero frames, else as the benchmarks.
+pub fn run(args: &BenchArgs) -> Result<(), Failure> {
+    let gpu = super::headless_gpu()?;
+    let max = gpu.max_texture_size();
+    if args.width > max || args.height > max {
+        return Err(Failure::Usage(format!(
+            "--width/--height: {}×{} exceeds this adapter's largest texture ({max} px)",
+            args.width, args.height
+        )));
+    }
+    if args.frames == 0 {
+        return Err(Failure::Usage("--frames: must be at least 1".to_owned()));
+    }
+    run_benchmarks(&gpu, args).map_err(Failure::Runtime)
 }
 
 fn time_scene(
@@ -54,7 +81,7 @@ pub fn peak_memory_mib() -> Option<f64> {
 /// # Errors
 /// When the GPU fails or a child process cannot be run.
 #[allow(clippy::too_many_lines)] // One straight report, section by section.
-pub fn run(gpu: &GpuContext, options: &BenchOptions) -> anyhow::Result<()> {
+pub fn run_benchmarks(gpu: &GpuContext, options: &BenchArgs) -> anyhow::Result<()> {
     let (w, h, frames) = (options.width, options.height, options.frames);
     println!("adapter: {}", gpu.adapter_summary());
     println!("timing: {TIMING_METHOD}; {frames} frames after 5 warm-up frames");
