@@ -91,7 +91,8 @@ fn specular_of(model: u32, world: vec3<f32>, normalized: bool) -> LightTerms {
 }
 
 // The heat map of d in [-1, 1]: Phong's orange where Phong is brighter, Blinn-Phong's blue
-// where Blinn-Phong is, black where they agree. The same map as gpu::floor::difference_color.
+// where Blinn-Phong is, black where they agree. The same map (and colours) as
+// scene::model_colors::difference_color; a test holds the two together.
 fn difference_color(d: f32) -> vec3<f32> {
     let t = clamp(d, -1.0, 1.0);
     let phong = vec3<f32>(235.0, 140.0, 45.0) / 255.0;

@@ -393,3 +393,31 @@ fn a_failed_export_leaves_nothing_behind() {
     assert_ne!(out.status.code(), Some(0), "{}", stderr(&out));
     assert_eq!(files_in(dir.path()), ["taken.png"]);
 }
+
+#[test]
+fn the_readme_preset_renders_come_out_byte_identical() {
+    // docs/presets/ holds the README's renders, each made by this very command. A refactor that
+    // changes a pixel, the embedded scene or the PNG encoding shows here. The renders are
+    // exact on the software rasterizers this suite runs on (lavapipe, llvmpipe): no tolerance.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/presets");
+    for name in ["chapter-default", "cutoff", "shininess-0.5", "phong8-vs-blinn32"] {
+        let out_name = format!("{name}.png");
+        let out = specular_lab(
+            &[
+                "render", "--scene", name, "--out", &out_name, "--width", "800", "--height",
+                "500",
+            ],
+            dir.path(),
+        );
+        assert!(out.status.success(), "{name}: {}", stderr(&out));
+        let ours = std::fs::read(dir.path().join(&out_name)).expect("the render");
+        let shipped = std::fs::read(docs.join(&out_name)).expect("the shipped render");
+        if ours != shipped {
+            let a = image::load_from_memory(&ours).expect("PNG").into_rgba8();
+            let b = image::load_from_memory(&shipped).expect("PNG").into_rgba8();
+            let differing = a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count();
+            panic!("{name}: differs from docs/presets ({differing} pixels differ)");
+        }
+    }
+}

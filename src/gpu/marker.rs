@@ -135,3 +135,24 @@ impl LightMarker {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::mem::{offset_of, size_of};
+
+    use super::MarkerUniforms;
+
+    #[test]
+    fn matches_the_wgsl_declaration() {
+        crate::gpu::wgsl_layout::assert_matches_wgsl(
+            include_str!("../../shaders/marker.wgsl"),
+            "MarkerUniforms",
+            size_of::<MarkerUniforms>(),
+            &[
+                ("view_proj", offset_of!(MarkerUniforms, view_proj)),
+                ("light", offset_of!(MarkerUniforms, light)),
+                ("shape", offset_of!(MarkerUniforms, shape)),
+            ],
+        );
+    }
+}

@@ -10,6 +10,8 @@ pub mod pipeline;
 pub mod stability;
 pub mod target;
 pub mod timing;
+#[cfg(test)]
+mod wgsl_layout;
 
 pub use context::{GpuContext, GpuError};
 pub use floor::{FloorRenderer, RenderError};

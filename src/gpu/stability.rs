@@ -187,7 +187,8 @@ impl StabilityPass {
             contents: bytemuck::cast_slice(cases),
             usage: wgpu::BufferUsages::STORAGE,
         });
-        let size = std::mem::size_of_val(cases) as u64 / std::mem::size_of::<StabilityCase>() as u64
+        let size = std::mem::size_of_val(cases) as u64
+            / std::mem::size_of::<StabilityCase>() as u64
             * std::mem::size_of::<StabilityOutput>() as u64;
         let output = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("probe outputs"),
@@ -248,5 +249,51 @@ impl StabilityPass {
         };
         readback.unmap();
         Ok(results)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::mem::{offset_of, size_of};
+
+    use super::{StabilityCase, StabilityOutput};
+
+    fn source() -> String {
+        format!(
+            "{}\n{}",
+            crate::gpu::SHADING_WGSL,
+            include_str!("../../shaders/stability.wgsl")
+        )
+    }
+
+    #[test]
+    fn cases_match_the_wgsl_declaration() {
+        crate::gpu::wgsl_layout::assert_matches_wgsl(
+            &source(),
+            "StabilityCase",
+            size_of::<StabilityCase>(),
+            &[
+                ("normal", offset_of!(StabilityCase, normal)),
+                ("to_light", offset_of!(StabilityCase, to_light)),
+                ("to_view", offset_of!(StabilityCase, to_view)),
+                ("shininess", offset_of!(StabilityCase, shininess)),
+                ("model", offset_of!(StabilityCase, model)),
+                ("normalized", offset_of!(StabilityCase, normalized)),
+                ("_pad", offset_of!(StabilityCase, _pad)),
+            ],
+        );
+    }
+
+    #[test]
+    fn outputs_match_the_wgsl_declaration() {
+        crate::gpu::wgsl_layout::assert_matches_wgsl(
+            &source(),
+            "StabilityOutput",
+            size_of::<StabilityOutput>(),
+            &[
+                ("stable", offset_of!(StabilityOutput, stable)),
+                ("naive", offset_of!(StabilityOutput, naive)),
+            ],
+        );
     }
 }

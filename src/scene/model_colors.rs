@@ -32,3 +32,27 @@ pub fn difference_color(d: f64) -> [f64; 3] {
         blinn.map(|c| -c * t)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn floor_wgsl_holds_the_same_colours() {
+        // The heat map of the difference view is drawn by floor.wgsl: its colours must be these.
+        let wgsl = include_str!("../../shaders/floor.wgsl");
+        for (name, [r, g, b]) in [("phong", PHONG_RGB), ("blinn", BLINN_PHONG_RGB)] {
+            let line = format!("let {name} = vec3<f32>({r}.0, {g}.0, {b}.0) / 255.0;");
+            assert!(wgsl.contains(&line), "floor.wgsl lacks `{line}`");
+        }
+    }
+
+    #[test]
+    fn difference_colour_is_each_models_colour_at_full_scale() {
+        let to_bytes = |c: [f64; 3]| c.map(|v| (v * 255.0).round() as u8);
+        assert_eq!(to_bytes(difference_color(1.0)), PHONG_RGB);
+        assert_eq!(to_bytes(difference_color(-1.0)), BLINN_PHONG_RGB);
+        assert_eq!(difference_color(0.0), [0.0; 3]);
+        assert_eq!(to_bytes(difference_color(7.0)), PHONG_RGB);
+    }
+}

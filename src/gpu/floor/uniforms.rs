@@ -57,3 +57,50 @@ impl FloorUniforms {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::mem::{offset_of, size_of};
+
+    use super::FloorUniforms;
+
+    #[test]
+    fn matches_the_wgsl_declaration() {
+        let source = format!(
+            "{}\n{}",
+            crate::gpu::SHADING_WGSL,
+            include_str!("../../../shaders/floor.wgsl")
+        );
+        crate::gpu::wgsl_layout::assert_matches_wgsl(
+            &source,
+            "FloorUniforms",
+            size_of::<FloorUniforms>(),
+            &[
+                ("view_proj", offset_of!(FloorUniforms, view_proj)),
+                ("eye", offset_of!(FloorUniforms, eye)),
+                ("light", offset_of!(FloorUniforms, light)),
+                ("floor", offset_of!(FloorUniforms, floor)),
+                ("ambient", offset_of!(FloorUniforms, ambient)),
+                (
+                    "specular_strength",
+                    offset_of!(FloorUniforms, specular_strength),
+                ),
+                (
+                    "phong_shininess",
+                    offset_of!(FloorUniforms, phong_shininess),
+                ),
+                (
+                    "blinn_phong_shininess",
+                    offset_of!(FloorUniforms, blinn_phong_shininess),
+                ),
+                ("model", offset_of!(FloorUniforms, model)),
+                ("srgb", offset_of!(FloorUniforms, srgb)),
+                ("normalized", offset_of!(FloorUniforms, normalized)),
+                (
+                    "difference_scale",
+                    offset_of!(FloorUniforms, difference_scale),
+                ),
+            ],
+        );
+    }
+}
