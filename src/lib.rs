@@ -1,8 +1,9 @@
 //! specular-lab: explore Phong and Blinn-Phong specular lighting on the chapter's wooden floor.
 //!
 //! Data flows one way: a [`scene::Scene`] is the only input of the GPU floor renderer
-//! ([`gpu::FloorRenderer`]), the CPU reference ([`reference`]) and the falloff curves
-//! ([`falloff`]); the app edits a scene and the CLI loads one.
+//! ([`gpu::FloorRenderer`]), the CPU reference ([`cpu::reference`]), the curves of
+//! [`analysis`] and the [`experiments`]; the app edits a scene and the CLI loads one.
+//! ARCHITECTURE.md at the repository root maps the modules and their layers.
 
 pub mod analysis;
 pub mod app;
