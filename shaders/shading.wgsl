@@ -1,6 +1,6 @@
 // shading.wgsl: the one GPU source of the specular-lighting contract.
 //
-// Every pipeline that shades (floor.wgsl, probe.wgsl) is built with this file prepended, so the
+// Every pipeline that shades (floor.wgsl, stability.wgsl) is built with this file prepended, so the
 // floor the user sees and the numbers the stability report prints come from the same functions.
 // `src/shading/mod.rs` is the f64 mirror of this file and `src/shading/twin.rs` its f32 twin;
 // the tests hold all three against each other. Keep the three in step.

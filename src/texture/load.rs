@@ -4,7 +4,7 @@ use std::path::Path;
 
 use crate::scene::Floor;
 
-/// `assets/wood.png`, drawn by `examples/gen_wood.rs` and embedded so the binary runs from any
+/// `assets/wood.png`, drawn by `examples/gen_wood/` and embedded so the binary runs from any
 /// folder with no files beside it.
 pub const WOOD_PNG: &[u8] = include_bytes!("../../assets/wood.png");
 
