@@ -1,14 +1,14 @@
 //! The falloff plots beside the viewport, both models overlaid in their fixed colours. Curves
-//! come from the f64 mirror through [`crate::analysis::falloff`] and [`crate::analysis::polar`], never from the GPU.
+//! come from the f64 mirror through [`crate::analysis`], never from the GPU.
 
 use eframe::egui;
 use egui_plot::{Legend, Line, Plot, PlotPoints, Points, VLine};
 
 use crate::analysis::falloff::{self, Curve};
-use crate::analysis::profile;
 use crate::analysis::inspector::{Inspection, profile_coordinate};
 use crate::analysis::matching::incidence_deg;
 use crate::analysis::polar;
+use crate::analysis::profile;
 use crate::scene::Scene;
 use crate::shading::Model;
 

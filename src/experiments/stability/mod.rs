@@ -1,10 +1,10 @@
-//! The stability probe and its report: how far the GPU's shading strays from the f64 mirror, decade of
-//! shininess by decade.
+//! The stability probe and its report: how far the GPU's shading strays from the f64 mirror,
+//! decade of shininess by decade.
 //!
-//! The GPU compute probe evaluates the WGSL `light_terms` (the stable form) and
-//! `naive_light_terms` (the chapter's `pow(max(c, 0), n)`) on a buffer of [`StabilityCase`]s and
-//! writes one [`StabilityOutput`] per case. This module builds the cases ([`stability_cases`]: over a
-//! million, deterministic given a seed), evaluates the same two forms on the CPU for tests
+//! The GPU compute pass ([`crate::gpu::stability`]) evaluates the WGSL `light_terms` (the
+//! stable form) and `naive_light_terms` (the chapter's `pow(max(c, 0), n)`) on a buffer of
+//! `StabilityCase`s and writes one `StabilityOutput` per case. This module builds the cases
+//! ([`stability_cases`]: over a million, deterministic given a seed), evaluates the same two forms on the CPU for tests
 //! without a GPU ([`cpu_twin_outputs`]), and holds outputs against [`shading::light_terms`]
 //! evaluated in f64 on the very same f32 inputs ([`analyze`]).
 //!
@@ -46,7 +46,6 @@
 //! (see the contract table in [`shading`]) and whose output differs from it; see [`analyze`].
 //! They are checked on every case, ill-conditioned or not.
 
-
 pub mod analysis;
 pub mod cases;
 pub mod run;
@@ -59,6 +58,7 @@ use std::sync::LazyLock;
 
 use serde::Serialize;
 
+use crate::gpu::stability::StabilityCase;
 use crate::shading::Model;
 
 pub use analysis::{analyze, worst_cases};
