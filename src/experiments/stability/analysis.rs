@@ -6,8 +6,8 @@ use glam::DVec3;
 use rayon::prelude::*;
 
 use super::{
-    CONTRACT_MARGIN, CaseKind, CaseSet, DECADES, MONOTONIC_SLACK, PERTURBATION, REL_FLOOR, Row,
-    StabilityReport, Sweep, TOLERANCE, decade_index,
+    CONTRACT_MARGIN, CaseKind, CaseSet, MONOTONIC_SLACK, PERTURBATION, REL_FLOOR, Row,
+    StabilityReport, Sweep, TOLERANCE, decade_index, decades,
 };
 use crate::gpu::stability::{StabilityCase, StabilityOutput};
 use crate::shading::{self, Model, SpecForm};
@@ -76,10 +76,8 @@ fn row_index(model: Model, form: SpecForm, decade: usize) -> usize {
         Model::Phong => 0,
         Model::BlinnPhong => 1,
     };
-    let f = match form {
-        SpecForm::Stable => 0,
-        SpecForm::NaivePow => 1,
-    };
+    // The probe evaluates only the stable and the naive form ([`SpecForm::PROBED`]).
+    let f = usize::from(form != SpecForm::Stable);
     (f * 2 + m) * 16 + decade
 }
 
@@ -214,17 +212,17 @@ fn errors(out: [f64; 2], reference: [f64; 2]) -> (f64, Option<f64>) {
 /// The f64 reference of one case, (diffuse, specular ÷ normalization factor), at its own
 /// inputs and over its perturbed inputs.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Reference {
+pub(super) struct Reference {
     /// At the case's f32 inputs widened to f64.
-    value: [f64; 2],
+    pub(super) value: [f64; 2],
     /// The smallest diffuse and specular over the perturbed inputs (the unperturbed included).
-    lo: [f64; 2],
+    pub(super) lo: [f64; 2],
     /// The largest, likewise.
-    hi: [f64; 2],
+    pub(super) hi: [f64; 2],
 }
 
 impl Reference {
-    fn include(&mut self, t: [f64; 2]) {
+    pub(super) fn include(&mut self, t: [f64; 2]) {
         for ((lo, hi), t) in self.lo.iter_mut().zip(&mut self.hi).zip(t) {
             *lo = lo.min(t);
             *hi = hi.max(t);
@@ -232,23 +230,23 @@ impl Reference {
     }
 
     /// How far the reference moves: the wider of the diffuse and the specular range.
-    fn spread(&self) -> f64 {
+    pub(super) fn spread(&self) -> f64 {
         (self.hi[0] - self.lo[0]).max(self.hi[1] - self.lo[1])
     }
 
-    fn ill_conditioned(&self) -> bool {
+    pub(super) fn ill_conditioned(&self) -> bool {
         self.spread() > TOLERANCE
     }
 
     /// Whether a scaled output lies within the range widened by [`TOLERANCE`].
-    fn admits(&self, out: [f64; 2]) -> bool {
+    pub(super) fn admits(&self, out: [f64; 2]) -> bool {
         (0..2).all(|k| out[k] >= self.lo[k] - TOLERANCE && out[k] <= self.hi[k] + TOLERANCE)
     }
 }
 
 /// What a case's stable specular output and reference are divided by: the normalization
 /// factor for a normalized case, else 1.
-fn lobe_factor(case: &StabilityCase) -> f64 {
+pub(super) fn lobe_factor(case: &StabilityCase) -> f64 {
     if case.is_normalized() {
         shading::normalization_factor(case.shading_model(), f64::from(case.shininess))
     } else {
@@ -257,7 +255,7 @@ fn lobe_factor(case: &StabilityCase) -> f64 {
 }
 
 /// [`shading::light_terms`] on a case's inputs: (diffuse, specular ÷ `factor`).
-fn reference_value(case: &StabilityCase, factor: f64) -> [f64; 2] {
+pub(super) fn reference_value(case: &StabilityCase, factor: f64) -> [f64; 2] {
     let (normal, to_light, to_view) = case.vectors();
     let t = shading::light_terms(
         normal.as_dvec3(),
@@ -271,23 +269,23 @@ fn reference_value(case: &StabilityCase, factor: f64) -> [f64; 2] {
 }
 
 /// The components of the unit vectors N̂, L̂ and V̂ (in that order) of a case.
-type Units = [f64; 9];
+pub(super) type Units = [f64; 9];
 
 /// The reference at one (perturbed) point, with what the search for its range needs.
-struct Sample {
+pub(super) struct Sample {
     /// (diffuse, specular ÷ normalization factor).
-    terms: [f64; 2],
+    pub(super) terms: [f64; 2],
     /// N·L, N·V and x = 1 − c: the result is a monotonic function of each away from the
     /// cut-offs.
-    geometry: [f64; 3],
+    pub(super) geometry: [f64; 3],
     /// The vector d with x = ‖d‖²/2 that [`shading::one_minus_cosine`] forms: V + L − 2(N·L)N
     /// (Phong), N − H (Blinn-Phong).
-    d: DVec3,
+    pub(super) d: DVec3,
 }
 
 /// The body of [`shading::light_terms`] after its normalization, on unit vectors taken as
 /// they are (a perturbed one is not renormalized).
-fn sample(case: &StabilityCase, factor: f64, p: &Units) -> Sample {
+pub(super) fn sample(case: &StabilityCase, factor: f64, p: &Units) -> Sample {
     let model = case.shading_model();
     let [n, l, v] = [0, 3, 6].map(|k| DVec3::from_slice(&p[k..k + 3]));
     let (n_dot_l, n_dot_v) = (n.dot(l), n.dot(v));
@@ -338,7 +336,7 @@ fn toward_peak(d: DVec3, jacobian: &[DVec3; 9]) -> Option<[f64; 9]> {
 /// (computed in f64 from the case's f32 inputs) may be multiplied by a factor in
 /// [1 − [`PERTURBATION`], 1 + [`PERTURBATION`]], without renormalizing; the model and the
 /// points sampled are described at [`analyze`].
-fn reference(case: &StabilityCase) -> Reference {
+pub(super) fn reference(case: &StabilityCase) -> Reference {
     let factor = lobe_factor(case);
     let value = reference_value(case, factor);
     let (normal, to_light, to_view) = case.vectors();
@@ -438,15 +436,21 @@ fn analyze_case(
 
 /// Whether one form's specular output is non-increasing along a sweep (within
 /// [`MONOTONIC_SLACK`], normalized cases divided by their factor, NaN never).
-fn sweep_monotonic(set: &CaseSet, outputs: &[StabilityOutput], sweep: &Sweep, form: SpecForm) -> bool {
+fn sweep_monotonic(
+    set: &CaseSet,
+    outputs: &[StabilityOutput],
+    sweep: &Sweep,
+    form: SpecForm,
+) -> bool {
     if sweep.range.end > outputs.len().min(set.cases.len()) {
         return false;
     }
     let value = |i: usize| {
         let case = &set.cases[i];
-        let raw = match form {
-            SpecForm::Stable => outputs[i].stable[1],
-            SpecForm::NaivePow => outputs[i].naive[1],
+        let raw = if form == SpecForm::Stable {
+            outputs[i].stable[1]
+        } else {
+            outputs[i].naive[1]
         };
         let v = f64::from(raw);
         if form == SpecForm::Stable {
