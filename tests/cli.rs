@@ -173,9 +173,14 @@ fn a_corrupt_texture_is_a_named_error() {
 
 #[test]
 fn the_chapter_texture_renders_through_texture() {
-    let chapter = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/learnopengl-wood.png");
-    // shared/ lies beside every checkout here and in CI; a lone clone elsewhere lacks it.
-    assert!(chapter.exists(), "{} is missing", chapter.display());
+    // The chapter's own texture is not shipped (it is only for comparisons): `.ci/run` names it
+    // in SPECULAR_LAB_CHAPTER_TEXTURE, so a lone clone runs without it and CI never does.
+    let Some(chapter) = std::env::var_os("SPECULAR_LAB_CHAPTER_TEXTURE") else {
+        eprintln!("SPECULAR_LAB_CHAPTER_TEXTURE is not set: the chapter's texture is not tried");
+        return;
+    };
+    let chapter = std::path::PathBuf::from(chapter);
+    assert!(chapter.is_file(), "{} is missing", chapter.display());
     let dir = tempfile::tempdir().expect("tempdir");
     let out = specular_lab(
         &[
@@ -188,6 +193,24 @@ fn the_chapter_texture_renders_through_texture() {
         dir.path(),
     );
     assert!(out.status.success(), "{}", stderr(&out));
+    let out = specular_lab(&["render", "--out", "wood.png"], dir.path());
+    assert!(out.status.success(), "{}", stderr(&out));
+    // The floor shows the chapter's texture, not the embedded wood.
+    let chapter_render = image::open(dir.path().join("c.png"))
+        .expect("PNG")
+        .into_rgba8();
+    let wood_render = image::open(dir.path().join("wood.png"))
+        .expect("PNG")
+        .into_rgba8();
+    let differing = chapter_render
+        .pixels()
+        .zip(wood_render.pixels())
+        .filter(|(a, b)| a != b)
+        .count();
+    assert!(
+        differing > chapter_render.pixels().len() / 4,
+        "only {differing} pixels differ from the embedded wood's render"
+    );
 }
 
 #[test]
@@ -401,12 +424,16 @@ fn the_readme_preset_renders_come_out_byte_identical() {
     // exact on the software rasterizers this suite runs on (lavapipe, llvmpipe): no tolerance.
     let dir = tempfile::tempdir().expect("tempdir");
     let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/presets");
-    for name in ["chapter-default", "cutoff", "shininess-0.5", "phong8-vs-blinn32"] {
+    for name in [
+        "chapter-default",
+        "cutoff",
+        "shininess-0.5",
+        "phong8-vs-blinn32",
+    ] {
         let out_name = format!("{name}.png");
         let out = specular_lab(
             &[
-                "render", "--scene", name, "--out", &out_name, "--width", "800", "--height",
-                "500",
+                "render", "--scene", name, "--out", &out_name, "--width", "800", "--height", "500",
             ],
             dir.path(),
         );
