@@ -506,4 +506,47 @@ mod tests {
             "y wrap: {across_y} vs interior {inside_y}"
         );
     }
+
+    #[test]
+    fn looks_like_wood_not_a_flat_colour() {
+        // The tiling and determinism checks above pass for a constant image too: hold the
+        // picture to what makes it wood: a warm brown, light and dark grain, detail everywhere.
+        let img = generate_wood(256);
+        let count = f64::from(img.width() * img.height());
+        let mut sum = [0.0_f64; 3];
+        let mut luma = Vec::with_capacity(count as usize);
+        for p in img.pixels() {
+            let [r, g, b, _] = p.0.map(f64::from);
+            sum[0] += r;
+            sum[1] += g;
+            sum[2] += b;
+            luma.push(0.2126 * r + 0.7152 * g + 0.0722 * b);
+        }
+        let [r, g, b] = sum.map(|s| s / count);
+        let mean = luma.iter().sum::<f64>() / count;
+        let spread = (luma.iter().map(|l| (l - mean).powi(2)).sum::<f64>() / count).sqrt();
+        let detail = interior_mean(&img, column_diff);
+        eprintln!("mean rgb ({r:.1}, {g:.1}, {b:.1}), luma spread {spread:.2}, detail {detail:.2}");
+        assert!(r > g && g > b && r > 1.3 * b, "not brown: ({r}, {g}, {b})");
+        assert!((40.0..200.0).contains(&mean), "mean luma {mean}");
+        assert!(spread > 8.0, "luma spread {spread}: no grain");
+        assert!(detail > 1.0, "neighbouring columns differ by {detail} only");
+    }
+
+    #[test]
+    fn the_shipped_texture_is_what_the_generator_draws() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/wood.png");
+        let shipped = image::open(&path).expect("assets/wood.png").into_rgba8();
+        let drawn = generate_wood(WOOD_SIZE);
+        assert_eq!(shipped.dimensions(), drawn.dimensions());
+        let differing = shipped
+            .pixels()
+            .zip(drawn.pixels())
+            .filter(|(a, b)| a != b)
+            .count();
+        assert_eq!(
+            differing, 0,
+            "assets/wood.png differs from the generator's output"
+        );
+    }
 }

@@ -4,8 +4,8 @@
 //! - [`angular_falloff`]: the lobe against α, the angle between the view direction V and the
 //!   mirror direction R, in the plane of incidence. Phong's cosine is c = cos α; Blinn-Phong's is
 //!   c = N·H = cos(α/2), because in the plane of incidence the half vector sits half-way.
-//! - [`crate::analysis::profile::floor_profile`]: the specular term actually seen along a line
-//!   across the floor of a scene, through the light's foot point (its own module).
+//! - the floor profile (`profile.rs`, built on this module): the specular term actually seen
+//!   along a line across the floor of a scene, through the light's foot point.
 //!
 //! Both go through [`crate::shading`], so the plots show the numbers the renderers use. At
 //! shininess up to 1e7 the lobes are far narrower than any uniform sampling resolves (Phong's

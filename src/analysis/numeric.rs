@@ -20,6 +20,7 @@ pub fn linspace(a: f64, b: f64, count: usize) -> impl Iterator<Item = f64> {
 }
 
 /// Merges two sorted sequences into one sorted vector, dropping exact duplicates.
+#[must_use]
 pub fn merge_sorted(a: &[f64], b: &[f64]) -> Vec<f64> {
     let mut out = Vec::with_capacity(a.len() + b.len());
     let (mut i, mut j) = (0, 0);
@@ -39,6 +40,7 @@ pub fn merge_sorted(a: &[f64], b: &[f64]) -> Vec<f64> {
 }
 
 /// Golden-section search for the minimum of `f` on [a, b]: the best point found and its value.
+#[must_use]
 pub fn golden_section(f: &impl Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
     // 1/φ, the golden-section ratio.
     let r = 0.5 * (5f64.sqrt() - 1.0);

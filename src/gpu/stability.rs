@@ -1,7 +1,7 @@
 //! `StabilityPass`: the stability probe's compute pass. It runs `shading.wgsl`'s `light_terms`
 //! and `naive_light_terms` on the GPU for a buffer of [`StabilityCase`]s and reads back one
-//! [`StabilityOutput`] per case; the experiment that builds the cases and judges the outputs is
-//! [`crate::experiments::stability`].
+//! [`StabilityOutput`] per case. The experiment that builds the cases and judges the outputs
+//! (`experiments::stability`) sits above the GPU layer and uses this pass.
 
 use glam::Vec3;
 use wgpu::util::DeviceExt as _;

@@ -1,5 +1,5 @@
 //! Test support: the layout naga gives a WGSL struct, so that each `#[repr(C)]` GPU struct is held
-//! against its declaration (size and every member's offset), as re_renderer checks its padded
+//! against its declaration (size and every member's offset), as `re_renderer` checks its padded
 //! structs.
 
 use naga::TypeInner;

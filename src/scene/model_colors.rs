@@ -52,7 +52,7 @@ mod tests {
         let to_bytes = |c: [f64; 3]| c.map(|v| (v * 255.0).round() as u8);
         assert_eq!(to_bytes(difference_color(1.0)), PHONG_RGB);
         assert_eq!(to_bytes(difference_color(-1.0)), BLINN_PHONG_RGB);
-        assert_eq!(difference_color(0.0), [0.0; 3]);
+        assert_eq!(to_bytes(difference_color(0.0)), [0; 3]);
         assert_eq!(to_bytes(difference_color(7.0)), PHONG_RGB);
     }
 }

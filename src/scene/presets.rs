@@ -1,8 +1,7 @@
 //! Named scenes: the figures of the chapter, ready to load by name.
 //!
-//! Each preset is also shipped as `assets/scenes/<name>.toml`, made by
-//! [`crate::scene_io::scene_source::preset_file_text`]; a test holds the files and the code
-//! together.
+//! Each preset is also shipped as `assets/scenes/<name>.toml`, written by `scene_io` (which
+//! builds on this layer, never the reverse); a test holds the files and the code together.
 
 use glam::Vec3;
 
@@ -129,6 +128,8 @@ mod tests {
         }
         assert!(preset_scene("no-such-preset").is_none());
         let mut names: Vec<_> = PRESETS.iter().map(|p| p.name).collect();
+        // dedup only drops neighbours: sort first so that any repeated name goes.
+        names.sort_unstable();
         names.dedup();
         assert_eq!(names.len(), PRESETS.len());
     }

@@ -351,4 +351,26 @@ mod tests {
             assert!((linear_to_srgb(srgb_to_linear(c)) - c).abs() < 1e-12);
         }
     }
+
+    #[test]
+    fn srgb_transfer_has_the_standards_values() {
+        // IEC 61966-2-1, computed by hand from its formulas: a round trip alone would let an
+        // identity (or any other bijection) pass.
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-9;
+        // The linear segment below the knee: c / 12.92 and 12.92 c.
+        assert!(close(srgb_to_linear(0.04), 0.04 / 12.92));
+        assert!(close(linear_to_srgb(0.003), 0.038_76));
+        // The power segment: ((0.5 + 0.055) / 1.055)^2.4 and 1.055 · 0.5^(1/2.4) − 0.055.
+        assert!(close(srgb_to_linear(0.5), 0.214_041_140_482_232_5));
+        assert!(close(linear_to_srgb(0.5), 0.735_356_983_052_449_9));
+        // The chapter's 0.1 grey clear colour, encoded.
+        assert!(close(linear_to_srgb(0.1), 0.349_190_212_628_293_8));
+        // The ends, to rounding (1.055 − 0.055 is one ulp short of 1 in f64).
+        for (a, b) in [(srgb_to_linear(0.0), 0.0), (srgb_to_linear(1.0), 1.0)] {
+            assert!(close(a, b), "{a} vs {b}");
+        }
+        for (a, b) in [(linear_to_srgb(0.0), 0.0), (linear_to_srgb(1.0), 1.0)] {
+            assert!(close(a, b), "{a} vs {b}");
+        }
+    }
 }
