@@ -204,3 +204,43 @@ fn the_session_is_persisted() {
         eframe::get_value(&storage, "specular-lab.files").expect("files saved");
     assert_eq!(files.recent, [PathBuf::from("/somewhere/a.toml")]);
 }
+
+#[test]
+fn after_a_failed_open_save_writes_the_open_document_named_in_sight() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mine = dir.path().join("myscene.toml");
+    let nope = dir.path().join("nope.toml");
+    let mut harness = harness(egui::vec2(1280.0, 800.0));
+    harness.run();
+    harness
+        .state_mut()
+        .files
+        .save(&mine, &Scene::default(), false)
+        .expect("saved");
+    harness.get_by_label("Scene file and export").click();
+    harness.run();
+    // Open myscene.toml, then try a file that does not exist.
+    harness.state_mut().files.path_text = mine.display().to_string();
+    harness.get_by_label("Open").click();
+    harness.run();
+    harness.state_mut().files.path_text = nope.display().to_string();
+    harness.get_by_label("Open").click();
+    harness.run();
+    let message = harness.state().message.clone().unwrap_or_default();
+    assert!(
+        message.contains("still open") && message.contains("myscene.toml"),
+        "{message}"
+    );
+    // The file section and the title bar name the document Save writes, not the path field.
+    harness.get_by_label(&format!("Document: {}", mine.display()));
+    assert_eq!(
+        harness.state().window_title(),
+        "myscene.toml — specular-lab"
+    );
+    harness.state_mut().scene.light.position.x = -3.0;
+    harness.get_by_label("Save").click();
+    harness.run();
+    assert!(!nope.exists(), "Save wrote the path field's file");
+    let saved = specular_lab::scene_io::scene_file::load_scene(&mine).expect("loads");
+    assert_eq!(saved.light.position.x, -3.0);
+}

@@ -6,6 +6,7 @@
 //! - [`polar`]: both lobes in the plane of incidence (the polar plot).
 //! - [`matching`]: the exponent of one model that best matches the other (the Match fit).
 //! - [`inspector`]: every quantity of the shading at one floor point.
+//! - [`setup`]: set-ups that leave the plots or the view empty, and the line that says why.
 //! - [`numeric`]: the sampling and search helpers they share.
 
 pub mod falloff;
@@ -14,3 +15,4 @@ pub mod matching;
 pub mod numeric;
 pub mod polar;
 pub mod profile;
+pub mod setup;

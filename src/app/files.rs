@@ -28,7 +28,8 @@ const RECENT: usize = 8;
 pub struct FileState {
     /// The path field: where Open reads and Save as writes.
     pub path_text: String,
-    /// The file the scene came from or was last saved to.
+    /// The open document: the file the scene came from or was last saved to, where Save
+    /// writes. Only a successful Open or Save changes it; the path field never does.
     pub current: Option<PathBuf>,
     /// Recently opened or saved scenes, newest first.
     pub recent: Vec<PathBuf>,
@@ -69,12 +70,32 @@ impl FileState {
         self.recent.truncate(RECENT);
     }
 
+    /// The open document as the user sees it named: its path, or "unsaved" when the scene came
+    /// from no scene file (a preset, a PNG, the start).
+    #[must_use]
+    pub fn document_name(&self) -> String {
+        self.current
+            .as_ref()
+            .map_or_else(|| "unsaved".to_owned(), |p| p.display().to_string())
+    }
+
+    /// The window's title: the open document's file name, then the app's name.
+    #[must_use]
+    pub fn window_title(&self) -> String {
+        match self.current.as_ref().and_then(|p| p.file_name()) {
+            Some(name) => format!("{} — specular-lab", name.to_string_lossy()),
+            None => "unsaved scene — specular-lab".to_owned(),
+        }
+    }
+
     /// Opens a scene file (.toml), an exported PNG or a preset name into `scene`.
     ///
     /// # Errors
-    /// The loader's message, naming the file, line, column and field.
+    /// The loader's message, naming the file, line, column and field, and the document that
+    /// stays open (a failed Open changes nothing).
     pub fn open(&mut self, arg: &str, scene: &mut Scene) -> Result<String, String> {
-        let loaded = scene_source::resolve_scene_arg(arg).map_err(|e| e.to_string())?;
+        let loaded = scene_source::resolve_scene_arg(arg)
+            .map_err(|e| format!("{e} (still open: {})", self.document_name()))?;
         *scene = loaded;
         let path = Path::new(arg);
         if path.exists() {
@@ -115,6 +136,27 @@ impl FileState {
         self.save(&path, scene, false)
     }
 
+    /// The overwrite confirmation of a pending Save as, if any; returns the save's message once
+    /// the user confirmed.
+    fn overwrite_prompt(&mut self, ui: &mut egui::Ui, scene: &Scene) -> Option<String> {
+        let path = self.pending_overwrite.clone()?;
+        let mut message = None;
+        ui.horizontal(|ui| {
+            ui.colored_label(
+                egui::Color32::YELLOW,
+                format!("Overwrite {}?", path.display()),
+            );
+            if ui.button("Overwrite").clicked() {
+                self.pending_overwrite = None;
+                message = Some(self.save(&path, scene, true).unwrap_or_else(|e| e));
+            }
+            if ui.button("Cancel").clicked() {
+                self.pending_overwrite = None;
+            }
+        });
+        message
+    }
+
     /// Shows the file section; returns a message for the status line and an action for the app.
     pub fn show(
         &mut self,
@@ -127,6 +169,9 @@ impl FileState {
         egui::CollapsingHeader::new("Scene file and export")
             .default_open(false)
             .show(ui, |ui| {
+                // The open document, named where Save is: the path field below is only what
+                // Open reads and Save as writes, and may name another file.
+                ui.label(format!("Document: {}", self.document_name()));
                 ui.add(
                     egui::TextEdit::singleline(&mut self.path_text)
                         .hint_text("scene.toml, an exported .png, or a preset")
@@ -137,7 +182,10 @@ impl FileState {
                         let arg = self.path_text.trim().to_owned();
                         message = Some(self.open(&arg, scene).unwrap_or_else(|e| e));
                     }
-                    let save = ui.add_enabled(self.current.is_some(), egui::Button::new("Save"));
+                    let save = ui
+                        .add_enabled(self.current.is_some(), egui::Button::new("Save"))
+                        .on_hover_text(format!("Writes {}", self.document_name()))
+                        .on_disabled_hover_text("No document yet: Save as names one");
                     if save.clicked()
                         && let Some(path) = self.current.clone()
                     {
@@ -148,20 +196,8 @@ impl FileState {
                         message = Some(self.save_as(scene).unwrap_or_else(|e| e));
                     }
                 });
-                if let Some(path) = self.pending_overwrite.clone() {
-                    ui.horizontal(|ui| {
-                        ui.colored_label(
-                            egui::Color32::YELLOW,
-                            format!("Overwrite {}?", path.display()),
-                        );
-                        if ui.button("Overwrite").clicked() {
-                            self.pending_overwrite = None;
-                            message = Some(self.save(&path, scene, true).unwrap_or_else(|e| e));
-                        }
-                        if ui.button("Cancel").clicked() {
-                            self.pending_overwrite = None;
-                        }
-                    });
+                if let Some(confirmed) = self.overwrite_prompt(ui, scene) {
+                    message = Some(confirmed);
                 }
                 ui.horizontal_wrapped(|ui| {
                     ui.label("Presets:");

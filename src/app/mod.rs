@@ -2,12 +2,14 @@
 //! falloff plots beside it.
 
 mod camera_control;
+mod clamp_note;
 mod error_readout;
 mod files;
 mod job;
 mod matching;
 mod panel;
 mod plots;
+mod shininess_slider;
 mod viewport;
 mod windows;
 
@@ -90,6 +92,8 @@ pub struct SpecularApp {
     adapter: String,
     ui_ms: f64,
     first_frame_reported: bool,
+    /// The title last sent to the window, so that it is sent only when it changes.
+    shown_title: String,
 }
 
 impl SpecularApp {
@@ -150,6 +154,7 @@ impl SpecularApp {
             adapter,
             ui_ms: 0.0,
             first_frame_reported: false,
+            shown_title: String::new(),
         }
     }
 
@@ -185,6 +190,12 @@ impl SpecularApp {
             &image,
             &self.scene,
         )
+    }
+
+    /// The title the window shows: the open document's name (see [`FileState::window_title`]).
+    #[must_use]
+    pub fn window_title(&self) -> &str {
+        &self.shown_title
     }
 
     fn handle_keys(&mut self, ui: &egui::Ui) {
@@ -344,6 +355,13 @@ impl eframe::App for SpecularApp {
                 }
             }
         });
+        let title = self.files.window_title();
+        if title != self.shown_title {
+            // The title bar names the open document: what Save writes is always in sight.
+            ui.ctx()
+                .send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
+            self.shown_title = title;
+        }
         if screenshot {
             self.screenshot_clicked();
         }

@@ -4,9 +4,9 @@
 use eframe::egui;
 
 use crate::scene::{Camera, ColorMode, Floor, Light, Material, Scene, View, ViewMode};
-use crate::shading::{MAX_SHININESS, Model};
+use crate::shading::Model;
 
-use super::model_color;
+use super::{clamp_note, model_color, shininess_slider};
 
 /// Shows the controls; returns true when "Save screenshot" was clicked.
 pub fn show(ui: &mut egui::Ui, scene: &mut Scene) -> bool {
@@ -88,10 +88,10 @@ fn model_controls(ui: &mut egui::Ui, scene: &mut Scene) {
     // exponent to set (B brings it back).
     let shown = scene.models_shown();
     for model in Model::ALL.into_iter().filter(|m| shown.contains(m)) {
-        let label =
-            egui::RichText::new(format!("{} shininess", model.name())).color(model_color(model));
+        let name = format!("{} shininess", model.name());
+        let label = egui::RichText::new(&name).color(model_color(model));
         ui.add_enabled_ui(model == Model::Phong || !scene.material.link, |ui| {
-            shininess_slider(ui, scene.material.shininess_mut(model), label);
+            shininess_slider::show(ui, scene.material.shininess_mut(model), label, &name);
         });
     }
     if shown.len() < 2 {
@@ -108,19 +108,6 @@ fn model_controls(ui: &mut egui::Ui, scene: &mut Scene) {
     });
 }
 
-/// A logarithmic slider over [0, 1e7]; its value field accepts a typed number, clamped to the
-/// accepted range so that nothing outside the contract enters.
-fn shininess_slider(ui: &mut egui::Ui, value: &mut f32, label: egui::RichText) {
-    ui.add(
-        egui::Slider::new(value, 0.0..=MAX_SHININESS as f32)
-            .text(label)
-            .logarithmic(true)
-            .smallest_positive(1e-3)
-            .clamping(egui::SliderClamping::Always)
-            .max_decimals(3),
-    );
-}
-
 fn light_controls(ui: &mut egui::Ui, light: &mut Light) {
     ui.horizontal(|ui| {
         ui.label("Light position");
@@ -129,18 +116,28 @@ fn light_controls(ui: &mut egui::Ui, light: &mut Light) {
         }
     });
     // x and z span the floor and beyond; y reaches below it (-0.5) to show the contract's
-    // cut-off. Typed values are clamped too: NaN or 1e30 never reach the scene.
+    // cut-off. Typed values are clamped too, and say so: NaN or 1e30 never reach the scene.
     let axes: [(&str, f32, f32); 3] = [
         ("light x", -20.0, 20.0),
         ("light y", -2.0, 20.0),
         ("light z", -20.0, 20.0),
     ];
     for (i, (name, min, max)) in axes.into_iter().enumerate() {
-        ui.add(
+        let previous = light.position[i];
+        // The slider leaves a typed value as typed, so that the note can name it.
+        let response = ui.add(
             egui::Slider::new(&mut light.position[i], min..=max)
                 .text(name)
                 .drag_value_speed(0.01)
-                .clamping(egui::SliderClamping::Always),
+                .clamping(egui::SliderClamping::Never),
+        );
+        clamp_note::enforce(
+            ui,
+            &response,
+            name,
+            &mut light.position[i],
+            previous,
+            min..=max,
         );
     }
 }

@@ -9,6 +9,7 @@ use crate::analysis::inspector::{Inspection, profile_coordinate};
 use crate::analysis::matching::incidence_deg;
 use crate::analysis::polar;
 use crate::analysis::profile;
+use crate::analysis::setup::LightSetup;
 use crate::scene::Scene;
 use crate::shading::Model;
 
@@ -52,21 +53,31 @@ fn to_y(value: f64, log_y: bool) -> f64 {
     }
 }
 
-fn to_line(model: Model, curve: &Curve, log_y: bool) -> Line<'static> {
-    let points = if log_y {
+/// The points a curve is drawn with: its own points, with y mapped to log10 for a log-y plot.
+fn drawn_points(curve: &Curve, log_y: bool) -> Vec<[f64; 2]> {
+    if log_y {
         falloff::log10_curve(curve, LOG_FLOOR).points
     } else {
         curve.points.clone()
-    };
+    }
+}
+
+fn to_line(model: Model, curve: &Curve, log_y: bool) -> Line<'static> {
     // Phong is drawn wider, so that where the two curves coincide (Phong 8 against
     // Blinn-Phong 32) both stay visible.
     let width = match model {
         Model::Phong => 3.5,
         Model::BlinnPhong => 1.5,
     };
-    Line::new(model.name(), PlotPoints::from(points))
+    Line::new(model.name(), PlotPoints::from(drawn_points(curve, log_y)))
         .color(model_color(model))
         .width(width)
+        // egui_plot merges the points of each 1-pixel column into a vertical band and joins
+        // neighbouring bands with a filled quad. Phong's cut-off puts a tall band at 90° (the
+        // lobe's last values down to 0) next to the lone point at 180°: the quad between them
+        // was a filled wedge over a range where the lobe is 0. A plain polyline draws the
+        // vertical step as a step.
+        .allow_band(false)
 }
 
 fn marker(name: &str, model: Model, x: f64, y: f64) -> Points<'static> {
@@ -207,6 +218,15 @@ fn profile_plot(
     inspection: Option<&Inspection>,
 ) {
     ui.label("Along the floor's centre line through the light's foot point");
+    let curves = Model::ALL.map(|model| profile::floor_profile(scene, model, MAX_POINTS));
+    // An empty or dark profile says why, where the user looks for the curve.
+    let setup = LightSetup::of(scene);
+    let empty = curves.iter().all(|c| c.points.is_empty());
+    if let Some(setup) = setup
+        && (empty || setup == LightSetup::BelowFloor)
+    {
+        ui.colored_label(egui::Color32::YELLOW, setup.explanation());
+    }
     Plot::new("floor profile")
         .height(height)
         .legend(Legend::default())
@@ -220,9 +240,8 @@ fn profile_plot(
         .y_axis_formatter(move |mark, _| format_y(mark.value, log_y))
         .include_y(0.0)
         .show(ui, |plot| {
-            for model in Model::ALL {
-                let curve = profile::floor_profile(scene, model, MAX_POINTS);
-                plot.line(to_line(model, &curve, log_y));
+            for (model, curve) in Model::ALL.into_iter().zip(&curves) {
+                plot.line(to_line(model, curve, log_y));
             }
             plot.vline(VLine::new("light's foot point", 0.0).color(egui::Color32::GRAY));
             if let Some(i) = inspection {
@@ -247,9 +266,15 @@ fn polar_plot(ui: &mut egui::Ui, scene: &Scene, height: f32) {
     let normalized = scene.material.normalized;
     let shininess = |model: Model| f64::from(scene.material.shininess(model));
     let incidence = incidence_deg(scene);
-    ui.label(format!(
-        "Polar lobes in the plane of incidence, light at {incidence:.1}° from the normal"
-    ));
+    // Below the floor there is no plane of incidence and no angle to name.
+    if LightSetup::of(scene) == Some(LightSetup::BelowFloor) {
+        ui.label("Polar lobes in the plane of incidence");
+        ui.colored_label(egui::Color32::YELLOW, LightSetup::BelowFloor.explanation());
+    } else {
+        ui.label(format!(
+            "Polar lobes in the plane of incidence, light at {incidence:.1}° from the normal"
+        ));
+    }
     Plot::new("polar lobes")
         .height(height)
         .legend(Legend::default())
@@ -283,4 +308,44 @@ fn polar_plot(ui: &mut egui::Ui, scene: &Scene, height: f32) {
                 .style(egui_plot::LineStyle::dashed_loose()),
             );
         });
+}
+
+#[cfg(test)]
+mod tests {
+    use proptest::prelude::*;
+
+    use super::*;
+
+    // Exponents over the whole accepted range [0, 1e7]: log-spaced from 1e-3, and 0 itself.
+    fn shininess() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            1 => Just(0.0),
+            9 => (-3.0f64..=7.0).prop_map(|e| 10f64.powf(e)),
+        ]
+    }
+
+    proptest! {
+        #[test]
+        fn every_drawn_point_is_the_mirror_at_its_angle(n in shininess(), normalized: bool) {
+            for model in Model::ALL {
+                let curve = falloff::angular_falloff(model, n, normalized, MAX_POINTS);
+                for log_y in [false, true] {
+                    let points = drawn_points(&curve, log_y);
+                    prop_assert!(points.len() >= 2, "{model:?} n={n}: {} points", points.len());
+                    for w in points.windows(2) {
+                        prop_assert!(w[0][0] < w[1][0], "{model:?} n={n}: x not increasing {w:?}");
+                    }
+                    for &[x, y] in &points {
+                        let mirror = falloff::angular_value(model, x, n, normalized);
+                        prop_assert_eq!(
+                            y.to_bits(),
+                            to_y(mirror, log_y).to_bits(),
+                            "{:?} n={} log_y={} at α={}: drawn {} vs mirror {}",
+                            model, n, log_y, x, y, mirror
+                        );
+                    }
+                }
+            }
+        }
+    }
 }

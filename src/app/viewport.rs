@@ -11,6 +11,7 @@ use glam::DVec3;
 use super::camera_control;
 use super::model_color;
 use crate::analysis::inspector::pick_floor;
+use crate::analysis::setup::LightSetup;
 use crate::cpu::reference::{self, DifferenceStats};
 use crate::gpu::floor::RenderVariant;
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
@@ -201,6 +202,22 @@ impl Viewport {
             ui.painter().image(texture, rect, uv, egui::Color32::WHITE);
         }
         self.paint_overlay(ui, rect, scene, pixels);
+        if LightSetup::of(scene) == Some(LightSetup::BelowFloor) {
+            // A dark view says why, over the view itself. Not selectable: a drag over the line
+            // still orbits the camera.
+            let line = egui::Rect::from_min_size(
+                rect.left_top() + egui::vec2(8.0, 30.0),
+                egui::vec2(rect.width() - 16.0, 20.0),
+            );
+            ui.put(
+                line,
+                egui::Label::new(
+                    egui::RichText::new(LightSetup::BelowFloor.explanation())
+                        .color(egui::Color32::YELLOW),
+                )
+                .selectable(false),
+            );
+        }
         result
     }
 

@@ -1,0 +1,89 @@
+//! The plots beside the viewport as the user sees them: rendered by `egui_kittest` on its wgpu
+//! renderer (lavapipe on CI) and read back as pixels.
+
+mod common;
+
+use eframe::egui;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use specular_lab::app::SpecularApp;
+use specular_lab::scene::model_colors::model_rgb;
+use specular_lab::shading::Model;
+
+const SIZE: egui::Vec2 = egui::vec2(1280.0, 800.0);
+
+fn is_phong_orange(pixel: image::Rgba<u8>) -> bool {
+    let [r, g, b] = model_rgb(Model::Phong);
+    let close = |a: u8, b: u8| a.abs_diff(b) <= 40;
+    close(pixel[0], r) && close(pixel[1], g) && close(pixel[2], b)
+}
+
+/// The angular plot's area: from below its title to above the profile plot's title, across
+/// the plot panel.
+fn angular_plot_rect(harness: &Harness<'_, SpecularApp>) -> egui::Rect {
+    let title = harness.get_by_label_contains("Angle α").rect();
+    let next = harness.get_by_label_contains("centre line").rect();
+    egui::Rect::from_min_max(
+        egui::pos2(title.min.x, title.max.y),
+        egui::pos2(SIZE.x - 8.0, next.min.y),
+    )
+}
+
+#[test]
+fn phong_at_exponent_one_half_draws_no_wedge_beyond_the_cutoff() {
+    let mut harness = common::app_harness(SIZE);
+    harness.state_mut().scene.model = Model::Phong;
+    harness.state_mut().scene.material.phong_shininess = 0.5;
+    harness.run();
+    let image = harness.render().expect("render");
+    let plot = angular_plot_rect(&harness);
+    // The x axis spans about 0°–180° across the plot (after the y-axis labels on the left): the
+    // columns from 65% to 85% of the width lie well beyond the 90° cut-off, where the lobe is
+    // 0. The lower half of the plot holds the curve there (the legend sits at the top).
+    let ppp = harness.ctx.pixels_per_point();
+    let px = |v: f32| (v * ppp).round() as u32;
+    let (left, width) = (plot.min.x, plot.width());
+    let columns = px(left + 0.65 * width)..px(left + 0.85 * width);
+    let rows = px(plot.center().y)..px(plot.max.y);
+    let tallest = columns
+        .map(|x| {
+            rows.clone()
+                .filter(|&y| is_phong_orange(*image.get_pixel(x, y)))
+                .count()
+        })
+        .max()
+        .unwrap_or(0);
+    // The zero line is 3.5 points wide; anything taller is a filled area over zeros.
+    let limit = px(6.0) as usize;
+    assert!(
+        tallest <= limit,
+        "a column beyond 90° has {tallest} orange pixels (at most {limit} for the zero line)"
+    );
+    assert!(tallest > 0, "the zero line beyond the cut-off is drawn");
+}
+
+#[test]
+fn a_light_below_the_floor_is_explained_in_the_plots_and_the_viewport() {
+    let mut harness = common::app_harness(SIZE);
+    harness.state_mut().scene.light.position.y = -1.0;
+    harness.run();
+    let explanation = "The light is at or below the floor";
+    // The profile plot, the polar plot and the viewport each say it.
+    let lines = harness.get_all_by_label_contains(explanation).count();
+    assert_eq!(lines, 3, "{lines} explanations");
+    assert!(
+        harness.query_by_label_contains("light at 90.0°").is_none(),
+        "the polar title names an angle that does not exist"
+    );
+}
+
+#[test]
+fn a_light_beyond_the_floor_says_why_the_profile_is_empty() {
+    let mut harness = common::app_harness(SIZE);
+    let size = harness.state().scene.floor.size;
+    // Beside the floor, across the profile's line (it runs along the camera's view, −z): the
+    // line through the light's foot point misses the floor.
+    harness.state_mut().scene.light.position.x = size;
+    harness.run();
+    harness.get_by_label_contains("beyond the floor's edge");
+}
