@@ -30,6 +30,10 @@ fn rss_mib() -> f64 {
 #[allow(clippy::too_many_lines)] // One scripted run: setup, the random steps, the verdict.
 fn soak_ten_thousand_random_steps() {
     let dir = tempfile::tempdir().expect("tempdir");
+    // Random clicks may press "Save as" with a preset's name in the path field: relative paths
+    // land in the temporary folder, never in the checkout. This binary holds only this test, so
+    // changing the process's folder affects nothing else.
+    std::env::set_current_dir(dir.path()).expect("into the temporary folder");
     let scene_file = dir.path().join("soak.toml");
     specular_lab::scene_io::scene_file::save_scene(&scene_file, &common::a_changed_scene(), false)
         .expect("save");
