@@ -10,6 +10,15 @@ pub enum ExportError {
     /// The destination exists and overwriting was not allowed.
     #[error("'{0}' already exists (pass --force to overwrite)")]
     Exists(PathBuf),
+    /// Something other than a regular file is at the destination: never replaced, even with
+    /// `--force`.
+    #[error("'{path}' is {kind}, not a regular file: not replacing it")]
+    NotAFile {
+        /// The destination.
+        path: PathBuf,
+        /// What is there ("a directory", "a FIFO", ...).
+        kind: &'static str,
+    },
     /// The destination folder is missing or not writable.
     #[error("cannot write into '{folder}': {reason}")]
     Folder {
@@ -35,11 +44,11 @@ fn folder_of(path: &Path) -> PathBuf {
     }
 }
 
-/// Checks, before any work, that `path` could be written: its folder exists and is a folder, and
-/// (unless `overwrite`) the file does not exist yet.
+/// Checks, before any work, that `path` could be written: its folder exists and is a folder,
+/// nothing but a regular file is there, and (unless `overwrite`) not even that.
 ///
 /// # Errors
-/// [`ExportError::Exists`] or [`ExportError::Folder`].
+/// [`ExportError::Exists`], [`ExportError::NotAFile`] or [`ExportError::Folder`].
 pub fn check_destination(path: &Path, overwrite: bool) -> Result<(), ExportError> {
     let folder = folder_of(path);
     match std::fs::metadata(&folder) {
@@ -57,10 +66,14 @@ pub fn check_destination(path: &Path, overwrite: bool) -> Result<(), ExportError
             });
         }
     }
-    if !overwrite && path.exists() {
-        return Err(ExportError::Exists(path.to_path_buf()));
+    match std::fs::metadata(path) {
+        Ok(meta) if !meta.is_file() => Err(ExportError::NotAFile {
+            path: path.to_path_buf(),
+            kind: crate::bounded_read::kind_name(meta.file_type()),
+        }),
+        Ok(_) if !overwrite => Err(ExportError::Exists(path.to_path_buf())),
+        _ => Ok(()),
     }
-    Ok(())
 }
 
 /// Writes `bytes` to `path` through a temporary file in the same folder and a rename, so that a
@@ -76,9 +89,16 @@ pub fn write_atomic(path: &Path, bytes: &[u8], overwrite: bool) -> Result<(), Ex
         path: path.to_path_buf(),
         reason,
     };
-    let mut file = tempfile::Builder::new()
-        .prefix(".specular-lab-")
-        .suffix(".tmp")
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".specular-lab-").suffix(".tmp");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt as _;
+        // The file becomes the user's, not a secret: 0o666 lets the kernel apply the umask as
+        // for any file the user creates (tempfile's own 0o600 would hide it from the group).
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    let mut file = builder
         .tempfile_in(&folder)
         .map_err(|e| ExportError::Folder {
             folder: folder.clone(),

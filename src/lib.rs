@@ -7,6 +7,7 @@
 
 pub mod analysis;
 pub mod app;
+pub mod bounded_read;
 pub mod cpu;
 pub mod experiments;
 pub mod export;

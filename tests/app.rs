@@ -265,3 +265,34 @@ fn the_report_window_runs_in_the_background_and_the_viewport_shows_a_variant() {
     let after = viewport_image(&mut harness);
     assert_ne!(before, after, "the viewport shows the Gouraud variant");
 }
+
+#[test]
+fn a_lost_device_is_a_message_and_the_scene_is_kept() {
+    let mut harness = harness();
+    harness.run();
+    let mut scene = harness.state().scene.clone();
+    harness
+        .state()
+        .viewport
+        .as_ref()
+        .expect("a viewport")
+        .gpu()
+        .device
+        .destroy();
+    // Frames after the loss neither panic nor hang.
+    harness.run();
+    // Edits go on: the scene is the app's, not the device's.
+    scene.light.position.x = 1.5;
+    harness.state_mut().scene = scene.clone();
+    harness.run();
+    let message = harness.state().message.clone().expect("a message");
+    assert!(
+        message.starts_with("the GPU device was lost (destroyed)")
+            && message.contains("the scene is kept"),
+        "{message}"
+    );
+    // Shown in the status line (and in the viewport's place).
+    assert!(harness.query_all_by_label(&message).count() >= 1);
+    assert!(harness.state().viewport.is_none());
+    assert_eq!(harness.state().scene, scene);
+}

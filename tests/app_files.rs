@@ -244,3 +244,171 @@ fn after_a_failed_open_save_writes_the_open_document_named_in_sight() {
     let saved = specular_lab::scene_io::scene_file::load_scene(&mine).expect("loads");
     assert_eq!(saved.light.position.x, -3.0);
 }
+
+/// The app started on `storage`, as eframe read it from `file`, after one frame.
+fn started_on(storage: &MemoryStorage, file: &Path) -> Harness<'static, SpecularApp> {
+    let storage: &dyn eframe::Storage = storage;
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(|cc| SpecularApp::with_storage(cc, Some(storage), Some(file)));
+    harness.run();
+    harness
+}
+
+/// A storage holding a saved session of `scene`.
+fn saved_session(scene: &Scene) -> MemoryStorage {
+    let mut harness = harness(egui::vec2(1280.0, 800.0));
+    harness.run();
+    harness.state_mut().scene = scene.clone();
+    let mut storage = MemoryStorage::default();
+    eframe::App::save(harness.state_mut(), &mut storage);
+    storage
+}
+
+#[test]
+fn a_truncated_saved_scene_starts_on_defaults_says_so_and_is_kept() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("app.ron");
+    std::fs::write(&file, "{}").expect("write");
+    let mut storage = saved_session(&common::a_changed_scene());
+
+    // A good value comes back, with no notice.
+    let harness = started_on(&storage, &file);
+    assert_eq!(harness.state().scene, common::a_changed_scene());
+    assert_eq!(harness.state().message, None);
+    drop(harness);
+
+    // Cut in half, as a crash during eframe's write leaves it.
+    let text = storage.0["specular-lab.scene"].clone();
+    let truncated = text[..text.len() / 2].to_owned();
+    storage
+        .0
+        .insert("specular-lab.scene".to_owned(), truncated.clone());
+    let harness = started_on(&storage, &file);
+    assert_eq!(harness.state().scene, Scene::default());
+    let message = harness.state().message.clone().expect("a notice");
+    let kept = dir.path().join("app.ron.specular-lab.scene.bad");
+    assert!(
+        message.contains("saved scene could not be read")
+            && message.contains("started on the defaults")
+            && message.contains(&kept.display().to_string()),
+        "{message}"
+    );
+    // The status line shows it, and the bad value is kept byte for byte.
+    harness.get_by_label(&message);
+    assert_eq!(std::fs::read_to_string(&kept).expect("kept"), truncated);
+}
+
+#[test]
+fn an_unreadable_storage_file_starts_on_defaults_says_so_and_is_kept() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("app.ron");
+    // A file eframe could not parse: it hands the app an empty storage.
+    let bytes = b"{\"specular-lab.scene\":\"(camera:(posit";
+    std::fs::write(&file, bytes).expect("write");
+    let harness = started_on(&MemoryStorage::default(), &file);
+    assert_eq!(harness.state().scene, Scene::default());
+    let message = harness.state().message.clone().expect("a notice");
+    let kept = dir.path().join("app.ron.bad");
+    assert!(
+        message.contains(&format!(
+            "saved state in {} could not be read",
+            file.display()
+        )) && message.contains(&kept.display().to_string()),
+        "{message}"
+    );
+    harness.get_by_label(&message);
+    assert_eq!(std::fs::read(&kept).expect("kept"), bytes);
+    drop(harness);
+
+    // A readable file without a scene (a first start) is no problem and keeps nothing.
+    std::fs::remove_file(&kept).expect("remove");
+    std::fs::write(&file, "{\"other\":\"1\"}").expect("write");
+    let harness = started_on(&MemoryStorage::default(), &file);
+    assert_eq!(harness.state().message, None);
+    assert!(!kept.exists());
+}
+
+/// A FIFO at `path` with a writer that opens it after `after`: a reader that opened it anyway
+/// then gets end-of-file instead of hanging the test forever. A reader that refuses it never
+/// meets the writer, which stays blocked until the test process ends.
+#[cfg(unix)]
+fn fifo_with_late_writer(path: &Path, after: std::time::Duration) {
+    let made = std::process::Command::new("mkfifo")
+        .arg(path)
+        .status()
+        .expect("mkfifo");
+    assert!(made.success(), "mkfifo failed");
+    let path = path.to_path_buf();
+    std::thread::spawn(move || {
+        std::thread::sleep(after);
+        drop(std::fs::OpenOptions::new().write(true).open(path));
+    });
+}
+
+/// Drops `path` on the app; the status line's message and how long the frames took.
+fn drop_on(harness: &mut Harness<'_, SpecularApp>, path: &Path) -> (String, std::time::Duration) {
+    let start = std::time::Instant::now();
+    harness
+        .input_mut()
+        .dropped_files
+        .push(Arc::new(Dropped(path.to_path_buf())));
+    harness.run();
+    let took = start.elapsed();
+    let message = harness.state().message.clone().expect("a message");
+    harness.get_by_label(&message);
+    (message, took)
+}
+
+#[cfg(unix)]
+#[test]
+fn hostile_dropped_or_typed_files_are_refused_in_the_status_line_at_once() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut harness = harness(egui::vec2(1280.0, 800.0));
+    harness.run();
+    let fast = std::time::Duration::from_secs(1);
+
+    // A FIFO dropped as a scene: refused by kind, without opening it.
+    let fifo = dir.path().join("scene.toml");
+    fifo_with_late_writer(&fifo, std::time::Duration::from_secs(5));
+    let (message, took) = drop_on(&mut harness, &fifo);
+    assert!(
+        message.contains(&fifo.display().to_string()) && message.contains("(a FIFO)"),
+        "{message}"
+    );
+    assert!(took < fast, "took {took:?}");
+    assert_eq!(harness.state().scene, Scene::default());
+
+    // A scene whose texture is a FIFO: the scene opens, the texture is refused by kind.
+    let texture = dir.path().join("wood.png");
+    fifo_with_late_writer(&texture, std::time::Duration::from_secs(5));
+    let mut scene = common::a_changed_scene();
+    scene.floor.textured = true;
+    scene.floor.texture_path = Some(texture.clone());
+    let scene_path = dir.path().join("textured.toml");
+    specular_lab::scene_io::scene_file::save_scene(&scene_path, &scene, false).expect("saved");
+    let (message, took) = drop_on(&mut harness, &scene_path);
+    assert!(
+        message.contains(&texture.display().to_string()) && message.contains("(a FIFO)"),
+        "{message}"
+    );
+    assert!(took < fast, "took {took:?}");
+
+    // /dev/zero typed into the path field and opened: refused by kind, not read for a MiB.
+    harness.state_mut().scene = Scene::default();
+    harness.state_mut().files.path_text = "/dev/zero".to_owned();
+    harness.get_by_label("Scene file and export").click();
+    harness.run();
+    let start = std::time::Instant::now();
+    harness.get_by_label("Open").click();
+    harness.run();
+    let took = start.elapsed();
+    let message = harness.state().message.clone().expect("a message");
+    assert!(
+        message.contains("/dev/zero") && message.contains("(a character device)"),
+        "{message}"
+    );
+    assert!(took < fast, "took {took:?}");
+    assert_eq!(harness.state().scene, Scene::default());
+}

@@ -448,3 +448,135 @@ fn the_readme_preset_renders_come_out_byte_identical() {
         }
     }
 }
+
+/// `specular-lab ARGS` in `dir` with the CLI's GPU fault hook set to `fault`.
+fn specular_lab_with_fault(args: &[&str], dir: &Path, fault: &str) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_specular-lab"))
+        .args(args)
+        .current_dir(dir)
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env("SPECULAR_LAB_TEST_GPU_FAULT", fault)
+        .output()
+        .expect("the binary runs")
+}
+
+#[test]
+fn a_lost_device_or_a_validation_error_is_one_line_and_exit_1() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    for (fault, expected) in [
+        ("lose-device", "error: the GPU device was lost (destroyed)"),
+        ("validation-error", "error: GPU validation error: "),
+    ] {
+        let out = specular_lab_with_fault(
+            &[
+                "render", "--out", "x.png", "--width", "64", "--height", "64",
+            ],
+            dir.path(),
+            fault,
+        );
+        let message = stderr(&out);
+        assert_eq!(out.status.code(), Some(1), "{fault}: {message}");
+        assert_eq!(message.lines().count(), 1, "{fault}: {message}");
+        assert!(message.starts_with(expected), "{fault}: {message}");
+        assert!(!message.contains("panicked"), "{fault}: {message}");
+        // Nothing is written from a device that failed.
+        assert!(
+            files_in(dir.path()).is_empty(),
+            "{fault}: {:?}",
+            files_in(dir.path())
+        );
+    }
+}
+
+/// The permission bits of the file a render writes when run under `umask`.
+#[cfg(unix)]
+fn written_mode(umask: u32, dir: &Path) -> u32 {
+    use std::os::unix::fs::PermissionsExt as _;
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg(format!("umask {umask:03o} && exec \"$0\" \"$@\""))
+        .arg(env!("CARGO_BIN_EXE_specular-lab"))
+        .args(["render", "--out", "m.png", "--width", "8", "--height", "8"])
+        .args(["--force"])
+        .current_dir(dir)
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .expect("sh runs");
+    assert!(out.status.success(), "{}", stderr(&out));
+    let mode = std::fs::metadata(dir.join("m.png"))
+        .expect("written")
+        .permissions()
+        .mode();
+    mode & 0o777
+}
+
+#[cfg(unix)]
+#[test]
+fn written_files_follow_the_users_umask() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    // As any file the user creates: 0o666 less the umask, not the temporary file's 0o600.
+    assert_eq!(written_mode(0o022, dir.path()), 0o644);
+    assert_eq!(written_mode(0o027, dir.path()), 0o640);
+    assert_eq!(written_mode(0o077, dir.path()), 0o600);
+}
+
+#[cfg(unix)]
+#[test]
+fn an_export_killed_mid_write_leaves_the_previous_file_untouched() {
+    use std::time::{Duration, Instant};
+    let dir = tempfile::tempdir().expect("tempdir");
+    let target = dir.path().join("big.png");
+    let previous = b"the previous export, which must survive".to_vec();
+    std::fs::write(&target, &previous).expect("write");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_specular-lab"))
+        .args(["render", "--out", "big.png", "--force"])
+        .args(["--width", "8192", "--height", "8192"])
+        .current_dir(dir.path())
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("the binary runs");
+    // Kill it the moment its temporary file appears: the write is under way, the rename not.
+    let is_temporary = |name: &str| {
+        name.starts_with(".specular-lab-")
+            && Path::new(name).extension().is_some_and(|e| e == "tmp")
+    };
+    let start = Instant::now();
+    let temporary = loop {
+        if let Some(name) = files_in(dir.path()).into_iter().find(|n| is_temporary(n)) {
+            break name;
+        }
+        let exited = child.try_wait().expect("try_wait");
+        assert!(
+            exited.is_none(),
+            "the export ended before it was killed: {exited:?}"
+        );
+        assert!(
+            start.elapsed() < Duration::from_mins(2),
+            "no temporary file appeared"
+        );
+        std::thread::sleep(Duration::from_millis(1));
+    };
+    child.kill().expect("SIGKILL");
+    let status = child.wait().expect("wait");
+    assert_eq!(
+        std::os::unix::process::ExitStatusExt::signal(&status),
+        Some(9),
+        "killed by SIGKILL"
+    );
+    assert_eq!(std::fs::read(&target).expect("target"), previous);
+    // Whatever is left besides the target is the clearly named temporary file.
+    let left: Vec<String> = files_in(dir.path())
+        .into_iter()
+        .filter(|n| n != "big.png")
+        .collect();
+    assert!(left.iter().all(|n| is_temporary(n)), "{left:?}");
+    eprintln!(
+        "killed after {:.2} s while writing {temporary}; left {left:?}",
+        start.elapsed().as_secs_f64()
+    );
+}

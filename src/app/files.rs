@@ -9,6 +9,7 @@ use std::sync::{Arc, Mutex};
 use eframe::egui;
 
 use crate::analysis::{falloff, profile};
+use crate::bounded_read::read_head;
 use crate::export;
 use crate::scene::Scene;
 use crate::scene::presets;
@@ -99,7 +100,8 @@ impl FileState {
         *scene = loaded;
         let path = Path::new(arg);
         if path.exists() {
-            let is_png = png_scene::looks_like_png(&std::fs::read(path).unwrap_or_default());
+            // The signature alone: the file was read (with its bound) by the loader already.
+            let is_png = read_head(path, 8).is_some_and(|head| png_scene::looks_like_png(&head));
             self.remember(path);
             // Saving an opened PNG must not write TOML over it: only a .toml becomes current.
             self.current = (!is_png).then(|| path.to_path_buf());

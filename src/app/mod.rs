@@ -8,6 +8,7 @@ mod files;
 mod job;
 mod matching;
 mod panel;
+pub mod persistence;
 mod plots;
 mod shininess_slider;
 mod viewport;
@@ -45,8 +46,6 @@ pub fn mark_process_start() {
     let _ = PROCESS_START.set(Instant::now());
 }
 
-/// The storage key of the persisted scene.
-const SCENE_KEY: &str = "specular-lab.scene";
 /// The storage key of the file state (recent scenes, export size).
 const FILES_KEY: &str = "specular-lab.files";
 /// The storage key of the plot options.
@@ -99,15 +98,24 @@ pub struct SpecularApp {
 impl SpecularApp {
     /// Creates the app on eframe's wgpu device, restoring the last session's scene, view mode,
     /// recent scenes and plot options if they were saved.
+    /// An unreadable saved scene or storage file starts the app on the defaults, with a notice
+    /// in the status line and the bad bytes kept beside the file (see [`persistence`]).
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
-        let scene = cc
-            .storage
-            .and_then(|s| eframe::get_value::<Scene>(s, SCENE_KEY))
-            .filter(|s| s.validate().is_ok())
-            .unwrap_or_default();
+        Self::with_storage(cc, cc.storage, persistence::storage_file().as_deref())
+    }
+
+    /// As [`SpecularApp::new`], restoring from `storage`, which eframe read from `storage_file`.
+    #[must_use]
+    pub fn with_storage(
+        cc: &eframe::CreationContext<'_>,
+        storage: Option<&dyn eframe::Storage>,
+        storage_file: Option<&std::path::Path>,
+    ) -> Self {
+        let (scene, notice) = persistence::restore_scene(storage, storage_file);
         let mut app = Self::with_scene(cc, scene);
-        if let Some(storage) = cc.storage {
+        app.message = notice;
+        if let Some(storage) = storage {
             if let Some(files) = eframe::get_value::<FileState>(storage, FILES_KEY) {
                 app.files = files;
             }
@@ -237,6 +245,25 @@ impl SpecularApp {
         }
     }
 
+    /// After the device reported a fault (lost, or a validation error), the viewport is let go:
+    /// nothing drawn on that device can be trusted, and every further call only adds errors.
+    /// The scene and everything else stay; the message says so once.
+    fn check_gpu_fault(&mut self) {
+        if let Some(viewport) = &self.viewport {
+            // A lost device's callback runs on a poll; this one never waits.
+            let _ = viewport.gpu().device.poll(wgpu::PollType::Poll);
+        }
+        let Some(fault) = self.viewport.as_ref().and_then(|v| v.gpu().fault()) else {
+            return;
+        };
+        self.viewport = None;
+        let problem = format!(
+            "{fault}: the viewport is off, the scene is kept; restart the app to render again"
+        );
+        self.message = Some(problem.clone());
+        self.gpu_problem = Some(problem);
+    }
+
     fn screenshot_clicked(&mut self) {
         self.message = Some(match self.save_screenshot() {
             Ok(path) => format!("saved {}", path.display()),
@@ -338,6 +365,7 @@ impl eframe::App for SpecularApp {
                 let inspection = self.inspector.inspection(&self.scene);
                 plots::show(ui, &self.scene, &mut self.plots, inspection.as_ref());
             });
+        self.check_gpu_fault();
         // The link applies before the viewport renders, so the frame shows the linked exponent.
         self.scene.apply_link();
         let before_viewport = self.scene.clone();
@@ -398,7 +426,7 @@ impl eframe::App for SpecularApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        eframe::set_value(storage, SCENE_KEY, &self.scene);
+        eframe::set_value(storage, persistence::SCENE_KEY, &self.scene);
         eframe::set_value(storage, FILES_KEY, &self.files);
         eframe::set_value(storage, PLOTS_KEY, &self.plots);
     }
@@ -422,6 +450,8 @@ pub fn native_options() -> Result<eframe::NativeOptions, GpuError> {
             .with_title("specular-lab")
             .with_inner_size([1400.0, 820.0]),
         renderer: eframe::Renderer::Wgpu,
+        // Named here so that the file eframe reads is the one `SpecularApp::new` inspects.
+        persistence_path: persistence::storage_file(),
         ..Default::default()
     };
     options.wgpu_options.wgpu_setup = eframe::egui_wgpu::WgpuSetup::CreateNew(setup);
@@ -435,7 +465,7 @@ pub fn native_options() -> Result<eframe::NativeOptions, GpuError> {
 pub fn run_native() -> anyhow::Result<()> {
     let options = native_options()?;
     eframe::run_native(
-        "specular-lab",
+        persistence::APP_ID,
         options,
         Box::new(|cc| Ok(Box::new(SpecularApp::new(cc)))),
     )

@@ -25,6 +25,39 @@ impl From<anyhow::Error> for Failure {
     }
 }
 
+/// The environment variable of the CLI's fault test hook: `lose-device` destroys the device,
+/// `validation-error` makes one uncaught validation error, both right before the first render.
+pub const TEST_GPU_FAULT_VAR: &str = "SPECULAR_LAB_TEST_GPU_FAULT";
+
+/// Injects the fault `SPECULAR_LAB_TEST_GPU_FAULT` names, if any: how the tests check that a lost
+/// device or a validation error ends a command with one line and exit 1.
+pub fn inject_test_fault(gpu: &GpuContext) {
+    match std::env::var(TEST_GPU_FAULT_VAR).as_deref() {
+        Ok("lose-device") => gpu.device.destroy(),
+        Ok("validation-error") => {
+            // MAP_READ may only go with COPY_DST: wgpu refuses this buffer.
+            let _ = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("test fault"),
+                size: 4,
+                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::STORAGE,
+                mapped_at_creation: false,
+            });
+        }
+        _ => {}
+    }
+}
+
+/// A fault the device reported, as the command's failure (exit 1).
+///
+/// # Errors
+/// [`Failure::Runtime`] naming the fault.
+pub fn check_gpu_faults(gpu: &GpuContext) -> Result<(), Failure> {
+    match gpu.fault() {
+        Some(fault) => Err(Failure::Runtime(anyhow::anyhow!("{fault}"))),
+        None => Ok(()),
+    }
+}
+
 /// The headless GPU on the backends of `WGPU_BACKEND` (a bad value is a usage error).
 ///
 /// # Errors

@@ -223,10 +223,15 @@ pub fn run(
         }
     }
     let mut renderer = FloorRenderer::new(&gpu);
+    super::inject_test_fault(&gpu);
     for job in &jobs {
-        let image = renderer
-            .render_image(&gpu, &job.scene, width, height)
-            .map_err(|e| Failure::Runtime(anyhow::anyhow!("rendering failed: {e}")))?;
+        super::check_gpu_faults(&gpu)?;
+        let rendered = renderer.render_image(&gpu, &job.scene, width, height);
+        // A lost device or a validation error is the cause of whatever failed after it, and
+        // makes even an image that came back untrustworthy: report it and write nothing.
+        super::check_gpu_faults(&gpu)?;
+        let image =
+            rendered.map_err(|e| Failure::Runtime(anyhow::anyhow!("rendering failed: {e}")))?;
         for warning in renderer.take_warnings() {
             eprintln!("warning: {warning}");
         }
@@ -258,7 +263,7 @@ fn write_output(
     let bytes = png_scene::encode_png_with_scene(image, scene)
         .map_err(|e| Failure::Runtime(anyhow::anyhow!("encoding {}: {e}", path.display())))?;
     export::write_atomic(path, &bytes, force).map_err(|e| match e {
-        ExportError::Exists(_) | ExportError::Folder { .. } => {
+        ExportError::Exists(_) | ExportError::NotAFile { .. } | ExportError::Folder { .. } => {
             Failure::Usage(format!("--out: {e}"))
         }
         ExportError::Write { .. } => Failure::Runtime(e.into()),

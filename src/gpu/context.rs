@@ -1,6 +1,9 @@
 //! The wgpu device: created headless for the CLI and tests, or borrowed from eframe.
 
 use std::fmt::Write as _;
+use std::sync::Arc;
+
+use super::faults::GpuFaults;
 
 /// No usable adapter or device. The message names the fix.
 #[derive(Debug, thiserror::Error)]
@@ -49,6 +52,8 @@ pub struct GpuContext {
     pub device: wgpu::Device,
     /// Its queue.
     pub queue: wgpu::Queue,
+    /// What the device's error and device-lost callbacks recorded.
+    faults: Arc<GpuFaults>,
 }
 
 /// Ranks adapters: real GPUs first, then software rasterizers; Vulkan before GL on ties.
@@ -118,16 +123,19 @@ impl GpuContext {
             source,
         })?;
         Ok(Self {
+            faults: GpuFaults::install(&device),
             adapter,
             device,
             queue,
         })
     }
 
-    /// Shares eframe's device, so that the viewport texture lives where egui draws.
+    /// Shares eframe's device, so that the viewport texture lives where egui draws. Its faults
+    /// are recorded from here on (wgpu would panic on a validation error otherwise).
     #[must_use]
     pub fn from_render_state(state: &eframe::egui_wgpu::RenderState) -> Self {
         Self {
+            faults: GpuFaults::install(&state.device),
             adapter: state.adapter.clone(),
             device: state.device.clone(),
             queue: state.queue.clone(),
@@ -138,6 +146,13 @@ impl GpuContext {
     #[must_use]
     pub fn adapter_summary(&self) -> String {
         summary(&self.adapter.get_info())
+    }
+
+    /// The first fault the device reported (lost, or an uncaught validation error), if any:
+    /// after one, nothing it renders can be trusted.
+    #[must_use]
+    pub fn fault(&self) -> Option<String> {
+        self.faults.first()
     }
 
     /// The largest 2D texture the device accepts.

@@ -1,8 +1,5 @@
 //! The light marker: a small disc at the light's position, drawn over the floor.
 
-use bytemuck::Zeroable as _;
-use wgpu::util::DeviceExt as _;
-
 use super::pipeline::{PipelineSpec, pipeline_layout, render_pipeline, uniform_entry};
 use crate::scene::Scene;
 
@@ -100,10 +97,13 @@ impl LightMarker {
             return;
         };
         while self.slots.len() <= slot {
-            let uniforms = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            // wgpu zero-fills new buffers; `create_buffer_init` would map it, which panics on a
+            // lost device instead of reporting the loss.
+            let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("marker uniforms"),
-                contents: bytemuck::bytes_of(&MarkerUniforms::zeroed()),
+                size: std::mem::size_of::<MarkerUniforms>() as u64,
                 usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
             });
             let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("marker"),

@@ -3,6 +3,7 @@
 //! serve the app's viewport, the CLI and the tests.
 
 pub mod context;
+pub mod faults;
 pub mod fill;
 pub mod floor;
 pub mod marker;

@@ -4,6 +4,7 @@
 use std::io::Cursor;
 use std::path::Path;
 
+use crate::bounded_read::read_bounded;
 use crate::scene::Scene;
 use crate::scene_io::scene_file::{self, SceneFileError};
 
@@ -148,11 +149,10 @@ pub fn read_scene_from_png(bytes: &[u8], origin: &str) -> Result<Scene, PngScene
 /// [`PngSceneError::Read`] when the file cannot be read, and those of [`read_scene_from_png`].
 pub fn load_scene_from_png(path: &Path) -> Result<Scene, PngSceneError> {
     let origin = path.display().to_string();
-    let bytes =
-        scene_file::read_bounded(path, MAX_PNG_BYTES).map_err(|reason| PngSceneError::Read {
-            origin: origin.clone(),
-            reason,
-        })?;
+    let bytes = read_bounded(path, MAX_PNG_BYTES).map_err(|e| PngSceneError::Read {
+        origin: origin.clone(),
+        reason: e.to_string(),
+    })?;
     let mut scene = read_scene_from_png(&bytes, &origin)?;
     scene_file::resolve_texture_path(&mut scene, path);
     Ok(scene)

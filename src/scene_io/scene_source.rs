@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use crate::bounded_read::read_head;
 use crate::scene::Scene;
 use crate::scene::presets::{Preset, preset_names, preset_scene};
 use crate::scene_io::png_scene::{self, PngSceneError};
@@ -101,12 +102,7 @@ fn is_png(path: &Path) -> bool {
     let by_name = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("png"));
-    by_name || {
-        let mut head = [0_u8; 8];
-        std::fs::File::open(path)
-            .and_then(|mut f| std::io::Read::read_exact(&mut f, &mut head))
-            .is_ok_and(|()| png_scene::looks_like_png(&head))
-    }
+    by_name || read_head(path, 8).is_some_and(|head| png_scene::looks_like_png(&head))
 }
 
 /// `text` broken into lines of at most `width` characters at spaces.

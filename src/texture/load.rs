@@ -2,7 +2,18 @@
 
 use std::path::Path;
 
+use crate::bounded_read::read_bounded;
 use crate::scene::Floor;
+
+/// The largest texture file read, in bytes.
+pub const MAX_TEXTURE_FILE_BYTES: u64 = 256 << 20;
+
+/// The largest side of a texture decoded, in pixels (larger ones are refused before decoding;
+/// ones up to this but beyond the adapter's limit are downscaled after).
+pub const MAX_TEXTURE_SIDE: u32 = 16_384;
+
+/// The most memory the decoder may allocate for one texture, in bytes.
+pub const MAX_DECODE_BYTES: u64 = 1 << 30;
 
 /// `assets/wood.png`, drawn by `examples/gen_wood/` and embedded so the binary runs from any
 /// folder with no files beside it.
@@ -40,7 +51,7 @@ pub fn load_texture_file(path: &Path) -> Result<image::RgbaImage, TextureError> 
         path: path.display().to_string(),
         reason,
     };
-    let bytes = std::fs::read(path).map_err(|e| fail(e.to_string()))?;
+    let bytes = read_bounded(path, MAX_TEXTURE_FILE_BYTES).map_err(|e| fail(e.to_string()))?;
     let format =
         image::guess_format(&bytes).map_err(|_| fail("not a PNG or JPEG image".to_owned()))?;
     if !matches!(format, image::ImageFormat::Png | image::ImageFormat::Jpeg) {
@@ -48,8 +59,21 @@ pub fn load_texture_file(path: &Path) -> Result<image::RgbaImage, TextureError> 
             "{format:?} images are not supported; use PNG or JPEG"
         )));
     }
-    let decoded = image::load_from_memory_with_format(&bytes, format)
-        .map_err(|e| fail(format!("cannot decode: {e}")))?;
+    let mut reader = image::ImageReader::with_format(std::io::Cursor::new(&bytes), format);
+    // The declared size is checked before any pixel is decoded: a few header bytes must not make
+    // the decoder allocate gigabytes.
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(MAX_TEXTURE_SIDE);
+    limits.max_image_height = Some(MAX_TEXTURE_SIDE);
+    limits.max_alloc = Some(MAX_DECODE_BYTES);
+    reader.limits(limits);
+    let decoded = reader.decode().map_err(|e| match e {
+        image::ImageError::Limits(_) => fail(format!(
+            "declares a size beyond {MAX_TEXTURE_SIDE}×{MAX_TEXTURE_SIDE} pixels or \
+             {MAX_DECODE_BYTES} bytes decoded; refused before decoding"
+        )),
+        other => fail(format!("cannot decode: {other}")),
+    })?;
     if decoded.width() == 0 || decoded.height() == 0 {
         return Err(fail("the image is empty".to_owned()));
     }

@@ -16,7 +16,6 @@
 //! A relative `floor.texture_path` in a file loaded by [`load_scene`] names a file beside the
 //! scene file, not one in the working folder; [`save_scene`] writes it back the same way.
 
-use std::io::Read as _;
 use std::path::{Path, PathBuf};
 
 use toml::de::DeTable;
@@ -27,6 +26,7 @@ mod locate;
 pub use error::{Location, SceneFileError};
 use locate::{Document, field_by_lines, line_column};
 
+use crate::bounded_read::read_bounded;
 use crate::scene::{Scene, SceneError};
 
 /// The largest scene file read, in bytes: a scene is well under 2 KiB, so anything this big is
@@ -82,11 +82,10 @@ fn check_scene(scene: &Scene) -> Result<(), SceneError> {
 /// reason), [`SceneFileError::NotUtf8`], and the errors of [`parse_scene`].
 pub fn load_scene(path: &Path) -> Result<Scene, SceneFileError> {
     let origin = path.display().to_string();
-    let bytes =
-        read_bounded(path, MAX_SCENE_FILE_BYTES).map_err(|reason| SceneFileError::Read {
-            origin: origin.clone(),
-            reason,
-        })?;
+    let bytes = read_bounded(path, MAX_SCENE_FILE_BYTES).map_err(|e| SceneFileError::Read {
+        origin: origin.clone(),
+        reason: e.to_string(),
+    })?;
     let text = match std::str::from_utf8(&bytes) {
         Ok(text) => text,
         Err(e) => {
@@ -119,20 +118,6 @@ pub(crate) fn resolve_texture_path(scene: &mut Scene, scene_file: &Path) {
     {
         *texture = folder.join(&*texture);
     }
-}
-
-/// Reads at most `limit` bytes of `path`; a longer file is refused rather than cut.
-pub(crate) fn read_bounded(path: &Path, limit: u64) -> Result<Vec<u8>, String> {
-    let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
-    let mut bytes = Vec::new();
-    // One byte past the limit tells a file of exactly `limit` bytes from a longer one.
-    file.take(limit + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| e.to_string())?;
-    if bytes.len() as u64 > limit {
-        return Err(format!("larger than {limit} bytes: not a scene"));
-    }
-    Ok(bytes)
 }
 
 /// The scene as TOML text, every field written out (f32 values in their shortest form that
