@@ -1,7 +1,5 @@
 //! The app driven headless by `egui_kittest` with its wgpu renderer (lavapipe on CI).
 
-mod common;
-
 use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;

@@ -5,7 +5,7 @@
 // Undo restores exact values: compared exactly on purpose.
 #![allow(clippy::float_cmp)]
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

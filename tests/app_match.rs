@@ -1,7 +1,7 @@
 //! The Match section in the app: what each fit means, and a result marked stale once its inputs
 //! change.
 
-mod common;
+use crate::common;
 
 use eframe::egui;
 use egui_kittest::kittest::Queryable as _;

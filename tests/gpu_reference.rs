@@ -1,8 +1,6 @@
 //! The GPU floor against the CPU f64 reference renderer.
 
-mod common;
-
-use common::{albedo_chain, channel_differences, chapter_scene, gpu, share_within};
+use crate::common::{albedo_chain, channel_differences, chapter_scene, gpu, share_within};
 use specular_lab::cpu::reference::render_reference;
 use specular_lab::gpu::FloorRenderer;
 use specular_lab::scene::{ColorMode, Scene};

@@ -1,9 +1,7 @@
 //! The point inspector picks with the renderer's own camera math: a picked pixel's values are
 //! the reference renderer's at that pixel.
 
-mod common;
-
-use common::chapter_scene;
+use crate::common::chapter_scene;
 use specular_lab::analysis::inspector::inspect;
 use specular_lab::app::pick;
 use specular_lab::cpu::reference::render_reference;

@@ -1,6 +1,6 @@
 //! The side panel's controls driven as a user drives them, headless through `egui_kittest`.
 
-mod common;
+use crate::common;
 
 use eframe::egui;
 use egui_kittest::kittest::Queryable as _;

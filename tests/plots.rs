@@ -1,7 +1,7 @@
 //! The plots beside the viewport as the user sees them: rendered by `egui_kittest` on its wgpu
 //! renderer (lavapipe on CI) and read back as pixels.
 
-mod common;
+use crate::common;
 
 use eframe::egui;
 use egui_kittest::Harness;

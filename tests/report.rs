@@ -1,8 +1,6 @@
 //! The error-against-run-time report on CI's software rasterizer, at a small size.
 
-mod common;
-
-use common::gpu;
+use crate::common::gpu;
 use specular_lab::experiments::report::{Report, error_time_chart, write_report_files};
 use specular_lab::experiments::report::{ReportOptions, reference_image, report_scene, run_report};
 use specular_lab::scene::Scene;

@@ -3,9 +3,7 @@
 // Each scene is the default with one thing changed: say which, field by field.
 #![allow(clippy::field_reassign_with_default)]
 
-mod common;
-
-use common::gpu;
+use crate::common::gpu;
 use specular_lab::gpu::FloorRenderer;
 use specular_lab::gpu::floor::{PipelineKey, RenderVariant, ResourceReport, Shade};
 use specular_lab::scene::{ColorMode, Scene, ViewMode};

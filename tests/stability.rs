@@ -1,9 +1,7 @@
 //! The shading contract on the GPU: the compute probe on both of CI's software rasterizers, and
 //! rendered extreme scenes against the CPU reference.
 
-mod common;
-
-use common::{albedo_chain, channel_differences, chapter_scene, gpu, share_within};
+use crate::common::{albedo_chain, channel_differences, chapter_scene, gpu, share_within};
 use glam::Vec3;
 use specular_lab::cpu::reference::render_reference;
 use specular_lab::experiments::stability::MIN_CASES;

@@ -1,8 +1,6 @@
 //! The comparison view modes: each is the same `FloorRenderer` and `Scene`, composed per mode.
 
-mod common;
-
-use common::{chapter_scene, gpu};
+use crate::common::{chapter_scene, gpu};
 use specular_lab::cpu::reference::{quantize, render_reference, specular_difference};
 use specular_lab::gpu::FloorRenderer;
 use specular_lab::scene::model_colors::difference_color;

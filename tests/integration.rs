@@ -1,0 +1,24 @@
+//! Every integration test but the soak, in one test binary.
+//!
+//! Each test binary links the whole egui/wgpu stack (hundreds of MB with debug info); one binary
+//! instead of eighteen saves CI most of its link time. The files stay one topic each; this root
+//! only names them. The soak keeps a binary of its own so that its memory figures are its own.
+
+mod common;
+
+mod app;
+mod app_files;
+mod app_match;
+mod architecture;
+mod cli;
+mod gpu_reference;
+mod hostile_inputs;
+mod inspector;
+mod panel;
+mod plots;
+mod report;
+mod resources;
+mod scene_files;
+mod shading_props;
+mod stability;
+mod view_modes;
