@@ -37,7 +37,7 @@ enum Command {
 
 fn main() -> ExitCode {
     specular_lab::app::mark_process_start();
-    env_logger_init();
+    init_logging();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -76,7 +76,16 @@ fn main() -> ExitCode {
     }
 }
 
-fn env_logger_init() {
-    // Quiet by default: wgpu and naga log warnings that mean nothing to a user.
-    log::set_max_level(log::LevelFilter::Error);
+/// The log filter without `RUST_LOG`: warnings and errors of this tool and of wgpu, errors only
+/// from everything else (winit, naga). One exception: looking for adapters probes EGL, and on a
+/// machine where that probe fails (no GL driver for the display) wgpu logs it as an error even
+/// when another adapter is found; `RUST_LOG=wgpu_hal=info` shows it.
+const DEFAULT_LOG_FILTER: &str =
+    "error,specular_lab=warn,wgpu=warn,wgpu_core=warn,wgpu_hal=warn,wgpu_hal::gles::egl=off";
+
+fn init_logging() {
+    // `RUST_LOG` replaces the default filter, e.g. `RUST_LOG=info` shows wgpu's adapter lines.
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or(DEFAULT_LOG_FILTER))
+        .format_timestamp(None)
+        .init();
 }

@@ -1,18 +1,19 @@
 //! The app driven headless by `egui_kittest` with its wgpu renderer (lavapipe on CI).
 
+use std::time::Duration;
+
+use crate::common;
 use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use specular_lab::app::SpecularApp;
+use specular_lab::gpu::timing::TimingMethod;
 use specular_lab::gpu::{FloorRenderer, GpuContext};
 use specular_lab::scene::{Scene, ViewMode};
 use specular_lab::shading::Model;
 
 fn harness() -> Harness<'static, SpecularApp> {
-    Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .wgpu()
-        .build_eframe(|cc| SpecularApp::with_scene(cc, Scene::default()))
+    common::app_harness(egui::vec2(1280.0, 800.0))
 }
 
 fn viewport_image(harness: &mut Harness<'_, SpecularApp>) -> image::RgbaImage {
@@ -283,6 +284,15 @@ fn a_lost_device_is_a_message_and_the_scene_is_kept() {
     scene.light.position.x = 1.5;
     harness.state_mut().scene = scene.clone();
     harness.run();
+    // The app never waits for the GPU, so it hears of the loss on a later frame, once wgpu has
+    // seen the queue drain (as a user's next frames would).
+    for _ in 0..200 {
+        if harness.state().message.is_some() {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+        harness.step();
+    }
     let message = harness.state().message.clone().expect("a message");
     assert!(
         message.starts_with("the GPU device was lost (destroyed)")
@@ -293,4 +303,92 @@ fn a_lost_device_is_a_message_and_the_scene_is_kept() {
     assert!(harness.query_all_by_label(&message).count() >= 1);
     assert!(harness.state().viewport.is_none());
     assert_eq!(harness.state().scene, scene);
+}
+
+/// The viewport never blocks the UI thread on the GPU: a scripted drag of the shininess rail
+/// re-renders on every step that changes the exponent with no blocking wait at all, and the GPU
+/// time of those renders still comes back, from timestamps, a few frames later.
+#[test]
+fn dragging_the_shininess_rail_renders_without_one_blocking_wait() {
+    let mut harness = harness();
+    harness.run();
+    let viewport = |h: &Harness<'_, SpecularApp>| {
+        let v = h.state().viewport.as_ref().expect("a viewport");
+        (
+            v.gpu().blocking_waits(),
+            v.render_count(),
+            v.timing_method(),
+        )
+    };
+    let (waits_before, renders_before, method) = viewport(&harness);
+    // lavapipe offers timestamp queries, and the harness asks for them as the app does.
+    assert_eq!(method, TimingMethod::GpuTimestamps);
+    let rail = harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "Phong shininess")
+        .rect();
+    let start = rail.left_center() + egui::vec2(rail.width() * 0.3, 0.0);
+    let mut exponents = vec![harness.state().scene.shininess()];
+    harness.drag_at(start);
+    harness.step();
+    exponents.push(harness.state().scene.shininess());
+    for i in 1..=20 {
+        harness.hover_at(start + egui::vec2(3.0 * i as f32, 0.0));
+        harness.step();
+        exponents.push(harness.state().scene.shininess());
+    }
+    harness.drop_at(start + egui::vec2(60.0, 0.0));
+    harness.step();
+    exponents.dedup();
+    let changes = exponents.len() as u64 - 1;
+    let (waits, renders, _) = viewport(&harness);
+    assert_eq!(
+        waits - waits_before,
+        0,
+        "blocking GPU waits during a drag through {changes} exponents"
+    );
+    // The view rendered as the drag went (it skips a change only while two renders are still
+    // on the GPU, so how many depends on the machine's speed).
+    assert!(
+        changes >= 10,
+        "the drag changed the exponent only {exponents:?}"
+    );
+    assert!(
+        renders - renders_before >= 2,
+        "{} renders for {changes} changes of the exponent",
+        renders - renders_before
+    );
+    // The last render's GPU time arrives without a wait: step until it is there.
+    let mut time = None;
+    for _ in 0..400 {
+        harness.step();
+        time = harness
+            .state()
+            .viewport
+            .as_ref()
+            .and_then(specular_lab::app::Viewport::last_render_ms);
+        if time.is_some() {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let ms = time.expect("the GPU time of a render came back within 2 s");
+    // A 1280×800-point window's viewport on lavapipe takes milliseconds, never nothing.
+    assert!(ms > 0.0 && ms < 5000.0, "GPU time {ms} ms");
+    assert_eq!(
+        viewport(&harness).0 - waits_before,
+        0,
+        "waits while collecting"
+    );
+    // No change was lost: the frame on screen is the final scene's, pixel for pixel as a
+    // headless render of it (same renderer, same kind of adapter).
+    let shown = viewport_image(&mut harness);
+    let scene = harness.state().scene.clone();
+    let mut renderer = FloorRenderer::new(common::gpu());
+    let expected = renderer
+        .render_image(common::gpu(), &scene, shown.width(), shown.height())
+        .expect("render");
+    assert!(
+        shown == expected,
+        "the view does not show the drag's last exponent"
+    );
 }

@@ -412,3 +412,81 @@ fn hostile_dropped_or_typed_files_are_refused_in_the_status_line_at_once() {
     assert!(took < fast, "took {took:?}");
     assert_eq!(harness.state().scene, Scene::default());
 }
+
+/// The commands the app sent to its window in the last frame.
+fn window_commands(harness: &Harness<'_, SpecularApp>) -> Vec<egui::ViewportCommand> {
+    harness
+        .output()
+        .viewport_output
+        .get(&egui::ViewportId::ROOT)
+        .map(|v| v.commands.clone())
+        .unwrap_or_default()
+}
+
+/// Asks the window to close, as the window manager's close button does.
+fn request_close(harness: &mut Harness<'_, SpecularApp>) {
+    harness
+        .input_mut()
+        .viewports
+        .entry(egui::ViewportId::ROOT)
+        .or_default()
+        .events
+        .push(egui::ViewportEvent::Close);
+    harness.step();
+}
+
+#[test]
+fn an_edit_marks_the_title_and_closing_with_it_asks_first() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("edited.toml");
+    let mut harness = harness(egui::vec2(1280.0, 800.0));
+    harness.run();
+    let saved = harness.state().scene.clone();
+    harness
+        .state_mut()
+        .files
+        .save(&file, &saved, false)
+        .expect("saved");
+    harness.run();
+    assert_eq!(harness.state().window_title(), "edited.toml — specular-lab");
+    // A clean document closes at once.
+    request_close(&mut harness);
+    assert!(!harness.state().close_prompt);
+    assert!(!window_commands(&harness).contains(&egui::ViewportCommand::CancelClose));
+
+    harness.state_mut().scene.light.position.x = 1.5;
+    harness.run();
+    assert_eq!(
+        harness.state().window_title(),
+        "edited.toml * — specular-lab"
+    );
+    // Undoing the edit by hand makes the document clean again.
+    harness.state_mut().scene.light.position.x = saved.light.position.x;
+    harness.run();
+    assert_eq!(harness.state().window_title(), "edited.toml — specular-lab");
+
+    harness.state_mut().scene.light.position.x = 1.5;
+    harness.run();
+    request_close(&mut harness);
+    assert!(
+        harness.state().close_prompt,
+        "no prompt on a close with changes"
+    );
+    assert!(window_commands(&harness).contains(&egui::ViewportCommand::CancelClose));
+    harness.run();
+    harness.get_by_label_contains("has changes that are not saved");
+    // Cancel keeps the window and the edit.
+    harness.get_by_label("Cancel").click();
+    harness.run();
+    assert!(!harness.state().close_prompt);
+    assert_eq!(harness.state().scene.light.position.x, 1.5);
+    // Save and close writes the edit, then closes.
+    request_close(&mut harness);
+    harness.run();
+    harness.get_by_label("Save and close").click();
+    harness.step();
+    assert!(window_commands(&harness).contains(&egui::ViewportCommand::Close));
+    let on_disk = specular_lab::scene_io::scene_file::load_scene(&file).expect("loads");
+    assert_eq!(on_disk.light.position.x, 1.5);
+    assert_eq!(harness.state().window_title(), "edited.toml — specular-lab");
+}

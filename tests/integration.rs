@@ -21,4 +21,5 @@ mod resources;
 mod scene_files;
 mod shading_props;
 mod stability;
+mod timing;
 mod view_modes;

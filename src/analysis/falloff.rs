@@ -154,7 +154,11 @@ pub fn angular_falloff(model: Model, shininess: f64, normalized: bool, max_point
 
     let mut points = Vec::with_capacity(budget);
     let mut push = |alpha: f64| {
-        points.push([alpha, angular_value(model, alpha, n, normalized)]);
+        // Near the support's end the spacing can fall below one ulp of α: a point that rounds
+        // onto the one before it would break the strictly increasing x a polyline needs.
+        if points.last().is_none_or(|last: &[f64; 2]| last[0] < alpha) {
+            points.push([alpha, angular_value(model, alpha, n, normalized)]);
+        }
     };
     if extent >= before_end {
         // A broad lobe: uniform over [0, end).
@@ -270,6 +274,19 @@ mod tests {
     use std::f64::consts::PI;
 
     const MODELS: [Model; 2] = [Model::Phong, Model::BlinnPhong];
+
+    // Found by the plot's property test: the points just before 180° were closer than one ulp
+    // of α apart and two of them rounded to the same angle.
+    #[test]
+    fn angles_increase_strictly_where_the_spacing_falls_below_an_ulp() {
+        for normalized in [false, true] {
+            let curve = angular_falloff(Model::BlinnPhong, 23.137_768_011_577_25, normalized, 2000);
+            for w in curve.points.windows(2) {
+                assert!(w[0][0] < w[1][0], "x not increasing: {w:?}");
+            }
+            assert_eq!(curve.points.last().map(|p| p[0]), Some(180.0));
+        }
+    }
 
     // Exact equality is what these checks require: compare the bits.
     fn same(a: f64, b: f64) -> bool {

@@ -39,6 +39,10 @@ pub struct FileState {
     /// A Save as that waits for the user to confirm overwriting.
     #[serde(skip)]
     pub pending_overwrite: Option<PathBuf>,
+    /// The scene as the open document holds it, once known: set by Open and Save, read from
+    /// the file once after a restart (None when it cannot be read).
+    #[serde(skip)]
+    saved: SavedScene,
     #[serde(skip)]
     window_shot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
 }
@@ -51,9 +55,22 @@ impl Default for FileState {
             recent: Vec::new(),
             export_size: [3840, 2160],
             pending_overwrite: None,
+            saved: SavedScene::Unknown,
             window_shot: Arc::default(),
         }
     }
+}
+
+/// What is known of the open document's contents.
+#[derive(Default)]
+enum SavedScene {
+    /// Not read yet (after a restart the document is known by name only).
+    #[default]
+    Unknown,
+    /// The file cannot be read: every scene differs from it.
+    Unreadable,
+    /// The scene the file holds, as last opened or saved.
+    Known(Scene),
 }
 
 /// What the user asked the file section to do this frame (done by the app, which owns the GPU).
@@ -80,13 +97,47 @@ impl FileState {
             .map_or_else(|| "unsaved".to_owned(), |p| p.display().to_string())
     }
 
-    /// The window's title: the open document's file name, then the app's name.
-    #[must_use]
-    pub fn window_title(&self) -> String {
+    /// Whether `scene` differs from the open document as last opened or saved (false without
+    /// a document: the session itself is kept by eframe's storage).
+    pub fn has_unsaved_changes(&mut self, scene: &Scene) -> bool {
+        let Some(path) = &self.current else {
+            return false;
+        };
+        if matches!(self.saved, SavedScene::Unknown) {
+            // After a restart the document is known by name only: read it once.
+            self.saved =
+                scene_file::load_scene(path).map_or(SavedScene::Unreadable, SavedScene::Known);
+        }
+        match &self.saved {
+            SavedScene::Known(saved) => saved != scene,
+            SavedScene::Unknown | SavedScene::Unreadable => true,
+        }
+    }
+
+    /// The window's title: the open document's file name, `*` when `scene` has changes the
+    /// file does not, then the app's name.
+    pub fn window_title(&mut self, scene: &Scene) -> String {
+        let changed = self.has_unsaved_changes(scene);
         match self.current.as_ref().and_then(|p| p.file_name()) {
-            Some(name) => format!("{} — specular-lab", name.to_string_lossy()),
+            Some(name) => format!(
+                "{}{} — specular-lab",
+                name.to_string_lossy(),
+                if changed { " *" } else { "" }
+            ),
             None => "unsaved scene — specular-lab".to_owned(),
         }
+    }
+
+    /// Saves the open document (Save); an error when there is none.
+    ///
+    /// # Errors
+    /// No document, or the writer's message.
+    pub fn save_document(&mut self, scene: &Scene) -> Result<String, String> {
+        let path = self
+            .current
+            .clone()
+            .ok_or_else(|| "no document yet: Save as names one".to_owned())?;
+        self.save(&path, scene, true)
     }
 
     /// Opens a scene file (.toml), an exported PNG or a preset name into `scene`.
@@ -105,6 +156,7 @@ impl FileState {
             self.remember(path);
             // Saving an opened PNG must not write TOML over it: only a .toml becomes current.
             self.current = (!is_png).then(|| path.to_path_buf());
+            self.saved = SavedScene::Known(scene.clone());
         } else {
             self.current = None;
         }
@@ -119,6 +171,7 @@ impl FileState {
     pub fn save(&mut self, path: &Path, scene: &Scene, overwrite: bool) -> Result<String, String> {
         scene_file::save_scene(path, scene, overwrite).map_err(|e| e.to_string())?;
         self.current = Some(path.to_path_buf());
+        self.saved = SavedScene::Known(scene.clone());
         self.path_text = path.display().to_string();
         self.remember(path);
         Ok(format!("saved {}", path.display()))
@@ -188,11 +241,9 @@ impl FileState {
                         .add_enabled(self.current.is_some(), egui::Button::new("Save"))
                         .on_hover_text(format!("Writes {}", self.document_name()))
                         .on_disabled_hover_text("No document yet: Save as names one");
-                    if save.clicked()
-                        && let Some(path) = self.current.clone()
-                    {
+                    if save.clicked() {
                         // Save writes back to the file being edited: that is what it means.
-                        message = Some(self.save(&path, scene, true).unwrap_or_else(|e| e));
+                        message = Some(self.save_document(scene).unwrap_or_else(|e| e));
                     }
                     if ui.button("Save as").clicked() {
                         message = Some(self.save_as(scene).unwrap_or_else(|e| e));

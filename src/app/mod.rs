@@ -5,12 +5,14 @@ mod camera_control;
 mod clamp_note;
 mod error_readout;
 mod files;
+mod icon;
 mod job;
 mod matching;
 mod panel;
 pub mod persistence;
 mod plots;
 mod shininess_slider;
+mod sweep;
 mod viewport;
 mod windows;
 
@@ -20,6 +22,7 @@ use std::time::Instant;
 
 use eframe::egui;
 
+use crate::gpu::timing::TimingMethod;
 use crate::gpu::{GpuContext, GpuError, context};
 use crate::scene::{Scene, ViewMode, model_colors};
 use crate::shading::Model;
@@ -27,6 +30,7 @@ use crate::shading::Model;
 pub use files::{FileAction, FileState, plot_csv};
 pub use matching::MatchState;
 pub use plots::PlotSettings;
+pub use sweep::SWEEP_VAR;
 pub use viewport::{Pick, Viewport, pick};
 
 const fn rgb([r, g, b]: [u8; 3]) -> egui::Color32 {
@@ -91,6 +95,12 @@ pub struct SpecularApp {
     adapter: String,
     ui_ms: f64,
     first_frame_reported: bool,
+    /// The scripted sweep of the frame-rate benchmark, when asked for.
+    sweep: Option<sweep::ShininessSweep>,
+    /// The window was asked to close with unsaved changes: the prompt is up.
+    pub close_prompt: bool,
+    /// The user chose to close (after saving or discarding): the next close goes through.
+    close_confirmed: bool,
     /// The title last sent to the window, so that it is sent only when it changes.
     shown_title: String,
 }
@@ -162,6 +172,9 @@ impl SpecularApp {
             adapter,
             ui_ms: 0.0,
             first_frame_reported: false,
+            sweep: sweep::ShininessSweep::from_env(),
+            close_prompt: false,
+            close_confirmed: false,
             shown_title: String::new(),
         }
     }
@@ -204,6 +217,47 @@ impl SpecularApp {
     #[must_use]
     pub fn window_title(&self) -> &str {
         &self.shown_title
+    }
+
+    /// A close with unsaved changes to the open document asks first: save, discard or stay.
+    fn confirm_close(&mut self, ctx: &egui::Context) {
+        if ctx.input(|i| i.viewport().close_requested())
+            && !self.close_confirmed
+            && self.files.has_unsaved_changes(&self.scene)
+        {
+            ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);
+            self.close_prompt = true;
+        }
+        if !self.close_prompt {
+            return;
+        }
+        let mut close = false;
+        egui::Modal::new(egui::Id::unique("close with unsaved changes")).show(ctx, |ui| {
+            ui.label(format!(
+                "{} has changes that are not saved.",
+                self.files.document_name()
+            ));
+            ui.horizontal(|ui| {
+                if ui.button("Save and close").clicked() {
+                    self.close_prompt = false;
+                    match self.files.save_document(&self.scene) {
+                        Ok(_) => close = true,
+                        Err(e) => self.message = Some(format!("not closed: {e}")),
+                    }
+                }
+                if ui.button("Close without saving").clicked() {
+                    self.close_prompt = false;
+                    close = true;
+                }
+                if ui.button("Cancel").clicked() {
+                    self.close_prompt = false;
+                }
+            });
+        });
+        if close {
+            self.close_confirmed = true;
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
     }
 
     fn handle_keys(&mut self, ui: &egui::Ui) {
@@ -253,7 +307,17 @@ impl SpecularApp {
             // A lost device's callback runs on a poll; this one never waits.
             let _ = viewport.gpu().device.poll(wgpu::PollType::Poll);
         }
-        let Some(fault) = self.viewport.as_ref().and_then(|v| v.gpu().fault()) else {
+        let Some(viewport) = &self.viewport else {
+            return;
+        };
+        if viewport.gpu().fault().is_none() {
+            return;
+        }
+        // Every call on a destroyed device fails validation before wgpu reports the loss itself,
+        // once its queue has drained: wait for that (only now, with the device already broken)
+        // so the message names the cause, not its first symptom.
+        let _ = viewport.gpu().wait();
+        let Some(fault) = viewport.gpu().fault() else {
             return;
         };
         self.viewport = None;
@@ -297,18 +361,34 @@ impl SpecularApp {
         ui.horizontal(|ui| {
             ui.label(format!("adapter: {}", self.adapter));
             ui.separator();
-            let dt = ui.input(|i| i.stable_dt) * 1000.0;
-            ui.label(format!("frame {dt:.1} ms, ui {:.2} ms", self.ui_ms));
+            // The UI's own CPU time per frame; the app repaints only on change, so the time
+            // between frames says nothing about speed.
+            ui.label(format!("ui {:.2} ms (CPU)", self.ui_ms))
+                .on_hover_text("CPU time of the last UI frame: layout, plots and input");
             if let Some(v) = &self.viewport {
                 ui.separator();
+                let method = v.timing_method();
+                let time = v
+                    .last_render_ms()
+                    .map_or_else(|| "…".to_owned(), |ms| format!("{ms:.2} ms"));
+                let (name, time) = match (method, v.last_wall_ms()) {
+                    (TimingMethod::GpuTimestamps, Some(wall)) => {
+                        ("viewport GPU", format!("{time}, wall clock {wall:.2} ms"))
+                    }
+                    (TimingMethod::GpuTimestamps, None) => ("viewport GPU", time),
+                    (TimingMethod::WallClock, _) => ("viewport (wall clock)", time),
+                };
                 ui.label(format!(
-                    "GPU frame {:.2} ms ({} renders, {}×{})",
-                    v.last_render_ms(),
+                    "{name} {time} ({} renders, {}×{})",
                     v.render_count(),
                     v.size()[0],
                     v.size()[1]
                 ))
-                .on_hover_text("wall clock from submit to idle; the view renders only on change");
+                .on_hover_text(format!(
+                    "{}. The view renders only on change and never waits for the GPU: the \
+                     time of a render shows a frame or two after it.",
+                    method.description()
+                ));
             }
             self.error_readout
                 .show(ui, self.viewport.as_mut(), &self.scene);
@@ -323,6 +403,9 @@ impl SpecularApp {
 impl eframe::App for SpecularApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let start = Instant::now();
+        if let Some(sweep) = &mut self.sweep {
+            sweep.step(ui.ctx(), &mut self.scene, self.viewport.as_ref());
+        }
         self.handle_keys(ui);
         egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
         let mut screenshot = false;
@@ -383,7 +466,8 @@ impl eframe::App for SpecularApp {
                 }
             }
         });
-        let title = self.files.window_title();
+        self.confirm_close(ui.ctx());
+        let title = self.files.window_title(&self.scene);
         if title != self.shown_title {
             // The title bar names the open document: what Save writes is always in sight.
             ui.ctx()
@@ -448,7 +532,10 @@ pub fn native_options() -> Result<eframe::NativeOptions, GpuError> {
     let mut options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("specular-lab")
-            .with_inner_size([1400.0, 820.0]),
+            .with_inner_size([1400.0, 820.0])
+            // Below this the panels and the viewport no longer fit side by side.
+            .with_min_inner_size([900.0, 560.0])
+            .with_icon(icon::app_icon()),
         renderer: eframe::Renderer::Wgpu,
         // Named here so that the file eframe reads is the one `SpecularApp::new` inspects.
         persistence_path: persistence::storage_file(),

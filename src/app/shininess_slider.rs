@@ -160,7 +160,7 @@ pub fn show(ui: &mut egui::Ui, value: &mut f32, label: egui::RichText, name: &st
         );
     }
     response.on_hover_text(
-        "Drag (Shift: finer), wheel, or ←/→ when focused: a tenth of a decade per step",
+        "Drag (Shift: finer), wheel, or the left and right arrow keys when focused: a tenth of a decade per step",
     );
 }
 

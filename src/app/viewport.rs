@@ -2,6 +2,7 @@
 //! pixel size, shown as a native egui texture, with orbit, zoom and WASD camera controls.
 
 use std::sync::Arc;
+use std::sync::mpsc;
 use std::time::Instant;
 
 use eframe::egui;
@@ -14,6 +15,7 @@ use crate::analysis::inspector::pick_floor;
 use crate::analysis::setup::LightSetup;
 use crate::cpu::reference::{self, DifferenceStats};
 use crate::gpu::floor::RenderVariant;
+use crate::gpu::timing::{PassTimer, TimingMethod};
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
 use crate::scene::model_colors::difference_color;
 use crate::scene::wipe_divider;
@@ -24,6 +26,10 @@ use crate::shading::Model;
 const ORBIT_DEG_PER_POINT: f32 = 0.3;
 /// The chapter's camera speed, units per second.
 const FLY_SPEED: f32 = 2.5;
+/// Renders submitted and not done after which the view waits for the GPU to catch up (showing
+/// its last frame) instead of queueing more: it bounds the GPU's backlog and memory when the
+/// UI produces frames faster than the GPU draws them.
+const MAX_RENDERS_IN_FLIGHT: usize = 2;
 /// How near the wipe divider (points) a drag must start to move it.
 const WIPE_GRAB_POINTS: f32 = 8.0;
 
@@ -45,7 +51,15 @@ pub struct Viewport {
     texture: Option<egui::TextureId>,
     rendered: Option<(Scene, [u32; 2])>,
     renders: u64,
-    last_render_ms: f64,
+    // The last render's GPU time from timestamps, once it has come back.
+    last_gpu_ms: Option<f64>,
+    // The last render's wall clock from submit to the GPU's "done" callback.
+    last_wall_ms: Option<f64>,
+    timer: PassTimer,
+    // Each submitted render's wall clock, sent by its "done" callback.
+    done: (mpsc::Sender<f64>, mpsc::Receiver<f64>),
+    // Renders submitted and not yet done.
+    in_flight: usize,
     orbit_pivot: Option<glam::Vec3>,
     dragging_divider: bool,
     picked: Option<Pick>,
@@ -62,13 +76,17 @@ impl Viewport {
     ) -> Self {
         Self {
             renderer: FloorRenderer::new(&gpu),
+            timer: PassTimer::new(&gpu),
+            done: mpsc::channel(),
+            in_flight: 0,
             gpu,
             egui_renderer,
             target: None,
             texture: None,
             rendered: None,
             renders: 0,
-            last_render_ms: 0.0,
+            last_gpu_ms: None,
+            last_wall_ms: None,
             orbit_pivot: None,
             dragging_divider: false,
             picked: None,
@@ -83,10 +101,32 @@ impl Viewport {
         self.renders
     }
 
-    /// GPU time of the last render (wall clock from submit to idle), in milliseconds.
+    /// GPU time of the last render whose time has come back, in milliseconds (a frame or two
+    /// after the render: nothing waits for it), measured by [`Self::timing_method`].
     #[must_use]
-    pub fn last_render_ms(&self) -> f64 {
-        self.last_render_ms
+    pub fn last_render_ms(&self) -> Option<f64> {
+        if self.timer.enabled() {
+            self.last_gpu_ms
+        } else {
+            self.last_wall_ms
+        }
+    }
+
+    /// Wall clock of the last render whose "done" has come back, submit to done, in
+    /// milliseconds: beside the GPU time it shows the overhead.
+    #[must_use]
+    pub fn last_wall_ms(&self) -> Option<f64> {
+        self.last_wall_ms
+    }
+
+    /// How [`Self::last_render_ms`] is measured on this device.
+    #[must_use]
+    pub fn timing_method(&self) -> TimingMethod {
+        if self.timer.enabled() {
+            TimingMethod::GpuTimestamps
+        } else {
+            TimingMethod::WallClock
+        }
     }
 
     /// The target size in pixels.
@@ -185,18 +225,32 @@ impl Viewport {
         let key = (scene.clone(), pixels);
         let mut result = Ok(());
         if self.rendered.as_ref() != Some(&key) {
-            if let Some(target) = &self.target {
-                let start = Instant::now();
-                result = self.renderer.render(&self.gpu, scene, target).map(|_| ());
-                // Wait for the GPU: the status line shows the frame's GPU time (wall clock
-                // from submit to idle). It renders only on change, so the wait costs no
-                // idle frames.
-                self.gpu.wait_idle();
-                self.last_render_ms = start.elapsed().as_secs_f64() * 1000.0;
-                self.renders += 1;
+            if self.in_flight >= MAX_RENDERS_IN_FLIGHT {
+                // The GPU is behind: keep showing the last frame and render the newest scene
+                // once one is done, rather than queueing frames nobody will see.
+                ui.ctx()
+                    .request_repaint_after(std::time::Duration::from_millis(2));
+            } else {
+                if let Some(target) = &self.target {
+                    // Submit and return: the pass's time comes back through a buffer map and the
+                    // done callback, collected on a later frame. Nothing here waits.
+                    let submitted = Instant::now();
+                    let timer = self.timer.enabled().then_some(&mut self.timer);
+                    result = self
+                        .renderer
+                        .render_timed(&self.gpu, scene, target, timer)
+                        .map(|_| ());
+                    let sender = self.done.0.clone();
+                    self.gpu.queue.on_submitted_work_done(move || {
+                        let _ = sender.send(submitted.elapsed().as_secs_f64() * 1000.0);
+                    });
+                    self.in_flight += 1;
+                    self.renders += 1;
+                }
+                self.rendered = Some(key);
             }
-            self.rendered = Some(key);
         }
+        self.collect_times(ui.ctx());
         if let Some(texture) = self.texture {
             let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
             ui.painter().image(texture, rect, uv, egui::Color32::WHITE);
@@ -219,6 +273,24 @@ impl Viewport {
             );
         }
         result
+    }
+
+    /// Takes the times of finished renders, without waiting; asks for another frame while one
+    /// is still out.
+    fn collect_times(&mut self, ctx: &egui::Context) {
+        // The done callbacks and buffer maps run on a poll; this one returns at once.
+        let _ = self.gpu.device.poll(wgpu::PollType::Poll);
+        while let Ok(ms) = self.done.1.try_recv() {
+            self.in_flight = self.in_flight.saturating_sub(1);
+            self.last_wall_ms = Some(ms);
+        }
+        while let Some(ms) = self.timer.poll(&self.gpu) {
+            self.last_gpu_ms = Some(ms);
+        }
+        if self.in_flight > 0 || self.timer.pending() {
+            // Look again shortly, without spinning: the GPU needs a few milliseconds.
+            ctx.request_repaint_after(std::time::Duration::from_millis(10));
+        }
     }
 
     /// The figures of the difference view for the current scene and size, from the f64

@@ -7,9 +7,10 @@ use std::time::Instant;
 use anyhow::Context as _;
 use clap::Args;
 use specular_lab::gpu::fill::FillPass;
-use specular_lab::gpu::timing::{FrameStats, TIMING_METHOD, time_frames};
+use specular_lab::gpu::timing::{FrameStats, FrameTimes, TimingMethod, time_passes};
 use specular_lab::gpu::{FloorRenderer, GpuContext, RenderTarget};
 use specular_lab::scene::Scene;
+use specular_lab::shading::Model;
 
 use super::Failure;
 use super::args::parse_size;
@@ -26,6 +27,9 @@ pub struct BenchArgs {
     /// Frames timed per case (after 5 warm-up frames).
     #[arg(long, default_value_t = 60)]
     pub frames: usize,
+    /// Interleaved rounds of the Phong against Blinn-Phong comparison.
+    #[arg(long, default_value_t = 5)]
+    pub rounds: usize,
 }
 
 /// Checks the arguments and runs the benchmarks on the headless GPU.
@@ -44,6 +48,9 @@ pub fn run(args: &BenchArgs) -> Result<(), Failure> {
     if args.frames == 0 {
         return Err(Failure::Usage("--frames: must be at least 1".to_owned()));
     }
+    if args.rounds == 0 {
+        return Err(Failure::Usage("--rounds: must be at least 1".to_owned()));
+    }
     run_benchmarks(&gpu, args).map_err(Failure::Runtime)
 }
 
@@ -53,19 +60,80 @@ fn time_scene(
     scene: &Scene,
     target: &RenderTarget,
     frames: usize,
-) -> anyhow::Result<FrameStats> {
-    // Prepare once outside the timing (pipelines, texture), as the app does before its frames.
+) -> anyhow::Result<FrameTimes> {
+    // Prepare once outside the timing (pipelines, texture, uniforms), as the app does before
+    // its frames; each timed frame records the same pass.
     renderer.render(gpu, scene, target)?;
-    let mut failed = None;
-    let stats = time_frames(gpu, 5, frames, || {
-        if let Err(e) = renderer.render(gpu, scene, target) {
-            failed = Some(e);
+    Ok(time_passes(gpu, 5, frames, |encoder, timestamps| {
+        renderer.record(encoder, scene, target, timestamps);
+    }))
+}
+
+/// The ratio of two medians, by the figure both were measured with.
+fn ratio(a: &FrameTimes, b: &FrameTimes) -> f64 {
+    a.best().median_ms / b.best().median_ms
+}
+
+/// Phong against Blinn-Phong in interleaved rounds, textured and untextured: the chapter says
+/// Blinn-Phong is cheaper because it needs no reflect.
+fn phong_against_blinn_phong(
+    gpu: &GpuContext,
+    target: &RenderTarget,
+    frames: usize,
+    rounds: usize,
+) -> anyhow::Result<()> {
+    let (w, h) = (target.width(), target.height());
+    println!("4. Phong vs Blinn-Phong at {w}×{h}, {rounds} interleaved rounds (chapter scene)");
+    for textured in [true, false] {
+        let scene = |model: Model| {
+            let mut scene = Scene {
+                show_light_marker: false,
+                model,
+                ..Scene::default()
+            };
+            scene.floor.textured = textured;
+            scene
+        };
+        let (phong_scene, blinn_scene) = (scene(Model::Phong), scene(Model::BlinnPhong));
+        let mut phong = FloorRenderer::new(gpu);
+        let mut blinn = FloorRenderer::new(gpu);
+        let mut ratios = Vec::with_capacity(rounds);
+        let (mut phong_ms, mut blinn_ms) = (Vec::new(), Vec::new());
+        for round in 0..rounds {
+            // Alternate which goes first, so that a drift in clocks favours neither.
+            let (p, b) = if round % 2 == 0 {
+                let p = time_scene(gpu, &mut phong, &phong_scene, target, frames)?;
+                (
+                    p,
+                    time_scene(gpu, &mut blinn, &blinn_scene, target, frames)?,
+                )
+            } else {
+                let b = time_scene(gpu, &mut blinn, &blinn_scene, target, frames)?;
+                (
+                    time_scene(gpu, &mut phong, &phong_scene, target, frames)?,
+                    b,
+                )
+            };
+            ratios.push(ratio(&b, &p));
+            phong_ms.push(p.best().median_ms);
+            blinn_ms.push(b.best().median_ms);
         }
-    });
-    match failed {
-        Some(e) => Err(e.into()),
-        None => Ok(stats),
+        let ratio_stats = FrameStats::from_samples(&mut ratios);
+        let phong_stats = FrameStats::from_samples(&mut phong_ms);
+        let blinn_stats = FrameStats::from_samples(&mut blinn_ms);
+        println!(
+            "   {}: Phong median of rounds {:.3} ms, Blinn-Phong {:.3} ms; ratio Blinn-Phong / \
+             Phong {:.3} (rounds {:.3}–{:.3})",
+            if textured { "textured" } else { "untextured" },
+            phong_stats.median_ms,
+            blinn_stats.median_ms,
+            ratio_stats.median_ms,
+            ratio_stats.min_ms,
+            ratio_stats.max_ms
+        );
     }
+    println!();
+    Ok(())
 }
 
 /// Peak resident memory of this process so far (Linux `VmHWM`), in MiB.
@@ -84,7 +152,13 @@ pub fn peak_memory_mib() -> Option<f64> {
 pub fn run_benchmarks(gpu: &GpuContext, options: &BenchArgs) -> anyhow::Result<()> {
     let (w, h, frames) = (options.width, options.height, options.frames);
     println!("adapter: {}", gpu.adapter_summary());
-    println!("timing: {TIMING_METHOD}; {frames} frames after 5 warm-up frames");
+    let method = TimingMethod::of(gpu);
+    println!(
+        "timing: {} ({}); {frames} frames per case after 5 warm-up frames; ratios use {}",
+        method.name(),
+        method.description(),
+        method.name()
+    );
     println!();
 
     let scene = Scene {
@@ -96,14 +170,16 @@ pub fn run_benchmarks(gpu: &GpuContext, options: &BenchArgs) -> anyhow::Result<(
 
     // 1. The floor frame against the fill-rate limit.
     let fill = FillPass::new(gpu);
-    let fill_stats = time_frames(gpu, 5, frames, || fill.render(gpu, &target));
+    let fill_stats = time_passes(gpu, 5, frames, |encoder, timestamps| {
+        fill.record(encoder, &target, timestamps);
+    });
     let floor_stats = time_scene(gpu, &mut renderer, &scene, &target, frames)?;
     println!("1. floor frame vs fill-limit pass at {w}×{h}");
     println!("   fill pass:   {fill_stats}");
     println!("   floor frame: {floor_stats}");
     println!(
         "   ratio floor / fill (medians): {:.3} (target ≤ 1.25)",
-        floor_stats.median_ms / fill_stats.median_ms
+        ratio(&floor_stats, &fill_stats)
     );
     println!();
 
@@ -111,16 +187,32 @@ pub fn run_benchmarks(gpu: &GpuContext, options: &BenchArgs) -> anyhow::Result<(
     let mut general = FloorRenderer::new(gpu);
     general.all_features = true;
     let general_stats = time_scene(gpu, &mut general, &scene, &target, frames)?;
-    let saved = general_stats.median_ms - floor_stats.median_ms;
+    let saved = general_stats.best().median_ms - floor_stats.best().median_ms;
     println!("2. specialized vs all-features pipeline (chapter scene, Phong, textured)");
     println!("   specialized:  {floor_stats}");
     println!("   all-features: {general_stats}");
     println!(
         "   ratio specialized / all-features: {:.3}; saved {saved:.3} ms ({:.1} %)",
-        floor_stats.median_ms / general_stats.median_ms,
-        100.0 * saved / general_stats.median_ms
+        ratio(&floor_stats, &general_stats),
+        100.0 * saved / general_stats.best().median_ms
     );
     println!();
+
+    // 3. The depth buffer the floor does not need (one plane; the marker is hidden
+    // analytically), against the same frame drawn with one.
+    let depth_target = RenderTarget::with_options(&gpu.device, w, h, 1, true);
+    let mut with_depth = FloorRenderer::new(gpu);
+    let depth_stats = time_scene(gpu, &mut with_depth, &scene, &depth_target, frames)?;
+    println!("3. floor frame without vs with a depth buffer (what the chapter's demo draws with)");
+    println!("   without: {floor_stats}");
+    println!("   with:    {depth_stats}");
+    println!(
+        "   ratio without / with: {:.3}",
+        ratio(&floor_stats, &depth_stats)
+    );
+    println!();
+
+    phong_against_blinn_phong(gpu, &target, frames, options.rounds)?;
 
     // Frame times of the chapter's scene at the two sizes users ask about.
     println!("frame time of the chapter scene (Phong, textured), headless:");
@@ -160,8 +252,32 @@ pub fn run_benchmarks(gpu: &GpuContext, options: &BenchArgs) -> anyhow::Result<(
     }
     println!();
 
-    // 6. A 4K export through the CLI, in a child process so its peak memory is its own.
-    println!("6. 4K export (3840×2160 PNG through `render`)");
+    // 6. The interactive frame rate in a real window.
+    println!(
+        "6. interactive frame rate: a 2 s scripted shininess sweep in the app's window (1400×820)"
+    );
+    if std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some() {
+        let exe = std::env::current_exe().context("locating this binary")?;
+        let out = Command::new(&exe)
+            .env(specular_lab::app::SWEEP_VAR, "2")
+            .output()
+            .context("starting the app")?;
+        let text = String::from_utf8_lossy(&out.stdout);
+        match text.lines().find_map(|l| l.strip_prefix("sweep: ")) {
+            Some(line) => println!("   {line}"),
+            None => println!(
+                "   the app printed no result (exit {}): {}",
+                out.status,
+                String::from_utf8_lossy(&out.stderr).trim()
+            ),
+        }
+    } else {
+        println!("   skipped: no DISPLAY (run under Xvfb: xvfb-run -a specular-lab bench)");
+    }
+    println!();
+
+    // 7. A 4K export through the CLI, in a child process so its peak memory is its own.
+    println!("7. 4K export (3840×2160 PNG through `render`)");
     let exe = std::env::current_exe().context("locating this binary")?;
     let dir = tempfile::tempdir().context("creating a temporary folder")?;
     let out_path = dir.path().join("4k.png");

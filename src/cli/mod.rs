@@ -5,6 +5,7 @@ use specular_lab::gpu::{GpuContext, GpuError};
 
 pub mod args;
 pub mod bench;
+pub mod progress;
 pub mod render;
 pub mod report;
 pub mod scene;

@@ -70,10 +70,12 @@ pub fn run(
         frames: args.frames,
         ..ReportOptions::default()
     };
+    let progress = super::progress::Progress::new();
     let report = run_report(&gpu, &scene, &options, |fraction, stage| {
-        eprintln!("[{:>3.0}%] {stage}", 100.0 * fraction);
+        progress.stage(fraction, stage);
     })
     .map_err(|e| Failure::Runtime(e.into()))?;
+    drop(progress);
     let (chart, _) = error_time_chart(&report, 900, 600);
     let png = specular_lab::export::encode_png(&chart, &args.out.join("report.png"))
         .map_err(|e| Failure::Runtime(e.into()))?;

@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
 
-use specular_lab::experiments::stability::run_stability;
+use specular_lab::experiments::stability::run_stability_with_progress;
 use specular_lab::gpu::GpuContext;
 
 use super::Failure;
@@ -68,7 +68,10 @@ pub fn run(args: &StabilityArgs) -> Result<(), Failure> {
 /// # Errors
 /// When the probe or the CSV write fails.
 fn probe(gpu: &GpuContext, csv: Option<&Path>, overwrite: bool) -> anyhow::Result<bool> {
-    let report = run_stability(gpu)?;
+    let progress = super::progress::Progress::new();
+    let report =
+        run_stability_with_progress(gpu, |fraction, stage| progress.stage(fraction, stage))?;
+    drop(progress);
     println!("{}", report.to_table());
     if let Some(path) = csv {
         specular_lab::export::write_atomic(path, report.to_csv().as_bytes(), overwrite)?;

@@ -2,6 +2,7 @@
 
 use std::fmt::Write as _;
 use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::faults::GpuFaults;
 
@@ -54,6 +55,9 @@ pub struct GpuContext {
     pub queue: wgpu::Queue,
     /// What the device's error and device-lost callbacks recorded.
     faults: Arc<GpuFaults>,
+    /// How many times a thread blocked on this device (shared by clones): the app's test
+    /// holds its UI thread to none during interaction.
+    blocking_waits: Arc<AtomicU64>,
 }
 
 /// Ranks adapters: real GPUs first, then software rasterizers; Vulkan before GL on ties.
@@ -124,6 +128,7 @@ impl GpuContext {
         })?;
         Ok(Self {
             faults: GpuFaults::install(&device),
+            blocking_waits: Arc::default(),
             adapter,
             device,
             queue,
@@ -136,6 +141,7 @@ impl GpuContext {
     pub fn from_render_state(state: &eframe::egui_wgpu::RenderState) -> Self {
         Self {
             faults: GpuFaults::install(&state.device),
+            blocking_waits: Arc::default(),
             adapter: state.adapter.clone(),
             device: state.device.clone(),
             queue: state.queue.clone(),
@@ -164,7 +170,23 @@ impl GpuContext {
     /// Blocks until the GPU has finished all submitted work.
     pub fn wait_idle(&self) {
         // A poll error means the device was lost; the next call on it reports that properly.
-        let _ = self.device.poll(wgpu::PollType::wait_indefinitely());
+        let _ = self.wait();
+    }
+
+    /// Blocks until the GPU has finished all submitted work, and runs the callbacks of what
+    /// finished (buffer maps). Every blocking wait of the tool goes through here and is counted.
+    ///
+    /// # Errors
+    /// wgpu's poll error (a lost device).
+    pub fn wait(&self) -> Result<wgpu::PollStatus, wgpu::PollError> {
+        self.blocking_waits.fetch_add(1, Ordering::Relaxed);
+        self.device.poll(wgpu::PollType::wait_indefinitely())
+    }
+
+    /// How many blocking waits ([`Self::wait`]) were made on this device so far.
+    #[must_use]
+    pub fn blocking_waits(&self) -> u64 {
+        self.blocking_waits.load(Ordering::Relaxed)
     }
 }
 

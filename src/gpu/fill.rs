@@ -30,11 +30,24 @@ impl FillPass {
                 vertex_entry: "vs_fill",
                 fragment_entry: "fs_fill",
                 constants: &[],
-                depth_compare: wgpu::CompareFunction::Less,
+                // Drawn into the same targets as the floor: without depth.
+                depth_compare: None,
                 samples: 1,
             },
         );
         Self { pipeline }
+    }
+
+    /// Records one fill pass into `target`, with `timestamps` written around it.
+    pub fn record(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &RenderTarget,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) {
+        let mut pass = target.begin_pass(encoder, "fill", wgpu::Color::BLACK, timestamps);
+        pass.set_pipeline(&self.pipeline);
+        pass.draw(0..3, 0..1);
     }
 
     /// Submits one fill frame into `target`.
@@ -44,11 +57,7 @@ impl FillPass {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("fill"),
             });
-        {
-            let mut pass = target.begin_pass(&mut encoder, "fill", wgpu::Color::BLACK);
-            pass.set_pipeline(&self.pipeline);
-            pass.draw(0..3, 0..1);
-        }
+        self.record(&mut encoder, target, None);
         gpu.queue.submit([encoder.finish()]);
     }
 }

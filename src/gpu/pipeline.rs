@@ -5,8 +5,8 @@ use super::{COLOR_FORMAT, DEPTH_FORMAT};
 
 /// What differs between the tool's render pipelines. Every pipeline draws without vertex
 /// buffers (positions come from the vertex index), culls nothing (the chapter's floor triangles
-/// wind clockwise seen from above), writes depth in [`DEPTH_FORMAT`] and colour in
-/// [`COLOR_FORMAT`].
+/// wind clockwise seen from above), writes colour in [`COLOR_FORMAT`] and, only into a target
+/// with a depth buffer, depth in [`DEPTH_FORMAT`].
 pub struct PipelineSpec<'a> {
     /// Debug label.
     pub label: &'a str,
@@ -20,8 +20,8 @@ pub struct PipelineSpec<'a> {
     pub fragment_entry: &'a str,
     /// Pipeline-overridable constants (specialization), by name.
     pub constants: &'a [(&'a str, f64)],
-    /// Depth test.
-    pub depth_compare: wgpu::CompareFunction,
+    /// Depth test, for targets with a depth buffer; None: the target has none.
+    pub depth_compare: Option<wgpu::CompareFunction>,
     /// MSAA samples per pixel (the target must have as many).
     pub samples: u32,
 }
@@ -47,10 +47,10 @@ pub fn render_pipeline(device: &wgpu::Device, spec: &PipelineSpec<'_>) -> wgpu::
             cull_mode: None,
             ..wgpu::PrimitiveState::default()
         },
-        depth_stencil: Some(wgpu::DepthStencilState {
+        depth_stencil: spec.depth_compare.map(|compare| wgpu::DepthStencilState {
             format: DEPTH_FORMAT,
             depth_write_enabled: Some(true),
-            depth_compare: Some(spec.depth_compare),
+            depth_compare: Some(compare),
             stencil: wgpu::StencilState::default(),
             bias: wgpu::DepthBiasState::default(),
         }),

@@ -234,9 +234,7 @@ impl StabilityPass {
         readback.map_async(wgpu::MapMode::Read, .., move |result| {
             let _ = sender.send(result);
         });
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| StabilityPassError(e.to_string()))?;
+        gpu.wait().map_err(|e| StabilityPassError(e.to_string()))?;
         receiver
             .recv()
             .map_err(|e| StabilityPassError(e.to_string()))?

@@ -1,16 +1,20 @@
-//! Offscreen colour + depth target and its readback: what the viewport shows, what screenshots
-//! and headless renders save, at any resolution independent of the window.
+//! Offscreen colour target and its readback: what the viewport shows, what screenshots and
+//! headless renders save, at any resolution independent of the window.
+//!
+//! The floor is one plane and the light marker is occluded analytically, so a frame needs no
+//! depth buffer; a target can still have one, for `bench` to show what leaving it out saves.
 
 use super::{COLOR_FORMAT, DEPTH_FORMAT, GpuContext};
 
-/// A colour texture (`Rgba8Unorm`, shown by egui as a native texture) with its depth buffer.
+/// A colour texture (`Rgba8Unorm`, shown by egui as a native texture), with a depth buffer only
+/// where asked for.
 pub struct RenderTarget {
     /// The colour texture.
     pub color: wgpu::Texture,
     /// View of the whole colour texture.
     pub color_view: wgpu::TextureView,
-    /// View of the depth texture (multisampled when the target is).
-    pub depth_view: wgpu::TextureView,
+    /// View of the depth texture (multisampled when the target is), where there is one.
+    pub depth_view: Option<wgpu::TextureView>,
     /// The multisampled colour view rendered into and resolved to `color` (MSAA targets only).
     pub msaa_view: Option<wgpu::TextureView>,
     width: u32,
@@ -34,6 +38,19 @@ impl RenderTarget {
     /// single-sampled colour texture (1 = no MSAA).
     #[must_use]
     pub fn with_samples(device: &wgpu::Device, width: u32, height: u32, samples: u32) -> Self {
+        Self::with_options(device, width, height, samples, false)
+    }
+
+    /// Creates a target as [`Self::with_samples`], with a depth buffer when `depth` is set
+    /// (the pipelines drawn into it then test and write depth).
+    #[must_use]
+    pub fn with_options(
+        device: &wgpu::Device,
+        width: u32,
+        height: u32,
+        samples: u32,
+        depth: bool,
+    ) -> Self {
         let width = width.max(1);
         let height = height.max(1);
         let size = wgpu::Extent3d {
@@ -68,19 +85,23 @@ impl RenderTarget {
                 })
                 .create_view(&wgpu::TextureViewDescriptor::default())
         });
-        let depth = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("viewport depth"),
-            size,
-            mip_level_count: 1,
-            sample_count: samples,
-            dimension: wgpu::TextureDimension::D2,
-            format: DEPTH_FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-            view_formats: &[],
+        let depth_view = depth.then(|| {
+            device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some("viewport depth"),
+                    size,
+                    mip_level_count: 1,
+                    sample_count: samples,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: DEPTH_FORMAT,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    view_formats: &[],
+                })
+                .create_view(&wgpu::TextureViewDescriptor::default())
         });
         Self {
             color_view: color.create_view(&wgpu::TextureViewDescriptor::default()),
-            depth_view: depth.create_view(&wgpu::TextureViewDescriptor::default()),
+            depth_view,
             color,
             msaa_view,
             width,
@@ -89,13 +110,15 @@ impl RenderTarget {
         }
     }
 
-    /// Begins a pass that clears this target to `clear` (and depth to 1) and draws into it,
-    /// resolving MSAA samples into the colour texture.
+    /// Begins a pass that clears this target to `clear` (and depth to 1, if any) and draws into it,
+    /// resolving MSAA samples into the colour texture; `timestamps` (see
+    /// [`super::timing`]) are written at its start and end.
     pub fn begin_pass<'e>(
         &self,
         encoder: &'e mut wgpu::CommandEncoder,
         label: &str,
         clear: wgpu::Color,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) -> wgpu::RenderPass<'e> {
         encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some(label),
@@ -108,15 +131,17 @@ impl RenderTarget {
                     store: wgpu::StoreOp::Store,
                 },
             })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &self.depth_view,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
-                stencil_ops: None,
+            depth_stencil_attachment: self.depth_view.as_ref().map(|view| {
+                wgpu::RenderPassDepthStencilAttachment {
+                    view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }
             }),
-            timestamp_writes: None,
+            timestamp_writes: timestamps,
             occlusion_query_set: None,
             multiview_mask: None,
         })
@@ -126,6 +151,12 @@ impl RenderTarget {
     #[must_use]
     pub fn samples(&self) -> u32 {
         self.samples
+    }
+
+    /// Whether the target has a depth buffer.
+    #[must_use]
+    pub fn has_depth(&self) -> bool {
+        self.depth_view.is_some()
     }
 
     /// Width in pixels.
@@ -184,9 +215,7 @@ impl RenderTarget {
             // The receiver outlives this callback: it waits right below.
             let _ = sender.send(result);
         });
-        gpu.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| ReadbackError(e.to_string()))?;
+        gpu.wait().map_err(|e| ReadbackError(e.to_string()))?;
         receiver
             .recv()
             .map_err(|e| ReadbackError(e.to_string()))?

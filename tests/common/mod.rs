@@ -61,8 +61,21 @@ pub fn app_harness(
 ) -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
     egui_kittest::Harness::builder()
         .with_size(size)
-        .wgpu()
+        .wgpu_setup(app_wgpu_setup())
         .build_eframe(|cc| specular_lab::app::SpecularApp::with_scene(cc, Scene::default()))
+}
+
+/// kittest's software-rasterizer setup with the device the app asks eframe for (timestamp
+/// queries where the adapter offers them), so that the app under test times as it does for users.
+pub fn app_wgpu_setup() -> eframe::egui_wgpu::WgpuSetup {
+    match egui_kittest::wgpu::default_wgpu_setup() {
+        eframe::egui_wgpu::WgpuSetup::CreateNew(mut setup) => {
+            setup.device_descriptor =
+                std::sync::Arc::new(specular_lab::gpu::context::device_descriptor);
+            eframe::egui_wgpu::WgpuSetup::CreateNew(setup)
+        }
+        existing @ eframe::egui_wgpu::WgpuSetup::Existing(_) => existing,
+    }
 }
 
 /// A scene that differs from the default in every section a file or a PNG must carry.

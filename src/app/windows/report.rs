@@ -131,6 +131,7 @@ fn report_table(ui: &mut egui::Ui, report: &Report) {
                 "variant",
                 "ms median",
                 "ms min–max",
+                "wall clock ms",
                 "RMSE",
                 "max",
                 "PSNR dB",
@@ -145,6 +146,7 @@ fn report_table(ui: &mut egui::Ui, report: &Report) {
                 ui.label(&v.name);
                 ui.label(format!("{:.3}", v.timing.median_ms));
                 ui.label(format!("{:.3}–{:.3}", v.timing.min_ms, v.timing.max_ms));
+                ui.label(format!("{:.3}", v.timing.wall_median_ms));
                 ui.label(format!("{:.3}", v.full.rmse));
                 ui.label(format!("{:.1}", v.full.max_abs));
                 ui.label(format!("{:.2}", v.full.psnr_db));
@@ -158,7 +160,10 @@ fn report_table(ui: &mut egui::Ui, report: &Report) {
         .variants
         .first()
         .map_or("", |v| v.timing.method.as_str());
-    ui.label(format!("adapter: {}; timing: {method}", report.adapter));
+    ui.label(format!(
+        "adapter: {}; ms columns: {method}, wall clock (submit to idle) beside it",
+        report.adapter
+    ));
 }
 
 /// Error against time on log-log axes (log10 plotted, as `egui_plot` has no log axis), each

@@ -30,7 +30,8 @@ pub use run::{ReportOptions, VariantSpec, reference_image, report_scene, run_rep
 /// How one variant's frame time was measured and what came out.
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Timing {
-    /// Median frame time in milliseconds.
+    /// Median frame time in milliseconds, by `method` (GPU timestamps where the adapter has
+    /// them): the figure the Pareto front and the ratios use.
     pub median_ms: f64,
     /// Fastest frame in milliseconds.
     pub min_ms: f64,
@@ -38,8 +39,11 @@ pub struct Timing {
     pub max_ms: f64,
     /// Number of frames timed.
     pub frames: usize,
-    /// How the time was taken, e.g. "GPU timestamp queries".
+    /// How the time was taken: "GPU timestamps" or "wall clock".
     pub method: String,
+    /// Median wall clock per frame, submit to GPU idle, in milliseconds: beside a GPU time it
+    /// shows how much of the wall clock is overhead.
+    pub wall_median_ms: f64,
 }
 
 /// One shading variant's row of the report.

@@ -4,7 +4,7 @@
 use super::{Report, ReportError, Timing, VariantResult, full_image_error, specular_error};
 use crate::cpu::reference::{ReferenceImage, render_reference};
 use crate::gpu::floor::RenderVariant;
-use crate::gpu::timing::{TIMING_METHOD, time_frames};
+use crate::gpu::timing::time_passes;
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
 use crate::scene::{Scene, ViewMode};
 use crate::shading::SpecForm;
@@ -187,28 +187,30 @@ fn render_variant(
     let target = RenderTarget::with_samples(&gpu.device, w, h, spec.render.msaa);
     // The first frame builds the pipeline: outside the timing.
     renderer.render(gpu, scene, &target)?;
-    let mut failed = None;
     let frames = if specular_only { 0 } else { options.frames };
-    let stats = time_frames(gpu, usize::from(frames > 0) * 3, frames, || {
-        if let Err(e) = renderer.render(gpu, scene, &target) {
-            failed = Some(e);
-        }
-    });
-    if let Some(e) = failed {
-        return Err(e.into());
-    }
+    let times = time_passes(
+        gpu,
+        usize::from(frames > 0) * 3,
+        frames,
+        |encoder, timestamps| {
+            // The uniforms and pipelines were prepared by the render above; each timed frame
+            // records the same pass again.
+            renderer.record(encoder, scene, &target, timestamps);
+        },
+    );
     let image = downsample(&target.read_rgba(gpu).map_err(RenderError::from)?, k);
     renderer.variant = RenderVariant::default();
-    Ok((
-        image,
+    Ok((image, {
+        let best = times.best();
         Timing {
-            median_ms: stats.median_ms,
-            min_ms: stats.min_ms,
-            max_ms: stats.max_ms,
-            frames: stats.frames,
-            method: TIMING_METHOD.to_owned(),
-        },
-    ))
+            median_ms: best.median_ms,
+            min_ms: best.min_ms,
+            max_ms: best.max_ms,
+            frames: best.frames,
+            method: times.method().name().to_owned(),
+            wall_median_ms: times.wall.median_ms,
+        }
+    }))
 }
 
 /// Runs every variant of [`variants`] on `scene` and measures it against the reference.

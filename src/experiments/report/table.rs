@@ -5,6 +5,7 @@ use std::fmt::Write as _;
 use super::chart::{RMSE_FLOOR, chart_point, chart_ranges, format_decade, palette_colour};
 use super::{ErrorMetrics, Report, ReportError, Timing, VariantResult, pareto_front};
 use crate::experiments::csv_field;
+use crate::gpu::timing::TimingMethod;
 
 // Markdown tables split cells on '|' and end rows at line breaks.
 fn md_cell(text: &str) -> String {
@@ -59,13 +60,14 @@ fn metric_cells(m: &ErrorMetrics) -> String {
 
 /// The CSV columns, in order. `pareto` is written for other tools; [`Report::from_csv`] checks
 /// it is a boolean and otherwise ignores it (it follows from the other columns).
-pub(super) const CSV_HEADER: [&str; 16] = [
+pub(super) const CSV_HEADER: [&str; 17] = [
     "variant",
     "median_ms",
     "min_ms",
     "max_ms",
     "frames",
     "timing_method",
+    "wall_clock_median_ms",
     "rmse",
     "max_abs",
     "psnr_db",
@@ -191,10 +193,10 @@ fn variant_from_record(line: usize, fields: &[String]) -> Result<VariantResult, 
                 fields[4]
             ),
         })?;
-    if !matches!(fields[14].trim(), "true" | "false") {
+    if !matches!(fields[15].trim(), "true" | "false") {
         return Err(ReportError::Csv {
             line,
-            reason: format!("column 'pareto': '{}' is not true or false", fields[14]),
+            reason: format!("column 'pareto': '{}' is not true or false", fields[15]),
         });
     }
     Ok(VariantResult {
@@ -205,10 +207,11 @@ fn variant_from_record(line: usize, fields: &[String]) -> Result<VariantResult, 
             max_ms: number(3)?,
             frames,
             method: fields[5].clone(),
+            wall_median_ms: number(6)?,
         },
-        full: metrics(6)?,
-        specular: metrics(10)?,
-        note: fields[15].clone(),
+        full: metrics(7)?,
+        specular: metrics(11)?,
+        note: fields[16].clone(),
     })
 }
 
@@ -241,6 +244,11 @@ impl Report {
         writeln!(out, "- Size: {} × {} px", self.width, self.height)?;
         writeln!(out, "- Reference: {}", one_line(&self.reference))?;
         writeln!(out, "- Timing: {}", one_line(&methods.join("; ")))?;
+        for method in [TimingMethod::GpuTimestamps, TimingMethod::WallClock] {
+            if methods.contains(&method.name()) {
+                writeln!(out, "  - {}: {}", method.name(), method.description())?;
+            }
+        }
         writeln!(
             out,
             "- Errors in 8-bit units (1 LSB = 1/255) against the unquantized reference; \
@@ -250,22 +258,23 @@ impl Report {
         writeln!(out)?;
         writeln!(
             out,
-            "| variant | ms median | ms min–max | RMSE | max | PSNR dB | % > 1 LSB | spec RMSE \
-             | spec max | spec PSNR | spec % > 1 LSB | timing | note |"
+            "| variant | ms median | ms min–max | wall clock ms | RMSE | max | PSNR dB | % > 1 LSB \
+             | spec RMSE | spec max | spec PSNR | spec % > 1 LSB | timing | note |"
         )?;
         writeln!(
             out,
-            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|"
+            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|"
         )?;
         for v in &self.variants {
             let t = &v.timing;
             writeln!(
                 out,
-                "| {} | {} | {}–{} | {} | {} | {} frames, {} | {} |",
+                "| {} | {} | {}–{} | {} | {} | {} | {} frames, {} | {} |",
                 md_cell(&v.name),
                 fmt_sig(t.median_ms),
                 fmt_sig(t.min_ms),
                 fmt_sig(t.max_ms),
+                fmt_sig(t.wall_median_ms),
                 metric_cells(&v.full),
                 metric_cells(&v.specular),
                 t.frames,
@@ -331,6 +340,7 @@ impl Report {
                 t.max_ms.to_string(),
                 t.frames.to_string(),
                 csv_field(&t.method),
+                t.wall_median_ms.to_string(),
                 f.rmse.to_string(),
                 f.max_abs.to_string(),
                 f.psnr_db.to_string(),

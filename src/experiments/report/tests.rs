@@ -35,6 +35,7 @@ fn variant(name: &str, ms: f64, rmse: f64) -> VariantResult {
             max_ms: ms * 1.2,
             frames: 100,
             method: "GPU timestamps".to_owned(),
+            wall_median_ms: ms * 1.5,
         },
         full: ErrorMetrics {
             rmse,
@@ -215,11 +216,14 @@ fn markdown_lists_every_variant_and_the_front() {
     assert!(md.contains("| inf |"));
     assert!(md.contains("- #e69f00: per-pixel f32\n"));
     assert!(md.contains("- #56b4e9: Gouraud 4×4\n"));
-    // Every table row has the 13 columns of the header.
+    // The GPU figure names its method and the wall clock stands beside it.
+    assert!(md.contains("  - GPU timestamps: GPU time from timestamp queries"));
+    assert!(md.contains("| wall clock ms |"));
+    // Every table row has the 14 columns of the header.
     let rows: Vec<&str> = md.lines().filter(|l| l.starts_with("| ")).collect();
     assert_eq!(rows.len(), 1 + report.variants.len());
     for row in rows {
-        assert_eq!(row.replace("\\|", "").matches('|').count(), 14, "{row}");
+        assert_eq!(row.replace("\\|", "").matches('|').count(), 15, "{row}");
     }
 }
 

@@ -63,7 +63,7 @@ use crate::shading::Model;
 
 pub use analysis::{analyze, worst_cases};
 pub use cases::stability_cases;
-pub use run::{STABILITY_SEED, cpu_twin_outputs, run_stability};
+pub use run::{STABILITY_SEED, cpu_twin_outputs, run_stability, run_stability_with_progress};
 pub use table::{Row, StabilityReport};
 
 /// The largest abs error (in units of the un-normalized lobe) the stable form may show.

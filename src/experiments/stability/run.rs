@@ -16,9 +16,26 @@ pub const STABILITY_SEED: u64 = 0x5EED;
 /// # Errors
 /// [`StabilityPassError`] when the GPU work fails.
 pub fn run_stability(gpu: &GpuContext) -> Result<StabilityReport, StabilityPassError> {
+    run_stability_with_progress(gpu, |_, _| {})
+}
+
+/// As [`run_stability`], telling `progress` each stage as it starts (a fraction in [0, 1] of
+/// the whole and what is being done).
+///
+/// # Errors
+/// [`StabilityPassError`] when the GPU work fails.
+pub fn run_stability_with_progress(
+    gpu: &GpuContext,
+    mut progress: impl FnMut(f32, &str),
+) -> Result<StabilityReport, StabilityPassError> {
+    progress(0.0, "generating the cases");
     let set = stability_cases(STABILITY_SEED);
+    progress(0.1, "running the cases on the GPU");
     let outputs = StabilityPass::new(gpu).run(gpu, &set.cases)?;
-    Ok(analyze(&gpu.adapter_summary(), &set, &outputs))
+    progress(0.4, "holding the outputs against the f64 mirror");
+    let report = analyze(&gpu.adapter_summary(), &set, &outputs);
+    progress(1.0, "done");
+    Ok(report)
 }
 
 /// Evaluates both forms on the CPU: [`shading::twin::light_terms`] (the f32 twin of the WGSL

@@ -50,6 +50,9 @@ pub struct RenderVariant {
     pub msaa: u32,
     /// Write the specular contribution only.
     pub specular_only: bool,
+    /// Test and write depth (the target must have a depth buffer). One plane needs none; only
+    /// `bench` draws with one, to measure what leaving it out saves.
+    pub depth_buffer: bool,
 }
 
 impl Default for RenderVariant {
@@ -59,6 +62,7 @@ impl Default for RenderVariant {
             gouraud_quads: None,
             msaa: 1,
             specular_only: false,
+            depth_buffer: false,
         }
     }
 }

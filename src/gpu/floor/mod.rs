@@ -18,6 +18,7 @@ use uniforms::FloorUniforms;
 use super::GpuContext;
 use super::marker::LightMarker;
 use super::target::{ReadbackError, RenderTarget};
+use super::timing::{PassTimer, pass_writes};
 use crate::scene::{CLEAR_GREY, Scene, ViewMode};
 use crate::shading::Model;
 use crate::texture::TextureError;
@@ -130,6 +131,7 @@ impl FloorRenderer {
     ) -> Result<(), RenderError> {
         let variant = RenderVariant {
             msaa: target.samples(),
+            depth_buffer: target.has_depth(),
             ..self.variant
         };
         let draws = plan_draws(
@@ -160,16 +162,29 @@ impl FloorRenderer {
                 bytemuck::bytes_of(&uniforms),
             );
             if scene.show_light_marker {
-                self.marker
-                    .prepare(&gpu.device, &gpu.queue, draw.slot, scene, aspect);
+                self.marker.prepare(
+                    &gpu.device,
+                    &gpu.queue,
+                    draw.slot,
+                    scene,
+                    aspect,
+                    variant.depth_buffer,
+                );
             }
         }
         self.draws = draws;
         Ok(())
     }
 
-    /// Records the frame (clear, the draws of [`Self::prepare`], markers) into `encoder`.
-    pub fn record(&self, encoder: &mut wgpu::CommandEncoder, scene: &Scene, target: &RenderTarget) {
+    /// Records the frame (clear, the draws of [`Self::prepare`], markers) into `encoder` as one
+    /// render pass, with `timestamps` (see [`super::timing`]) written around it.
+    pub fn record(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        scene: &Scene,
+        target: &RenderTarget,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) {
         let grey = if scene.view.mode == ViewMode::Difference {
             // The heat map's zero is black; the background is the chapter's grey, unencoded.
             CLEAR_GREY
@@ -182,7 +197,7 @@ impl FloorRenderer {
             b: grey,
             a: 1.0,
         };
-        let mut pass = target.begin_pass(encoder, "floor", clear);
+        let mut pass = target.begin_pass(encoder, "floor", clear, timestamps);
         for draw in &self.draws {
             let (Some(pipeline), Some(slot)) =
                 (self.pipelines.get(&draw.key), self.slots.get(draw.slot))
@@ -201,7 +216,7 @@ impl FloorRenderer {
             let quads = draw.key.variant.gouraud_quads.unwrap_or(1);
             pass.draw(0..6 * quads * quads, 0..1);
             if scene.show_light_marker {
-                self.marker.draw(&mut pass, draw.slot);
+                self.marker.draw(&mut pass, draw.slot, target.has_depth());
             }
         }
     }
@@ -216,14 +231,42 @@ impl FloorRenderer {
         scene: &Scene,
         target: &RenderTarget,
     ) -> Result<wgpu::SubmissionIndex, RenderError> {
+        self.render_timed(gpu, scene, target, None)
+    }
+
+    /// As [`Self::render`], with the pass timed by `timer` (its result comes back later,
+    /// through [`PassTimer::poll`]); nothing here waits for the GPU.
+    ///
+    /// # Errors
+    /// As [`Self::prepare`].
+    pub fn render_timed(
+        &mut self,
+        gpu: &GpuContext,
+        scene: &Scene,
+        target: &RenderTarget,
+        mut timer: Option<&mut PassTimer>,
+    ) -> Result<wgpu::SubmissionIndex, RenderError> {
         self.prepare(gpu, scene, target)?;
         let mut encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("floor frame"),
             });
-        self.record(&mut encoder, scene, target);
-        Ok(gpu.queue.submit([encoder.finish()]))
+        let query = timer.as_ref().and_then(|t| t.begin(&mut encoder, "floor"));
+        self.record(
+            &mut encoder,
+            scene,
+            target,
+            pass_writes(query.as_ref(), 0, 1),
+        );
+        if let Some(t) = timer.as_deref_mut() {
+            t.end(&mut encoder, query);
+        }
+        let submission = gpu.queue.submit([encoder.finish()]);
+        if let Some(t) = timer {
+            t.submitted();
+        }
+        Ok(submission)
     }
 
     /// Renders `scene` offscreen at `width` × `height` and reads it back.

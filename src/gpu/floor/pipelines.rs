@@ -130,7 +130,7 @@ impl FloorPipelines {
                 vertex_entry,
                 fragment_entry,
                 constants: &constants,
-                depth_compare: wgpu::CompareFunction::Less,
+                depth_compare: variant.depth_buffer.then_some(wgpu::CompareFunction::Less),
                 samples: variant.msaa,
             },
         );
