@@ -404,7 +404,12 @@ impl eframe::App for SpecularApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let start = Instant::now();
         if let Some(sweep) = &mut self.sweep {
-            sweep.step(ui.ctx(), &mut self.scene, self.viewport.as_ref());
+            sweep.step(
+                ui.ctx(),
+                &mut self.scene,
+                self.viewport.as_ref(),
+                self.ui_ms,
+            );
         }
         self.handle_keys(ui);
         egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));

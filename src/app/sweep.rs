@@ -21,6 +21,9 @@ pub struct ShininessSweep {
     start: Option<(Instant, u64)>,
     frames: u64,
     gpu_ms: Vec<f64>,
+    ui_ms: Vec<f64>,
+    frame_ms: Vec<f64>,
+    last_frame: Option<Instant>,
 }
 
 impl ShininessSweep {
@@ -33,12 +36,22 @@ impl ShininessSweep {
             start: None,
             frames: 0,
             gpu_ms: Vec::new(),
+            ui_ms: Vec::new(),
+            frame_ms: Vec::new(),
+            last_frame: None,
         })
     }
 
     /// Moves the exponent for this frame, once the viewport has rendered its first frame;
-    /// prints the figures and closes the window when the time is up.
-    pub fn step(&mut self, ctx: &egui::Context, scene: &mut Scene, viewport: Option<&Viewport>) {
+    /// prints the figures and closes the window when the time is up. `ui_ms`: the CPU time of
+    /// the previous UI frame.
+    pub fn step(
+        &mut self,
+        ctx: &egui::Context,
+        scene: &mut Scene,
+        viewport: Option<&Viewport>,
+        ui_ms: f64,
+    ) {
         let Some(viewport) = viewport.filter(|v| v.render_count() > 0) else {
             ctx.request_repaint();
             return;
@@ -47,17 +60,25 @@ impl ShininessSweep {
             .start
             .get_or_insert_with(|| (Instant::now(), viewport.render_count()));
         let t = start.elapsed().as_secs_f64();
+        if self.frames == u64::MAX {
+            // Reported; the window is closing.
+            return;
+        }
         if t >= self.seconds {
             let renders = viewport.render_count() - renders_at_start;
             let gpu = FrameStats::from_samples(&mut self.gpu_ms);
+            let ui = FrameStats::from_samples(&mut self.ui_ms);
+            let frame = FrameStats::from_samples(&mut self.frame_ms);
             let size = ctx.content_rect().size();
             println!(
                 "sweep: {} frames in {t:.2} s = {:.1} fps; {renders} viewport renders = {:.1} \
-                 per s; viewport {} median {:.2} ms; window {:.0}×{:.0} points, viewport \
-                 {}×{} px",
+                 per s; frame interval median {:.1} ms, of it UI CPU median {:.1} ms; viewport \
+                 {} median {:.2} ms; window {:.0}×{:.0} points, viewport {}×{} px",
                 self.frames,
                 self.frames as f64 / t,
                 renders as f64 / t,
+                frame.median_ms,
+                ui.median_ms,
                 viewport.timing_method().name(),
                 gpu.median_ms,
                 size.x,
@@ -66,6 +87,7 @@ impl ShininessSweep {
                 viewport.size()[1],
             );
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            self.frames = u64::MAX;
             return;
         }
         // A triangle wave on log10(n) from 0 to 4, one period a second.
@@ -74,6 +96,11 @@ impl ShininessSweep {
         *scene.material.shininess_mut(scene.model) = 10f64.powf(decades) as f32;
         self.frames += 1;
         self.gpu_ms.extend(viewport.last_render_ms());
+        self.ui_ms.push(ui_ms);
+        let now = Instant::now();
+        if let Some(last) = self.last_frame.replace(now) {
+            self.frame_ms.push((now - last).as_secs_f64() * 1000.0);
+        }
         ctx.request_repaint();
     }
 }
