@@ -17,8 +17,25 @@ fn main() -> ExitCode {
         .map_or_else(|| PathBuf::from("docs/screenshot.png"), PathBuf::from);
     let mut harness = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
-        .wgpu()
+        .wgpu_setup(specular_lab::app::with_app_device(
+            egui_kittest::wgpu::default_wgpu_setup(),
+        ))
         .build_eframe(|cc| SpecularApp::with_scene(cc, Scene::default()));
+    harness.run();
+    // The status line shows the viewport's GPU time once it has come back (nothing waits for
+    // it): step until it is there.
+    for _ in 0..200 {
+        let timed = harness
+            .state()
+            .viewport
+            .as_ref()
+            .is_some_and(|v| v.last_render_ms().is_some());
+        if timed {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+        harness.step();
+    }
     harness.run();
     let image = match harness.render() {
         Ok(image) => image,

@@ -219,6 +219,13 @@ impl SpecularApp {
         &self.shown_title
     }
 
+    /// The frame-rate benchmark's scripted sweep, when it runs.
+    fn step_sweep(&mut self, ctx: &egui::Context) {
+        if let Some(sweep) = &mut self.sweep {
+            sweep.step(ctx, &mut self.scene, self.viewport.as_ref(), self.ui_ms);
+        }
+    }
+
     /// A close with unsaved changes to the open document asks first: save, discard or stay.
     fn confirm_close(&mut self, ctx: &egui::Context) {
         if ctx.input(|i| i.viewport().close_requested())
@@ -403,14 +410,7 @@ impl SpecularApp {
 impl eframe::App for SpecularApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let start = Instant::now();
-        if let Some(sweep) = &mut self.sweep {
-            sweep.step(
-                ui.ctx(),
-                &mut self.scene,
-                self.viewport.as_ref(),
-                self.ui_ms,
-            );
-        }
+        self.step_sweep(ui.ctx());
         self.handle_keys(ui);
         egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
         let mut screenshot = false;
@@ -533,7 +533,6 @@ pub fn native_options() -> Result<eframe::NativeOptions, GpuError> {
     setup.native_adapter_selector = Some(Arc::new(|adapters, _surface| {
         context::choose_adapter(adapters).ok_or_else(|| "no adapter".to_owned())
     }));
-    setup.device_descriptor = Arc::new(context::device_descriptor);
     let mut options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("specular-lab")
@@ -546,8 +545,23 @@ pub fn native_options() -> Result<eframe::NativeOptions, GpuError> {
         persistence_path: persistence::storage_file(),
         ..Default::default()
     };
-    options.wgpu_options.wgpu_setup = eframe::egui_wgpu::WgpuSetup::CreateNew(setup);
+    options.wgpu_options.wgpu_setup =
+        with_app_device(eframe::egui_wgpu::WgpuSetup::CreateNew(setup));
     Ok(options)
+}
+
+/// `setup` asking for the device the app wants (its adapter's limits, timestamp queries where
+/// offered): for the window, and for tests and examples that drive the app headless, so that the
+/// app times itself there as it does for users.
+#[must_use]
+pub fn with_app_device(setup: eframe::egui_wgpu::WgpuSetup) -> eframe::egui_wgpu::WgpuSetup {
+    match setup {
+        eframe::egui_wgpu::WgpuSetup::CreateNew(mut new) => {
+            new.device_descriptor = Arc::new(context::device_descriptor);
+            eframe::egui_wgpu::WgpuSetup::CreateNew(new)
+        }
+        existing @ eframe::egui_wgpu::WgpuSetup::Existing(_) => existing,
+    }
 }
 
 /// Runs the app in a window until it is closed.

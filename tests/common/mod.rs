@@ -68,14 +68,7 @@ pub fn app_harness(
 /// kittest's software-rasterizer setup with the device the app asks eframe for (timestamp
 /// queries where the adapter offers them), so that the app under test times as it does for users.
 pub fn app_wgpu_setup() -> eframe::egui_wgpu::WgpuSetup {
-    match egui_kittest::wgpu::default_wgpu_setup() {
-        eframe::egui_wgpu::WgpuSetup::CreateNew(mut setup) => {
-            setup.device_descriptor =
-                std::sync::Arc::new(specular_lab::gpu::context::device_descriptor);
-            eframe::egui_wgpu::WgpuSetup::CreateNew(setup)
-        }
-        existing @ eframe::egui_wgpu::WgpuSetup::Existing(_) => existing,
-    }
+    specular_lab::app::with_app_device(egui_kittest::wgpu::default_wgpu_setup())
 }
 
 /// A scene that differs from the default in every section a file or a PNG must carry.
