@@ -14,6 +14,7 @@ mod cli;
 mod gpu_reference;
 mod hostile_inputs;
 mod inspector;
+mod logging;
 mod panel;
 mod plots;
 mod report;

@@ -116,9 +116,16 @@ impl GpuContext {
         descriptor.backends = backends;
         let instance = wgpu::Instance::new(descriptor);
         let adapters = pollster::block_on(instance.enumerate_adapters(backends));
+        for found in &adapters {
+            log::info!("adapter found: {}", summary(&found.get_info()));
+        }
         let adapter = choose_adapter(&adapters).ok_or_else(|| GpuError::NoAdapter {
             tried: backend_names(backends),
         })?;
+        log::info!(
+            "adapter chosen: {} (real GPUs first, then software rasterizers; Vulkan before GL)",
+            summary(&adapter.get_info())
+        );
         let (device, queue) = pollster::block_on(
             adapter.request_device(&device_descriptor(&adapter)),
         )
