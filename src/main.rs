@@ -22,7 +22,8 @@ struct Cli {
 enum Command {
     /// Render scenes headless (no window, no display needed) to PNGs that carry their scene.
     Render(RenderArgs),
-    /// Error against run time of every shading variant: report.md, report.csv, report.png.
+    /// Error against run time of every shading variant: report.md, report.csv, report.png and
+    /// report.svg.
     Report(cli::report::ReportArgs),
     /// Scene files: check one, list the presets.
     #[command(subcommand)]

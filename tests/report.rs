@@ -1,7 +1,9 @@
 //! The error-against-run-time report on CI's software rasterizer, at a small size.
 
 use crate::common::gpu;
-use specular_lab::experiments::report::{Report, error_time_chart, write_report_files};
+use specular_lab::experiments::report::{
+    ChartFiles, Report, error_time_chart, error_time_chart_svg, write_report_files,
+};
 use specular_lab::experiments::report::{ReportOptions, reference_image, report_scene, run_report};
 use specular_lab::scene::Scene;
 
@@ -62,24 +64,34 @@ fn the_report_is_consistent_and_its_files_parse_back() {
     }
 
     let dir = tempfile::tempdir().expect("tempdir");
-    let (chart, palette) = error_time_chart(&report, 300, 200);
+    let (chart, palette) = error_time_chart(&report, 900, 600).expect("chart");
     assert_eq!(palette.len(), report.variants.len());
     let png =
         specular_lab::export::encode_png(&chart, &dir.path().join("report.png")).expect("png");
-    let written = write_report_files(dir.path(), &report, Some(&png), false).expect("written");
-    assert_eq!(written.len(), 3);
+    let svg = error_time_chart_svg(&report, 900, 600).expect("svg");
+    // The real variants' names are in the SVG's text.
+    for v in &report.variants {
+        assert!(
+            svg.contains(&v.name.replace('&', "&amp;")),
+            "{} not in the SVG",
+            v.name
+        );
+    }
+    let chart = ChartFiles { png, svg };
+    let written = write_report_files(dir.path(), &report, Some(&chart), false).expect("written");
+    assert_eq!(written.len(), 4);
     let csv = std::fs::read_to_string(dir.path().join("report.csv")).expect("csv");
     let parsed = Report::from_csv(&csv).expect("parses back");
     assert_eq!(parsed, report.variants);
     let md = std::fs::read_to_string(dir.path().join("report.md")).expect("md");
     assert!(md.contains("Pareto front"));
     // Atomic and never over existing files: a second write without overwrite changes nothing.
-    assert!(write_report_files(dir.path(), &report, Some(&png), false).is_err());
+    assert!(write_report_files(dir.path(), &report, Some(&chart), false).is_err());
     let names: Vec<String> = std::fs::read_dir(dir.path())
         .expect("dir")
         .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
         .collect();
-    assert_eq!(names.len(), 3, "{names:?}");
+    assert_eq!(names.len(), 4, "{names:?}");
 }
 
 #[test]

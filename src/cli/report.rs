@@ -1,11 +1,13 @@
 //! `specular-lab report`: error against run time for every shading variant, as report.md,
-//! report.csv and report.png.
+//! report.csv, report.png and report.svg.
 
 use std::path::PathBuf;
 
 use clap::Args;
+use specular_lab::experiments::report::{
+    ChartFiles, error_time_chart, error_time_chart_svg, write_report_files,
+};
 use specular_lab::experiments::report::{ReportOptions, run_report};
-use specular_lab::experiments::report::{error_time_chart, write_report_files};
 use specular_lab::gpu::GpuContext;
 use specular_lab::scene_io::scene_source;
 
@@ -27,7 +29,7 @@ pub struct ReportArgs {
     /// Frames timed per variant (after 3 warm-up frames).
     #[arg(long, default_value_t = 30)]
     pub frames: usize,
-    /// Output folder for report.md, report.csv and report.png.
+    /// Output folder for report.md, report.csv, report.png and report.svg.
     #[arg(long, default_value = "report")]
     pub out: PathBuf,
     /// Overwrite report files that exist.
@@ -54,7 +56,7 @@ pub fn run(
             args.frames
         )));
     }
-    for name in ["report.md", "report.csv", "report.png"] {
+    for name in ["report.md", "report.csv", "report.png", "report.svg"] {
         specular_lab::export::check_destination(&args.out.join(name), args.force).or_else(|e| {
             match e {
                 // A missing folder is created.
@@ -76,10 +78,12 @@ pub fn run(
     })
     .map_err(|e| Failure::Runtime(e.into()))?;
     drop(progress);
-    let (chart, _) = error_time_chart(&report, 900, 600);
+    let (chart, _) = error_time_chart(&report, 900, 600).map_err(|e| Failure::Runtime(e.into()))?;
     let png = specular_lab::export::encode_png(&chart, &args.out.join("report.png"))
         .map_err(|e| Failure::Runtime(e.into()))?;
-    let written = write_report_files(&args.out, &report, Some(&png), args.force)
+    let svg = error_time_chart_svg(&report, 900, 600).map_err(|e| Failure::Runtime(e.into()))?;
+    let chart = ChartFiles { png, svg };
+    let written = write_report_files(&args.out, &report, Some(&chart), args.force)
         .map_err(|e| Failure::Runtime(e.into()))?;
     println!("{}", report.to_markdown());
     for path in written {

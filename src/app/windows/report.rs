@@ -8,9 +8,10 @@ use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
 use super::WindowEnv;
 use crate::app::job::{Job, is_running};
 use crate::experiments::report::{
-    Report, ReportOptions, VariantSpec, pareto_front, run_report, variants,
+    Marker, Report, ReportOptions, VariantSpec, palette_colour, pareto_front, run_report, variants,
 };
 use crate::gpu::GpuContext;
+use crate::gpu::timing::TimingMethod;
 use crate::scene::Scene;
 
 /// Size the in-app report renders at: small enough to finish in seconds on a CPU rasterizer.
@@ -166,8 +167,9 @@ fn report_table(ui: &mut egui::Ui, report: &Report) {
     ));
 }
 
-/// Error against time on log-log axes (log10 plotted, as `egui_plot` has no log axis), each
-/// variant a point, the Pareto front a line.
+/// Error against time on log-log axes (log10 plotted, as `egui_plot` has no log axis, with the
+/// decades labelled as values), each variant a point in the colour and marker report.png gives
+/// it, the Pareto front a line, the legend outside the data's corner.
 fn report_plot(ui: &mut egui::Ui, report: &Report) {
     let point = |i: usize| {
         let v = &report.variants[i];
@@ -176,14 +178,55 @@ fn report_plot(ui: &mut egui::Ui, report: &Report) {
             v.full.rmse.max(1e-3).log10(),
         ]
     };
+    let decade = |mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>| {
+        // Only whole decades get a label: 10^k read as a value.
+        let k = mark.value.round();
+        if (mark.value - k).abs() < 1e-9 {
+            let v = 10f64.powf(k);
+            if v >= 1.0 {
+                format!("{v:.0}")
+            } else {
+                format!("{v}")
+            }
+        } else {
+            String::new()
+        }
+    };
+    let time_axis = if report
+        .variants
+        .iter()
+        .any(|v| v.timing.method == TimingMethod::WallClock.name())
+    {
+        "wall-clock time per frame (ms, log scale)"
+    } else {
+        "GPU time per frame (ms, log scale)"
+    };
     Plot::new("report plot")
-        .height(240.0)
-        .legend(Legend::default())
-        .x_axis_label("log₁₀ median ms")
-        .y_axis_label("log₁₀ RMSE (8-bit units)")
+        .height(260.0)
+        .legend(Legend::default().position(egui_plot::Corner::LeftBottom))
+        .x_axis_label(time_axis)
+        .y_axis_label("RMSE against the f64 reference (8-bit units, log scale)")
+        .x_axis_formatter(decade)
+        .y_axis_formatter(decade)
+        .x_grid_spacer(egui_plot::log_grid_spacer(10))
+        .y_grid_spacer(egui_plot::log_grid_spacer(10))
         .show(ui, |plot| {
             for (i, v) in report.variants.iter().enumerate() {
-                plot.points(Points::new(v.name.clone(), vec![point(i)]).radius(5.0));
+                let [r, g, b] = palette_colour(i);
+                let shape = match Marker::of(i) {
+                    Marker::Disc => egui_plot::MarkerShape::Circle,
+                    Marker::Triangle => egui_plot::MarkerShape::Up,
+                    Marker::Square => egui_plot::MarkerShape::Square,
+                    Marker::Diamond => egui_plot::MarkerShape::Diamond,
+                    Marker::Cross => egui_plot::MarkerShape::Cross,
+                };
+                plot.points(
+                    Points::new(v.name.clone(), vec![point(i)])
+                        .radius(5.0)
+                        .shape(shape)
+                        .filled(true)
+                        .color(egui::Color32::from_rgb(r, g, b)),
+                );
             }
             let front: Vec<[f64; 2]> = pareto_front(&report.variants)
                 .into_iter()

@@ -1,7 +1,14 @@
-//! The report's log-log chart of error against run time, drawn into an image (report.png), and
-//! the palette that names each variant's colour in the Markdown too.
+//! The report's log-log chart of error against run time, drawn with `plotters` as report.png
+//! and report.svg: a title naming the scene's size and the adapter, axis titles with units,
+//! labelled decades, a legend beside the plot (never over the data) naming every variant by
+//! colour and marker, the Pareto front, and the shipped variant ringed. The palette names each
+//! variant's colour in the Markdown too.
 
-use super::{Report, VariantResult, pareto_front};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::{Report, ReportError, VariantResult, pareto_front};
+use crate::gpu::timing::TimingMethod;
 
 // The chart palette: colour-blind-friendly hues first, none white or grey (the front line and
 // the axes use those), all bright enough on the dark background.
@@ -22,7 +29,8 @@ pub(super) const PALETTE: [[u8; 3]; 12] = [
 
 /// The chart colour of the variant at `index`: the fixed palette, then hues spaced by the golden
 /// angle, so more variants than palette entries still get colours of their own.
-pub(super) fn palette_colour(index: usize) -> [u8; 3] {
+#[must_use]
+pub fn palette_colour(index: usize) -> [u8; 3] {
     if let Some(&c) = PALETTE.get(index) {
         return c;
     }
@@ -85,136 +93,290 @@ pub(super) fn format_decade(d: i32) -> String {
     format!("10^{d}")
 }
 
-const BACKGROUND: image::Rgba<u8> = image::Rgba([30, 30, 30, 255]);
-const GRID: image::Rgba<u8> = image::Rgba([58, 58, 58, 255]);
-const AXIS: image::Rgba<u8> = image::Rgba([190, 190, 190, 255]);
-const FRONT: image::Rgba<u8> = image::Rgba([255, 255, 255, 255]);
-const MARGIN: u32 = 60;
-const POINT_RADIUS: i64 = 5;
-const MAJOR_TICK: i64 = 8;
-const MINOR_TICK: i64 = 4;
+const BACKGROUND: RGBColor = RGBColor(30, 30, 30);
+const TEXT: RGBColor = RGBColor(220, 220, 220);
+const GRID: RGBColor = RGBColor(70, 70, 70);
+const GRID_MINOR: RGBColor = RGBColor(45, 45, 45);
+const FRONT: RGBColor = RGBColor(255, 255, 255);
+/// The smallest chart that still fits its title, axes and legend.
+pub const MIN_CHART_SIZE: (u32, u32) = (480, 320);
+/// The font every text of the chart uses: egui's default (Ubuntu Light), already in the binary.
+const FONT: &str = "sans-serif";
 
-/// Sets a pixel, ignoring coordinates outside the image.
-fn put(img: &mut image::RgbaImage, x: i64, y: i64, colour: image::Rgba<u8>) {
-    if x >= 0 && y >= 0 && x < i64::from(img.width()) && y < i64::from(img.height()) {
-        img.put_pixel(x as u32, y as u32, colour);
+/// The marker shapes, cycled with the palette: with 12 colours and 5 shapes no two variants of a
+/// report look alike, even for a reader who cannot tell two of the colours apart.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Marker {
+    /// A filled disc.
+    Disc,
+    /// A filled upward triangle.
+    Triangle,
+    /// A filled square.
+    Square,
+    /// A filled diamond.
+    Diamond,
+    /// A diagonal cross.
+    Cross,
+}
+
+impl Marker {
+    const ALL: [Self; 5] = [
+        Self::Disc,
+        Self::Triangle,
+        Self::Square,
+        Self::Diamond,
+        Self::Cross,
+    ];
+
+    /// The marker of the variant at `index`.
+    #[must_use]
+    pub fn of(index: usize) -> Self {
+        Self::ALL[index % Self::ALL.len()]
     }
 }
 
-/// A line of `thickness`-pixel square dots from (x0, y0) to (x1, y1), Bresenham style.
-fn line(
-    img: &mut image::RgbaImage,
-    (x0, y0): (i64, i64),
-    (x1, y1): (i64, i64),
-    thickness: i64,
-    colour: image::Rgba<u8>,
-) {
-    let (dx, dy) = ((x1 - x0).abs(), -(y1 - y0).abs());
-    let (sx, sy) = ((x1 - x0).signum(), (y1 - y0).signum());
-    let (mut x, mut y, mut err) = (x0, y0, dx + dy);
-    loop {
-        for oy in 0..thickness {
-            for ox in 0..thickness {
-                put(img, x + ox, y + oy, colour);
-            }
-        }
-        if x == x1 && y == y1 {
-            break;
-        }
-        let e2 = 2 * err;
-        if e2 >= dy {
-            err += dy;
-            x += sx;
-        }
-        if e2 <= dx {
-            err += dx;
-            y += sy;
+/// Whether a variant is the one the tool ships (the app's and the CLI's own rendering).
+fn is_shipped(v: &VariantResult) -> bool {
+    v.name.contains("shipped")
+}
+
+fn register_font() {
+    static REGISTERED: std::sync::Once = std::sync::Once::new();
+    REGISTERED.call_once(|| {
+        // The bytes are egui's own default font, valid TrueType: a failure here would leave
+        // only the text out, and plotters reports it when drawing.
+        let _ = plotters::style::register_font(
+            FONT,
+            FontStyle::Normal,
+            epaint_default_fonts::UBUNTU_LIGHT,
+        );
+    });
+}
+
+fn chart_error<E: std::error::Error + Send + Sync>(e: &DrawingAreaErrorKind<E>) -> ReportError {
+    ReportError::Chart(e.to_string())
+}
+
+fn check_size(width: u32, height: u32) -> Result<(), ReportError> {
+    let (min_w, min_h) = MIN_CHART_SIZE;
+    if width < min_w || height < min_h {
+        return Err(ReportError::Chart(format!(
+            "{width}×{height} px is too small for the chart (at least {min_w}×{min_h})"
+        )));
+    }
+    Ok(())
+}
+
+/// The chart's title: what, at which size, on which adapter.
+fn title(report: &Report) -> String {
+    format!(
+        "Error against run time: {} × {} px on {}",
+        report.width, report.height, report.adapter
+    )
+}
+
+/// The x axis title: the figure the report times with.
+fn time_axis(report: &Report) -> &'static str {
+    let wall = report
+        .variants
+        .iter()
+        .any(|v| v.timing.method == TimingMethod::WallClock.name());
+    if wall {
+        "wall-clock time per frame (ms; no GPU timestamps on this adapter)"
+    } else {
+        "GPU time per frame (ms)"
+    }
+}
+
+/// A value on a log axis as its label: decades as plain numbers (0.01, 1, 100).
+fn decade_label(v: f64) -> String {
+    if v >= 1.0 {
+        format!("{v:.0}")
+    } else {
+        let digits = (-v.log10()).ceil().max(0.0) as usize;
+        format!("{v:.digits$}")
+    }
+}
+
+/// Draws `marker` at pixel offset (0, 0) of `at` into `area`.
+fn draw_marker<DB: DrawingBackend, C>(
+    area: &DrawingArea<DB, C>,
+    at: C::From,
+    marker: Marker,
+    colour: RGBColor,
+    size: i32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>
+where
+    C: plotters::coord::CoordTranslate,
+    C::From: Clone,
+{
+    let fill = colour.filled();
+    let base = EmptyElement::at(at);
+    match marker {
+        Marker::Disc => area.draw(&(base + Circle::new((0, 0), size, fill))),
+        Marker::Triangle => area.draw(
+            &(base
+                + Polygon::new(
+                    vec![(0, -size - 1), (size + 1, size), (-size - 1, size)],
+                    fill,
+                )),
+        ),
+        Marker::Square => area.draw(&(base + Rectangle::new([(-size, -size), (size, size)], fill))),
+        Marker::Diamond => area.draw(
+            &(base
+                + Polygon::new(
+                    vec![(0, -size - 2), (size + 2, 0), (0, size + 2), (-size - 2, 0)],
+                    fill,
+                )),
+        ),
+        Marker::Cross => {
+            let stroke = colour.stroke_width(3);
+            area.draw(
+                &(base
+                    + PathElement::new(vec![(-size, -size), (size, size)], stroke)
+                    + PathElement::new(vec![(-size, size), (size, -size)], stroke)),
+            )
         }
     }
 }
 
-fn disc(img: &mut image::RgbaImage, (cx, cy): (i64, i64), r: i64, colour: image::Rgba<u8>) {
-    for y in -r..=r {
-        for x in -r..=r {
-            if x * x + y * y <= r * r {
-                put(img, cx + x, cy + y, colour);
-            }
+/// Draws the whole chart into `root`.
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    report: &Report,
+    palette: &[[u8; 3]],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    root.fill(&BACKGROUND)?;
+    let (width, _) = root.dim_in_pixel();
+    let (plot_area, legend_area) = root.split_horizontally(width * 7 / 10);
+    let ((x_lo, x_hi), (y_lo, y_hi)) = chart_ranges(report);
+    let x_range = (10f64.powi(x_lo)..10f64.powi(x_hi)).log_scale();
+    let y_range = (10f64.powi(y_lo)..10f64.powi(y_hi)).log_scale();
+    let mut chart = ChartBuilder::on(&plot_area)
+        .caption(title(report), (FONT, 17).into_font().color(&TEXT))
+        .margin(14)
+        .x_label_area_size(48)
+        .y_label_area_size(72)
+        .build_cartesian_2d(x_range, y_range)?;
+    chart
+        .configure_mesh()
+        .x_desc(time_axis(report))
+        .y_desc("RMSE against the f64 reference (8-bit units)")
+        .axis_desc_style((FONT, 15).into_font().color(&TEXT))
+        .label_style((FONT, 13).into_font().color(&TEXT))
+        .axis_style(TEXT)
+        .bold_line_style(GRID)
+        .light_line_style(GRID_MINOR)
+        .x_label_formatter(&|v| decade_label(*v))
+        .y_label_formatter(&|v| decade_label(*v))
+        .draw()?;
+    let point = |v: &VariantResult| chart_point(v).map(|(x, y)| (10f64.powf(x), 10f64.powf(y)));
+    let front: Vec<(f64, f64)> = pareto_front(&report.variants)
+        .into_iter()
+        .filter_map(|i| point(&report.variants[i]))
+        .collect();
+    // The front first, so the markers stay visible on top of it.
+    chart.draw_series(LineSeries::new(front, FRONT.stroke_width(2)))?;
+    let plotting = chart.plotting_area();
+    for (i, v) in report.variants.iter().enumerate() {
+        let Some(p) = point(v) else { continue };
+        let [r, g, b] = palette[i];
+        if is_shipped(v) {
+            // The shipped variant: ringed in white.
+            plotting.draw(&Circle::new(p, 11, FRONT.stroke_width(2)))?;
         }
+        draw_marker(plotting, p, Marker::of(i), RGBColor(r, g, b), 5)?;
     }
+
+    // The legend, beside the plot: one row per variant, then the front.
+    let text = (FONT, 14).into_font().color(&TEXT);
+    let row = 22;
+    let mut y = 56;
+    legend_area.draw(&Text::new(
+        "Variants",
+        (8, y - 30),
+        (FONT, 15).into_font().color(&TEXT),
+    ))?;
+    for (i, v) in report.variants.iter().enumerate() {
+        let [r, g, b] = palette[i];
+        if is_shipped(v) {
+            legend_area.draw(&Circle::new((20, y), 10, FRONT.stroke_width(2)))?;
+        }
+        draw_marker(&legend_area, (20, y), Marker::of(i), RGBColor(r, g, b), 5)?;
+        let drawn = if chart_point(v).is_some() {
+            ""
+        } else {
+            " (not drawn)"
+        };
+        legend_area.draw(&Text::new(
+            format!("{}{drawn}", v.name),
+            (38, y - 8),
+            text.clone(),
+        ))?;
+        y += row;
+    }
+    legend_area.draw(&PathElement::new(
+        vec![(10, y), (30, y)],
+        FRONT.stroke_width(2),
+    ))?;
+    legend_area.draw(&Text::new("Pareto front", (38, y - 8), text.clone()))?;
+    y += row;
+    legend_area.draw(&Circle::new((20, y), 10, FRONT.stroke_width(2)))?;
+    legend_area.draw(&Text::new("shipped (ringed)", (38, y - 8), text))?;
+    Ok(())
 }
 
-/// A log-log "error against run time" chart, drawn without a font: x is the median frame time
-/// (ms), y the full-image RMSE (8-bit units, values at or below 10⁻³ drawn at 10⁻³), both over
-/// whole decades with gridlines and a tick per decade (shorter ticks at 2…9). Each variant is a
-/// filled circle in its palette colour; the Pareto front is a white polyline in time order.
-/// Variants without a positive finite time or a finite error are not drawn.
+/// The log-log "error against run time" chart as an image: x the median frame time (ms) by the
+/// report's timing method, y the full-image RMSE (8-bit units, values at or below 10⁻³ drawn at
+/// 10⁻³), over whole decades. Each variant is a marker in its palette colour and shape
+/// ([`Marker::of`]); the Pareto front is a white polyline in time order; the shipped variant is
+/// ringed. Variants without a positive finite time or a finite error are listed but not drawn.
 ///
-/// Returns the image and the colour of each variant, in the report's order. The margins are
-/// 60 px, less on images under 240 px so that something remains to plot in.
-#[must_use]
+/// Returns the image and the colour of each variant, in the report's order.
+///
+/// # Errors
+/// [`ReportError::Chart`] below [`MIN_CHART_SIZE`], or when plotters fails to draw.
 pub fn error_time_chart(
     report: &Report,
     width: u32,
     height: u32,
-) -> (image::RgbaImage, Vec<[u8; 3]>) {
+) -> Result<(image::RgbaImage, Vec<[u8; 3]>), ReportError> {
+    check_size(width, height)?;
+    register_font();
     let palette: Vec<[u8; 3]> = (0..report.variants.len()).map(palette_colour).collect();
-    let mut img = image::RgbaImage::from_pixel(width, height, BACKGROUND);
-    if width == 0 || height == 0 {
-        return (img, palette);
+    let mut rgb = vec![0u8; (width * height * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut rgb, (width, height)).into_drawing_area();
+        draw(&root, report, &palette).map_err(|e| chart_error(&e))?;
+        root.present().map_err(|e| chart_error(&e))?;
     }
-    let mx = i64::from(MARGIN.min(width / 4));
-    let my = i64::from(MARGIN.min(height / 4));
-    let (left, right) = (mx, i64::from(width) - 1 - mx);
-    let (top, bottom) = (my, i64::from(height) - 1 - my);
-    let ((x_lo, x_hi), (y_lo, y_hi)) = chart_ranges(report);
-    let to_x = |log: f64| {
-        let f = (log - f64::from(x_lo)) / f64::from(x_hi - x_lo);
-        left + (f * (right - left) as f64).round() as i64
-    };
-    let to_y = |log: f64| {
-        let f = (log - f64::from(y_lo)) / f64::from(y_hi - y_lo);
-        bottom - (f * (bottom - top) as f64).round() as i64
-    };
-
-    // Decade gridlines and ticks; the minor ticks at 2…9 let the eye read values between.
-    for d in x_lo..=x_hi {
-        let x = to_x(f64::from(d));
-        line(&mut img, (x, top), (x, bottom), 1, GRID);
-        line(&mut img, (x, bottom), (x, bottom + MAJOR_TICK), 1, AXIS);
-        if d < x_hi {
-            for m in 2..10 {
-                let x = to_x(f64::from(d) + f64::from(m).log10());
-                line(&mut img, (x, bottom), (x, bottom + MINOR_TICK), 1, AXIS);
-            }
-        }
-    }
-    for d in y_lo..=y_hi {
-        let y = to_y(f64::from(d));
-        line(&mut img, (left, y), (right, y), 1, GRID);
-        line(&mut img, (left - MAJOR_TICK, y), (left, y), 1, AXIS);
-        if d < y_hi {
-            for m in 2..10 {
-                let y = to_y(f64::from(d) + f64::from(m).log10());
-                line(&mut img, (left - MINOR_TICK, y), (left, y), 1, AXIS);
-            }
-        }
-    }
-    line(&mut img, (left, top), (left, bottom), 1, AXIS);
-    line(&mut img, (left, bottom), (right, bottom), 1, AXIS);
-
-    let pixel_of = |v: &VariantResult| chart_point(v).map(|(lx, ly)| (to_x(lx), to_y(ly)));
-    // The front first, so that the points stay visible on top of it.
-    let front: Vec<(i64, i64)> = pareto_front(&report.variants)
-        .into_iter()
-        .filter_map(|i| pixel_of(&report.variants[i]))
+    let rgba: Vec<u8> = rgb
+        .chunks_exact(3)
+        .flat_map(|p| [p[0], p[1], p[2], 255])
         .collect();
-    for pair in front.windows(2) {
-        line(&mut img, pair[0], pair[1], 2, FRONT);
+    let image = image::RgbaImage::from_raw(width, height, rgba)
+        .ok_or_else(|| ReportError::Chart("the chart's pixels do not fill the image".to_owned()))?;
+    Ok((image, palette))
+}
+
+/// The same chart as [`error_time_chart`], as SVG text (report.svg): every label is a `<text>`
+/// element, so the variants can be searched and read at any zoom.
+///
+/// # Errors
+/// As [`error_time_chart`].
+pub fn error_time_chart_svg(
+    report: &Report,
+    width: u32,
+    height: u32,
+) -> Result<String, ReportError> {
+    check_size(width, height)?;
+    register_font();
+    let palette: Vec<[u8; 3]> = (0..report.variants.len()).map(palette_colour).collect();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        draw(&root, report, &palette).map_err(|e| chart_error(&e))?;
+        root.present().map_err(|e| chart_error(&e))?;
     }
-    for (v, &[r, g, b]) in report.variants.iter().zip(&palette) {
-        if let Some(p) = pixel_of(v) {
-            disc(&mut img, p, POINT_RADIUS, image::Rgba([r, g, b, 255]));
-        }
-    }
-    (img, palette)
+    Ok(svg)
 }

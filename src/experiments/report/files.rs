@@ -1,4 +1,5 @@
-//! Writing a report's files (report.md, report.csv, report.png) into a folder, all or none.
+//! Writing a report's files (report.md, report.csv, report.png, report.svg) into a folder, all or
+//! none.
 
 use std::path::{Path, PathBuf};
 
@@ -8,15 +9,23 @@ use crate::export::{check_destination, write_atomic};
 const MARKDOWN_FILE: &str = "report.md";
 const CSV_FILE: &str = "report.csv";
 const PLOT_FILE: &str = "report.png";
+const SVG_FILE: &str = "report.svg";
 
-/// Writes `report.md`, `report.csv` and, if `plot_png` is given (PNG bytes, e.g. the chart of
-/// [`super::error_time_chart`] encoded with `crate::export::encode_png`), `report.png` into `dir`,
-/// each atomically, creating `dir` if missing. Returns the paths written, in that order.
+/// The chart of a report as the files hold it.
+pub struct ChartFiles {
+    /// report.png: [`super::error_time_chart`] encoded with `crate::export::encode_png`.
+    pub png: Vec<u8>,
+    /// report.svg: [`super::error_time_chart_svg`].
+    pub svg: String,
+}
+
+/// Writes `report.md`, `report.csv` and, if `chart` is given, `report.png` and `report.svg` into
+/// `dir`, each atomically, creating `dir` if missing. Returns the paths written, in that order.
 ///
 /// Without `overwrite` all destinations are checked before any is written, and none is
 /// written if one exists. Should a later write fail, the files this call created are removed
-/// again; files it overwrote cannot be restored. An older `report.png` is left alone when no
-/// plot is given.
+/// again; files it overwrote cannot be restored. An older chart is left alone when none is
+/// given.
 ///
 /// # Errors
 /// [`ReportError::Folder`] if `dir` cannot be created; [`ReportError::Export`] naming the file
@@ -24,7 +33,7 @@ const PLOT_FILE: &str = "report.png";
 pub fn write_report_files(
     dir: &Path,
     report: &Report,
-    plot_png: Option<&[u8]>,
+    chart: Option<&ChartFiles>,
     overwrite: bool,
 ) -> Result<Vec<PathBuf>, ReportError> {
     std::fs::create_dir_all(dir).map_err(|e| ReportError::Folder {
@@ -37,8 +46,9 @@ pub fn write_report_files(
         (dir.join(MARKDOWN_FILE), markdown.as_bytes()),
         (dir.join(CSV_FILE), csv.as_bytes()),
     ];
-    if let Some(png) = plot_png {
-        files.push((dir.join(PLOT_FILE), png));
+    if let Some(chart) = chart {
+        files.push((dir.join(PLOT_FILE), &chart.png));
+        files.push((dir.join(SVG_FILE), chart.svg.as_bytes()));
     }
     for (path, _) in &files {
         check_destination(path, overwrite)?;

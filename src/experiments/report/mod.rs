@@ -4,7 +4,7 @@
 //! The GPU side renders and times the variants; this module measures their error
 //! ([`full_image_error`], [`specular_error`]), finds the variants worth their cost
 //! ([`pareto_front`]), and writes the result as Markdown, CSV and a log-log chart
-//! ([`Report`], [`error_time_chart`], [`write_report_files`]).
+//! ([`Report`], [`error_time_chart`], [`error_time_chart_svg`], [`write_report_files`]).
 //!
 //! All errors are in 8-bit units: 1.0 is one least significant bit of a unorm8 target.
 
@@ -21,8 +21,8 @@ use std::path::PathBuf;
 
 use crate::export::ExportError;
 
-pub use chart::error_time_chart;
-pub use files::write_report_files;
+pub use chart::{Marker, error_time_chart, error_time_chart_svg, palette_colour};
+pub use files::{ChartFiles, write_report_files};
 pub use metrics::{ErrorMetrics, full_image_error, psnr_db, specular_error};
 pub use pareto::pareto_front;
 pub use run::{ReportOptions, VariantSpec, reference_image, report_scene, run_report, variants};
@@ -103,6 +103,9 @@ pub enum ReportError {
         /// The operating system's reason.
         reason: String,
     },
+    /// The chart could not be drawn (too small, or plotters failed).
+    #[error("report chart: {0}")]
+    Chart(String),
     /// The CSV text is not what [`Report::to_csv`] writes.
     #[error("report CSV, line {line}: {reason}")]
     Csv {

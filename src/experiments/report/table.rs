@@ -295,11 +295,14 @@ impl Report {
         writeln!(out, "Pareto front (time vs full-image RMSE): {front}")?;
         writeln!(out)?;
         let ((x_lo, x_hi), (y_lo, y_hi)) = chart_ranges(self);
+        writeln!(out, "![Error against run time](report.png)")?;
+        writeln!(out)?;
         writeln!(
             out,
-            "Colours in report.png (x: median ms, {} to {}; y: full-image RMSE, {} to {}, \
-             RMSE below {RMSE_FLOOR} drawn at it; both log scales with a tick per decade; the \
-             white line is the Pareto front):",
+            "Colours in report.png and report.svg (x: median ms, {} to {}; y: full-image RMSE, \
+             {} to {}, RMSE below {RMSE_FLOOR} drawn at it; both log scales with a tick per \
+             decade; the white line is the Pareto front, the ringed marker the shipped variant; \
+             markers cycle disc, triangle, square, diamond, cross in this order):",
             format_decade(x_lo),
             format_decade(x_hi),
             format_decade(y_lo),

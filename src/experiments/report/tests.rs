@@ -302,26 +302,38 @@ fn report_files_are_written_refused_and_overwritten() {
     let tmp = tempfile::tempdir().expect("temp dir");
     let dir = tmp.path().join("nested").join("report");
     let report = sample_report();
-    let png = b"not really a png";
-    let paths = write_report_files(&dir, &report, Some(png), false).expect("written");
+    let chart = ChartFiles {
+        png: b"not really a png".to_vec(),
+        svg: "<svg/>".to_owned(),
+    };
+    let paths = write_report_files(&dir, &report, Some(&chart), false).expect("written");
     assert_eq!(
         paths,
         vec![
             dir.join("report.md"),
             dir.join("report.csv"),
-            dir.join("report.png")
+            dir.join("report.png"),
+            dir.join("report.svg")
         ]
     );
-    assert_eq!(dir_names(&dir), ["report.csv", "report.md", "report.png"]);
+    let all = ["report.csv", "report.md", "report.png", "report.svg"];
+    assert_eq!(dir_names(&dir), all);
     let csv = std::fs::read_to_string(dir.join("report.csv")).expect("csv");
     assert_eq!(Report::from_csv(&csv).expect("parses"), report.variants);
-    assert_eq!(std::fs::read(dir.join("report.png")).expect("png"), png);
+    assert_eq!(
+        std::fs::read(dir.join("report.png")).expect("png"),
+        chart.png
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("report.svg")).expect("svg"),
+        chart.svg
+    );
 
     // Only the CSV exists: nothing may be written, the CSV stays as it was.
     let other = tmp.path().join("other");
     std::fs::create_dir(&other).expect("dir");
     std::fs::write(other.join("report.csv"), "old").expect("old csv");
-    match write_report_files(&other, &report, Some(png), false) {
+    match write_report_files(&other, &report, Some(&chart), false) {
         Err(ReportError::Export(ExportError::Exists(p))) => {
             assert_eq!(p, other.join("report.csv"));
         }
@@ -333,7 +345,7 @@ fn report_files_are_written_refused_and_overwritten() {
         "old"
     );
 
-    // With overwrite everything is (re)written; without a plot no PNG appears.
+    // With overwrite everything is (re)written; without a chart no PNG or SVG appears.
     let paths = write_report_files(&other, &report, None, true).expect("overwritten");
     assert_eq!(paths.len(), 2);
     assert_eq!(dir_names(&other), ["report.csv", "report.md"]);
@@ -346,8 +358,8 @@ fn report_files_are_written_refused_and_overwritten() {
         report.to_markdown()
     );
     // Refused again without overwrite once the files exist, and no temporary file left.
-    assert!(write_report_files(&dir, &report, Some(png), false).is_err());
-    assert_eq!(dir_names(&dir), ["report.csv", "report.md", "report.png"]);
+    assert!(write_report_files(&dir, &report, Some(&chart), false).is_err());
+    assert_eq!(dir_names(&dir), all);
 }
 
 #[test]
@@ -360,71 +372,152 @@ fn report_folder_that_is_a_file_is_an_error() {
     assert!(err.to_string().contains("plain"), "{err}");
 }
 
-#[test]
-fn chart_draws_points_front_and_axes() {
-    let (w, h) = (400, 300);
-    let report = Report {
-        variants: vec![
-            variant("slow exact", 10.0, 0.1),
-            variant("middle", 10f64.powf(0.4), 10f64.powf(-0.4)),
-            variant("fast rough", 1.0, 1.0),
-            variant("dominated", 10.0, 1.0),
-            // On the front (nothing is faster) but not on a log axis: left out.
-            variant("not drawn", 0.0, 5.0),
-        ],
+/// The eleven variants a real report has, with spread-out times and errors.
+fn eleven_variants() -> Report {
+    let names = [
+        "per-pixel (shipped)",
+        "Gouraud 1×1",
+        "Gouraud 4×4",
+        "Gouraud 16×16",
+        "Gouraud 64×64",
+        "Gouraud 256×256",
+        "supersampled 2×2",
+        "supersampled 4×4",
+        "MSAA 4×",
+        "naive pow",
+        "Schlick approx.",
+    ];
+    Report {
+        title: "specular-lab: error against run time".to_owned(),
+        adapter: "Test adapter (Vulkan, Cpu)".to_owned(),
+        width: 800,
+        height: 600,
+        variants: names
+            .iter()
+            .enumerate()
+            .map(|(i, name)| {
+                let k = i as f64;
+                variant(name, 2.0 + 9.0 * k, 40.0 / (1.0 + k * k))
+            })
+            .collect(),
         ..Report::default()
-    };
-    assert_eq!(pareto_front(&report.variants), vec![4, 2, 1, 0]);
-    let (img, palette) = error_time_chart(&report, w, h);
-    assert_eq!(img.dimensions(), (w, h));
-    assert_eq!(palette.len(), report.variants.len());
-    assert_eq!(palette[0], PALETTE[0]);
-    let rgb = |x: u32, y: u32| {
-        let p = img.get_pixel(x, y).0;
-        [p[0], p[1], p[2]]
-    };
-    // Plot area 60..=339 × 60..=239; x spans 10^0..10^1 ms, y 10^-1..10^0 RMSE.
-    assert_eq!(rgb(339, 239), palette[0]);
-    // 10^0.4 ms, 10^-0.4 RMSE: x = 60 + 0.4 × 279 ≈ 172, y = 239 − 0.6 × 179 ≈ 132.
-    assert_eq!(rgb(172, 132), palette[1]);
-    assert_eq!(rgb(60, 60), palette[2]);
-    assert_eq!(rgb(339, 60), palette[3]);
-    // Discs of radius 5.
-    assert_eq!(rgb(177, 132), palette[1]);
-    assert_eq!(rgb(172, 127), palette[1]);
-    assert_eq!(rgb(179, 132), [30, 30, 30]);
-    // The front is white between the points, the plot is background away from it.
-    assert_eq!(rgb(116, 96), [255, 255, 255]);
-    assert_eq!(rgb(100, 200), [30, 30, 30]);
-    // The axes and a decade tick below the x axis; the margin is background.
-    assert_eq!(rgb(60, 180), [190, 190, 190]);
-    assert_eq!(rgb(250, 239), [190, 190, 190]);
-    assert_eq!(rgb(339, 245), [190, 190, 190]);
-    assert_eq!(rgb(20, 20), [30, 30, 30]);
-    // A minor tick at 2 ms: 60 + log10(2) × 279 ≈ 144.
-    assert_eq!(rgb(144, 242), [190, 190, 190]);
-    assert_eq!(rgb(144, 246), [30, 30, 30]);
+    }
 }
 
 #[test]
-fn chart_copes_with_odd_sizes_and_many_variants() {
-    let report = Report {
-        variants: (0..20)
-            .map(|i| variant(&format!("v{i}"), 0.01 * f64::from(i + 1), 1e-6))
-            .collect(),
-        ..Report::default()
-    };
-    let (img, palette) = error_time_chart(&report, 0, 0);
-    assert_eq!(img.dimensions(), (0, 0));
-    let mut unique = palette.clone();
-    unique.sort_unstable();
-    unique.dedup();
-    assert_eq!(unique.len(), 20);
-    let (img, _) = error_time_chart(&report, 30, 7);
-    assert_eq!(img.dimensions(), (30, 7));
-    // RMSE below 1e-3 is drawn at 1e-3: on the bottom axis (margins 60 and 50 px here).
-    // x spans 10^-2..10^0 ms over 60..=239: 0.2 ms lands at 60 + 0.6505 × 179 ≈ 176.
-    let (img, palette) = error_time_chart(&report, 300, 200);
-    let p = img.get_pixel(176, 149).0;
-    assert_eq!([p[0], p[1], p[2]], palette[19]);
+fn every_variant_has_a_look_of_its_own() {
+    // Colour and marker together: no two of a report's variants look alike.
+    let looks: Vec<([u8; 3], Marker)> = (0..11)
+        .map(|i| (super::chart::palette_colour(i), Marker::of(i)))
+        .collect();
+    for (i, a) in looks.iter().enumerate() {
+        for b in &looks[i + 1..] {
+            assert_ne!(a, b);
+        }
+    }
+    // The colours alone are distinct too, from the colour-blind-safe palette first.
+    let mut colours: Vec<[u8; 3]> = looks.iter().map(|l| l.0).collect();
+    assert_eq!(colours[0], PALETTE[0]);
+    colours.sort_unstable();
+    colours.dedup();
+    assert_eq!(colours.len(), 11);
+}
+
+#[test]
+fn the_svg_chart_names_its_title_axes_and_every_variant_in_text() {
+    let report = eleven_variants();
+    let svg = error_time_chart_svg(&report, 900, 600).expect("svg");
+    assert!(svg.starts_with("<svg"), "{}", &svg[..svg.len().min(80)]);
+    // The text elements, as a reader (or a screen reader) finds them.
+    let texts: Vec<String> = svg
+        .split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let start = t.find('>')? + 1;
+            let end = t.find("</text>")?;
+            Some(
+                t[start..end]
+                    .replace("&amp;", "&")
+                    .replace("&lt;", "<")
+                    .replace("&gt;", ">"),
+            )
+        })
+        .collect();
+    let has = |wanted: &str| texts.iter().any(|t| t.trim() == wanted);
+    assert!(
+        has("Error against run time: 800 × 600 px on Test adapter (Vulkan, Cpu)"),
+        "{texts:?}"
+    );
+    assert!(has("GPU time per frame (ms)"), "{texts:?}");
+    assert!(
+        has("RMSE against the f64 reference (8-bit units)"),
+        "{texts:?}"
+    );
+    for v in &report.variants {
+        assert!(has(&v.name), "{} is not in the legend: {texts:?}", v.name);
+    }
+    assert!(has("Pareto front"), "{texts:?}");
+    // Tick labels on both log axes: the decades 1, 10 and 100 ms of the time axis at least.
+    for label in ["1", "10", "100"] {
+        assert!(has(label), "no tick label {label}: {texts:?}");
+    }
+}
+
+#[test]
+fn the_png_chart_draws_every_variant_in_its_colour() {
+    let report = eleven_variants();
+    let (img, palette) = error_time_chart(&report, 900, 600).expect("png");
+    assert_eq!(img.dimensions(), (900, 600));
+    assert_eq!(palette.len(), report.variants.len());
+    // Every variant's colour appears: its marker in the plot and its legend row.
+    for (v, &[r, g, b]) in report.variants.iter().zip(&palette) {
+        let pixels = img.pixels().filter(|p| p.0 == [r, g, b, 255]).count();
+        assert!(pixels >= 40, "{}: {pixels} pixels of its colour", v.name);
+    }
+    // The right 30 % holds the legend: the data never runs under it. The leftmost variant's
+    // colour is found in the plot part as well as in the legend.
+    let [r, g, b] = palette[0];
+    let in_plot = img
+        .enumerate_pixels()
+        .filter(|(x, _, p)| *x < 630 && p.0 == [r, g, b, 255])
+        .count();
+    assert!(in_plot >= 20, "{in_plot}");
+}
+
+#[test]
+fn a_chart_too_small_to_read_is_refused_by_name() {
+    let report = eleven_variants();
+    for (w, h) in [(0, 0), (30, 7), (479, 600), (900, 319)] {
+        let err = error_time_chart(&report, w, h).expect_err("too small");
+        assert!(matches!(err, ReportError::Chart(_)), "{err}");
+        assert!(err.to_string().contains(&format!("{w}×{h}")), "{err}");
+        assert!(error_time_chart_svg(&report, w, h).is_err());
+    }
+}
+
+/// The chart as a snapshot: a change to its look shows as a diff against
+/// `tests/snapshots/report_chart.png`. Text is rasterized by `ab_glyph` from a font in the binary,
+/// so the image is the same on every machine; `UPDATE_SNAPSHOTS=1` rewrites it.
+#[test]
+fn the_chart_matches_its_snapshot() {
+    let report = eleven_variants();
+    let (img, _) = error_time_chart(&report, 900, 600).expect("png");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots/report_chart.png");
+    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
+        img.save(&path).expect("snapshot written");
+    }
+    let expected = image::open(&path).expect("snapshot").into_rgba8();
+    assert_eq!(expected.dimensions(), img.dimensions());
+    let differing = expected
+        .pixels()
+        .zip(img.pixels())
+        .filter(|(a, b)| a != b)
+        .count();
+    // Pixel-exact on one machine; a thousandth of the pixels leaves room for a different
+    // rounding of anti-aliased edges elsewhere, far less than one changed label or marker.
+    assert!(
+        differing <= (img.width() * img.height()) as usize / 1000,
+        "{differing} pixels differ from {}",
+        path.display()
+    );
 }
