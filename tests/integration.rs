@@ -22,5 +22,6 @@ mod resources;
 mod scene_files;
 mod shading_props;
 mod stability;
+mod stability_window;
 mod timing;
 mod view_modes;

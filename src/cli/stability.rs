@@ -1,10 +1,12 @@
 //! `specular-lab stability`: the GPU probe against the f64 mirror, as a table.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
-use specular_lab::experiments::stability::run_stability_with_progress;
+use specular_lab::experiments::stability::{
+    run_stability_with_progress, stability_chart, stability_chart_svg,
+};
 use specular_lab::gpu::GpuContext;
 
 use super::Failure;
@@ -31,7 +33,11 @@ pub struct StabilityArgs {
     /// Also write the table as CSV.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// Overwrite the CSV file if it exists.
+    /// Also write the chart of error against shininess as stability.png and stability.svg
+    /// into this folder (created if missing).
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
+    /// Overwrite the CSV or chart files if they exist.
     #[arg(long)]
     pub force: bool,
 }
@@ -46,6 +52,17 @@ pub fn run(args: &StabilityArgs) -> Result<(), Failure> {
         specular_lab::export::check_destination(path, args.force)
             .map_err(|e| Failure::Usage(format!("--csv: {e}")))?;
     }
+    if let Some(dir) = &args.plot {
+        for name in CHART_FILES {
+            specular_lab::export::check_destination(&dir.join(name), args.force).or_else(|e| {
+                match e {
+                    // A missing folder is created.
+                    specular_lab::export::ExportError::Folder { .. } if !dir.exists() => Ok(()),
+                    other => Err(Failure::Usage(format!("--plot: {other}"))),
+                }
+            })?;
+        }
+    }
     let backends = args.backend.map(|b| match b {
         BackendArg::Vulkan => wgpu::Backends::VULKAN,
         BackendArg::Gl => wgpu::Backends::GL,
@@ -53,7 +70,7 @@ pub fn run(args: &StabilityArgs) -> Result<(), Failure> {
         BackendArg::Dx12 => wgpu::Backends::DX12,
     });
     let gpu = super::headless_gpu_on(backends)?;
-    let passed = probe(&gpu, args.csv.as_deref(), args.force)?;
+    let passed = probe(&gpu, args)?;
     if passed {
         Ok(())
     } else {
@@ -63,19 +80,34 @@ pub fn run(args: &StabilityArgs) -> Result<(), Failure> {
     }
 }
 
-/// Prints the report, writes the CSV if asked, and says whether the contract holds.
+/// The chart's files inside `--plot`'s folder.
+const CHART_FILES: [&str; 2] = ["stability.png", "stability.svg"];
+
+/// Prints the report, writes the CSV and the chart if asked, and says whether the contract holds.
 ///
 /// # Errors
-/// When the probe or the CSV write fails.
-fn probe(gpu: &GpuContext, csv: Option<&Path>, overwrite: bool) -> anyhow::Result<bool> {
+/// When the probe, the chart or a write fails.
+fn probe(gpu: &GpuContext, args: &StabilityArgs) -> anyhow::Result<bool> {
     let progress = super::progress::Progress::new();
     let report =
         run_stability_with_progress(gpu, |fraction, stage| progress.stage(fraction, stage))?;
     drop(progress);
     println!("{}", report.to_table());
-    if let Some(path) = csv {
-        specular_lab::export::write_atomic(path, report.to_csv().as_bytes(), overwrite)?;
+    if let Some(path) = &args.csv {
+        specular_lab::export::write_atomic(path, report.to_csv().as_bytes(), args.force)?;
         println!("wrote {}", path.display());
+    }
+    if let Some(dir) = &args.plot {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| anyhow::anyhow!("cannot create the folder '{}': {e}", dir.display()))?;
+        let png_path = dir.join(CHART_FILES[0]);
+        let png =
+            specular_lab::export::encode_png(&stability_chart(&report, 900, 560)?, &png_path)?;
+        specular_lab::export::write_atomic(&png_path, &png, args.force)?;
+        let svg_path = dir.join(CHART_FILES[1]);
+        let svg = stability_chart_svg(&report, 900, 560)?;
+        specular_lab::export::write_atomic(&svg_path, svg.as_bytes(), args.force)?;
+        println!("wrote {} and {}", png_path.display(), svg_path.display());
     }
     Ok(report.passed())
 }

@@ -3,6 +3,7 @@
 //! ([`report`]: error against run time of every shading variant). The CLI and the app's windows
 //! show their results; neither holds any of their logic.
 
+pub mod plot_style;
 pub mod report;
 pub mod stability;
 

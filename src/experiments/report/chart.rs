@@ -8,6 +8,10 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::{Report, ReportError, VariantResult, pareto_front};
+use crate::experiments::plot_style::{
+    BACKGROUND, FONT, GRID, GRID_MINOR, TEXT, WHITE as FRONT, decade_label, register_font,
+    too_small,
+};
 use crate::gpu::timing::TimingMethod;
 
 // The chart palette: colour-blind-friendly hues first, none white or grey (the front line and
@@ -93,16 +97,6 @@ pub(super) fn format_decade(d: i32) -> String {
     format!("10^{d}")
 }
 
-const BACKGROUND: RGBColor = RGBColor(30, 30, 30);
-const TEXT: RGBColor = RGBColor(220, 220, 220);
-const GRID: RGBColor = RGBColor(70, 70, 70);
-const GRID_MINOR: RGBColor = RGBColor(45, 45, 45);
-const FRONT: RGBColor = RGBColor(255, 255, 255);
-/// The smallest chart that still fits its title, axes and legend.
-pub const MIN_CHART_SIZE: (u32, u32) = (480, 320);
-/// The font every text of the chart uses: egui's default (Ubuntu Light), already in the binary.
-const FONT: &str = "sans-serif";
-
 /// The marker shapes, cycled with the palette: with 12 colours and 5 shapes no two variants of a
 /// report look alike, even for a reader who cannot tell two of the colours apart.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -140,31 +134,12 @@ fn is_shipped(v: &VariantResult) -> bool {
     v.name.contains("shipped")
 }
 
-fn register_font() {
-    static REGISTERED: std::sync::Once = std::sync::Once::new();
-    REGISTERED.call_once(|| {
-        // The bytes are egui's own default font, valid TrueType: a failure here would leave
-        // only the text out, and plotters reports it when drawing.
-        let _ = plotters::style::register_font(
-            FONT,
-            FontStyle::Normal,
-            epaint_default_fonts::UBUNTU_LIGHT,
-        );
-    });
-}
-
 fn chart_error<E: std::error::Error + Send + Sync>(e: &DrawingAreaErrorKind<E>) -> ReportError {
     ReportError::Chart(e.to_string())
 }
 
 fn check_size(width: u32, height: u32) -> Result<(), ReportError> {
-    let (min_w, min_h) = MIN_CHART_SIZE;
-    if width < min_w || height < min_h {
-        return Err(ReportError::Chart(format!(
-            "{width}×{height} px is too small for the chart (at least {min_w}×{min_h})"
-        )));
-    }
-    Ok(())
+    too_small(width, height).map_or(Ok(()), |why| Err(ReportError::Chart(why)))
 }
 
 /// The chart's title: what, at which size, on which adapter.
@@ -185,16 +160,6 @@ fn time_axis(report: &Report) -> &'static str {
         "wall-clock time per frame (ms; no GPU timestamps on this adapter)"
     } else {
         "GPU time per frame (ms)"
-    }
-}
-
-/// A value on a log axis as its label: decades as plain numbers (0.01, 1, 100).
-fn decade_label(v: f64) -> String {
-    if v >= 1.0 {
-        format!("{v:.0}")
-    } else {
-        let digits = (-v.log10()).ceil().max(0.0) as usize;
-        format!("{v:.digits$}")
     }
 }
 
@@ -335,7 +300,8 @@ fn draw<DB: DrawingBackend>(
 /// Returns the image and the colour of each variant, in the report's order.
 ///
 /// # Errors
-/// [`ReportError::Chart`] below [`MIN_CHART_SIZE`], or when plotters fails to draw.
+/// [`ReportError::Chart`] below [`crate::experiments::plot_style::MIN_CHART_SIZE`], or when
+/// plotters fails to draw.
 pub fn error_time_chart(
     report: &Report,
     width: u32,

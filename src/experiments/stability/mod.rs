@@ -48,6 +48,7 @@
 
 pub mod analysis;
 pub mod cases;
+pub mod chart;
 pub mod run;
 pub mod table;
 #[cfg(test)]
@@ -63,6 +64,9 @@ use crate::shading::Model;
 
 pub use analysis::{analyze, worst_cases};
 pub use cases::stability_cases;
+pub use chart::{
+    ErrorCurve, StabilityChartError, error_curves, stability_chart, stability_chart_svg,
+};
 pub use run::{STABILITY_SEED, cpu_twin_outputs, run_stability, run_stability_with_progress};
 pub use table::{Row, StabilityReport};
 

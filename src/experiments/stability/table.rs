@@ -59,10 +59,10 @@ pub struct StabilityReport {
 }
 
 /// The columns of [`StabilityReport::to_table`].
-const COLUMNS: usize = 11;
+pub const COLUMNS: usize = 11;
 
 /// What the table's less obvious columns mean, one line each, printed below it.
-const COLUMN_NOTES: [&str; 5] = [
+pub const COLUMN_NOTES: [&str; 5] = [
     "ill-cond.: cases where a 2-ulp change of the f32 inputs (of their unit vectors, in \
      direction and length) moves the f64 reference by more than 1/1024",
     "max abs err: over the other (well-conditioned) cases; the stable form must stay within \
@@ -93,7 +93,8 @@ impl StabilityReport {
     }
 
     /// Why the report fails, one reason per line; empty when it passes.
-    fn failures(&self) -> Vec<String> {
+    #[must_use]
+    pub fn failures(&self) -> Vec<String> {
         let mut out = Vec::new();
         if self.total_cases < MIN_CASES {
             out.push(format!(
@@ -145,19 +146,7 @@ impl StabilityReport {
     /// the contract violations if any.
     #[must_use]
     pub fn to_table(&self) -> String {
-        let header = [
-            "model",
-            "form",
-            "shininess",
-            "cases",
-            "ill-cond.",
-            "max abs err",
-            "max abs err (all)",
-            "max rel err",
-            "backward",
-            "NaN/Inf",
-            "monotonic",
-        ];
+        let header = HEADER;
         let cells: Vec<[String; COLUMNS]> = self.rows.iter().map(row_cells).collect();
         let mut widths = header.map(str::len);
         for row in &cells {
@@ -230,7 +219,24 @@ impl StabilityReport {
 }
 
 /// The table cells of one row; an error figure with no case to rest on shows as "-".
-fn row_cells(r: &Row) -> [String; COLUMNS] {
+/// The table's column titles, in the order of [`row_cells`].
+pub const HEADER: [&str; COLUMNS] = [
+    "model",
+    "form",
+    "shininess",
+    "cases",
+    "ill-cond.",
+    "max abs err",
+    "max abs err (all)",
+    "max rel err",
+    "backward",
+    "NaN/Inf",
+    "monotonic",
+];
+
+/// The cells of `r`'s table row, as [`HEADER`] names them.
+#[must_use]
+pub fn row_cells(r: &Row) -> [String; COLUMNS] {
     let err = |x: f64, over: usize| {
         if over > 0 {
             format!("{x:.3e}")

@@ -1,0 +1,54 @@
+//! What the report's and the stability probe's charts share: egui's own font for their text,
+//! the dark theme's colours, and the smallest size worth drawing.
+
+use plotters::style::{FontStyle, RGBColor};
+
+/// Background of every chart.
+pub const BACKGROUND: RGBColor = RGBColor(30, 30, 30);
+/// Text, axes and tick labels.
+pub const TEXT: RGBColor = RGBColor(220, 220, 220);
+/// Decade gridlines.
+pub const GRID: RGBColor = RGBColor(70, 70, 70);
+/// Gridlines between decades.
+pub const GRID_MINOR: RGBColor = RGBColor(45, 45, 45);
+/// Lines that are not data: the Pareto front, a tolerance.
+pub const WHITE: RGBColor = RGBColor(255, 255, 255);
+/// The smallest chart that still fits its title, axes and legend.
+pub const MIN_CHART_SIZE: (u32, u32) = (480, 320);
+/// The font family every text of the charts uses: egui's default (Ubuntu Light), already in
+/// the binary.
+pub const FONT: &str = "sans-serif";
+
+/// Registers [`FONT`] with plotters, once per process.
+pub fn register_font() {
+    static REGISTERED: std::sync::Once = std::sync::Once::new();
+    REGISTERED.call_once(|| {
+        // The bytes are egui's own default font, valid TrueType: a failure here would leave
+        // only the text out, and plotters reports it when drawing.
+        let _ = plotters::style::register_font(
+            FONT,
+            FontStyle::Normal,
+            epaint_default_fonts::UBUNTU_LIGHT,
+        );
+    });
+}
+
+/// Why `width` × `height` is too small for a chart, if it is.
+#[must_use]
+pub fn too_small(width: u32, height: u32) -> Option<String> {
+    let (min_w, min_h) = MIN_CHART_SIZE;
+    (width < min_w || height < min_h).then(|| {
+        format!("{width}×{height} px is too small for the chart (at least {min_w}×{min_h})")
+    })
+}
+
+/// A value on a log axis as its label: decades as plain numbers (0.01, 1, 100).
+#[must_use]
+pub fn decade_label(v: f64) -> String {
+    if v >= 1.0 {
+        format!("{v:.0}")
+    } else {
+        let digits = (-v.log10()).ceil().max(0.0) as usize;
+        format!("{v:.digits$}")
+    }
+}
