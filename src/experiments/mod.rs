@@ -7,12 +7,21 @@ pub mod plot_style;
 pub mod report;
 pub mod stability;
 
-/// A CSV field, RFC 4180 style: quoted (with quotes doubled) only when it holds a comma, a
-/// quote or a line break.
-pub(crate) fn csv_field(text: &str) -> String {
-    if text.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", text.replace('"', "\"\""))
-    } else {
-        text.to_owned()
+/// `records` as CSV text (RFC 4180 through the `csv` crate: fields quoted only where they hold a
+/// comma, a quote or a line break; `\n` line ends).
+pub(crate) fn csv_text<R, F>(records: R) -> String
+where
+    R: IntoIterator<Item = Vec<F>>,
+    F: AsRef<[u8]>,
+{
+    let mut writer = csv::WriterBuilder::new()
+        .flexible(true)
+        .from_writer(Vec::new());
+    for record in records {
+        // Writing into a Vec cannot fail.
+        let _ = writer.write_record(record);
     }
+    let bytes = writer.into_inner().unwrap_or_default();
+    // Every field came in as UTF-8 text.
+    String::from_utf8(bytes).unwrap_or_default()
 }

@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 
 use super::chart::{RMSE_FLOOR, chart_point, chart_ranges, format_decade, palette_colour};
 use super::{ErrorMetrics, Report, ReportError, Timing, VariantResult, pareto_front};
-use crate::experiments::csv_field;
+use crate::experiments::csv_text;
 use crate::gpu::timing::TimingMethod;
 
 // Markdown tables split cells on '|' and end rows at line breaks.
@@ -80,73 +80,23 @@ pub(super) const CSV_HEADER: [&str; 17] = [
     "note",
 ];
 
-/// Splits CSV text into records (with the line each starts on), RFC 4180 style: quoted fields
-/// may hold commas, doubled quotes and line breaks; blank lines are skipped.
+/// Splits CSV text into records with the line each starts on, through the `csv` crate (quoted
+/// fields may hold commas, doubled quotes and line breaks; CRLF and a byte-order mark are
+/// accepted; blank lines are skipped).
 fn parse_csv_records(text: &str) -> Result<Vec<(usize, Vec<String>)>, ReportError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(text.as_bytes());
     let mut records = Vec::new();
-    let mut record: Vec<String> = Vec::new();
-    let mut field = String::new();
-    let mut line = 1;
-    let mut record_line = 1;
-    let mut chars = text.chars().peekable();
-    // Whether the current field began with a quote and whether that quote is still open.
-    let mut quoted = false;
-    let mut in_quotes = false;
-    let csv_error = |line: usize, reason: &str| ReportError::Csv {
-        line,
-        reason: reason.to_owned(),
-    };
-    while let Some(c) = chars.next() {
-        if in_quotes {
-            match c {
-                '"' if chars.peek() == Some(&'"') => {
-                    chars.next();
-                    field.push('"');
-                }
-                '"' => in_quotes = false,
-                '\n' => {
-                    line += 1;
-                    field.push(c);
-                }
-                _ => field.push(c),
-            }
-            continue;
-        }
-        match c {
-            '"' if field.is_empty() && !quoted => {
-                quoted = true;
-                in_quotes = true;
-            }
-            ',' => {
-                record.push(std::mem::take(&mut field));
-                quoted = false;
-            }
-            '\r' if chars.peek() == Some(&'\n') => {}
-            '\n' => {
-                record.push(std::mem::take(&mut field));
-                quoted = false;
-                let blank = record.len() == 1 && record[0].is_empty();
-                if !blank {
-                    records.push((record_line, std::mem::take(&mut record)));
-                }
-                record = Vec::new();
-                line += 1;
-                record_line = line;
-            }
-            _ if quoted => {
-                return Err(csv_error(line, "text after a closing quote"));
-            }
-            '"' => return Err(csv_error(line, "a quote inside an unquoted field")),
-            _ => field.push(c),
-        }
-    }
-    if in_quotes {
-        return Err(csv_error(record_line, "a quoted field is never closed"));
-    }
-    if !record.is_empty() || !field.is_empty() || quoted {
-        record.push(field);
-        records.push((record_line, record));
+    for record in reader.records() {
+        let record = record.map_err(|e| ReportError::Csv {
+            line: e.position().map_or(1, |p| p.line() as usize),
+            reason: e.to_string(),
+        })?;
+        let line = record.position().map_or(1, |p| p.line() as usize);
+        records.push((line, record.iter().map(str::to_owned).collect()));
     }
     Ok(records)
 }
@@ -331,18 +281,17 @@ impl Report {
     #[must_use]
     pub fn to_csv(&self) -> String {
         let front = pareto_front(&self.variants);
-        let mut out = CSV_HEADER.join(",");
-        out.push('\n');
-        for (i, v) in self.variants.iter().enumerate() {
+        let header: Vec<String> = CSV_HEADER.iter().map(|&h| h.to_owned()).collect();
+        let rows = self.variants.iter().enumerate().map(|(i, v)| {
             let t = &v.timing;
             let (f, s) = (&v.full, &v.specular);
-            let fields = [
-                csv_field(&v.name),
+            vec![
+                v.name.clone(),
                 t.median_ms.to_string(),
                 t.min_ms.to_string(),
                 t.max_ms.to_string(),
                 t.frames.to_string(),
-                csv_field(&t.method),
+                t.method.clone(),
                 t.wall_median_ms.to_string(),
                 f.rmse.to_string(),
                 f.max_abs.to_string(),
@@ -353,12 +302,10 @@ impl Report {
                 s.psnr_db.to_string(),
                 s.share_over_1_lsb.to_string(),
                 front.contains(&i).to_string(),
-                csv_field(&v.note),
-            ];
-            out.push_str(&fields.join(","));
-            out.push('\n');
-        }
-        out
+                v.note.clone(),
+            ]
+        });
+        csv_text(std::iter::once(header).chain(rows))
     }
 
     /// Parses what [`Report::to_csv`] wrote back into the variants, in order (CRLF line ends

@@ -274,7 +274,11 @@ fn csv_errors_name_the_line_and_problem() {
     assert!(reason.contains("median_ms"), "{reason}");
     let short = format!("{}x,1\n", CSV_HEADER.join(",") + "\n");
     assert!(err(&short).1.contains("2 fields"));
-    assert!(err(&format!("{csv}\"open")).1.contains("never closed"));
+    // An unclosed quote swallows the rest of the text (the csv crate's reading): the record it
+    // starts is then short, and named by its line.
+    let (line, reason) = err(&format!("{csv}\"open"));
+    assert_eq!(line, csv.lines().count() + 1);
+    assert!(reason.contains("1 fields"), "{reason}");
     assert!(
         err(&csv.replacen(",true,", ",yes,", 1))
             .1

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use serde::Serialize;
 
 use super::{Decade, MIN_CASES, TOLERANCE};
-use crate::experiments::csv_field;
+use crate::experiments::csv_text;
 use crate::shading::{Model, SpecForm};
 
 /// The figures of one model × form × decade.
@@ -189,32 +189,45 @@ impl StabilityReport {
     /// The rows as CSV, with a header line; fields holding commas or quotes are quoted.
     #[must_use]
     pub fn to_csv(&self) -> String {
-        let mut out = String::from(
-            "adapter,model,form,shininess,lo,hi,cases,ill_conditioned,well_conditioned,\
-             max_abs_err,max_abs_err_all,max_rel_err,backward_errors,nan_inf,monotonic\n",
-        );
-        for r in &self.rows {
-            let _ = writeln!(
-                out,
-                "{},{},{},{},{:e},{:e},{},{},{},{:e},{:e},{:e},{},{},{}",
-                csv_field(&self.adapter),
-                r.model.name(),
-                r.form.name(),
-                csv_field(&r.decade.label),
-                r.decade.lo,
-                r.decade.hi,
-                r.cases,
-                r.ill_conditioned,
-                r.well_conditioned,
-                r.max_abs,
-                r.max_abs_all,
-                r.max_rel,
-                r.backward_errors,
-                r.nan_inf,
-                r.monotonic
-            );
-        }
-        out
+        let header = [
+            "adapter",
+            "model",
+            "form",
+            "shininess",
+            "lo",
+            "hi",
+            "cases",
+            "ill_conditioned",
+            "well_conditioned",
+            "max_abs_err",
+            "max_abs_err_all",
+            "max_rel_err",
+            "backward_errors",
+            "nan_inf",
+            "monotonic",
+        ]
+        .map(str::to_owned)
+        .to_vec();
+        let rows = self.rows.iter().map(|r| {
+            vec![
+                self.adapter.clone(),
+                r.model.name().to_owned(),
+                r.form.name().to_owned(),
+                r.decade.label.clone(),
+                format!("{:e}", r.decade.lo),
+                format!("{:e}", r.decade.hi),
+                r.cases.to_string(),
+                r.ill_conditioned.to_string(),
+                r.well_conditioned.to_string(),
+                format!("{:e}", r.max_abs),
+                format!("{:e}", r.max_abs_all),
+                format!("{:e}", r.max_rel),
+                r.backward_errors.to_string(),
+                r.nan_inf.to_string(),
+                r.monotonic.to_string(),
+            ]
+        });
+        csv_text(std::iter::once(header).chain(rows))
     }
 }
 
