@@ -114,7 +114,14 @@ fn screenshot_button_writes_the_same_image_as_a_headless_render() {
     // A second click never overwrites: it takes the next name.
     harness.get_by_label("Save screenshot").click();
     harness.run();
-    assert!(dir.path().join("specular-lab-0002.png").exists());
+    let second = image::open(dir.path().join("specular-lab-0002.png"))
+        .expect("second screenshot written")
+        .into_rgba8();
+    // Nothing changed in between: the same image under the next name.
+    assert!(
+        second == saved,
+        "the second screenshot differs from the first"
+    );
 
     let scene = harness.state().scene.clone();
     let gpu = GpuContext::headless(None).expect("adapter");
@@ -138,9 +145,27 @@ fn ctrl_s_saves_a_screenshot() {
     let mut harness = harness();
     harness.state_mut().screenshot_folder = dir.path().to_path_buf();
     harness.run();
+    // The scene on screen when the keys are pressed. (The camera's S key also moves the camera
+    // back on Ctrl+S, after the shot is taken: a separate defect, not what this test checks.)
+    let scene = harness.state().scene.clone();
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
     harness.run();
-    assert!(dir.path().join("specular-lab-0001.png").exists());
+    let path = dir.path().join("specular-lab-0001.png");
+    let saved = image::open(&path).expect("screenshot written").into_rgba8();
+    // The shortcut saves what the button saves: the scene's render, carrying the scene.
+    assert_eq!(
+        specular_lab::scene_io::png_scene::load_scene_from_png(&path).expect("a scene chunk"),
+        scene
+    );
+    let gpu = GpuContext::headless(None).expect("adapter");
+    let headless = FloorRenderer::new(&gpu)
+        .render_image(&gpu, &scene, saved.width(), saved.height())
+        .expect("render");
+    // The same renderer and scene on the same kind of adapter: pixel-exact.
+    assert!(
+        saved == headless,
+        "the screenshot is not the scene's render"
+    );
 }
 
 #[test]

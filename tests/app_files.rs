@@ -63,9 +63,15 @@ fn save_as_then_open_restores_the_scene_and_never_overwrites_unasked() {
     );
     harness.get_by_label("Overwrite").click();
     harness.run();
-    assert_ne!(
-        std::fs::read_to_string(dir.path().join("keep.toml")).expect("r"),
-        "# mine"
+    // The overwritten file now holds the scene being edited, the change included: not merely
+    // something other than before.
+    let mut edited = scene.clone();
+    edited.light.position.x = -3.0;
+    let written = std::fs::read_to_string(dir.path().join("keep.toml")).expect("r");
+    assert_eq!(
+        specular_lab::scene_io::scene_file::parse_scene(&written, "keep.toml").expect("parses"),
+        edited,
+        "{written}"
     );
     // Opening the first file brings back its scene exactly.
     harness.state_mut().scene = Scene::default();

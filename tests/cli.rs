@@ -58,7 +58,7 @@ fn render_writes_an_image_of_the_requested_size_that_is_not_blank() {
 }
 
 #[test]
-fn render_defaults_to_800_by_600_and_honours_the_flags() {
+fn render_defaults_to_800_by_600() {
     let dir = tempfile::tempdir().expect("tempdir");
     let out = specular_lab(&["render", "--out", "a.png"], dir.path());
     assert!(out.status.success(), "{}", stderr(&out));
@@ -66,27 +66,262 @@ fn render_defaults_to_800_by_600_and_honours_the_flags() {
         .expect("png")
         .into_rgba8();
     assert_eq!(a.dimensions(), (800, 600));
+    // The chapter's scene: the same pixels as the chapter-default preset at that size.
     let out = specular_lab(
-        &[
-            "render",
-            "--out",
-            "b.png",
-            "--model",
-            "blinn-phong",
-            "--shininess",
-            "0.5",
-            "--light",
-            "1,-0.2,-1",
-            "--gamma",
-            "srgb",
-        ],
+        &["render", "--scene", "chapter-default", "--out", "b.png"],
         dir.path(),
     );
     assert!(out.status.success(), "{}", stderr(&out));
     let b = image::open(dir.path().join("b.png"))
         .expect("png")
         .into_rgba8();
-    assert_ne!(a, b);
+    assert!(a == b, "the default render is not the chapter's scene");
+    // Above the horizon: the chapter's clear grey 0.1, 25.5 of 255.
+    let corner = a.get_pixel(0, 0);
+    assert!(
+        corner[0].abs_diff(26) <= 1 && corner[0] == corner[2],
+        "{corner:?}"
+    );
+}
+
+// The flag tests below render onto a black floor texture (--texture black.png) without the
+// light marker: the ambient and diffuse terms are then 0 and each pixel is the specular term
+// alone, 0.3 · lobe, white, which a hand calculation gives per pixel.
+
+const FW: u32 = 320;
+const FH: u32 = 240;
+
+/// A 4 × 4 black PNG in `dir`, the floor texture of the flag tests.
+fn black_texture(dir: &Path) {
+    image::RgbaImage::from_pixel(4, 4, image::Rgba([0, 0, 0, 255]))
+        .save(dir.join("black.png"))
+        .expect("write the texture");
+}
+
+/// `render` at `FW` × `FH` onto the black floor with `extra` flags, decoded.
+fn render_flags(dir: &Path, name: &str, extra: &[&str]) -> image::RgbaImage {
+    let size = [FW.to_string(), FH.to_string()];
+    let mut args = vec![
+        "render",
+        "--out",
+        name,
+        "--texture",
+        "black.png",
+        "--no-marker",
+        "--width",
+        size[0].as_str(),
+        "--height",
+        size[1].as_str(),
+    ];
+    args.extend_from_slice(extra);
+    let out = specular_lab(&args, dir);
+    assert!(out.status.success(), "{extra:?}: {}", stderr(&out));
+    image::open(dir.join(name)).expect("png").into_rgba8()
+}
+
+/// The chapter's view by hand: the floor point at pixel centre (px + 0.5, py + 0.5) of an
+/// `FW` × `FH` image, for the eye at (0, 0, 3) looking along −z with a 45° vertical field of
+/// view, on the 20 m floor square at y = −0.5.
+fn hand_floor_point(px: u32, py: u32) -> Option<glam::DVec3> {
+    let tan = 22.5f64.to_radians().tan();
+    let ndc_x = 2.0 * (f64::from(px) + 0.5) / f64::from(FW) - 1.0;
+    let ndc_y = 1.0 - 2.0 * (f64::from(py) + 0.5) / f64::from(FH);
+    let dir = glam::DVec3::new(
+        ndc_x * tan * f64::from(FW) / f64::from(FH),
+        ndc_y * tan,
+        -1.0,
+    );
+    let t = -0.5 / dir.y;
+    let p = glam::DVec3::new(0.0, 0.0, 3.0) + t * dir;
+    (t > 0.0 && p.x.abs() <= 10.0 && p.z.abs() <= 10.0).then_some(p)
+}
+
+/// The specular term 0.3 · lobe of every pixel by the chapter's formulas (Phong
+/// max(V·R, 0)^n, R = 2(N·L)N − L; Blinn-Phong max(N·H, 0)^n, H = normalize(L + V)), None off
+/// the floor.
+fn hand_specular(light: [f64; 3], blinn_phong: bool, n: f64) -> Vec<Option<f64>> {
+    let eye = glam::DVec3::new(0.0, 0.0, 3.0);
+    let light = glam::DVec3::from(light);
+    (0..FH)
+        .flat_map(|py| (0..FW).map(move |px| (px, py)))
+        .map(|(px, py)| {
+            let p = hand_floor_point(px, py)?;
+            let normal = glam::DVec3::Y;
+            let l = (light - p).normalize();
+            let v = (eye - p).normalize();
+            let c = if blinn_phong {
+                normal.dot((l + v).normalize())
+            } else {
+                v.dot(2.0 * normal.dot(l) * normal - l)
+            };
+            Some(0.3 * c.max(0.0).powf(n))
+        })
+        .collect()
+}
+
+/// The sRGB encoding (IEC 61966-2-1), written out.
+fn encode_srgb(c: f64) -> f64 {
+    if c <= 0.003_130_8 {
+        12.92 * c
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// The floor pixels whose red byte is within 1 of `expected` (a linear value, encoded first
+/// when `srgb`), and the floor pixels.
+fn matching(image: &image::RgbaImage, expected: &[Option<f64>], srgb: bool) -> (usize, usize) {
+    let mut floor = 0usize;
+    let mut within = 0usize;
+    for (pixel, e) in image.pixels().zip(expected) {
+        let Some(e) = e else { continue };
+        let e = if srgb { encode_srgb(*e) } else { *e };
+        floor += 1;
+        within += usize::from((f64::from(pixel[0]) - 255.0 * e).abs() <= 1.5);
+    }
+    (within, floor)
+}
+
+/// The share of floor pixels [`matching`] `expected`.
+fn share_matching(image: &image::RgbaImage, expected: &[Option<f64>], srgb: bool) -> f64 {
+    let (within, floor) = matching(image, expected, srgb);
+    within as f64 / floor as f64
+}
+
+// f32 shading and 8-bit rounding: as the GPU-against-reference tests, within 1 LSB of the
+// rounded value (1.5 of the exact one) on at least 99.9 % of the floor.
+const MATCHING: f64 = 0.999;
+
+/// The mean position of the brightest pixels of the floor (the plateau of the highlight's
+/// peak), in pixel coordinates of their centres.
+fn highlight_peak(image: &image::RgbaImage) -> [f64; 2] {
+    let max = image.pixels().map(|p| p[0]).max().expect("pixels");
+    let peak: Vec<(u32, u32)> = image
+        .enumerate_pixels()
+        .filter(|(_, _, p)| p[0] == max)
+        .map(|(x, y, _)| (x, y))
+        .collect();
+    let mean = |f: fn(&(u32, u32)) -> u32| {
+        peak.iter().map(|q| f64::from(f(q)) + 0.5).sum::<f64>() / peak.len() as f64
+    };
+    [mean(|q| q.0), mean(|q| q.1)]
+}
+
+/// Where the light's mirror point on the floor appears, by hand: the point of y = −0.5 where
+/// the line from the light to the eye's mirror image (0, −1, 3) crosses it, projected through
+/// the chapter's camera.
+fn hand_mirror_pixel(light: [f64; 3]) -> [f64; 2] {
+    let light = glam::DVec3::from(light);
+    let image_of_eye = glam::DVec3::new(0.0, -1.0, 3.0);
+    let t = (light.y + 0.5) / (light.y - image_of_eye.y);
+    let p = light + t * (image_of_eye - light);
+    let d = p - glam::DVec3::new(0.0, 0.0, 3.0);
+    let tan = 22.5f64.to_radians().tan();
+    let ndc_x = d.x / -d.z / (tan * f64::from(FW) / f64::from(FH));
+    let ndc_y = d.y / -d.z / tan;
+    [
+        0.5 * (ndc_x + 1.0) * f64::from(FW),
+        0.5 * (1.0 - ndc_y) * f64::from(FH),
+    ]
+}
+
+/// Pixels whose red byte is at least half the image's largest: the highlight's extent.
+fn half_maximum_area(image: &image::RgbaImage) -> usize {
+    let max = image.pixels().map(|p| p[0]).max().expect("pixels");
+    image
+        .pixels()
+        .filter(|p| 2 * u32::from(p[0]) >= u32::from(max))
+        .count()
+}
+
+#[test]
+fn light_moves_the_highlight_to_the_new_mirror_point() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    black_texture(dir.path());
+    let default = render_flags(dir.path(), "a.png", &[]);
+    let moved = render_flags(dir.path(), "b.png", &["--light", "1,0,0"]);
+    for (image, light) in [(&default, [0.0, 0.0, 0.0]), (&moved, [1.0, 0.0, 0.0])] {
+        let peak = highlight_peak(image);
+        let expected = hand_mirror_pixel(light);
+        eprintln!("light {light:?}: peak at {peak:?}, mirror point at {expected:?}");
+        // The lobe peaks at the mirror point; the plateau of equal bytes around it is a few
+        // pixels wide, so its centre lies within 2 pixels of the point.
+        assert!(
+            (peak[0] - expected[0]).abs() <= 2.0 && (peak[1] - expected[1]).abs() <= 2.0,
+            "light {light:?}: peak {peak:?}, expected {expected:?}"
+        );
+        let share = share_matching(image, &hand_specular(light, false, 8.0), false);
+        assert!(share >= MATCHING, "light {light:?}: {share}");
+    }
+    // Light at x = 1, eye at x = 0, both 0.5 above the floor: the mirror point is at x = 0.5,
+    // well right of the centre column.
+    assert!(hand_mirror_pixel([1.0, 0.0, 0.0])[0] > 0.7 * f64::from(FW));
+}
+
+#[test]
+fn shininess_narrows_the_highlight() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    black_texture(dir.path());
+    let default = render_flags(dir.path(), "a.png", &[]);
+    let sharp = render_flags(dir.path(), "b.png", &["--shininess", "32"]);
+    let (wide, narrow) = (half_maximum_area(&default), half_maximum_area(&sharp));
+    eprintln!("half-maximum area: n = 8 {wide} pixels, n = 32 {narrow} pixels");
+    // A narrow lobe's half-width goes as 1/√n, its area as 1/n: a quarter at 4× the exponent;
+    // the oblique view bends that a little, not up to a half.
+    assert!(narrow * 2 < wide, "n = 32: {narrow}, n = 8: {wide}");
+    let share = share_matching(&sharp, &hand_specular([0.0; 3], false, 32.0), false);
+    assert!(share >= MATCHING, "{share}");
+    // The peak itself stays 0.3 at the mirror point: 77 of 255.
+    for image in [&default, &sharp] {
+        let max = image.pixels().map(|p| p[0]).max().expect("pixels");
+        assert!(max.abs_diff(77) <= 1, "{max}");
+    }
+}
+
+#[test]
+fn model_switches_to_blinn_phong_and_its_exponent() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    black_texture(dir.path());
+    let blinn = render_flags(dir.path(), "b.png", &["--model", "blinn-phong"]);
+    // The chapter's Blinn-Phong exponent is 32.
+    let as_blinn = share_matching(&blinn, &hand_specular([0.0; 3], true, 32.0), false);
+    let (like_phong, floor) = matching(&blinn, &hand_specular([0.0; 3], false, 8.0), false);
+    eprintln!(
+        "--model blinn-phong: {as_blinn} like Blinn-Phong 32, {} of {floor} pixels unlike Phong 8",
+        floor - like_phong
+    );
+    assert!(as_blinn >= MATCHING, "{as_blinn}");
+    // The two lobes agree at the peak and far from it (both ≈ 0): they must still differ on
+    // a visible part of the floor, or this test could not tell the models apart.
+    assert!(floor - like_phong > 1000, "{like_phong} of {floor}");
+}
+
+#[test]
+fn gamma_srgb_encodes_the_output() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    black_texture(dir.path());
+    let legacy = render_flags(dir.path(), "a.png", &[]);
+    let srgb = render_flags(dir.path(), "b.png", &["--gamma", "srgb"]);
+    let expected = hand_specular([0.0; 3], false, 8.0);
+    let share = share_matching(&srgb, &expected, true);
+    assert!(share >= MATCHING, "{share}");
+    // The mean brightness rises as the encoding says: the mean of the encoded hand values
+    // (the clear colour 0.1 off the floor), to half an LSB, as rounding averages out.
+    let hand_mean = expected
+        .iter()
+        .map(|e| 255.0 * encode_srgb(e.unwrap_or(0.1)))
+        .sum::<f64>()
+        / expected.len() as f64;
+    let mean = |image: &image::RgbaImage| {
+        image.pixels().map(|p| f64::from(p[0])).sum::<f64>() / f64::from(FW * FH)
+    };
+    eprintln!(
+        "mean red: legacy {:.2}, srgb {:.2}, by hand {hand_mean:.2}",
+        mean(&legacy),
+        mean(&srgb)
+    );
+    assert!((mean(&srgb) - hand_mean).abs() < 0.5, "{}", mean(&srgb));
+    assert!(mean(&srgb) > 2.0 * mean(&legacy));
 }
 
 /// Each bad value: exit status 2, a one-line error naming the flag, and no file written.
@@ -149,9 +384,30 @@ fn force_overwrites_atomically() {
         dir.path(),
     );
     assert!(out.status.success(), "{}", stderr(&out));
-    let image = image::open(dir.path().join("out.png")).expect("png");
+    let image = image::open(dir.path().join("out.png"))
+        .expect("png")
+        .into_rgba8();
     assert_eq!((image.width(), image.height()), (64, 48));
     assert_eq!(files_in(dir.path()), ["out.png"]);
+    // The old bytes are gone and the new file is the whole render: the same pixels as a fresh
+    // render of the same size into a new file.
+    let out = specular_lab(
+        &[
+            "render",
+            "--out",
+            "fresh.png",
+            "--width",
+            "64",
+            "--height",
+            "48",
+        ],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let fresh = image::open(dir.path().join("fresh.png"))
+        .expect("png")
+        .into_rgba8();
+    assert!(image == fresh, "the overwritten file is not the render");
 }
 
 #[test]
@@ -357,6 +613,29 @@ fn a_batch_renders_each_scene_into_the_folder() {
         files_in(&dir.path().join("shots")),
         ["chapter-default.png", "cutoff.png", "shininess-0.5.png"]
     );
+    // Each file is its own scene's render at the batch's size: the same pixels as a single
+    // render of that preset, and the scene it carries is the preset.
+    for name in ["chapter-default", "cutoff", "shininess-0.5"] {
+        let single = format!("{name}-single.png");
+        let out = specular_lab(
+            &[
+                "render", "--scene", name, "--out", &single, "--width", "160", "--height", "100",
+            ],
+            dir.path(),
+        );
+        assert!(out.status.success(), "{name}: {}", stderr(&out));
+        let batch_path = dir.path().join("shots").join(format!("{name}.png"));
+        let batch = image::open(&batch_path).expect("png").into_rgba8();
+        let alone = image::open(dir.path().join(&single))
+            .expect("png")
+            .into_rgba8();
+        assert_eq!(batch.dimensions(), (160, 100), "{name}");
+        assert!(batch == alone, "{name}: the batch render differs");
+        let carried = specular_lab::scene_io::png_scene::load_scene_from_png(&batch_path)
+            .expect("a scene chunk");
+        let preset = specular_lab::scene::presets::preset_scene(name).expect("a preset");
+        assert_eq!(carried, preset, "{name}");
+    }
 }
 
 #[test]
@@ -370,10 +649,17 @@ fn scene_check_prints_the_resolved_scene_and_names_errors() {
     let out = specular_lab(&["scene", "check", "s.toml"], dir.path());
     assert!(out.status.success(), "{}", stderr(&out));
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        text.contains("valid") && text.contains("[camera]"),
-        "{text}"
-    );
+    assert!(text.starts_with("# s.toml: valid\n"), "{text}");
+    // The printed scene is the resolved one, every default filled in: it parses back to the
+    // chapter's scene with the file's one change.
+    let printed =
+        specular_lab::scene_io::scene_file::parse_scene(&text, "stdout").expect("parses back");
+    let mut expected = specular_lab::scene::Scene::default();
+    expected.light.position = glam::Vec3::new(1.0, 2.0, 3.0);
+    assert_eq!(printed, expected, "{text}");
+    for section in ["[camera]", "[light]", "[floor]", "[material]", "[view]"] {
+        assert!(text.contains(section), "{section}: {text}");
+    }
     std::fs::write(
         dir.path().join("bad.toml"),
         "[light]\nposition = [1.0, nan, 3.0]\n",
@@ -413,7 +699,12 @@ fn a_failed_export_leaves_nothing_behind() {
         ],
         dir.path(),
     );
-    assert_ne!(out.status.code(), Some(0), "{}", stderr(&out));
+    // The README: "a directory ... at the target is refused by name with or without it
+    // [--force]", and a refusal exits with status 2 in one line. A panic (101) is not that.
+    let message = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{message}");
+    assert!(message.contains("taken.png"), "{message}");
+    assert_eq!(message.trim().lines().count(), 1, "{message}");
     assert_eq!(files_in(dir.path()), ["taken.png"]);
 }
 

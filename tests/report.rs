@@ -83,7 +83,7 @@ fn the_report_is_consistent_and_its_files_parse_back() {
 }
 
 #[test]
-fn the_8x8_reference_is_within_half_an_lsb_of_16x16() {
+fn the_8x8_reference_is_within_a_quarter_of_an_lsb_of_16x16() {
     let scene = report_scene(&Scene::default());
     let r8 = reference_image(&scene, W, H, 8).expect("reference");
     let r16 = reference_image(&scene, W, H, 16).expect("reference");
@@ -96,5 +96,9 @@ fn the_8x8_reference_is_within_half_an_lsb_of_16x16() {
     }
     let rmse = (sum / (3 * r8.color.len()) as f64).sqrt();
     eprintln!("reference 8×8 against 16×16: RMSE {rmse:.4} LSB");
-    assert!(rmse < 0.5, "RMSE {rmse} LSB");
+    // Measured 0.194 LSB at this size. The report separates variants at 0.05 LSB (see the
+    // supersampling check above), so half an LSB would let the reference drift far past every
+    // difference the report draws; 0.25 keeps it at what it is now. It is still above 0.05:
+    // the 8×8 reference alone cannot rank variants closer than that (see issue 15).
+    assert!(rmse < 0.25, "RMSE {rmse} LSB");
 }

@@ -109,3 +109,79 @@ fn camera_at_grazing_height_matches_the_reference() {
     scene.light.position = Vec3::new(0.0, -0.3, -2.0);
     assert_extreme_scene("grazing camera", &scene);
 }
+
+/// The n = 1e7 highlight is narrower than a pixel (its lobe falls to 1/e within
+/// sqrt(2/n) ≈ 4.5e-4 rad of the mirror direction, a pixel here spans 2.8e-3 rad): the share of
+/// values within 1 LSB over the whole floor cannot see whether it is drawn. So aim the camera
+/// at the mirror point, put that on the centre pixel of an odd-sized target, and check that
+/// very pixel and its neighbours against values worked out by hand.
+#[test]
+fn the_1e7_highlight_is_the_centre_pixel_with_its_hand_computed_value() {
+    let (w, h) = (401u32, 301u32);
+    let mut scene = untextured();
+    scene.material.phong_shininess = 1e7;
+    scene.material.blinn_phong_shininess = 1e7;
+    // Dim enough that diffuse + specular stays below 1: a clamped pixel would hide the value.
+    scene.material.specular_strength = 0.4;
+    // Light 0.5 above the floor at the origin, eye 1 above it at z = 3: the mirror point is a
+    // third of the way from the light's foot to the eye's, (0, −0.5, 1). The eye looks at it
+    // along (0, −1, −2): pitch −atan(1/2).
+    scene.light.position = Vec3::new(0.0, 0.0, 0.0);
+    scene.camera.position = Vec3::new(0.0, 0.5, 3.0);
+    scene.camera.yaw_deg = -90.0;
+    scene.camera.pitch_deg = -(0.5f64.atan().to_degrees()) as f32;
+    // By hand at the mirror point: N·L = 0.5 / |(0, 0.5, −1)| = 1/√5 for the diffuse term, and
+    // V·R = N·H = 1 there, so the lobe is 1 in both models (the centre ray misses the exact
+    // mirror point only by the f32 rounding of the pitch, ~1e-7 rad: n·α²/2 < 1e-6).
+    let diffuse = 1.0 / 5f64.sqrt();
+    let strength = f64::from(scene.material.specular_strength);
+    let peak = ((diffuse + strength) * 255.0).round();
+    // Without the specular term the centre pixel reads the diffuse term alone.
+    let off_peak = (diffuse * 255.0).round();
+    assert!(peak < 255.0 && peak - off_peak > 50.0, "{peak} {off_peak}");
+    let mut renderer = FloorRenderer::new(gpu());
+    for model in Model::ALL {
+        let scene = Scene {
+            model,
+            ..scene.clone()
+        };
+        scene.validate().expect("a valid scene");
+        let image = renderer.render_image(gpu(), &scene, w, h).expect("render");
+        let (cx, cy) = (w / 2, h / 2);
+        let value = |x: u32, y: u32| f64::from(image.get_pixel(x, y)[0]);
+        eprintln!(
+            "{}: centre {} (by hand {peak})",
+            model.name(),
+            value(cx, cy)
+        );
+        // 1 LSB: f32 shading and 8-bit rounding; a lost or shifted highlight is ≥ 50 LSB off.
+        assert!(
+            (value(cx, cy) - peak).abs() <= 1.0,
+            "{}: centre {} vs {peak}",
+            model.name(),
+            value(cx, cy)
+        );
+        // And it is the only pixel the specular term lights: against the same view without
+        // specular, nothing else differs by more than rounding.
+        let dark = Scene {
+            material: specular_lab::scene::Material {
+                specular_strength: 0.0,
+                ..scene.material.clone()
+            },
+            ..scene.clone()
+        };
+        let unlit = renderer.render_image(gpu(), &dark, w, h).expect("render");
+        let lit: Vec<(u32, u32)> = image
+            .enumerate_pixels()
+            .filter(|&(x, y, p)| p[0].abs_diff(unlit.get_pixel(x, y)[0]) > 1)
+            .map(|(x, y, _)| (x, y))
+            .collect();
+        assert_eq!(lit, [(cx, cy)], "{}: the lit pixels", model.name());
+        let centre_unlit = f64::from(unlit.get_pixel(cx, cy)[0]);
+        assert!(
+            (centre_unlit - off_peak).abs() <= 1.0,
+            "{}: centre without specular {centre_unlit} vs {off_peak}",
+            model.name()
+        );
+    }
+}

@@ -1,10 +1,9 @@
 //! The comparison view modes: each is the same `FloorRenderer` and `Scene`, composed per mode.
 
 use crate::common::{chapter_scene, gpu};
-use specular_lab::cpu::reference::{quantize, render_reference, specular_difference};
+use glam::DVec3;
+use specular_lab::cpu::reference::specular_difference;
 use specular_lab::gpu::FloorRenderer;
-use specular_lab::scene::model_colors::difference_color;
-use specular_lab::scene::wipe_divider;
 use specular_lab::scene::{Scene, ViewMode};
 use specular_lab::shading::Model;
 
@@ -84,12 +83,21 @@ fn wipe_shows_phong_left_of_the_divider_and_blinn_phong_right_of_it() {
         W,
         H,
     );
-    for position in [0.0, 0.25, 0.5, 0.8, 1.0] {
+    // The first Blinn-Phong column, by hand: the divider sits at position × width, rounded to
+    // the nearest column (0.123 · 640 = 78.72 → 79; f32's 0.3 is 192.000 008 → 192).
+    for (position, divider) in [
+        (0.0, 0),
+        (0.123, 79),
+        (0.25, 160),
+        (0.3, 192),
+        (0.5, 320),
+        (0.8, 512),
+        (1.0, W),
+    ] {
         let mut scene = scene_in(ViewMode::Wipe);
         scene.show_light_marker = false;
         scene.view.wipe_position = position;
         let wiped = render(&mut renderer, &scene, W, H);
-        let divider = wipe_divider(position, W);
         for y in (0..H).step_by(7) {
             for x in 0..W {
                 let expected = if x < divider { &phong } else { &blinn };
@@ -100,46 +108,120 @@ fn wipe_shows_phong_left_of_the_divider_and_blinn_phong_right_of_it() {
                 );
             }
         }
+        // A divider one column off must show: the two models differ in both columns beside it
+        // on some of the rows checked.
+        for x in [divider.saturating_sub(1), divider.min(W - 1)] {
+            let distinct = (0..H)
+                .step_by(7)
+                .filter(|&y| phong.get_pixel(x, y) != blinn.get_pixel(x, y))
+                .count();
+            assert!(distinct > 0, "position {position}: column {x} cannot tell");
+        }
     }
 }
 
+/// The chapter camera's floor point at pixel centre (px + 0.5, py + 0.5) of a `W` × `H`
+/// target, by hand: a pinhole at the eye looking along −z with the scene's vertical field of
+/// view, its ray met with the floor plane and kept on the floor's square.
+fn hand_floor_point(scene: &Scene, px: u32, py: u32) -> Option<DVec3> {
+    assert_eq!((scene.camera.yaw_deg, scene.camera.pitch_deg), (-90.0, 0.0));
+    let eye = scene.camera.position.as_dvec3();
+    let tan = (0.5 * f64::from(scene.camera.fov_y_deg)).to_radians().tan();
+    let ndc_x = 2.0 * (f64::from(px) + 0.5) / f64::from(W) - 1.0;
+    let ndc_y = 1.0 - 2.0 * (f64::from(py) + 0.5) / f64::from(H);
+    let dir = DVec3::new(ndc_x * tan * f64::from(W) / f64::from(H), ndc_y * tan, -1.0);
+    let t = (f64::from(scene.floor.height) - eye.y) / dir.y;
+    let p = eye + t * dir;
+    let half = 0.5 * f64::from(scene.floor.size);
+    (t > 0.0 && p.x.abs() <= half && p.z.abs() <= half).then_some(p)
+}
+
+/// Phong − Blinn-Phong at floor point `p` by the chapter's formulas: strength · max(V·R, 0)^8
+/// with R = 2(N·L)N − L against strength · max(N·H, 0)^32 with H = normalize(L + V).
+fn hand_difference(scene: &Scene, p: DVec3) -> f64 {
+    let n = DVec3::Y;
+    let l = (scene.light.position.as_dvec3() - p).normalize();
+    let v = (scene.camera.position.as_dvec3() - p).normalize();
+    let m = &scene.material;
+    let phong = v
+        .dot(2.0 * n.dot(l) * n - l)
+        .max(0.0)
+        .powf(f64::from(m.phong_shininess));
+    let blinn = n
+        .dot((l + v).normalize())
+        .max(0.0)
+        .powf(f64::from(m.blinn_phong_shininess));
+    f64::from(m.specular_strength) * (phong - blinn)
+}
+
 #[test]
-fn difference_view_matches_the_reference_and_its_numbers() {
+fn difference_view_matches_the_hand_computed_difference_and_its_numbers() {
     let mut scene = scene_in(ViewMode::Difference);
     scene.show_light_marker = false;
     scene.view.difference_scale = 0.05;
+    assert!(!scene.material.normalized);
+    assert_eq!(
+        (
+            scene.material.phong_shininess,
+            scene.material.blinn_phong_shininess
+        ),
+        (8.0, 32.0)
+    );
     let mut renderer = FloorRenderer::new(gpu());
     let heat = render(&mut renderer, &scene, W, H);
 
-    // The numbers shown: from the reference's difference statistics…
+    // The numbers shown: the reference's difference statistics.
     let stats = specular_difference(&scene, W, H);
-    // …cross-checked against two independent reference renders' specular buffers.
-    let phong = render_reference(&single(&scene, Model::Phong), None, W, H, 1);
-    let blinn = render_reference(&single(&scene, Model::BlinnPhong), None, W, H, 1);
+    // The legend's colours, as the README's screenshot shows them: Phong orange where Phong is
+    // brighter, Blinn-Phong blue where it is, black where they agree, full colour at ±scale.
+    let orange = [235.0, 140.0, 45.0];
+    let blue = [70.0, 150.0, 240.0];
+    let scale = f64::from(scene.view.difference_scale);
     let mut max_abs = 0.0f64;
     let mut within = 0usize;
     let mut floor = 0usize;
-    for (i, &on_floor) in phong.floor.iter().enumerate() {
-        if !on_floor {
-            continue;
+    let mut signs = [0usize; 2];
+    for py in 0..H {
+        for px in 0..W {
+            let Some(p) = hand_floor_point(&scene, px, py) else {
+                continue;
+            };
+            floor += 1;
+            let d = hand_difference(&scene, p);
+            max_abs = max_abs.max(d.abs());
+            let t = (d / scale).clamp(-1.0, 1.0);
+            let (colour, weight) = if t >= 0.0 { (orange, t) } else { (blue, -t) };
+            if t.abs() > 0.5 {
+                signs[usize::from(t < 0.0)] += 1;
+            }
+            let pixel = heat.get_pixel(px, py);
+            // 1 LSB: the GPU evaluates the lobes in f32 and rounds to 8 bits.
+            let ok = (0..3).all(|k| {
+                let expected = (colour[k] * weight).round();
+                (f64::from(pixel[k]) - expected).abs() <= 1.0
+            });
+            within += usize::from(ok);
         }
-        floor += 1;
-        let d = phong.specular[i] - blinn.specular[i];
-        max_abs = max_abs.max(d.abs());
-        let expected = difference_color(d / f64::from(scene.view.difference_scale));
-        let pixel = heat.get_pixel(i as u32 % W, i as u32 / W);
-        let ok = (0..3).all(|k| pixel[k].abs_diff(quantize(expected[k])) <= 1);
-        within += usize::from(ok);
     }
     eprintln!(
-        "difference: max |Δ| {:.6} (stats {:.6}), {floor} floor pixels, {:.4}% within 1 LSB",
+        "difference: max |Δ| {:.6} (stats {:.6}), {floor} floor pixels, {:.4}% within 1 LSB, \
+         {} clearly orange, {} clearly blue",
         max_abs,
         stats.max_abs,
-        100.0 * within as f64 / floor as f64
+        100.0 * within as f64 / floor as f64,
+        signs[0],
+        signs[1]
     );
     assert_eq!(stats.pixels, floor);
-    assert!((stats.max_abs - max_abs).abs() < 1e-12);
+    // Two f64 evaluations of the same formulas: ~1e-15 apart.
+    assert!((stats.max_abs - max_abs).abs() < 1e-9);
     assert!(max_abs > 0.01, "the chapter's models differ visibly");
+    // Phong is clearly brighter on a large part of the floor: a heat map that drew nothing, or
+    // drew those pixels blue, fails. (In the chapter's scene Blinn-Phong is nowhere brighter by
+    // half the scale, so the blue side is checked only through `ok`.)
+    assert!(signs[0] > 10_000, "{signs:?}");
+    // The rest, as for the other GPU-against-f64 checks: f32 rounding puts a handful of pixels
+    // on the other side of an 8-bit rounding boundary.
     assert!(within as f64 >= 0.999 * floor as f64);
 }
 

@@ -528,6 +528,46 @@ mod tests {
         // pixels, spread wide across the view, side with the first.
         let lateral = 4.0 * incidence.to_radians().cos().powi(2);
         assert!(lateral < pixels.ratio && pixels.ratio < 2.0, "{pixels:?}");
+        // The figures the module docs quote, to the digits they quote: half a unit of the last
+        // quoted digit either way. The search converges far finer than that (an exact exponent
+        // comes back to 1e-6, see `the_search_recovers_an_exact_exponent`), so a change of the
+        // fit, the sampled configurations or the lobes that moves a quoted figure fails here,
+        // where the band above lets the pixel fit drift anywhere in (0.4, 2).
+        let quoted = [
+            ("angular m", angular.blinn_phong_shininess, 33.2, 0.05),
+            ("angular ratio", angular.ratio, 4.15, 0.005),
+            ("angular rms", angular.rms, 3.8e-3, 0.05e-3),
+            ("pixel m", pixels.blinn_phong_shininess, 5.54, 0.005),
+            ("pixel ratio", pixels.ratio, 0.69, 0.005),
+            ("pixel rms", pixels.rms, 0.086, 0.0005),
+        ];
+        for (what, value, doc, tolerance) in quoted {
+            assert!(
+                (value - doc).abs() <= tolerance,
+                "{what}: {value} where the docs quote {doc}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_looking_down_scene_fits_as_the_docs_quote() {
+        // The docs' second scene: camera at (0, 3, 3) looking down at 45°, light at (0, 2, 0);
+        // the pixel fit 3.64 and the angular 4.16, to half a unit of the last quoted digit.
+        let mut scene = Scene::default();
+        scene.camera.position = glam::Vec3::new(0.0, 3.0, 3.0);
+        scene.camera.pitch_deg = -45.0;
+        scene.light.position = glam::Vec3::new(0.0, 2.0, 0.0);
+        let n = f64::from(scene.material.phong_shininess);
+        let incidence = incidence_deg(&scene);
+        let angular = fit_angular(n, incidence);
+        let pixels = fit_scene_pixels(&scene, 160, 120);
+        eprintln!(
+            "looking down (θi = {incidence:.2}°): angular ratio {:.4}, pixel ratio {:.4}",
+            angular.ratio, pixels.ratio
+        );
+        assert!((incidence - 27.0).abs() < 0.5, "{incidence}");
+        assert!((angular.ratio - 4.16).abs() <= 0.005, "{angular:?}");
+        assert!((pixels.ratio - 3.64).abs() <= 0.005, "{pixels:?}");
     }
 
     #[test]
@@ -589,6 +629,14 @@ mod tests {
             rows.push(format!("| {n} | {} |", cells.join(" | ")));
         }
         eprintln!("fitted ratio m/n (rms):\n{}", rows.join("\n"));
+        // The module docs quote this very table: each of its rows, to the digits printed.
+        let docs: Vec<&str> = include_str!("matching.rs")
+            .lines()
+            .filter_map(|l| l.strip_prefix("//! "))
+            .collect();
+        for row in &rows {
+            assert!(docs.contains(&row.as_str()), "the docs lack `{row}`");
+        }
     }
 
     #[test]
