@@ -4,12 +4,7 @@ use std::path::Path;
 use std::process::{Command, Output};
 
 fn specular_lab(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_specular-lab"))
-        .args(args)
-        .current_dir(dir)
-        // No display at all: the render must not need one.
-        .env_remove("DISPLAY")
-        .env_remove("WAYLAND_DISPLAY")
+    crate::common::cli_command(args, dir)
         .output()
         .expect("the binary runs")
 }

@@ -1,17 +1,15 @@
 //! Logging as a user sees it on the terminal: quiet by default, `RUST_LOG` opens it up.
 
-use std::process::{Command, Output};
+use std::process::Output;
 
 fn render(dir: &std::path::Path, rust_log: Option<&str>) -> Output {
-    let mut command = Command::new(env!("CARGO_BIN_EXE_specular-lab"));
-    command
-        .args([
+    let mut command = crate::common::cli_command(
+        &[
             "render", "--out", "x.png", "--width", "64", "--height", "48",
-        ])
-        .current_dir(dir)
-        .env_remove("DISPLAY")
-        .env_remove("WAYLAND_DISPLAY")
-        .env_remove("RUST_LOG");
+        ],
+        dir,
+    );
+    command.env_remove("RUST_LOG");
     if let Some(filter) = rust_log {
         command.env("RUST_LOG", filter);
     }

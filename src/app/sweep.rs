@@ -20,6 +20,8 @@ pub struct ShininessSweep {
     seconds: f64,
     start: Option<(Instant, u64)>,
     frames: u64,
+    // The figures are printed and the window is closing.
+    reported: bool,
     gpu_ms: Vec<f64>,
     ui_ms: Vec<f64>,
     frame_ms: Vec<f64>,
@@ -35,6 +37,7 @@ impl ShininessSweep {
             seconds,
             start: None,
             frames: 0,
+            reported: false,
             gpu_ms: Vec::new(),
             ui_ms: Vec::new(),
             frame_ms: Vec::new(),
@@ -60,8 +63,7 @@ impl ShininessSweep {
             .start
             .get_or_insert_with(|| (Instant::now(), viewport.render_count()));
         let t = start.elapsed().as_secs_f64();
-        if self.frames == u64::MAX {
-            // Reported; the window is closing.
+        if self.reported {
             return;
         }
         if t >= self.seconds {
@@ -87,7 +89,7 @@ impl ShininessSweep {
                 viewport.size()[1],
             );
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-            self.frames = u64::MAX;
+            self.reported = true;
             return;
         }
         // A triangle wave on log10(n) from 0 to 4, one period a second.

@@ -105,10 +105,9 @@ impl Viewport {
     /// after the render: nothing waits for it), measured by [`Self::timing_method`].
     #[must_use]
     pub fn last_render_ms(&self) -> Option<f64> {
-        if self.timer.enabled() {
-            self.last_gpu_ms
-        } else {
-            self.last_wall_ms
+        match self.timing_method() {
+            TimingMethod::GpuTimestamps => self.last_gpu_ms,
+            TimingMethod::WallClock => self.last_wall_ms,
         }
     }
 
@@ -122,11 +121,7 @@ impl Viewport {
     /// How [`Self::last_render_ms`] is measured on this device.
     #[must_use]
     pub fn timing_method(&self) -> TimingMethod {
-        if self.timer.enabled() {
-            TimingMethod::GpuTimestamps
-        } else {
-            TimingMethod::WallClock
-        }
+        self.timer.method()
     }
 
     /// The target size in pixels.
@@ -235,10 +230,10 @@ impl Viewport {
                     // Submit and return: the pass's time comes back through a buffer map and the
                     // done callback, collected on a later frame. Nothing here waits.
                     let submitted = Instant::now();
-                    let timer = self.timer.enabled().then_some(&mut self.timer);
+                    // A timer without timestamps records nothing: handing it over is free.
                     result = self
                         .renderer
-                        .render_timed(&self.gpu, scene, target, timer)
+                        .render_timed(&self.gpu, scene, target, Some(&mut self.timer))
                         .map(|_| ());
                     let sender = self.done.0.clone();
                     self.gpu.queue.on_submitted_work_done(move || {

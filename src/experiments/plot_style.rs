@@ -1,6 +1,11 @@
 //! What the report's and the stability probe's charts share: egui's own font for their text,
 //! the dark theme's colours, and the smallest size worth drawing.
 
+use plotters::coord::Shift;
+use plotters::prelude::{
+    BitMapBackend, DrawingArea, DrawingAreaErrorKind, DrawingBackend, IntoDrawingArea as _,
+    SVGBackend,
+};
 use plotters::style::{FontStyle, RGBColor};
 
 /// Background of every chart.
@@ -31,6 +36,67 @@ pub fn register_font() {
             epaint_default_fonts::UBUNTU_LIGHT,
         );
     });
+}
+
+/// A chart drawn into a `width` × `height` image: the size checked, the font registered, then
+/// `draw` on a bitmap, presented and widened to RGBA. Errors are one line of text for the
+/// caller's error type.
+///
+/// # Errors
+/// The size is below [`MIN_CHART_SIZE`], or plotters failed to draw.
+pub fn render_png(
+    width: u32,
+    height: u32,
+    draw: impl FnOnce(
+        &DrawingArea<BitMapBackend<'_>, Shift>,
+    ) -> Result<
+        (),
+        DrawingAreaErrorKind<<BitMapBackend<'static> as DrawingBackend>::ErrorType>,
+    >,
+) -> Result<image::RgbaImage, String> {
+    if let Some(why) = too_small(width, height) {
+        return Err(why);
+    }
+    register_font();
+    let mut rgb = vec![0u8; (width * height * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut rgb, (width, height)).into_drawing_area();
+        draw(&root).map_err(|e| e.to_string())?;
+        root.present().map_err(|e| e.to_string())?;
+    }
+    let rgba: Vec<u8> = rgb
+        .chunks_exact(3)
+        .flat_map(|p| [p[0], p[1], p[2], 255])
+        .collect();
+    image::RgbaImage::from_raw(width, height, rgba)
+        .ok_or_else(|| "the chart's pixels do not fill the image".to_owned())
+}
+
+/// The same chart as [`render_png`], as SVG text.
+///
+/// # Errors
+/// As [`render_png`].
+pub fn render_svg(
+    width: u32,
+    height: u32,
+    draw: impl FnOnce(
+        &DrawingArea<SVGBackend<'_>, Shift>,
+    ) -> Result<
+        (),
+        DrawingAreaErrorKind<<SVGBackend<'static> as DrawingBackend>::ErrorType>,
+    >,
+) -> Result<String, String> {
+    if let Some(why) = too_small(width, height) {
+        return Err(why);
+    }
+    register_font();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        draw(&root).map_err(|e| e.to_string())?;
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(svg)
 }
 
 /// Why `width` × `height` is too small for a chart, if it is.

@@ -71,11 +71,17 @@ impl TimingMethod {
     /// The method a device offers.
     #[must_use]
     pub fn of(gpu: &GpuContext) -> Self {
-        if gpu
-            .device
-            .features()
-            .contains(wgpu::Features::TIMESTAMP_QUERY)
-        {
+        Self::when(
+            gpu.device
+                .features()
+                .contains(wgpu::Features::TIMESTAMP_QUERY),
+        )
+    }
+
+    /// Timestamps where they were taken, else the wall clock.
+    #[must_use]
+    pub fn when(timestamps: bool) -> Self {
+        if timestamps {
             Self::GpuTimestamps
         } else {
             Self::WallClock
@@ -128,11 +134,7 @@ impl FrameTimes {
     /// How [`Self::best`] was measured.
     #[must_use]
     pub fn method(&self) -> TimingMethod {
-        if self.gpu.is_some() {
-            TimingMethod::GpuTimestamps
-        } else {
-            TimingMethod::WallClock
-        }
+        TimingMethod::when(self.gpu.is_some())
     }
 }
 
@@ -190,6 +192,12 @@ impl PassTimer {
         self.profiler.is_some()
     }
 
+    /// How the frames this timer times are measured: by it, or by the wall clock without it.
+    #[must_use]
+    pub fn method(&self) -> TimingMethod {
+        TimingMethod::when(self.enabled())
+    }
+
     /// Reserves a timestamp pair for one pass, or a run of passes (see [`pass_writes`]).
     pub fn begin(
         &self,
@@ -226,14 +234,13 @@ impl PassTimer {
     }
 
     /// The GPU time (ms) of the oldest finished frame, if one has finished; never blocks.
-    /// Results arrive once the device has been polled (here, without waiting, or by any wait).
+    /// Results arrive once the device has been polled since the frame finished (a wait, or the
+    /// caller's non-blocking `poll`): that poll is the caller's, once per frame, not one per call.
     pub fn poll(&mut self, gpu: &GpuContext) -> Option<f64> {
         let profiler = self.profiler.as_mut()?;
         if self.pending == 0 {
             return None;
         }
-        // Runs the map callbacks of finished work; returns at once.
-        let _ = gpu.device.poll(wgpu::PollType::Poll);
         let results = profiler.process_finished_frame(gpu.queue.get_timestamp_period())?;
         self.pending -= 1;
         let seconds: f64 = results

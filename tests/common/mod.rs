@@ -81,3 +81,15 @@ pub fn a_changed_scene() -> Scene {
     scene.view.wipe_position = 0.3;
     scene
 }
+
+/// The CLI as a user starts it from `dir`, with no display at all (a headless command must not
+/// need one); the caller adds arguments and environment.
+pub fn cli_command(args: &[&str], dir: &std::path::Path) -> std::process::Command {
+    let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_specular-lab"));
+    command
+        .args(args)
+        .current_dir(dir)
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY");
+    command
+}

@@ -7,11 +7,12 @@ use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
 
 use super::WindowEnv;
 use crate::app::job::{Job, is_running};
+use crate::experiments::plot_style::decade_label;
 use crate::experiments::report::{
-    Marker, Report, ReportOptions, VariantSpec, palette_colour, pareto_front, run_report, variants,
+    ERROR_AXIS_TITLE, Marker, Report, ReportOptions, VariantSpec, palette_colour, pareto_front,
+    run_report, time_axis_title, variants,
 };
 use crate::gpu::GpuContext;
-use crate::gpu::timing::TimingMethod;
 use crate::scene::Scene;
 
 /// Size the in-app report renders at: small enough to finish in seconds on a CPU rasterizer.
@@ -179,33 +180,19 @@ fn report_plot(ui: &mut egui::Ui, report: &Report) {
         ]
     };
     let decade = |mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>| {
-        // Only whole decades get a label: 10^k read as a value.
+        // Only whole decades get a label: 10^k read as a value, as report.png writes it.
         let k = mark.value.round();
         if (mark.value - k).abs() < 1e-9 {
-            let v = 10f64.powf(k);
-            if v >= 1.0 {
-                format!("{v:.0}")
-            } else {
-                format!("{v}")
-            }
+            decade_label(10f64.powf(k))
         } else {
             String::new()
         }
     };
-    let time_axis = if report
-        .variants
-        .iter()
-        .any(|v| v.timing.method == TimingMethod::WallClock.name())
-    {
-        "wall-clock time per frame (ms, log scale)"
-    } else {
-        "GPU time per frame (ms, log scale)"
-    };
     Plot::new("report plot")
         .height(260.0)
         .legend(Legend::default().position(egui_plot::Corner::LeftBottom))
-        .x_axis_label(time_axis)
-        .y_axis_label("RMSE against the f64 reference (8-bit units, log scale)")
+        .x_axis_label(time_axis_title(report))
+        .y_axis_label(ERROR_AXIS_TITLE)
         .x_axis_formatter(decade)
         .y_axis_formatter(decade)
         .x_grid_spacer(egui_plot::log_grid_spacer(10))

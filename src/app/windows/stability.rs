@@ -11,7 +11,6 @@ use crate::experiments::stability::{
     ErrorCurve, StabilityReport, TOLERANCE, error_curves, run_stability,
 };
 use crate::gpu::GpuContext;
-use crate::scene::model_colors::model_rgb;
 use crate::shading::SpecForm;
 
 /// The probe's state: not run, running, or its result.
@@ -123,11 +122,7 @@ fn table(ui: &mut egui::Ui, report: &StabilityReport) {
                 for row in &report.rows {
                     let cells = row_cells(row);
                     // A row the contract holds the stable form to, and that breaks it, in red.
-                    let broken = row.form == SpecForm::Stable
-                        && (row.nan_inf > 0
-                            || row.backward_errors > 0
-                            || !row.monotonic
-                            || (row.well_conditioned > 0 && row.max_abs > TOLERANCE));
+                    let broken = row.form == SpecForm::Stable && !row.failures().is_empty();
                     body.row(18.0, |mut table_row| {
                         for (column, cell) in cells.iter().enumerate() {
                             table_row.col(|ui| {
@@ -153,7 +148,7 @@ fn table(ui: &mut egui::Ui, report: &StabilityReport) {
 /// Max abs error against the shininess decade for each model and form (log10 plotted, as
 /// `egui_plot` has no log axis), the 1/1024 tolerance across.
 fn chart(ui: &mut egui::Ui, report: &StabilityReport) {
-    use crate::experiments::stability::chart::decade_axis_label;
+    use crate::experiments::stability::chart::{curve_rgb, decade_axis_label};
     use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
     let curves: Vec<ErrorCurve> = error_curves(report);
     let decades = crate::experiments::stability::decades().len();
@@ -193,12 +188,8 @@ fn chart(ui: &mut egui::Ui, report: &StabilityReport) {
                 .style(egui_plot::LineStyle::dashed_loose()),
             );
             for curve in &curves {
-                let [r, g, b] = model_rgb(curve.model);
-                let colour = if curve.form == SpecForm::Stable {
-                    egui::Color32::from_rgb(r, g, b)
-                } else {
-                    egui::Color32::from_rgb(r / 2 + 110, g / 2 + 110, b / 2 + 110)
-                };
+                let [r, g, b] = curve_rgb(curve.model, curve.form);
+                let colour = egui::Color32::from_rgb(r, g, b);
                 let points: Vec<[f64; 2]> = curve
                     .points
                     .iter()

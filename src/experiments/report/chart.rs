@@ -9,8 +9,7 @@ use plotters::prelude::*;
 
 use super::{Report, ReportError, VariantResult, pareto_front};
 use crate::experiments::plot_style::{
-    BACKGROUND, FONT, GRID, GRID_MINOR, TEXT, WHITE as FRONT, decade_label, register_font,
-    too_small,
+    BACKGROUND, FONT, GRID, GRID_MINOR, TEXT, WHITE as FRONT, decade_label, render_png, render_svg,
 };
 use crate::gpu::timing::TimingMethod;
 
@@ -134,14 +133,6 @@ fn is_shipped(v: &VariantResult) -> bool {
     v.name.contains("shipped")
 }
 
-fn chart_error<E: std::error::Error + Send + Sync>(e: &DrawingAreaErrorKind<E>) -> ReportError {
-    ReportError::Chart(e.to_string())
-}
-
-fn check_size(width: u32, height: u32) -> Result<(), ReportError> {
-    too_small(width, height).map_or(Ok(()), |why| Err(ReportError::Chart(why)))
-}
-
 /// The chart's title: what, at which size, on which adapter.
 fn title(report: &Report) -> String {
     format!(
@@ -150,8 +141,13 @@ fn title(report: &Report) -> String {
     )
 }
 
-/// The x axis title: the figure the report times with.
-fn time_axis(report: &Report) -> &'static str {
+/// The y axis title of the chart and of the app's Report plot.
+pub const ERROR_AXIS_TITLE: &str = "RMSE against the f64 reference (8-bit units)";
+
+/// The x axis title of the chart and of the app's Report plot: the figure the report times
+/// with.
+#[must_use]
+pub fn time_axis_title(report: &Report) -> &'static str {
     let wall = report
         .variants
         .iter()
@@ -225,8 +221,8 @@ fn draw<DB: DrawingBackend>(
         .build_cartesian_2d(x_range, y_range)?;
     chart
         .configure_mesh()
-        .x_desc(time_axis(report))
-        .y_desc("RMSE against the f64 reference (8-bit units)")
+        .x_desc(time_axis_title(report))
+        .y_desc(ERROR_AXIS_TITLE)
         .axis_desc_style((FONT, 15).into_font().color(&TEXT))
         .label_style((FONT, 13).into_font().color(&TEXT))
         .axis_style(TEXT)
@@ -307,21 +303,9 @@ pub fn error_time_chart(
     width: u32,
     height: u32,
 ) -> Result<(image::RgbaImage, Vec<[u8; 3]>), ReportError> {
-    check_size(width, height)?;
-    register_font();
     let palette: Vec<[u8; 3]> = (0..report.variants.len()).map(palette_colour).collect();
-    let mut rgb = vec![0u8; (width * height * 3) as usize];
-    {
-        let root = BitMapBackend::with_buffer(&mut rgb, (width, height)).into_drawing_area();
-        draw(&root, report, &palette).map_err(|e| chart_error(&e))?;
-        root.present().map_err(|e| chart_error(&e))?;
-    }
-    let rgba: Vec<u8> = rgb
-        .chunks_exact(3)
-        .flat_map(|p| [p[0], p[1], p[2], 255])
-        .collect();
-    let image = image::RgbaImage::from_raw(width, height, rgba)
-        .ok_or_else(|| ReportError::Chart("the chart's pixels do not fill the image".to_owned()))?;
+    let image = render_png(width, height, |root| draw(root, report, &palette))
+        .map_err(ReportError::Chart)?;
     Ok((image, palette))
 }
 
@@ -335,14 +319,6 @@ pub fn error_time_chart_svg(
     width: u32,
     height: u32,
 ) -> Result<String, ReportError> {
-    check_size(width, height)?;
-    register_font();
     let palette: Vec<[u8; 3]> = (0..report.variants.len()).map(palette_colour).collect();
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        draw(&root, report, &palette).map_err(|e| chart_error(&e))?;
-        root.present().map_err(|e| chart_error(&e))?;
-    }
-    Ok(svg)
+    render_svg(width, height, |root| draw(root, report, &palette)).map_err(ReportError::Chart)
 }

@@ -21,7 +21,10 @@ use std::path::PathBuf;
 
 use crate::export::ExportError;
 
-pub use chart::{Marker, error_time_chart, error_time_chart_svg, palette_colour};
+pub use chart::{
+    ERROR_AXIS_TITLE, Marker, error_time_chart, error_time_chart_svg, palette_colour,
+    time_axis_title,
+};
 pub use files::{ChartFiles, write_report_files};
 pub use metrics::{ErrorMetrics, full_image_error, psnr_db, specular_error};
 pub use pareto::pareto_front;

@@ -7,7 +7,7 @@ use plotters::prelude::*;
 
 use super::{StabilityReport, TOLERANCE, decades};
 use crate::experiments::plot_style::{
-    BACKGROUND, FONT, GRID, GRID_MINOR, TEXT, WHITE, decade_label, register_font, too_small,
+    BACKGROUND, FONT, GRID, GRID_MINOR, TEXT, WHITE, decade_label, render_png, render_svg,
 };
 use crate::shading::{Model, SpecForm};
 
@@ -76,13 +76,20 @@ pub fn decade_axis_label(index: usize) -> String {
     }
 }
 
-fn colour(model: Model, form: SpecForm) -> RGBColor {
+/// The colour of a curve, in the chart and in the app's plot: the model's own colour for the
+/// stable form, a lighter one for the naive form.
+#[must_use]
+pub fn curve_rgb(model: Model, form: SpecForm) -> [u8; 3] {
     let [r, g, b] = crate::scene::model_colors::model_rgb(model);
     match form {
-        SpecForm::Stable => RGBColor(r, g, b),
-        // The naive form: the model's colour, lighter.
-        _ => RGBColor(r / 2 + 110, g / 2 + 110, b / 2 + 110),
+        SpecForm::Stable => [r, g, b],
+        _ => [r / 2 + 110, g / 2 + 110, b / 2 + 110],
     }
+}
+
+fn colour(model: Model, form: SpecForm) -> RGBColor {
+    let [r, g, b] = curve_rgb(model, form);
+    RGBColor(r, g, b)
 }
 
 fn draw<DB: DrawingBackend>(
@@ -157,23 +164,7 @@ pub fn stability_chart(
     width: u32,
     height: u32,
 ) -> Result<image::RgbaImage, StabilityChartError> {
-    if let Some(why) = too_small(width, height) {
-        return Err(StabilityChartError(why));
-    }
-    register_font();
-    let mut rgb = vec![0u8; (width * height * 3) as usize];
-    {
-        let root = BitMapBackend::with_buffer(&mut rgb, (width, height)).into_drawing_area();
-        draw(&root, report).map_err(|e| StabilityChartError(e.to_string()))?;
-        root.present()
-            .map_err(|e| StabilityChartError(e.to_string()))?;
-    }
-    let rgba: Vec<u8> = rgb
-        .chunks_exact(3)
-        .flat_map(|p| [p[0], p[1], p[2], 255])
-        .collect();
-    image::RgbaImage::from_raw(width, height, rgba)
-        .ok_or_else(|| StabilityChartError("the chart's pixels do not fill the image".to_owned()))
+    render_png(width, height, |root| draw(root, report)).map_err(StabilityChartError)
 }
 
 /// The chart as SVG text.
@@ -185,16 +176,5 @@ pub fn stability_chart_svg(
     width: u32,
     height: u32,
 ) -> Result<String, StabilityChartError> {
-    if let Some(why) = too_small(width, height) {
-        return Err(StabilityChartError(why));
-    }
-    register_font();
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        draw(&root, report).map_err(|e| StabilityChartError(e.to_string()))?;
-        root.present()
-            .map_err(|e| StabilityChartError(e.to_string()))?;
-    }
-    Ok(svg)
+    render_svg(width, height, |root| draw(root, report)).map_err(StabilityChartError)
 }

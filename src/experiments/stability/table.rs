@@ -44,6 +44,44 @@ pub struct Row {
     pub monotonic: bool,
 }
 
+impl Row {
+    /// Why this row breaks the contract the stable form is held to, one reason per line;
+    /// empty when it keeps it (naive rows are shown, never held to it: see
+    /// [`StabilityReport::failures`]).
+    #[must_use]
+    pub fn failures(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        let name = format!("{} {}", self.model.name(), self.decade.label);
+        if self.cases == 0 {
+            out.push(format!("{name}: no case"));
+        } else if self.well_conditioned == 0 {
+            out.push(format!(
+                "{name}: no well-conditioned case with a finite output"
+            ));
+        }
+        if self.nan_inf > 0 {
+            out.push(format!("{name}: {} NaN/Inf outputs", self.nan_inf));
+        }
+        if self.max_abs.is_nan() || self.max_abs > TOLERANCE {
+            out.push(format!(
+                "{name}: max abs error {:.3e} over the tolerance {TOLERANCE:.3e} on a \
+                 well-conditioned case",
+                self.max_abs
+            ));
+        }
+        if self.backward_errors > 0 {
+            out.push(format!(
+                "{name}: {} outputs outside the reference's range ± the tolerance",
+                self.backward_errors
+            ));
+        }
+        if !self.monotonic {
+            out.push(format!("{name}: not monotonic along a sweep"));
+        }
+        out
+    }
+}
+
 /// The whole report.
 #[derive(Clone, Debug, Serialize)]
 pub struct StabilityReport {
@@ -103,33 +141,7 @@ impl StabilityReport {
             ));
         }
         for row in self.rows.iter().filter(|r| r.form == SpecForm::Stable) {
-            let name = format!("{} {}", row.model.name(), row.decade.label);
-            if row.cases == 0 {
-                out.push(format!("{name}: no case"));
-            } else if row.well_conditioned == 0 {
-                out.push(format!(
-                    "{name}: no well-conditioned case with a finite output"
-                ));
-            }
-            if row.nan_inf > 0 {
-                out.push(format!("{name}: {} NaN/Inf outputs", row.nan_inf));
-            }
-            if row.max_abs.is_nan() || row.max_abs > TOLERANCE {
-                out.push(format!(
-                    "{name}: max abs error {:.3e} over the tolerance {TOLERANCE:.3e} on a \
-                     well-conditioned case",
-                    row.max_abs
-                ));
-            }
-            if row.backward_errors > 0 {
-                out.push(format!(
-                    "{name}: {} outputs outside the reference's range ± the tolerance",
-                    row.backward_errors
-                ));
-            }
-            if !row.monotonic {
-                out.push(format!("{name}: not monotonic along a sweep"));
-            }
+            out.extend(row.failures());
         }
         if !self.contract_violations.is_empty() {
             out.push(format!(
