@@ -76,14 +76,16 @@ pub fn check_regular_file(path: &Path, limit: u64) -> Result<u64, BoundedReadErr
 
 /// Reads the regular file at `path` if it holds at most `limit` bytes.
 ///
-/// The kind and the size are checked before the file is opened, and the read itself stops one
-/// byte past the limit, so a file that grows meanwhile is refused too.
+/// The kind and the size are checked before the file is opened, so a device or FIFO is never
+/// opened at all; the opened file is checked again (its path may have been replaced in between),
+/// and the read itself stops one byte past the limit, so a file that grows meanwhile is refused
+/// too.
 ///
 /// # Errors
 /// As [`check_regular_file`], and [`BoundedReadError::Read`].
 pub fn read_bounded(path: &Path, limit: u64) -> Result<Vec<u8>, BoundedReadError> {
-    let size = check_regular_file(path, limit)?;
-    let file = std::fs::File::open(path).map_err(BoundedReadError::Read)?;
+    check_regular_file(path, limit)?;
+    let (file, size) = open_regular(path, limit)?;
     let mut bytes = Vec::with_capacity(usize::try_from(size).unwrap_or(0));
     // One byte past the limit tells a file of exactly `limit` bytes from a longer one.
     file.take(limit + 1)
@@ -103,10 +105,42 @@ pub fn read_bounded(path: &Path, limit: u64) -> Result<Vec<u8>, BoundedReadError
 #[must_use]
 pub fn read_head(path: &Path, n: usize) -> Option<Vec<u8>> {
     check_regular_file(path, u64::MAX).ok()?;
-    let file = std::fs::File::open(path).ok()?;
+    let (file, _) = open_regular(path, u64::MAX).ok()?;
     let mut head = Vec::with_capacity(n);
     file.take(n as u64).read_to_end(&mut head).ok()?;
     Some(head)
+}
+
+/// Opens `path` and checks what was opened, not what the path named a moment before: between
+/// [`check_regular_file`] and the open, a file can be swapped for a FIFO or a device. The open
+/// does not wait (`O_NONBLOCK`: opening a FIFO for reading would block until a writer came) and
+/// the open file's own metadata decides; a regular file reads the same with the flag as without.
+fn open_regular(path: &Path, limit: u64) -> Result<(std::fs::File, u64), BoundedReadError> {
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt as _;
+        options.custom_flags(libc::O_NONBLOCK);
+    }
+    let file = options.open(path).map_err(|e| {
+        if e.kind() == std::io::ErrorKind::NotFound {
+            BoundedReadError::Missing(e)
+        } else {
+            BoundedReadError::Read(e)
+        }
+    })?;
+    let meta = file.metadata().map_err(BoundedReadError::Read)?;
+    if !meta.is_file() {
+        return Err(BoundedReadError::NotRegular(kind_name(meta.file_type())));
+    }
+    if meta.len() > limit {
+        return Err(BoundedReadError::TooLarge {
+            size: meta.len(),
+            limit,
+        });
+    }
+    Ok((file, meta.len()))
 }
 
 #[cfg(test)]
@@ -140,5 +174,26 @@ mod tests {
         let e = read_bounded(&dir.path().join("nothing"), 1).expect_err("missing");
         assert!(matches!(e, BoundedReadError::Missing(_)), "{e}");
         assert_eq!(read_head(dir.path(), 8), None);
+    }
+
+    /// The path's check passed and then the path became a FIFO: the open must neither block
+    /// (no writer will come) nor read it.
+    #[cfg(unix)]
+    #[test]
+    fn a_path_swapped_for_a_fifo_after_the_check_is_refused_without_blocking() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let path = dir.path().join("swapped");
+        std::fs::write(&path, b"a scene").expect("write");
+        check_regular_file(&path, 1 << 20).expect("a regular file at first");
+        std::fs::remove_file(&path).expect("remove");
+        let made = std::process::Command::new("mkfifo")
+            .arg(&path)
+            .status()
+            .expect("mkfifo runs");
+        assert!(made.success(), "mkfifo");
+        let started = std::time::Instant::now();
+        let e = open_regular(&path, 1 << 20).expect_err("a FIFO");
+        assert_eq!(e.to_string(), "not a regular file (a FIFO)");
+        assert!(started.elapsed() < std::time::Duration::from_secs(1));
     }
 }
