@@ -8,10 +8,12 @@
 pub mod analysis;
 pub mod app;
 pub mod bounded_read;
+pub mod cli;
 pub mod cpu;
 pub mod experiments;
 pub mod export;
 pub mod gpu;
+pub mod invariants;
 pub mod scene;
 pub mod scene_io;
 pub mod shading;

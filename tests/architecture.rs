@@ -6,7 +6,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// The layers of ARCHITECTURE.md: a module may import only modules of a lower rank.
-const LAYERS: [(&str, u32); 11] = [
+const LAYERS: [(&str, u32); 13] = [
     ("shading", 0),
     ("bounded_read", 0),
     ("scene", 1),
@@ -18,6 +18,8 @@ const LAYERS: [(&str, u32); 11] = [
     ("analysis", 4),
     ("experiments", 5),
     ("app", 6),
+    ("cli", 7),
+    ("invariants", 8),
 ];
 
 fn src_dir() -> PathBuf {
@@ -89,7 +91,7 @@ fn named_paths(code: &str, module: &[String]) -> Vec<Vec<String>> {
     paths
 }
 
-/// The library's files (the binary's `main.rs` and `cli/` are not part of it) by module.
+/// The library's files (the binary's `main.rs` is not part of it) by module.
 fn library_modules() -> BTreeMap<Vec<String>, PathBuf> {
     let mut files = Vec::new();
     rust_files(&src_dir(), &mut files);
@@ -97,7 +99,7 @@ fn library_modules() -> BTreeMap<Vec<String>, PathBuf> {
         .into_iter()
         .filter(|f| {
             let m = module_of(f);
-            !matches!(m.first().map(String::as_str), Some("main" | "lib" | "cli"))
+            !matches!(m.first().map(String::as_str), Some("main" | "lib"))
         })
         .map(|f| (module_of(&f), f))
         .collect()

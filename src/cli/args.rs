@@ -1,9 +1,9 @@
 //! Value parsers shared by the subcommands: each refuses what the contract refuses, so that a
 //! bad value is named by its flag before any work starts.
 
+use crate::scene::MAX_COORDINATE;
+use crate::shading::validate_shininess;
 use glam::Vec3;
-use specular_lab::scene::MAX_COORDINATE;
-use specular_lab::shading::validate_shininess;
 
 /// A shininess in [0, 1e7].
 ///

@@ -4,13 +4,13 @@ use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
 
+use crate::gpu::fill::FillPass;
+use crate::gpu::timing::{FrameStats, FrameTimes, TimingMethod, time_passes};
+use crate::gpu::{FloorRenderer, GpuContext, RenderTarget};
+use crate::scene::Scene;
+use crate::shading::Model;
 use anyhow::Context as _;
 use clap::Args;
-use specular_lab::gpu::fill::FillPass;
-use specular_lab::gpu::timing::{FrameStats, FrameTimes, TimingMethod, time_passes};
-use specular_lab::gpu::{FloorRenderer, GpuContext, RenderTarget};
-use specular_lab::scene::Scene;
-use specular_lab::shading::Model;
 
 use super::Failure;
 use super::args::parse_size;
@@ -259,7 +259,7 @@ pub fn run_benchmarks(gpu: &GpuContext, options: &BenchArgs) -> anyhow::Result<(
     if std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some() {
         let exe = std::env::current_exe().context("locating this binary")?;
         let out = Command::new(&exe)
-            .env(specular_lab::app::SWEEP_VAR, "2")
+            .env(crate::app::SWEEP_VAR, "2")
             .output()
             .context("starting the app")?;
         let text = String::from_utf8_lossy(&out.stdout);

@@ -3,15 +3,15 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::export::{self, ExportError};
+use crate::gpu::{FloorRenderer, GpuContext};
+use crate::scene::presets;
+use crate::scene::{ColorMode, Scene};
+use crate::scene_io::png_scene;
+use crate::scene_io::scene_source;
+use crate::shading::Model;
 use clap::{Args, ValueEnum};
 use glam::Vec3;
-use specular_lab::export::{self, ExportError};
-use specular_lab::gpu::{FloorRenderer, GpuContext};
-use specular_lab::scene::presets;
-use specular_lab::scene::{ColorMode, Scene};
-use specular_lab::scene_io::png_scene;
-use specular_lab::scene_io::scene_source;
-use specular_lab::shading::Model;
 
 use super::Failure;
 use super::args::{parse_shininess, parse_size, parse_vec3};
@@ -120,14 +120,19 @@ fn output_name(arg: &str) -> String {
 }
 
 /// One scene to render and where it goes.
-struct Job {
-    scene: Scene,
-    out: PathBuf,
+pub struct Job {
+    /// The scene, with the flags' overrides applied and validated.
+    pub scene: Scene,
+    /// The PNG it is written to.
+    pub out: PathBuf,
 }
 
 /// Resolves the scenes and outputs, checking everything before the GPU starts: nothing is
 /// written on bad input.
-fn plan(args: &RenderArgs) -> Result<Vec<Job>, Failure> {
+///
+/// # Errors
+/// [`Failure::Usage`] naming the flag whose value is refused.
+pub fn plan(args: &RenderArgs) -> Result<Vec<Job>, Failure> {
     let sources: Vec<Option<&str>> = if args.scene.is_empty() {
         vec![None]
     } else {
@@ -179,7 +184,7 @@ fn plan(args: &RenderArgs) -> Result<Vec<Job>, Failure> {
         if let Some(path) = &scene.floor.texture_path
             && scene.floor.textured
         {
-            specular_lab::texture::load_texture_file(path).map_err(|e| {
+            crate::texture::load_texture_file(path).map_err(|e| {
                 let flag = if args.texture.is_some() {
                     "--texture"
                 } else {

@@ -3,13 +3,13 @@
 
 use std::path::PathBuf;
 
-use clap::Args;
-use specular_lab::experiments::report::{
+use crate::experiments::report::{
     ChartFiles, error_time_chart, error_time_chart_svg, write_report_files,
 };
-use specular_lab::experiments::report::{ReportOptions, run_report};
-use specular_lab::gpu::GpuContext;
-use specular_lab::scene_io::scene_source;
+use crate::experiments::report::{ReportOptions, run_report};
+use crate::gpu::GpuContext;
+use crate::scene_io::scene_source;
+use clap::Args;
 
 use super::Failure;
 use super::args::parse_size;
@@ -48,7 +48,7 @@ pub fn run(
     let scene = match &args.scene {
         Some(arg) => scene_source::resolve_scene_arg(arg)
             .map_err(|e| Failure::Usage(format!("--scene: {e}")))?,
-        None => specular_lab::scene::Scene::default(),
+        None => crate::scene::Scene::default(),
     };
     if args.frames < 30 {
         return Err(Failure::Usage(format!(
@@ -57,10 +57,10 @@ pub fn run(
         )));
     }
     for name in ["report.md", "report.csv", "report.png", "report.svg"] {
-        specular_lab::export::check_destination(&args.out.join(name), args.force).or_else(|e| {
+        crate::export::check_destination(&args.out.join(name), args.force).or_else(|e| {
             match e {
                 // A missing folder is created.
-                specular_lab::export::ExportError::Folder { .. } if !args.out.exists() => Ok(()),
+                crate::export::ExportError::Folder { .. } if !args.out.exists() => Ok(()),
                 other => Err(Failure::Usage(format!("--out: {other}"))),
             }
         })?;
@@ -79,7 +79,7 @@ pub fn run(
     .map_err(|e| Failure::Runtime(e.into()))?;
     drop(progress);
     let (chart, _) = error_time_chart(&report, 900, 600).map_err(|e| Failure::Runtime(e.into()))?;
-    let png = specular_lab::export::encode_png(&chart, &args.out.join("report.png"))
+    let png = crate::export::encode_png(&chart, &args.out.join("report.png"))
         .map_err(|e| Failure::Runtime(e.into()))?;
     let svg = error_time_chart_svg(&report, 900, 600).map_err(|e| Failure::Runtime(e.into()))?;
     let chart = ChartFiles { png, svg };

@@ -1,8 +1,8 @@
 //! `specular-lab scene check FILE`: validate a scene and print it as the tool resolves it.
 
+use crate::scene::presets;
+use crate::scene_io::{scene_file, scene_source};
 use clap::Subcommand;
-use specular_lab::scene::presets;
-use specular_lab::scene_io::{scene_file, scene_source};
 
 use super::Failure;
 

@@ -4,10 +4,10 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
-use specular_lab::experiments::stability::{
+use crate::experiments::stability::{
     run_stability_with_progress, stability_chart, stability_chart_svg,
 };
-use specular_lab::gpu::GpuContext;
+use crate::gpu::GpuContext;
 
 use super::Failure;
 
@@ -49,15 +49,15 @@ pub struct StabilityArgs {
 /// or the contract is broken.
 pub fn run(args: &StabilityArgs) -> Result<(), Failure> {
     if let Some(path) = &args.csv {
-        specular_lab::export::check_destination(path, args.force)
+        crate::export::check_destination(path, args.force)
             .map_err(|e| Failure::Usage(format!("--csv: {e}")))?;
     }
     if let Some(dir) = &args.plot {
         for name in CHART_FILES {
-            specular_lab::export::check_destination(&dir.join(name), args.force).or_else(|e| {
+            crate::export::check_destination(&dir.join(name), args.force).or_else(|e| {
                 match e {
                     // A missing folder is created.
-                    specular_lab::export::ExportError::Folder { .. } if !dir.exists() => Ok(()),
+                    crate::export::ExportError::Folder { .. } if !dir.exists() => Ok(()),
                     other => Err(Failure::Usage(format!("--plot: {other}"))),
                 }
             })?;
@@ -94,19 +94,18 @@ fn probe(gpu: &GpuContext, args: &StabilityArgs) -> anyhow::Result<bool> {
     drop(progress);
     println!("{}", report.to_table());
     if let Some(path) = &args.csv {
-        specular_lab::export::write_atomic(path, report.to_csv().as_bytes(), args.force)?;
+        crate::export::write_atomic(path, report.to_csv().as_bytes(), args.force)?;
         println!("wrote {}", path.display());
     }
     if let Some(dir) = &args.plot {
         std::fs::create_dir_all(dir)
             .map_err(|e| anyhow::anyhow!("cannot create the folder '{}': {e}", dir.display()))?;
         let png_path = dir.join(CHART_FILES[0]);
-        let png =
-            specular_lab::export::encode_png(&stability_chart(&report, 900, 560)?, &png_path)?;
-        specular_lab::export::write_atomic(&png_path, &png, args.force)?;
+        let png = crate::export::encode_png(&stability_chart(&report, 900, 560)?, &png_path)?;
+        crate::export::write_atomic(&png_path, &png, args.force)?;
         let svg_path = dir.join(CHART_FILES[1]);
         let svg = stability_chart_svg(&report, 900, 560)?;
-        specular_lab::export::write_atomic(&svg_path, svg.as_bytes(), args.force)?;
+        crate::export::write_atomic(&svg_path, svg.as_bytes(), args.force)?;
         println!("wrote {} and {}", png_path.display(), svg_path.display());
     }
     Ok(report.passed())

@@ -47,19 +47,32 @@ pub fn embedded_wood() -> Result<image::RgbaImage, TextureError> {
 /// # Errors
 /// [`TextureError`] naming the file when it is missing, unreadable, corrupt or empty.
 pub fn load_texture_file(path: &Path) -> Result<image::RgbaImage, TextureError> {
+    let origin = path.display().to_string();
+    let bytes = read_bounded(path, MAX_TEXTURE_FILE_BYTES).map_err(|e| TextureError {
+        path: origin.clone(),
+        reason: e.to_string(),
+    })?;
+    decode_texture(&bytes, &origin)
+}
+
+/// Decodes the bytes of a PNG or JPEG texture file; `origin` names it in errors.
+///
+/// # Errors
+/// [`TextureError`] naming `origin` when the bytes are no PNG or JPEG, declare a size beyond
+/// [`MAX_TEXTURE_SIDE`] or [`MAX_DECODE_BYTES`], are corrupt, or hold an empty image.
+pub fn decode_texture(bytes: &[u8], origin: &str) -> Result<image::RgbaImage, TextureError> {
     let fail = |reason: String| TextureError {
-        path: path.display().to_string(),
+        path: origin.to_owned(),
         reason,
     };
-    let bytes = read_bounded(path, MAX_TEXTURE_FILE_BYTES).map_err(|e| fail(e.to_string()))?;
     let format =
-        image::guess_format(&bytes).map_err(|_| fail("not a PNG or JPEG image".to_owned()))?;
+        image::guess_format(bytes).map_err(|_| fail("not a PNG or JPEG image".to_owned()))?;
     if !matches!(format, image::ImageFormat::Png | image::ImageFormat::Jpeg) {
         return Err(fail(format!(
             "{format:?} images are not supported; use PNG or JPEG"
         )));
     }
-    let mut reader = image::ImageReader::with_format(std::io::Cursor::new(&bytes), format);
+    let mut reader = image::ImageReader::with_format(std::io::Cursor::new(bytes), format);
     // The declared size is checked before any pixel is decoded: a few header bytes must not make
     // the decoder allocate gigabytes.
     let mut limits = image::Limits::default();

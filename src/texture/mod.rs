@@ -5,5 +5,7 @@
 pub mod load;
 pub mod mip_chain;
 
-pub use load::{TextureError, embedded_wood, fit_to_limit, load_albedo, load_texture_file};
+pub use load::{
+    TextureError, decode_texture, embedded_wood, fit_to_limit, load_albedo, load_texture_file,
+};
 pub use mip_chain::{ColorSpace, MipChain};

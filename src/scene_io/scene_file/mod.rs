@@ -86,27 +86,36 @@ pub fn load_scene(path: &Path) -> Result<Scene, SceneFileError> {
         origin: origin.clone(),
         reason: e.to_string(),
     })?;
-    let text = match std::str::from_utf8(&bytes) {
-        Ok(text) => text,
+    let mut scene = parse_scene_bytes(&bytes, &origin)?;
+    resolve_texture_path(&mut scene, path);
+    Ok(scene)
+}
+
+/// Reads a scene from the bytes of a scene file: [`parse_scene`] once they are known to be
+/// UTF-8 text.
+///
+/// # Errors
+/// [`SceneFileError::NotUtf8`] at the first byte that is not UTF-8, and the errors of
+/// [`parse_scene`].
+pub fn parse_scene_bytes(bytes: &[u8], origin: &str) -> Result<Scene, SceneFileError> {
+    match std::str::from_utf8(bytes) {
+        Ok(text) => parse_scene(text, origin),
         Err(e) => {
             let valid = e.valid_up_to();
             // The prefix up to `valid` is UTF-8 by definition; the fallback is never taken.
             let prefix = std::str::from_utf8(&bytes[..valid]).unwrap_or_default();
             let (line, column) = line_column(prefix, prefix.len());
-            return Err(SceneFileError::NotUtf8 {
+            Err(SceneFileError::NotUtf8 {
                 at: Location {
-                    origin,
+                    origin: origin.to_owned(),
                     line,
                     column,
                     field: field_by_lines(prefix, prefix.len()),
                 },
                 byte: bytes[valid],
-            });
+            })
         }
-    };
-    let mut scene = parse_scene(text, &origin)?;
-    resolve_texture_path(&mut scene, path);
-    Ok(scene)
+    }
 }
 
 /// Makes a relative `floor.texture_path` relative to the folder of `scene_file` instead of the
