@@ -19,8 +19,11 @@ use crate::texture::{self, ColorSpace, MipChain};
 /// The name the checks give their input in errors.
 pub const ORIGIN: &str = "fuzz-input";
 
+/// A property check: `Err` says which property the input broke.
+pub type Check = fn(&[u8]) -> Result<(), String>;
+
 /// The fuzz targets, by the name of their folder in `fuzz/corpus/` and `fuzz/fuzz_targets/`.
-pub const TARGETS: [(&str, fn(&[u8]) -> Result<(), String>); 4] = [
+pub const TARGETS: [(&str, Check); 4] = [
     ("scene_toml", scene_toml),
     ("png_scene", png_scene),
     ("texture", texture),

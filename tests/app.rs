@@ -290,11 +290,11 @@ fn the_report_window_runs_in_the_background_and_the_viewport_shows_a_variant() {
     assert_ne!(before, after, "the viewport shows the Gouraud variant");
 }
 
-#[test]
-fn a_lost_device_is_a_message_and_the_scene_is_kept() {
-    let mut harness = harness();
-    harness.run();
-    let mut scene = harness.state().scene.clone();
+/// Destroys the viewport's device and steps the app until it has noticed (it never waits, so it
+/// hears of the loss on a later frame, once wgpu has seen the queue drain, as a user's next
+/// frames would). Returns the message it showed.
+fn lose_the_viewport_device(harness: &mut Harness<'_, SpecularApp>) -> String {
+    harness.state_mut().message = None;
     harness
         .state()
         .viewport
@@ -303,31 +303,98 @@ fn a_lost_device_is_a_message_and_the_scene_is_kept() {
         .gpu()
         .device
         .destroy();
-    // Frames after the loss neither panic nor hang.
-    harness.run();
-    // Edits go on: the scene is the app's, not the device's.
-    scene.light.position.x = 1.5;
-    harness.state_mut().scene = scene.clone();
-    harness.run();
-    // The app never waits for the GPU, so it hears of the loss on a later frame, once wgpu has
-    // seen the queue drain (as a user's next frames would).
-    for _ in 0..200 {
-        if harness.state().message.is_some() {
-            break;
+    for _ in 0..400 {
+        if let Some(message) = harness.state().message.clone() {
+            return message;
         }
         std::thread::sleep(Duration::from_millis(5));
         harness.step();
     }
-    let message = harness.state().message.clone().expect("a message");
+    panic!("no message after the device was lost");
+}
+
+#[test]
+fn a_lost_viewport_device_is_replaced_and_the_scene_is_kept() {
+    let mut harness = harness();
+    harness.run();
+    let first_device = harness
+        .state()
+        .viewport
+        .as_ref()
+        .expect("a viewport")
+        .gpu()
+        .device
+        .clone();
+    let mut scene = harness.state().scene.clone();
+    // Edits go on while the device is gone: the scene is the app's, not the device's.
+    scene.light.position.x = 1.5;
+    harness.state_mut().scene = scene.clone();
+    let message = lose_the_viewport_device(&mut harness);
     assert!(
         message.starts_with("the GPU device was lost (destroyed)")
+            && message.ends_with("the viewport restarted on a new GPU device; the scene is kept"),
+        "{message}"
+    );
+    assert_eq!(harness.state().device_recoveries(), 1);
+    harness.run();
+    assert!(
+        harness.query_all_by_label(&message).count() >= 1,
+        "in the status line"
+    );
+    assert_eq!(harness.state().scene, scene);
+    let viewport = harness.state().viewport.as_ref().expect("a new viewport");
+    assert!(viewport.gpu().device != first_device, "a new device");
+    assert_eq!(viewport.gpu().fault(), None);
+    assert!(viewport.render_count() >= 1);
+    let (rect, [w, h]) = (viewport.rect(), viewport.size());
+    // The window shows the kept scene again, rendered on the new device: its viewport area
+    // against a headless render of the scene at that size, exactly (egui shows the copied
+    // frame's own bytes). Rows under the model label (top 32 px) are left out.
+    let ppp = harness.ctx.pixels_per_point();
+    let shown = harness.render().expect("render");
+    let (x0, y0) = ((rect.min.x * ppp) as u32, (rect.min.y * ppp) as u32);
+    let expected = FloorRenderer::new(common::gpu())
+        .render_image(common::gpu(), &scene, w, h)
+        .expect("headless render");
+    let mut worst = 0_u8;
+    for y in 32..h {
+        for x in 0..w {
+            let a = shown.get_pixel(x0 + x, y0 + y);
+            let b = expected.get_pixel(x, y);
+            for c in 0..3 {
+                worst = worst.max(a[c].abs_diff(b[c]));
+            }
+        }
+    }
+    assert!(
+        worst <= 1,
+        "the shown frame differs by up to {worst} from the scene's render"
+    );
+}
+
+#[test]
+fn a_viewport_device_that_keeps_failing_is_given_up_after_three_replacements() {
+    let mut harness = harness();
+    harness.run();
+    for n in 1..=3 {
+        let message = lose_the_viewport_device(&mut harness);
+        assert!(
+            message.contains("restarted on a new GPU device"),
+            "loss {n}: {message}"
+        );
+        harness.run();
+    }
+    let message = lose_the_viewport_device(&mut harness);
+    assert!(
+        message.contains("the viewport is off (the viewport's device failed 4 times)")
             && message.contains("the scene is kept"),
         "{message}"
     );
-    // Shown in the status line (and in the viewport's place).
-    assert!(harness.query_all_by_label(&message).count() >= 1);
     assert!(harness.state().viewport.is_none());
-    assert_eq!(harness.state().scene, scene);
+    assert_eq!(harness.state().device_recoveries(), 3);
+    // The window itself still works.
+    harness.run();
+    assert!(harness.query_all_by_label(&message).count() >= 1);
 }
 
 /// The viewport never blocks the UI thread on the GPU: a scripted drag of the shininess rail

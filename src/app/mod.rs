@@ -43,6 +43,10 @@ pub fn model_color(model: Model) -> egui::Color32 {
     rgb(model_colors::model_rgb(model))
 }
 
+/// How many faulted viewport devices are replaced before the viewport stays off: a device that
+/// fails again and again (a driver that keeps resetting) is not retried forever.
+const MAX_DEVICE_RECOVERIES: u32 = 3;
+
 static PROCESS_START: std::sync::OnceLock<Instant> = std::sync::OnceLock::new();
 
 /// Records when the process started, for the start-to-first-frame figure. Call first in `main`.
@@ -93,6 +97,11 @@ pub struct SpecularApp {
     /// Why there is no viewport, if there is none.
     gpu_problem: Option<String>,
     adapter: String,
+    /// Where a new viewport device comes from after a fault: eframe's adapter, unless the
+    /// viewport had to share eframe's device (then a fault cannot be survived).
+    viewport_adapter: Option<wgpu::Adapter>,
+    /// How many times the viewport's device was replaced after a fault.
+    device_recoveries: u32,
     ui_ms: f64,
     first_frame_reported: bool,
     /// The scripted sweep of the frame-rate benchmark, when asked for.
@@ -139,20 +148,25 @@ impl SpecularApp {
     /// Creates the app on eframe's wgpu device with a given scene.
     #[must_use]
     pub fn with_scene(cc: &eframe::CreationContext<'_>, scene: Scene) -> Self {
-        let (viewport, adapter, gpu_problem) = match &cc.wgpu_render_state {
+        let (viewport, adapter, gpu_problem, viewport_adapter) = match &cc.wgpu_render_state {
             Some(state) => {
-                let gpu = GpuContext::from_render_state(state);
+                // A device of the viewport's own (see viewport.rs); an adapter that allows only
+                // one device leaves it eframe's, without recovery from faults.
+                let (gpu, own) = match GpuContext::new_device(&state.adapter) {
+                    Ok(gpu) => (gpu, Some(state.adapter.clone())),
+                    Err(e) => {
+                        log::warn!("the viewport shares egui's device ({e})");
+                        (GpuContext::from_render_state(state), None)
+                    }
+                };
                 let adapter = gpu.adapter_summary();
-                (
-                    Some(Viewport::new(gpu, Arc::clone(&state.renderer))),
-                    adapter,
-                    None,
-                )
+                (Some(Viewport::new(gpu)), adapter, None, own)
             }
             None => (
                 None,
                 "none".to_owned(),
                 Some("this app needs eframe's wgpu renderer".to_owned()),
+                None,
             ),
         };
         Self {
@@ -170,6 +184,8 @@ impl SpecularApp {
             undoer: new_undoer(),
             gpu_problem,
             adapter,
+            viewport_adapter,
+            device_recoveries: 0,
             ui_ms: 0.0,
             first_frame_reported: false,
             sweep: sweep::ShininessSweep::from_env(),
@@ -306,9 +322,10 @@ impl SpecularApp {
         }
     }
 
-    /// After the device reported a fault (lost, or a validation error), the viewport is let go:
-    /// nothing drawn on that device can be trusted, and every further call only adds errors.
-    /// The scene and everything else stay; the message says so once.
+    /// After the viewport's device reported a fault (lost, or a validation error), the viewport
+    /// is let go (nothing drawn on that device can be trusted, and every further call only adds
+    /// errors) and a new one starts on a new device: the scene and everything else stay, and
+    /// the message says what happened. A device that keeps failing is not replaced forever.
     fn check_gpu_fault(&mut self) {
         if let Some(viewport) = &self.viewport {
             // A lost device's callback runs on a poll; this one never waits.
@@ -328,11 +345,45 @@ impl SpecularApp {
             return;
         };
         self.viewport = None;
-        let problem = format!(
-            "{fault}: the viewport is off, the scene is kept; restart the app to render again"
-        );
-        self.message = Some(problem.clone());
-        self.gpu_problem = Some(problem);
+        log::warn!("viewport device fault: {fault}");
+        let replacement = match &self.viewport_adapter {
+            Some(adapter) if self.device_recoveries < MAX_DEVICE_RECOVERIES => {
+                // After a real loss the adapter may refuse: then any adapter will do, since
+                // frames reach egui as copies.
+                GpuContext::new_device(adapter)
+                    .or_else(|_| GpuContext::headless(None))
+                    .map_err(|e| e.to_string())
+            }
+            Some(_) => Err(format!(
+                "the viewport's device failed {} times",
+                MAX_DEVICE_RECOVERIES + 1
+            )),
+            None => Err("the viewport shares the window's device".to_owned()),
+        };
+        match replacement {
+            Ok(gpu) => {
+                self.device_recoveries += 1;
+                self.adapter = gpu.adapter_summary();
+                self.viewport = Some(Viewport::new(gpu));
+                self.message = Some(format!(
+                    "{fault}: the viewport restarted on a new GPU device; the scene is kept"
+                ));
+            }
+            Err(why) => {
+                let problem = format!(
+                    "{fault}: the viewport is off ({why}); the scene is kept, restart the app \
+                     to render again"
+                );
+                self.message = Some(problem.clone());
+                self.gpu_problem = Some(problem);
+            }
+        }
+    }
+
+    /// How many times the viewport's device has been replaced after a fault.
+    #[must_use]
+    pub fn device_recoveries(&self) -> u32 {
+        self.device_recoveries
     }
 
     fn screenshot_clicked(&mut self) {

@@ -1,12 +1,17 @@
 //! The viewport: the floor rendered by [`FloorRenderer`] into an offscreen target at the panel's
-//! pixel size, shown as a native egui texture, with orbit, zoom and WASD camera controls.
+//! pixel size, with orbit, zoom and WASD camera controls.
+//!
+//! It renders on a device of its own, not egui's: each frame is copied back without waiting and
+//! shown as an egui texture. A fault of the viewport's device (a lost device, a validation
+//! error) therefore leaves the window working, and the app replaces the viewport with one on a
+//! new device, scene kept. The copy costs a few megabytes of transfer per changed frame, and a
+//! frame or two of latency; a frame that does not change is neither rendered nor copied.
 
-use std::sync::Arc;
+use std::collections::VecDeque;
 use std::sync::mpsc;
 use std::time::Instant;
 
 use eframe::egui;
-use eframe::egui_wgpu;
 use glam::DVec3;
 
 use super::camera_control;
@@ -16,7 +21,7 @@ use crate::analysis::setup::LightSetup;
 use crate::cpu::reference::{self, DifferenceStats};
 use crate::gpu::floor::RenderVariant;
 use crate::gpu::timing::{PassTimer, TimingMethod};
-use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
+use crate::gpu::{FloorRenderer, GpuContext, Readback, RenderError, RenderTarget};
 use crate::scene::model_colors::difference_color;
 use crate::scene::wipe_divider;
 use crate::scene::{Scene, ViewMode};
@@ -45,10 +50,12 @@ pub enum Pick {
 /// Owns the renderer and target of the live view.
 pub struct Viewport {
     gpu: GpuContext,
-    egui_renderer: Arc<egui::mutex::RwLock<egui_wgpu::Renderer>>,
     renderer: FloorRenderer,
     target: Option<RenderTarget>,
-    texture: Option<egui::TextureId>,
+    // The last frame that came back, as egui shows it.
+    texture: Option<egui::TextureHandle>,
+    // Copies of submitted frames on their way back, oldest first.
+    readbacks: VecDeque<Readback>,
     rendered: Option<(Scene, [u32; 2])>,
     renders: u64,
     // The last render's GPU time from timestamps, once it has come back.
@@ -68,21 +75,18 @@ pub struct Viewport {
 }
 
 impl Viewport {
-    /// A viewport on eframe's device.
+    /// A viewport rendering on `gpu` (its own device: see the module's note).
     #[must_use]
-    pub fn new(
-        gpu: GpuContext,
-        egui_renderer: Arc<egui::mutex::RwLock<egui_wgpu::Renderer>>,
-    ) -> Self {
+    pub fn new(gpu: GpuContext) -> Self {
         Self {
             renderer: FloorRenderer::new(&gpu),
             timer: PassTimer::new(&gpu),
             done: mpsc::channel(),
             in_flight: 0,
             gpu,
-            egui_renderer,
             target: None,
             texture: None,
+            readbacks: VecDeque::new(),
             rendered: None,
             renders: 0,
             last_gpu_ms: None,
@@ -180,7 +184,7 @@ impl Viewport {
         &self.gpu
     }
 
-    /// Reads the last rendered frame back, exactly as shown.
+    /// Reads the last rendered frame back (the one shown once its copy is back).
     ///
     /// # Errors
     /// When nothing was rendered yet or the readback failed.
@@ -235,6 +239,9 @@ impl Viewport {
                         .renderer
                         .render_timed(&self.gpu, scene, target, Some(&mut self.timer))
                         .map(|_| ());
+                    if result.is_ok() {
+                        self.readbacks.push_back(target.start_readback(&self.gpu));
+                    }
                     let sender = self.done.0.clone();
                     self.gpu.queue.on_submitted_work_done(move || {
                         let _ = sender.send(submitted.elapsed().as_secs_f64() * 1000.0);
@@ -246,9 +253,11 @@ impl Viewport {
             }
         }
         self.collect_times(ui.ctx());
-        if let Some(texture) = self.texture {
+        self.collect_frames(ui.ctx());
+        if let Some(texture) = &self.texture {
             let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
-            ui.painter().image(texture, rect, uv, egui::Color32::WHITE);
+            ui.painter()
+                .image(texture.id(), rect, uv, egui::Color32::WHITE);
         }
         self.paint_overlay(ui, rect, scene, pixels);
         if LightSetup::of(scene) == Some(LightSetup::BelowFloor) {
@@ -285,6 +294,34 @@ impl Viewport {
         if self.in_flight > 0 || self.timer.pending() {
             // Look again shortly, without spinning: the GPU needs a few milliseconds.
             ctx.request_repaint_after(std::time::Duration::from_millis(10));
+        }
+    }
+
+    /// Shows the newest frame whose copy has come back, without waiting; asks for another frame
+    /// while one is still on its way.
+    fn collect_frames(&mut self, ctx: &egui::Context) {
+        let mut newest = None;
+        while let Some(taken) = self.readbacks.front().and_then(Readback::try_take) {
+            self.readbacks.pop_front();
+            match taken {
+                Ok(image) => newest = Some(image),
+                // The device failed: the app's fault check replaces the viewport.
+                Err(e) => log::warn!("viewport frame lost: {e}"),
+            }
+        }
+        if let Some(image) = newest {
+            let size = [image.width() as usize, image.height() as usize];
+            let frame = egui::ColorImage::from_rgba_unmultiplied(size, image.as_raw());
+            match &mut self.texture {
+                Some(texture) => texture.set(frame, egui::TextureOptions::NEAREST),
+                None => {
+                    self.texture =
+                        Some(ctx.load_texture("viewport", frame, egui::TextureOptions::NEAREST));
+                }
+            }
+        }
+        if !self.readbacks.is_empty() {
+            ctx.request_repaint_after(std::time::Duration::from_millis(5));
         }
     }
 
@@ -363,22 +400,6 @@ impl Viewport {
             pixels[1],
             self.renderer.variant.msaa,
         );
-        let mut egui_renderer = self.egui_renderer.write();
-        match self.texture {
-            Some(id) => egui_renderer.update_egui_texture_from_wgpu_texture(
-                &self.gpu.device,
-                &target.color_view,
-                wgpu::FilterMode::Nearest,
-                id,
-            ),
-            None => {
-                self.texture = Some(egui_renderer.register_native_texture(
-                    &self.gpu.device,
-                    &target.color_view,
-                    wgpu::FilterMode::Nearest,
-                ));
-            }
-        }
         self.target = Some(target);
         self.rendered = None;
     }

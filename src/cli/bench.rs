@@ -137,6 +137,7 @@ fn phong_against_blinn_phong(
 }
 
 /// Peak resident memory of this process so far (Linux `VmHWM`), in MiB.
+#[must_use]
 pub fn peak_memory_mib() -> Option<f64> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
     let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;

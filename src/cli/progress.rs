@@ -13,6 +13,12 @@ pub struct Progress {
     bar: Option<ProgressBar>,
 }
 
+impl Default for Progress {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl Progress {
     /// A bar on a terminal, plain stage lines otherwise.
     #[must_use]

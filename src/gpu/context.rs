@@ -142,6 +142,29 @@ impl GpuContext {
         })
     }
 
+    /// A device of its own on `adapter` (eframe's, say), apart from every other device there:
+    /// what it does wrong, up to losing itself, touches nothing else, so its owner can drop it
+    /// and make another.
+    ///
+    /// # Errors
+    /// [`GpuError::RequestDevice`] when the adapter refuses another device.
+    pub fn new_device(adapter: &wgpu::Adapter) -> Result<Self, GpuError> {
+        let (device, queue) = pollster::block_on(
+            adapter.request_device(&device_descriptor(adapter)),
+        )
+        .map_err(|source| GpuError::RequestDevice {
+            adapter: summary(&adapter.get_info()),
+            source,
+        })?;
+        Ok(Self {
+            faults: GpuFaults::install(&device),
+            blocking_waits: Arc::default(),
+            adapter: adapter.clone(),
+            device,
+            queue,
+        })
+    }
+
     /// Shares eframe's device, so that the viewport texture lives where egui draws. Its faults
     /// are recorded from here on (wgpu would panic on a validation error otherwise).
     #[must_use]

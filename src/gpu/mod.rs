@@ -16,7 +16,7 @@ mod wgsl_layout;
 
 pub use context::{GpuContext, GpuError};
 pub use floor::{FloorRenderer, RenderError};
-pub use target::RenderTarget;
+pub use target::{Readback, RenderTarget};
 
 /// The colour format of every offscreen target: egui can show it as a native texture, and the
 /// shader encodes sRGB itself when the scene asks for it.

@@ -177,11 +177,25 @@ impl RenderTarget {
         f64::from(self.width) / f64::from(self.height)
     }
 
-    /// Copies the colour texture to the CPU as tightly packed RGBA rows.
+    /// Copies the colour texture to the CPU as tightly packed RGBA rows, waiting for it.
     ///
     /// # Errors
     /// [`ReadbackError`] when mapping the staging buffer fails.
     pub fn read_rgba(&self, gpu: &GpuContext) -> Result<image::RgbaImage, ReadbackError> {
+        let readback = self.start_readback(gpu);
+        gpu.wait().map_err(|e| ReadbackError(e.to_string()))?;
+        readback.try_take().unwrap_or_else(|| {
+            Err(ReadbackError(
+                "the GPU finished without the copy".to_owned(),
+            ))
+        })
+    }
+
+    /// Starts copying the colour texture to the CPU and returns at once: the image is there once
+    /// the GPU has done the work queued so far, and [`Readback::try_take`] hands it over without
+    /// waiting (the device must be polled meanwhile).
+    #[must_use]
+    pub fn start_readback(&self, gpu: &GpuContext) -> Readback {
         // Rows of a texture-to-buffer copy must be padded to 256 bytes.
         let unpadded = 4 * self.width;
         let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
@@ -210,26 +224,59 @@ impl RenderTarget {
             self.color.size(),
         );
         gpu.queue.submit([encoder.finish()]);
-        let (sender, receiver) = std::sync::mpsc::channel();
+        let (sender, mapped) = std::sync::mpsc::channel();
         buffer.map_async(wgpu::MapMode::Read, .., move |result| {
-            // The receiver outlives this callback: it waits right below.
-            let _ = sender.send(result);
+            // Nobody may be listening any more (the readback was dropped): nothing to do then.
+            let _ = sender.send(result.map_err(|e| e.to_string()));
         });
-        gpu.wait().map_err(|e| ReadbackError(e.to_string()))?;
-        receiver
-            .recv()
-            .map_err(|e| ReadbackError(e.to_string()))?
-            .map_err(|e| ReadbackError(e.to_string()))?;
+        Readback {
+            buffer,
+            mapped,
+            width: self.width,
+            height: self.height,
+            padded_row: padded,
+        }
+    }
+}
+
+/// A copy of a target on its way to the CPU (see [`RenderTarget::start_readback`]).
+pub struct Readback {
+    buffer: wgpu::Buffer,
+    mapped: std::sync::mpsc::Receiver<Result<(), String>>,
+    width: u32,
+    height: u32,
+    padded_row: u32,
+}
+
+impl Readback {
+    /// The image, once the GPU has copied it; None while the copy is still on its way. Never
+    /// waits.
+    ///
+    /// # Errors
+    /// [`ReadbackError`] when the mapping failed (a lost device, say).
+    pub fn try_take(&self) -> Option<Result<image::RgbaImage, ReadbackError>> {
+        let mapped = match self.mapped.try_recv() {
+            Ok(mapped) => mapped,
+            Err(std::sync::mpsc::TryRecvError::Empty) => return None,
+            Err(std::sync::mpsc::TryRecvError::Disconnected) => Err("the copy was dropped by                                                                      the device"
+                .to_owned()),
+        };
+        Some(mapped.map_err(ReadbackError).and_then(|()| self.pixels()))
+    }
+
+    fn pixels(&self) -> Result<image::RgbaImage, ReadbackError> {
+        let unpadded = 4 * self.width;
         let mut pixels = Vec::with_capacity((unpadded * self.height) as usize);
         {
-            let view = buffer
+            let view = self
+                .buffer
                 .get_mapped_range(..)
                 .map_err(|e| ReadbackError(e.to_string()))?;
-            for row in view.chunks_exact(padded as usize) {
+            for row in view.chunks_exact(self.padded_row as usize) {
                 pixels.extend_from_slice(&row[..unpadded as usize]);
             }
         }
-        buffer.unmap();
+        self.buffer.unmap();
         image::RgbaImage::from_raw(self.width, self.height, pixels)
             .ok_or_else(|| ReadbackError("the readback had the wrong size".to_owned()))
     }
