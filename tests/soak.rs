@@ -8,8 +8,24 @@ use egui_kittest::Harness;
 use specular_lab::app::SpecularApp;
 use specular_lab::shading::Model;
 
-fn harness(size: egui::Vec2) -> Harness<'static, SpecularApp> {
-    common::app_harness(size)
+/// The app in a harness, and the queue of egui's device. kittest's `step` uploads the frame's
+/// texture changes (the viewport's frames among them) without the submit that eframe's paint
+/// makes every frame, so their staging memory would pile up until the next `render`; the soak
+/// submits once a step, as eframe does, to measure the app rather than that difference.
+fn harness(size: egui::Vec2) -> (Harness<'static, SpecularApp>, wgpu::Queue) {
+    let queue = std::sync::Arc::new(std::sync::OnceLock::new());
+    let slot = std::sync::Arc::clone(&queue);
+    let harness = Harness::builder()
+        .with_size(size)
+        .wgpu_setup(common::app_wgpu_setup())
+        .build_eframe(move |cc| {
+            if let Some(state) = &cc.wgpu_render_state {
+                let _ = slot.set(state.queue.clone());
+            }
+            SpecularApp::with_scene(cc, specular_lab::scene::Scene::default())
+        });
+    let queue = queue.get().expect("kittest's wgpu renderer").clone();
+    (harness, queue)
 }
 
 /// Current resident memory of this process, MiB.
@@ -37,7 +53,7 @@ fn soak_ten_thousand_random_steps() {
     let scene_file = dir.path().join("soak.toml");
     specular_lab::scene_io::scene_file::save_scene(&scene_file, &common::a_changed_scene(), false)
         .expect("save");
-    let mut harness = harness(egui::vec2(900.0, 560.0));
+    let (mut harness, egui_queue) = harness(egui::vec2(900.0, 560.0));
     harness.state_mut().screenshot_folder = dir.path().to_path_buf();
     harness.run();
     // A small deterministic generator: the same steps on every run.
@@ -123,6 +139,7 @@ fn soak_ten_thousand_random_steps() {
             _ => {}
         }
         harness.step();
+        egui_queue.submit([]);
         let scene = &harness.state().scene;
         assert!(
             scene.validate().is_ok(),
@@ -152,9 +169,12 @@ fn soak_ten_thousand_random_steps() {
         "soak: {steps} steps, {renders} viewport renders, RSS {warm_rss:.1} MiB after warm-up, {end_rss:.1} MiB at the end"
     );
     // Bounded over the whole run, and flat (allocator noise only) over the last 3000 steps: a
-    // leak of even 3 KiB a step would show there.
+    // leak of even 3 KiB a step would show there. The bound over the run is 128 MiB: each
+    // changed frame now travels from the viewport's own device through a readback buffer and an
+    // egui upload (up to 4 MiB each at 1280×800, sized anew whenever the window size changes),
+    // and the allocator's high-water mark grows once with them (measured: 83 MiB, then flat).
     assert!(
-        end_rss - early_rss < 64.0,
+        end_rss - early_rss < 128.0,
         "memory grew {:.1} MiB after step 2000",
         end_rss - early_rss
     );
