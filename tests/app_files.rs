@@ -111,7 +111,7 @@ fn export_renders_at_the_asked_size_not_the_window_size() {
     let start = std::time::Instant::now();
     let path = harness
         .state_mut()
-        .export_image(3840, 2160)
+        .export_image(3840, 2160, None)
         .expect("export");
     eprintln!(
         "4K export in the app: {:.2} s",
@@ -127,7 +127,7 @@ fn export_renders_at_the_asked_size_not_the_window_size() {
     let before: Vec<_> = std::fs::read_dir(dir.path()).expect("dir").collect();
     let error = harness
         .state_mut()
-        .export_image(100_000, 100)
+        .export_image(100_000, 100, None)
         .expect_err("too large");
     assert!(error.to_string().contains("exceeds"), "{error}");
     let after: Vec<_> = std::fs::read_dir(dir.path()).expect("dir").collect();

@@ -1,6 +1,7 @@
-//! Keeping what was found: open and save scenes, recent scenes, drag-and-drop, image exports at
-//! any resolution, a whole-window screenshot and the plot data as CSV. Every PNG carries its
-//! scene; nothing existing is overwritten without a confirmation.
+//! Keeping what was found: open and save scenes (through the desktop's file dialog or a typed
+//! path), recent scenes, drag-and-drop, image exports at any resolution, a whole-window
+//! screenshot and the plot data as CSV. Every PNG carries its scene; nothing existing is
+//! overwritten without a confirmation (the file dialog's own, or ours for a typed path).
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -18,6 +19,7 @@ use crate::scene_io::scene_file;
 use crate::scene_io::scene_source;
 use crate::shading::Model;
 
+use super::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
 use super::plots::MAX_POINTS;
 
 /// How many recent scenes the list keeps.
@@ -45,6 +47,9 @@ pub struct FileState {
     saved: SavedScene,
     #[serde(skip)]
     window_shot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
+    /// The file dialogs of Open, Save as, Export and the floor texture.
+    #[serde(skip)]
+    pub dialogs: FileDialogs,
 }
 
 impl Default for FileState {
@@ -57,6 +62,7 @@ impl Default for FileState {
             pending_overwrite: None,
             saved: SavedScene::Unknown,
             window_shot: Arc::default(),
+            dialogs: FileDialogs::default(),
         }
     }
 }
@@ -76,8 +82,9 @@ enum SavedScene {
 /// What the user asked the file section to do this frame (done by the app, which owns the GPU).
 #[derive(Clone, Debug, PartialEq)]
 pub enum FileAction {
-    /// Render the scene offscreen at this size and save it.
-    ExportImage([u32; 2]),
+    /// Render the scene offscreen at this size and save it: to the path (chosen in the file
+    /// dialog, which asked before an existing file), or under a new name in the working folder.
+    ExportImage([u32; 2], Option<PathBuf>),
 }
 
 impl FileState {
@@ -191,6 +198,39 @@ impl FileState {
         self.save(&path, scene, false)
     }
 
+    /// Does what an answered file dialog asked for; the export is left to the app (it owns the
+    /// GPU). The dialog asked before it named an existing file: that is the confirmation.
+    fn dialog_answered(
+        &mut self,
+        purpose: DialogPurpose,
+        path: PathBuf,
+        scene: &mut Scene,
+    ) -> (Option<String>, Option<FileAction>) {
+        let message = match purpose {
+            DialogPurpose::OpenScene => self.open(&path.display().to_string(), scene),
+            DialogPurpose::SaveSceneAs => self.save(&path, scene, true),
+            DialogPurpose::ExportImage(size) => {
+                return (None, Some(FileAction::ExportImage(size, Some(path))));
+            }
+            DialogPurpose::FloorTexture => {
+                let message = format!("floor texture {}", path.display());
+                scene.floor.texture_path = Some(path);
+                Ok(message)
+            }
+        };
+        (Some(message.unwrap_or_else(|e| e)), None)
+    }
+
+    /// The folder a dialog starts in: the open document's, else the working folder.
+    fn dialog_folder(&self, folder: &Path) -> PathBuf {
+        self.current
+            .as_ref()
+            .and_then(|p| p.parent())
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(folder)
+            .to_path_buf()
+    }
+
     /// The overwrite confirmation of a pending Save as, if any; returns the save's message once
     /// the user confirmed.
     fn overwrite_prompt(&mut self, ui: &mut egui::Ui, scene: &Scene) -> Option<String> {
@@ -212,6 +252,99 @@ impl FileState {
         message
     }
 
+    /// The document's rows: Open…, Save and Save as… (dialogs starting in `start`), then the
+    /// typed path with its Open and Save as; returns a message for the status line.
+    fn document_rows(
+        &mut self,
+        ui: &mut egui::Ui,
+        scene: &mut Scene,
+        start: &Path,
+    ) -> Option<String> {
+        let mut message = None;
+        // The open document, named where Save is: the path field below is only what
+        // Open reads and Save as writes, and may name another file.
+        ui.label(format!("Document: {}", self.document_name()));
+        ui.horizontal(|ui| {
+            let request = |purpose, file_name| DialogRequest {
+                purpose,
+                folder: Some(start.to_path_buf()),
+                file_name,
+            };
+            self.dialogs
+                .button(ui, "Open…", || request(DialogPurpose::OpenScene, None));
+            let save = ui
+                .add_enabled(self.current.is_some(), egui::Button::new("Save"))
+                .on_hover_text(format!("Writes {}", self.document_name()))
+                .on_disabled_hover_text("No document yet: Save as names one");
+            if save.clicked() {
+                // Save writes back to the file being edited: that is what it means.
+                message = Some(self.save_document(scene).unwrap_or_else(|e| e));
+            }
+            let name = self.current.as_ref().and_then(|p| p.file_name());
+            let name = name.map_or_else(
+                || "scene.toml".to_owned(),
+                |n| n.to_string_lossy().into_owned(),
+            );
+            self.dialogs.button(ui, "Save as…", || {
+                request(DialogPurpose::SaveSceneAs, Some(name))
+            });
+        });
+        // The typed way, for presets and wherever there is no file dialog.
+        ui.horizontal(|ui| {
+            let label = ui.label("Path");
+            ui.add(
+                egui::TextEdit::singleline(&mut self.path_text)
+                    .hint_text("scene.toml, an exported .png, or a preset")
+                    .desired_width(f32::INFINITY),
+            )
+            .labelled_by(label.id);
+        });
+        ui.horizontal(|ui| {
+            if ui.button("Open").clicked() {
+                let arg = self.path_text.trim().to_owned();
+                message = Some(self.open(&arg, scene).unwrap_or_else(|e| e));
+            }
+            if ui.button("Save as").clicked() {
+                message = Some(self.save_as(scene).unwrap_or_else(|e| e));
+            }
+        });
+        self.dialogs.show_status(ui, |p| {
+            matches!(p, DialogPurpose::OpenScene | DialogPurpose::SaveSceneAs)
+        });
+        message
+    }
+
+    /// The export rows: the size, Export image… (a dialog) and Export to folder (a new name in
+    /// `folder`); returns the export asked for.
+    fn export_rows(&mut self, ui: &mut egui::Ui, folder: &Path) -> Option<FileAction> {
+        let mut action = None;
+        ui.horizontal(|ui| {
+            let width = ui.label("Export size");
+            ui.add(egui::DragValue::new(&mut self.export_size[0]).range(1..=16384))
+                .labelled_by(width.id);
+            let height = ui.label("×");
+            ui.add(egui::DragValue::new(&mut self.export_size[1]).range(1..=16384))
+                .labelled_by(height.id);
+        });
+        ui.horizontal(|ui| {
+            let size = self.export_size;
+            self.dialogs.button(ui, "Export image…", || DialogRequest {
+                purpose: DialogPurpose::ExportImage(size),
+                folder: Some(folder.to_path_buf()),
+                file_name: Some(format!("specular-lab-{}x{}.png", size[0], size[1])),
+            });
+            let to_folder = ui
+                .button("Export to folder")
+                .on_hover_text(format!("Writes a new PNG in {}", folder.display()));
+            if to_folder.clicked() {
+                action = Some(FileAction::ExportImage(size, None));
+            }
+        });
+        self.dialogs
+            .show_status(ui, |p| matches!(p, DialogPurpose::ExportImage(_)));
+        action
+    }
+
     /// Shows the file section; returns a message for the status line and an action for the app.
     pub fn show(
         &mut self,
@@ -219,36 +352,19 @@ impl FileState {
         scene: &mut Scene,
         folder: &Path,
     ) -> (Option<String>, Option<FileAction>) {
-        let mut message = None;
-        let mut action = None;
+        // A dialog answered since the last frame (the texture's too: its button is in the
+        // panel, its answer lands here).
+        let (mut message, mut action) = match self.dialogs.poll() {
+            Some((purpose, path)) => self.dialog_answered(purpose, path, scene),
+            None => (None, None),
+        };
+        let start = self.dialog_folder(folder);
         egui::CollapsingHeader::new("Scene file and export")
             .default_open(false)
             .show(ui, |ui| {
-                // The open document, named where Save is: the path field below is only what
-                // Open reads and Save as writes, and may name another file.
-                ui.label(format!("Document: {}", self.document_name()));
-                ui.add(
-                    egui::TextEdit::singleline(&mut self.path_text)
-                        .hint_text("scene.toml, an exported .png, or a preset")
-                        .desired_width(f32::INFINITY),
-                );
-                ui.horizontal(|ui| {
-                    if ui.button("Open").clicked() {
-                        let arg = self.path_text.trim().to_owned();
-                        message = Some(self.open(&arg, scene).unwrap_or_else(|e| e));
-                    }
-                    let save = ui
-                        .add_enabled(self.current.is_some(), egui::Button::new("Save"))
-                        .on_hover_text(format!("Writes {}", self.document_name()))
-                        .on_disabled_hover_text("No document yet: Save as names one");
-                    if save.clicked() {
-                        // Save writes back to the file being edited: that is what it means.
-                        message = Some(self.save_document(scene).unwrap_or_else(|e| e));
-                    }
-                    if ui.button("Save as").clicked() {
-                        message = Some(self.save_as(scene).unwrap_or_else(|e| e));
-                    }
-                });
+                if let Some(done) = self.document_rows(ui, scene, &start) {
+                    message = Some(done);
+                }
                 if let Some(confirmed) = self.overwrite_prompt(ui, scene) {
                     message = Some(confirmed);
                 }
@@ -270,17 +386,9 @@ impl FileState {
                     }
                 }
                 ui.separator();
-                ui.horizontal(|ui| {
-                    let width = ui.label("Export");
-                    ui.add(egui::DragValue::new(&mut self.export_size[0]).range(1..=16384))
-                        .labelled_by(width.id);
-                    let height = ui.label("×");
-                    ui.add(egui::DragValue::new(&mut self.export_size[1]).range(1..=16384))
-                        .labelled_by(height.id);
-                    if ui.button("Export image").clicked() {
-                        action = Some(FileAction::ExportImage(self.export_size));
-                    }
-                });
+                if let Some(asked) = self.export_rows(ui, folder) {
+                    action = Some(asked);
+                }
                 ui.horizontal(|ui| {
                     if ui.button("Window screenshot").clicked() {
                         let slot = Arc::clone(&self.window_shot);
@@ -320,6 +428,15 @@ pub fn handle_drop(ui: &egui::Ui, files: &mut FileState, scene: &mut Scene) -> O
     let path = dropped.first()?.path().to_path_buf();
     let arg = path.display().to_string();
     Some(files.open(&arg, scene).unwrap_or_else(|e| e))
+}
+
+/// Writes a PNG with the scene in its text chunk at `path`, replacing a file there.
+///
+/// # Errors
+/// When the scene cannot be encoded or the write fails.
+pub fn save_png_at(path: &Path, image: &image::RgbaImage, scene: &Scene) -> anyhow::Result<()> {
+    let bytes = png_scene::encode_png_with_scene(image, scene)?;
+    Ok(export::write_atomic(path, &bytes, true)?)
 }
 
 /// Writes a PNG with the scene in its text chunk into `folder` under a new name.

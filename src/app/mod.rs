@@ -3,6 +3,7 @@
 
 mod camera_control;
 mod clamp_note;
+mod dialogs;
 mod error_readout;
 mod files;
 mod icon;
@@ -16,7 +17,7 @@ mod sweep;
 mod viewport;
 mod windows;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -27,6 +28,7 @@ use crate::gpu::{GpuContext, GpuError, context};
 use crate::scene::{Scene, ViewMode, model_colors};
 use crate::shading::Model;
 
+pub use dialogs::{DialogPurpose, DialogRequest, FileChooser, FileDialogs, native_chooser};
 pub use files::{FileAction, FileState, plot_csv};
 pub use matching::MatchState;
 pub use plots::PlotSettings;
@@ -194,23 +196,30 @@ impl SpecularApp {
     }
 
     /// Renders the scene offscreen at `width` × `height` (independent of the window) with the
-    /// viewport's renderer and saves it as a new PNG carrying the scene. Sizes beyond the
-    /// adapter's largest texture are refused with a message naming the limit.
+    /// viewport's renderer and saves it as a PNG carrying the scene: at `to` (replacing a file
+    /// there: the file dialog that named it asked first), or under a new name in the screenshot
+    /// folder; returns its path. Sizes beyond the adapter's largest texture are refused with a
+    /// message naming the limit.
     ///
     /// # Errors
     /// When the size is too large, or the render or write fails.
-    pub fn export_image(&mut self, width: u32, height: u32) -> anyhow::Result<PathBuf> {
+    pub fn export_image(
+        &mut self,
+        width: u32,
+        height: u32,
+        to: Option<&Path>,
+    ) -> anyhow::Result<PathBuf> {
         let viewport = self
             .viewport
             .as_mut()
             .ok_or_else(|| anyhow::anyhow!("no GPU to render on"))?;
         let image = viewport.render_offscreen(&self.scene, width, height)?;
-        files::save_png_new_name(
-            &self.screenshot_folder,
-            &format!("specular-lab-{width}x{height}"),
-            &image,
-            &self.scene,
-        )
+        let Some(path) = to else {
+            let stem = format!("specular-lab-{width}x{height}");
+            return files::save_png_new_name(&self.screenshot_folder, &stem, &image, &self.scene);
+        };
+        files::save_png_at(path, &image, &self.scene)?;
+        Ok(path.to_path_buf())
     }
 
     /// The title the window shows: the open document's name (see [`FileState::window_title`]).
@@ -432,7 +441,7 @@ impl eframe::App for SpecularApp {
                     }
                     file_action = action;
                     ui.separator();
-                    screenshot = panel::show(ui, &mut self.scene);
+                    screenshot = panel::show(ui, &mut self.scene, &mut self.files.dialogs);
                     ui.separator();
                     matching::show(ui, &mut self.scene, &mut self.matching);
                     ui.separator();
@@ -482,8 +491,8 @@ impl eframe::App for SpecularApp {
         if screenshot {
             self.screenshot_clicked();
         }
-        if let Some(FileAction::ExportImage([w, h])) = file_action {
-            self.message = Some(match self.export_image(w, h) {
+        if let Some(FileAction::ExportImage([w, h], to)) = file_action {
+            self.message = Some(match self.export_image(w, h, to.as_deref()) {
                 Ok(path) => format!("saved {}", path.display()),
                 Err(e) => format!("export failed: {e:#}"),
             });

@@ -6,10 +6,12 @@ use eframe::egui;
 use crate::scene::{Camera, ColorMode, Floor, Light, Material, Scene, View, ViewMode};
 use crate::shading::Model;
 
+use super::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
 use super::{clamp_note, model_color, shininess_slider};
 
-/// Shows the controls; returns true when "Save screenshot" was clicked.
-pub fn show(ui: &mut egui::Ui, scene: &mut Scene) -> bool {
+/// Shows the controls; returns true when "Save screenshot" was clicked. The texture's file
+/// dialog opens through `dialogs` (its answer is taken with the file section's).
+pub fn show(ui: &mut egui::Ui, scene: &mut Scene, dialogs: &mut FileDialogs) -> bool {
     view_controls(ui, &mut scene.view);
     ui.separator();
     model_controls(ui, scene);
@@ -27,7 +29,7 @@ pub fn show(ui: &mut egui::Ui, scene: &mut Scene) -> bool {
     }
     ui.checkbox(&mut scene.show_light_marker, "Show light marker");
     ui.separator();
-    floor_controls(ui, &mut scene.floor);
+    floor_controls(ui, &mut scene.floor, dialogs);
     ui.separator();
     material_controls(ui, &mut scene.material);
     ui.separator();
@@ -158,7 +160,7 @@ fn material_controls(ui: &mut egui::Ui, material: &mut Material) {
         });
 }
 
-fn floor_controls(ui: &mut egui::Ui, floor: &mut Floor) {
+fn floor_controls(ui: &mut egui::Ui, floor: &mut Floor, dialogs: &mut FileDialogs) {
     ui.checkbox(&mut floor.textured, "Textured floor");
     // An untextured floor has no texture to choose: its rows stay hidden.
     if !floor.textured {
@@ -182,7 +184,7 @@ fn floor_controls(ui: &mut egui::Ui, floor: &mut Floor) {
             .add(
                 egui::TextEdit::singleline(&mut text)
                     .hint_text("embedded wood")
-                    .desired_width(150.0),
+                    .desired_width(115.0),
             )
             .labelled_by(label.id);
         if edit.lost_focus() {
@@ -192,7 +194,18 @@ fn floor_controls(ui: &mut egui::Ui, floor: &mut Floor) {
         } else if edit.has_focus() {
             ui.data_mut(|d| d.insert_temp(id, text));
         }
+        dialogs.button(ui, "Choose…", || DialogRequest {
+            purpose: DialogPurpose::FloorTexture,
+            folder: floor
+                .texture_path
+                .as_ref()
+                .and_then(|p| p.parent())
+                .filter(|p| !p.as_os_str().is_empty())
+                .map(std::path::Path::to_path_buf),
+            file_name: None,
+        });
     });
+    dialogs.show_status(ui, |p| p == DialogPurpose::FloorTexture);
     ui.add(
         egui::Slider::new(&mut floor.texture_repeat, 0.5..=50.0)
             .logarithmic(true)

@@ -62,7 +62,15 @@ pub fn app_harness(
     egui_kittest::Harness::builder()
         .with_size(size)
         .wgpu_setup(app_wgpu_setup())
-        .build_eframe(|cc| specular_lab::app::SpecularApp::with_scene(cc, Scene::default()))
+        .build_eframe(|cc| {
+            let mut app = specular_lab::app::SpecularApp::with_scene(cc, Scene::default());
+            // A test never shows the desktop's file dialog (on a desktop it would wait for a
+            // person): every dialog returns nothing, as it does where there is no portal.
+            // tests/dialogs.rs runs the real one, in a process with no session bus.
+            app.files.dialogs =
+                specular_lab::app::FileDialogs::with_chooser(std::sync::Arc::new(|_| None));
+            app
+        })
 }
 
 /// kittest's software-rasterizer setup with the device the app asks eframe for (timestamp
