@@ -11,6 +11,7 @@ mod app_files;
 mod app_match;
 mod architecture;
 mod cli;
+mod dialogs;
 mod gpu_reference;
 mod hostile_inputs;
 mod inspector;
