@@ -22,7 +22,11 @@ fn harness(size: egui::Vec2) -> (Harness<'static, SpecularApp>, wgpu::Queue) {
             if let Some(state) = &cc.wgpu_render_state {
                 let _ = slot.set(state.queue.clone());
             }
-            SpecularApp::with_scene(cc, specular_lab::scene::Scene::default())
+            let mut app = SpecularApp::with_scene(cc, specular_lab::scene::Scene::default());
+            // Random clicks may press a dialog button: as in every test, it returns nothing.
+            app.files.dialogs =
+                specular_lab::app::FileDialogs::with_chooser(std::sync::Arc::new(|_| None));
+            app
         });
     let queue = queue.get().expect("kittest's wgpu renderer").clone();
     (harness, queue)
