@@ -11,6 +11,7 @@ use std::path::Path;
 use clap::Parser as _;
 
 use crate::cli::{Cli, Command, Failure};
+use crate::model_file;
 use crate::scene::Scene;
 use crate::scene_io::png_scene::{self, PngSceneError};
 use crate::scene_io::scene_file::{self, Location, SceneFileError};
@@ -23,11 +24,12 @@ pub const ORIGIN: &str = "fuzz-input";
 pub type Check = fn(&[u8]) -> Result<(), String>;
 
 /// The fuzz targets, by the name of their folder in `fuzz/corpus/` and `fuzz/fuzz_targets/`.
-pub const TARGETS: [(&str, Check); 4] = [
+pub const TARGETS: [(&str, Check); 5] = [
     ("scene_toml", scene_toml),
     ("png_scene", png_scene),
     ("texture", texture),
     ("cli_args", cli_args),
+    ("model_file", model_file),
 ];
 
 /// A scene file's bytes: an accepted scene writes back to TOML that reads as the same scene
@@ -199,6 +201,45 @@ pub fn cli_args(bytes: &[u8]) -> Result<(), String> {
             }
         }
         Err(Failure::Runtime(e)) => Err(format!("planning failed at run time: {e:#}")),
+    }
+}
+
+/// A model file's bytes: an accepted model reads the same again; a refusal points at a line
+/// and column inside the input.
+///
+/// # Errors
+/// The broken property.
+pub fn model_file(bytes: &[u8]) -> Result<(), String> {
+    match model_file::parse_model_bytes(bytes, ORIGIN) {
+        Ok(model) => {
+            let again = model_file::parse_model(&model.source, ORIGIN)
+                .map_err(|e| format!("an accepted model is refused on a second read: {e}"))?;
+            if again == model {
+                Ok(())
+            } else {
+                Err("an accepted model reads differently a second time".to_owned())
+            }
+        }
+        Err(e) => {
+            let place = e
+                .place()
+                .ok_or_else(|| format!("a refusal without a place: {e}"))?;
+            let at = Location {
+                origin: place.origin.clone(),
+                line: place.line,
+                column: place.column,
+                field: String::new(),
+            };
+            location_inside(&at, ORIGIN, &String::from_utf8_lossy(bytes))?;
+            let shown = e.to_string();
+            if shown.starts_with(&format!("{ORIGIN}:{}:{}: ", place.line, place.column)) {
+                Ok(())
+            } else {
+                Err(format!(
+                    "the message does not start with its place: {shown}"
+                ))
+            }
+        }
     }
 }
 

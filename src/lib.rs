@@ -14,6 +14,7 @@ pub mod experiments;
 pub mod export;
 pub mod gpu;
 pub mod invariants;
+pub mod model_file;
 pub mod scene;
 pub mod scene_io;
 pub mod shading;

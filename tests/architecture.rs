@@ -6,13 +6,14 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// The layers of ARCHITECTURE.md: a module may import only modules of a lower rank.
-const LAYERS: [(&str, u32); 13] = [
+const LAYERS: [(&str, u32); 14] = [
     ("shading", 0),
     ("bounded_read", 0),
     ("scene", 1),
     ("export", 1),
     ("texture", 2),
     ("scene_io", 2),
+    ("model_file", 2),
     ("gpu", 3),
     ("cpu", 3),
     ("analysis", 4),

@@ -17,6 +17,7 @@ mod gpu_reference;
 mod hostile_inputs;
 mod inspector;
 mod logging;
+mod model_files;
 mod panel;
 mod plots;
 mod report;

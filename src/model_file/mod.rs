@@ -1,0 +1,186 @@
+//! Model files: a user's specular lobe written in WGSL, beside Phong and Blinn-Phong.
+//!
+//! A model file is WGSL with a header of `// @` lines ([`header`]) and one function,
+//!
+//! ```text
+//! fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>, PARAMS: f32...) -> f32
+//! ```
+//!
+//! called with unit vectors towards the normal, the light and the viewer, `h` =
+//! normalize(l + v) (zero where l = -v), and the declared parameters in their order. It is called
+//! for every point, the light or the viewer below the surface included: returning 0 there is the
+//! model's own job, as in an engine. It may call built-ins and its own helper functions; it may
+//! not declare bindings, entry points, pipeline overrides or loops (a loop that never ends would
+//! hang the GPU), which [`wgsl`] refuses by inspecting naga's IR.
+//!
+//! Every error names the user's file, line and column: `mylobe.wgsl:14:9: ...`.
+
+use std::hash::{Hash as _, Hasher as _};
+use std::path::Path;
+
+use crate::bounded_read::read_bounded;
+
+pub mod header;
+pub mod wgsl;
+
+pub use header::{Header, MAX_PARAMS, ParamDecl, ParamScale};
+
+/// The largest model file read, in bytes: a lobe is a few dozen lines.
+pub const MAX_MODEL_FILE_BYTES: u64 = 256 << 10;
+
+/// The name of the function a model file defines.
+pub const ENTRY_FUNCTION: &str = "specular";
+
+/// Identifiers starting with this are the tool's own, in the shaders a model is built into.
+pub const RESERVED_PREFIX: &str = "specular_lab_";
+
+/// A place in a model file.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Place {
+    /// The file as the user named it.
+    pub origin: String,
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column, in characters.
+    pub column: usize,
+}
+
+impl std::fmt::Display for Place {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}:{}:{}", self.origin, self.line, self.column)
+    }
+}
+
+/// A model file that could not be read or used.
+#[derive(Debug, thiserror::Error)]
+pub enum ModelFileError {
+    /// The file could not be read (missing, not a regular file, too large).
+    #[error("{origin}: cannot read the model file: {reason}")]
+    Read {
+        /// The file.
+        origin: String,
+        /// Why.
+        reason: String,
+    },
+    /// The file is not UTF-8 text, as WGSL must be.
+    #[error("{at}: not UTF-8 text (byte 0x{byte:02x}); WGSL is UTF-8")]
+    NotUtf8 {
+        /// Where the first byte that is not UTF-8 lies.
+        at: Place,
+        /// That byte.
+        byte: u8,
+    },
+    /// A bad `// @` header line.
+    #[error("{at}: {message}")]
+    Header {
+        /// Where.
+        at: Place,
+        /// What is wrong and what is expected.
+        message: String,
+    },
+    /// The WGSL does not parse, does not validate, or breaks a rule of model files.
+    #[error("{at}: {message}")]
+    Wgsl {
+        /// Where.
+        at: Place,
+        /// What is wrong, in one line.
+        message: String,
+    },
+}
+
+impl ModelFileError {
+    /// Where in the file the error lies, for errors that point into it.
+    #[must_use]
+    pub fn place(&self) -> Option<&Place> {
+        match self {
+            Self::NotUtf8 { at, .. } | Self::Header { at, .. } | Self::Wgsl { at, .. } => Some(at),
+            Self::Read { .. } => None,
+        }
+    }
+}
+
+/// A checked model file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelFile {
+    /// The file as the user named it.
+    pub origin: String,
+    /// What its header says.
+    pub header: Header,
+    /// Its WGSL source, as read.
+    pub source: String,
+    /// A hash of the source: pipelines built from it are cached by this.
+    pub content_hash: u64,
+}
+
+impl ModelFile {
+    /// The parameters' default values, in order.
+    #[must_use]
+    pub fn default_params(&self) -> Vec<f64> {
+        self.header.params.iter().map(|p| p.default).collect()
+    }
+
+    /// The largest value the model claims to return: its `@bound`, else 1 for a model that is
+    /// not normalized and none for one that is.
+    #[must_use]
+    pub fn bound(&self) -> Option<f64> {
+        self.header.bound.or(if self.header.normalized {
+            None
+        } else {
+            Some(1.0)
+        })
+    }
+}
+
+/// Reads and checks the model file at `path`.
+///
+/// # Errors
+/// [`ModelFileError::Read`] when the file cannot be read, and those of [`parse_model_bytes`].
+pub fn load_model_file(path: &Path) -> Result<ModelFile, ModelFileError> {
+    let origin = path.display().to_string();
+    let bytes = read_bounded(path, MAX_MODEL_FILE_BYTES).map_err(|e| ModelFileError::Read {
+        origin: origin.clone(),
+        reason: e.to_string(),
+    })?;
+    parse_model_bytes(&bytes, &origin)
+}
+
+/// Checks the bytes of a model file; `origin` names it in errors.
+///
+/// # Errors
+/// [`ModelFileError::NotUtf8`], and those of [`parse_model`].
+pub fn parse_model_bytes(bytes: &[u8], origin: &str) -> Result<ModelFile, ModelFileError> {
+    match std::str::from_utf8(bytes) {
+        Ok(source) => parse_model(source, origin),
+        Err(e) => {
+            let valid = e.valid_up_to();
+            let prefix = String::from_utf8_lossy(&bytes[..valid]);
+            let line = prefix.matches('\n').count() + 1;
+            let column = prefix.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+            Err(ModelFileError::NotUtf8 {
+                at: Place {
+                    origin: origin.to_owned(),
+                    line,
+                    column,
+                },
+                byte: bytes[valid],
+            })
+        }
+    }
+}
+
+/// Checks a model file's source: its header, then its WGSL.
+///
+/// # Errors
+/// [`ModelFileError::Header`] or [`ModelFileError::Wgsl`], at their place in the file.
+pub fn parse_model(source: &str, origin: &str) -> Result<ModelFile, ModelFileError> {
+    let header = header::parse_header(source, origin)?;
+    wgsl::check_wgsl(source, origin, &header)?;
+    let mut hasher = std::collections::hash_map::DefaultHasher::new();
+    source.hash(&mut hasher);
+    Ok(ModelFile {
+        origin: origin.to_owned(),
+        header,
+        source: source.to_owned(),
+        content_hash: hasher.finish(),
+    })
+}

@@ -1,0 +1,172 @@
+//! Model files (a user's lobe in WGSL): every shipped example loads, and every bad file gets
+//! its own named error at its place in the file, never a panic.
+
+use std::path::{Path, PathBuf};
+
+use specular_lab::model_file::{self, ModelFileError};
+
+fn data(folder: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(folder)
+}
+
+#[test]
+fn every_shipped_model_loads_with_its_parameters() {
+    let mut names = Vec::new();
+    for entry in std::fs::read_dir(data("assets/models")).expect("assets/models") {
+        let path = entry.expect("entry").path();
+        let model = model_file::load_model_file(&path)
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert_eq!(model.header.params.len(), 1, "{}", path.display());
+        names.push(model.header.name);
+    }
+    names.sort();
+    assert_eq!(names.len(), 7, "{names:?}");
+}
+
+/// Each bad file, the place its error points at and what the message must say.
+const BAD_MODELS: [(&str, &str, &str); 22] = [
+    (
+        "binding.wgsl",
+        "4:23",
+        "global 'strength': a model file may not declare resources or bindings",
+    ),
+    (
+        "entry-point.wgsl",
+        "8:1",
+        "entry point 'main': a model file holds functions only",
+    ),
+    (
+        "header-default-outside-range.wgsl",
+        "2:4",
+        "'shininess': default 5000 lies outside 0.1..1000",
+    ),
+    (
+        "header-duplicate-parameter.wgsl",
+        "3:4",
+        "parameter 'shininess' is declared twice",
+    ),
+    (
+        "header-min-above-max.wgsl",
+        "2:4",
+        "'shininess': min 1000 is not below max 0.1",
+    ),
+    (
+        "header-missing-model.wgsl",
+        "1:1",
+        "no `// @model NAME` line",
+    ),
+    (
+        "header-unknown-line.wgsl",
+        "2:4",
+        "unknown header line '@parameter'",
+    ),
+    (
+        "header-unknown-scale.wgsl",
+        "2:4",
+        "unknown scale 'cubic' of 'shininess': expected linear or log",
+    ),
+    (
+        "loop-for.wgsl",
+        "6:5",
+        "a loop in 'specular': model files may not loop",
+    ),
+    (
+        "loop-while-in-helper.wgsl",
+        "7:9",
+        "a loop in 'helper': model files may not loop",
+    ),
+    (
+        "no-specular-function.wgsl",
+        "1:1",
+        "no function 'specular': define `fn specular(n: vec3<f32>",
+    ),
+    ("not-utf8.wgsl", "3:7", "not UTF-8 text (byte 0xe9)"),
+    (
+        "override.wgsl",
+        "4:1",
+        "override 'strength': a model's settings are `@param` lines",
+    ),
+    (
+        "parameter-name-mismatch.wgsl",
+        "4:1",
+        "argument 5 is 'exponent', but the header's parameter 1 is 'shininess'",
+    ),
+    (
+        "recursion.wgsl",
+        "4:4",
+        "declaration of `halve` is recursive",
+    ),
+    (
+        "reserved-name.wgsl",
+        "4:4",
+        "names starting with 'specular_lab_' are the tool's own",
+    ),
+    (
+        "syntax-missing-semicolon.wgsl",
+        "6:5",
+        "expected `;`, found \"return\"",
+    ),
+    (
+        "type-mismatch.wgsl",
+        "6:12",
+        "in 'specular': Operation Multiply can't work with f32 and i32",
+    ),
+    (
+        "unclosed-brace.wgsl",
+        "6:1",
+        "expected statement, found the end of the file",
+    ),
+    ("unknown-identifier.wgsl", "6:20", "unknown identifier 'nh'"),
+    (
+        "wrong-argument-count.wgsl",
+        "4:1",
+        "'specular' takes 4 arguments, not 5; expected `fn specular(",
+    ),
+    (
+        "wrong-return-type.wgsl",
+        "4:1",
+        "'specular' does not return an f32",
+    ),
+];
+
+#[test]
+fn every_bad_model_file_is_named_at_its_place() {
+    let folder = data("tests/data/bad_models");
+    let on_disk = std::fs::read_dir(&folder).expect("bad_models").count();
+    assert_eq!(
+        on_disk,
+        BAD_MODELS.len(),
+        "every file of the corpus has its row"
+    );
+    for (file, place, wanted) in BAD_MODELS {
+        let path = folder.join(file);
+        let e = model_file::load_model_file(&path).expect_err(file);
+        let shown = e.to_string();
+        let prefix = format!("{}:{place}: ", path.display());
+        assert!(shown.starts_with(&prefix), "{file}: {shown}");
+        assert!(shown.contains(wanted), "{file}: {shown}");
+        assert!(!shown.contains('\n'), "{file}: one line: {shown}");
+    }
+}
+
+#[test]
+fn a_huge_file_a_folder_and_a_device_are_refused_unread() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let huge = dir.path().join("huge.wgsl");
+    let line = "// padding padding padding padding padding padding padding padding padding\n";
+    std::fs::write(&huge, line.repeat(4000)).expect("write");
+    let e = model_file::load_model_file(&huge).expect_err("huge");
+    assert!(matches!(e, ModelFileError::Read { .. }), "{e}");
+    assert!(e.to_string().contains("larger than 262144 bytes"), "{e}");
+    let e = model_file::load_model_file(dir.path()).expect_err("a folder");
+    assert!(
+        e.to_string().ends_with("not a regular file (a directory)"),
+        "{e}"
+    );
+    let e = model_file::load_model_file(Path::new("/dev/zero")).expect_err("a device");
+    assert!(
+        e.to_string()
+            .ends_with("not a regular file (a character device)"),
+        "{e}"
+    );
+}
