@@ -170,3 +170,50 @@ fn a_huge_file_a_folder_and_a_device_are_refused_unread() {
         "{e}"
     );
 }
+
+/// The custom path is honest: the chapter's Phong and Blinn-Phong written as model files and
+/// run on the GPU lie within 1/1024 of the f64 mirror of the built-in models, over the plane of
+/// incidence at the chapter's exponents and beyond (1/1024 is the stability contract's own
+/// tolerance for the built-in shader).
+#[test]
+fn the_chapters_models_as_files_match_the_f64_mirror_on_the_gpu() {
+    use specular_lab::gpu::lobe_eval::{LobeCase, LobeEvaluator};
+    use specular_lab::shading::{self, Model};
+    let gpu = crate::common::gpu();
+    for (file, model) in [
+        ("phong.wgsl", Model::Phong),
+        ("blinn-phong.wgsl", Model::BlinnPhong),
+    ] {
+        let path = data("assets/models").join(file);
+        let model_file = model_file::load_model_file(&path).expect("loads");
+        let evaluator = LobeEvaluator::new(gpu, &model_file).expect("pipeline");
+        // Light 30° from the normal; the viewer swept through the plane of incidence.
+        let n = glam::DVec3::Z;
+        let l = glam::DVec3::new(0.5, 0.0, 0.75_f64.sqrt());
+        let views: Vec<glam::DVec3> = (0..=1800)
+            .map(|i| {
+                let theta = (f64::from(i) / 10.0 - 90.0).to_radians();
+                glam::DVec3::new(-theta.sin(), 0.0, theta.cos())
+            })
+            .collect();
+        let f32s = |v: glam::DVec3| v.as_vec3().to_array();
+        let cases: Vec<LobeCase> = views
+            .iter()
+            .map(|&v| LobeCase::new(f32s(n), f32s(l), f32s(v)))
+            .collect();
+        for exponent in [1.0, 8.0, 32.0, 128.0, 1000.0] {
+            let gpu_values = evaluator
+                .evaluate(gpu, &cases, &[exponent as f32])
+                .expect("evaluates");
+            let mut worst = 0.0_f64;
+            for (v, value) in views.iter().zip(&gpu_values) {
+                let mirror = shading::light_terms(n, l, *v, model, exponent, false).specular;
+                worst = worst.max((f64::from(*value) - mirror).abs());
+            }
+            assert!(
+                worst <= 1.0 / 1024.0,
+                "{file} at {exponent}: {worst:e} from the mirror"
+            );
+        }
+    }
+}

@@ -6,6 +6,7 @@ pub mod context;
 pub mod faults;
 pub mod fill;
 pub mod floor;
+pub mod lobe_eval;
 pub mod marker;
 pub mod pipeline;
 pub mod stability;
