@@ -217,3 +217,54 @@ fn the_chapters_models_as_files_match_the_f64_mirror_on_the_gpu() {
         }
     }
 }
+
+/// `model check` through the CLI: a safe model exits 0 with its table, the unsafe example
+/// exits 1 naming inputs that break it, a bad file exits 2 with its place.
+#[test]
+fn model_check_exits_by_what_it_finds() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let run = |file: &Path| {
+        let path = file.to_str().expect("utf-8 path");
+        crate::common::cli_command(&["model", "check", path], dir.path())
+            .output()
+            .expect("runs")
+    };
+    let safe = run(&data("assets/models/blinn-phong-normalized.wgsl"));
+    let stdout = String::from_utf8_lossy(&safe.stdout);
+    assert_eq!(safe.status.code(), Some(0), "{stdout}");
+    assert!(stdout.contains("| default (shininess = 32) | "), "{stdout}");
+    assert!(stdout.contains("Verdict: clean"), "{stdout}");
+    // Normalized Blinn-Phong keeps its energy at normal incidence: the albedo column's first
+    // figure, to the quadrature's accuracy.
+    let row = stdout
+        .lines()
+        .find(|l| l.starts_with("| default"))
+        .expect("the default row");
+    let albedo_0: f64 = row
+        .split('|')
+        .nth(7)
+        .and_then(|c| c.split('/').next())
+        .and_then(|a| a.trim().parse().ok())
+        .expect("albedo");
+    assert!(
+        (albedo_0 - 1.0).abs() < 0.02,
+        "albedo at normal incidence {albedo_0}"
+    );
+
+    let unsafe_model = run(&data("assets/models/unsafe-phong.wgsl"));
+    let stdout = String::from_utf8_lossy(&unsafe_model.stdout);
+    assert_eq!(unsafe_model.status.code(), Some(1), "{stdout}");
+    assert!(
+        stdout.contains("V at 180° (azimuth 0°) gives NaN"),
+        "{stdout}"
+    );
+    assert!(String::from_utf8_lossy(&unsafe_model.stderr).contains("NaN/Inf or negative values"));
+
+    let bad = run(&data("tests/data/bad_models/unknown-identifier.wgsl"));
+    let stderr = String::from_utf8_lossy(&bad.stderr);
+    assert_eq!(bad.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("unknown-identifier.wgsl:6:20: unknown identifier 'nh'"),
+        "{stderr}"
+    );
+}

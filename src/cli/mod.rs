@@ -13,6 +13,7 @@ use scene::SceneCommand;
 
 pub mod args;
 pub mod bench;
+pub mod model;
 pub mod progress;
 pub mod render;
 pub mod report;
@@ -106,6 +107,9 @@ pub enum Command {
     /// Scene files: check one, list the presets.
     #[command(subcommand)]
     Scene(SceneCommand),
+    /// Model files (your own lobe in WGSL): check one on the GPU.
+    #[command(subcommand)]
+    Model(model::ModelCommand),
     /// GPU benchmarks: floor vs fill limit, specialized vs all-features, frame times, start-up,
     /// 4K export. Figures are ratios measured in one run.
     Bench(bench::BenchArgs),
@@ -141,6 +145,7 @@ pub fn main() -> ExitCode {
         None => crate::app::run_native().map_err(Failure::Runtime),
         Some(Command::Render(args)) => render::run(&args, headless_gpu),
         Some(Command::Scene(command)) => scene::run(&command),
+        Some(Command::Model(command)) => model::run(&command),
         Some(Command::Report(args)) => report::run(&args, headless_gpu),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Stability(args)) => stability::run(&args),
