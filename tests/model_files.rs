@@ -268,3 +268,26 @@ fn model_check_exits_by_what_it_finds() {
         "{stderr}"
     );
 }
+
+/// The generalised Match against two oracles: a model file fitted to its own built-in twin
+/// gives back the exponent (residual at f32 noise), and Blinn-Phong as a file fitted to Phong 16
+/// lands within 1 % of the built-in exponent fit (`analysis::matching`, f64 with its own
+/// weighting of the sweep).
+#[test]
+fn fitting_a_model_file_finds_its_twin_and_agrees_with_the_exponent_fit() {
+    use specular_lab::experiments::model_fit::fit_param;
+    use specular_lab::shading::Model;
+    let gpu = crate::common::gpu();
+    let load =
+        |file: &str| model_file::load_model_file(&data("assets/models").join(file)).expect("loads");
+    let twin = fit_param(gpu, &load("phong.wgsl"), 0, Model::Phong, 8.0, 30.0).expect("fits");
+    assert!((twin.value - 8.0).abs() < 1e-3, "{twin:?}");
+    assert!(twin.rms < 1e-5 && !twin.at_range_end, "{twin:?}");
+    let fit = fit_param(gpu, &load("blinn-phong.wgsl"), 0, Model::Phong, 16.0, 30.0).expect("fits");
+    let reference = specular_lab::analysis::matching::fit_angular(16.0, 30.0).blinn_phong_shininess;
+    assert!(
+        (fit.value / reference - 1.0).abs() < 0.01,
+        "model-file fit {} against the exponent fit {reference}",
+        fit.value
+    );
+}

@@ -5,8 +5,9 @@ use std::path::PathBuf;
 use clap::Subcommand;
 
 use super::Failure;
-use crate::experiments::model_check;
+use crate::experiments::{model_check, model_fit};
 use crate::model_file;
+use crate::shading::Model;
 
 /// Model file commands.
 #[derive(Subcommand)]
@@ -20,6 +21,56 @@ pub enum ModelCommand {
         #[arg(value_name = "FILE.wgsl")]
         file: PathBuf,
     },
+    /// Fit one parameter of a model file so that its lobe best matches Phong or Blinn-Phong at
+    /// an exponent in the plane of incidence (shapes: both scaled to a peak of 1), e.g. the GGX
+    /// roughness that matches Blinn-Phong 32.
+    Fit {
+        /// The model file.
+        #[arg(value_name = "FILE.wgsl")]
+        file: PathBuf,
+        /// The lobe to match: `phong:N` or `blinn-phong:N`.
+        #[arg(long, value_name = "MODEL:N", value_parser = parse_target)]
+        to: (Model, f64),
+        /// The parameter to fit (default: the first one).
+        #[arg(long, value_name = "NAME")]
+        param: Option<String>,
+        /// Angle of the light from the normal, degrees, in [0, 89].
+        #[arg(long, value_name = "DEG", default_value_t = 30.0, value_parser = parse_incidence)]
+        incidence: f64,
+    },
+}
+
+/// `phong:N` or `blinn-phong:N`.
+fn parse_target(text: &str) -> Result<(Model, f64), String> {
+    let (name, exponent) = text
+        .split_once(':')
+        .ok_or_else(|| format!("expected phong:N or blinn-phong:N, found '{text}'"))?;
+    let model = match name {
+        "phong" => Model::Phong,
+        "blinn-phong" => Model::BlinnPhong,
+        other => {
+            return Err(format!(
+                "unknown model '{other}': expected phong or blinn-phong"
+            ));
+        }
+    };
+    let n = super::args::parse_shininess(exponent)?;
+    Ok((model, f64::from(n)))
+}
+
+/// An angle in [0, 89] degrees.
+fn parse_incidence(text: &str) -> Result<f64, String> {
+    let value: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("expected a number of degrees, found '{text}'"))?;
+    if (0.0..=89.0).contains(&value) {
+        Ok(value)
+    } else {
+        Err(format!(
+            "expected an angle in [0, 89] degrees, found {value}"
+        ))
+    }
 }
 
 /// Runs a model command.
@@ -45,6 +96,58 @@ pub fn run(command: &ModelCommand) -> Result<(), Failure> {
                     file.display()
                 )));
             }
+            Ok(())
+        }
+        ModelCommand::Fit {
+            file,
+            to: (target, exponent),
+            param,
+            incidence,
+        } => {
+            let model =
+                model_file::load_model_file(file).map_err(|e| Failure::Usage(e.to_string()))?;
+            let names: Vec<&str> = model
+                .header
+                .params
+                .iter()
+                .map(|p| p.name.as_str())
+                .collect();
+            let index = match param {
+                Some(name) => names.iter().position(|n| n == name).ok_or_else(|| {
+                    Failure::Usage(format!(
+                        "--param: '{name}' is not a parameter of {} (it has: {})",
+                        file.display(),
+                        names.join(", ")
+                    ))
+                })?,
+                None if names.is_empty() => {
+                    return Err(Failure::Usage(format!(
+                        "{}: the model has no parameter to fit",
+                        file.display()
+                    )));
+                }
+                None => 0,
+            };
+            let gpu = super::headless_gpu()?;
+            let fit = model_fit::fit_param(&gpu, &model, index, *target, *exponent, *incidence)
+                .map_err(|e| Failure::Runtime(e.into()))?;
+            super::check_gpu_faults(&gpu)?;
+            println!(
+                "{} {} = {:.4} matches {} {exponent} in the plane of incidence at {incidence}° \
+                 (rms of the peak-normalized residual {:.2e}{}; GPU f32 for the model, f64 \
+                 mirror for {})",
+                model.header.name,
+                fit.name,
+                fit.value,
+                target.name(),
+                fit.rms,
+                if fit.at_range_end {
+                    ", at the end of its range"
+                } else {
+                    ""
+                },
+                target.name()
+            );
             Ok(())
         }
     }

@@ -1,10 +1,12 @@
 //! The experiments the tool runs on top of the renderers: the stability probe ([`stability`]:
 //! the GPU's shading against the f64 mirror over a million hard cases) and the report
 //! ([`report`]: error against run time of every shading variant) and the check of a user's
-//! model file ([`model_check`]: NaN, negative values, reciprocity, albedo, falloff). The CLI and the app's windows
+//! model file ([`model_check`]: NaN, negative values, reciprocity, albedo, falloff) and the fit
+//! of one of its parameters to a built-in lobe ([`model_fit`]). The CLI and the app's windows
 //! show their results; neither holds any of their logic.
 
 pub mod model_check;
+pub mod model_fit;
 pub mod plot_style;
 pub mod report;
 pub mod stability;

@@ -1,0 +1,153 @@
+//! Match, generalised to model files: the value of one parameter of a model file whose lobe
+//! best matches a built-in lobe (Phong or Blinn-Phong at an exponent) in the plane of
+//! incidence, e.g. the GGX roughness that matches Blinn-Phong 32.
+//!
+//! The light sits at θi from the normal and the viewer sweeps the plane of incidence from −90°
+//! to 90° in 0.1° steps, as in the exponent fit of [`crate::analysis::matching`]. A model
+//! file's lobe is a BRDF with a peak of its own (GGX's grows as the roughness falls) while the
+//! chapter's lobes peak at 1, so both are scaled to a peak of 1 over the sweep: the fit matches
+//! shapes. The model's values are GPU f32 (there is no f64 mirror of a user's code), the target's
+//! the f64 mirror. The parameter is scanned over its declared range (evenly in its scale) and
+//! refined by golden-section search in the best cell.
+
+use glam::DVec3;
+
+use crate::analysis::numeric::golden_section;
+use crate::gpu::GpuContext;
+use crate::gpu::lobe_eval::{LobeCase, LobeEvalError, LobeEvaluator};
+use crate::model_file::{ModelFile, ParamScale};
+use crate::shading::{self, Model};
+
+/// Parameter values scanned before the refinement.
+const SCAN_POINTS: usize = 64;
+
+/// A fitted parameter.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamFit {
+    /// The parameter's name.
+    pub name: String,
+    /// Its fitted value.
+    pub value: f64,
+    /// Root mean square of the peak-normalized residual over the sweep.
+    pub rms: f64,
+    /// Whether the best value lies at an end of the parameter's range (the model cannot get
+    /// closer within its declared range).
+    pub at_range_end: bool,
+}
+
+/// Fits parameter `param` of `model` (the others at their default) to the built-in `target`
+/// lobe at exponent `exponent`, for a light `incidence_deg` from the normal.
+///
+/// # Errors
+/// [`LobeEvalError`] when the model cannot be built or run, or `param` is out of range.
+pub fn fit_param(
+    gpu: &GpuContext,
+    model: &ModelFile,
+    param: usize,
+    target: Model,
+    exponent: f64,
+    incidence_deg: f64,
+) -> Result<ParamFit, LobeEvalError> {
+    let decl = model
+        .header
+        .params
+        .get(param)
+        .ok_or_else(|| LobeEvalError {
+            model: model.origin.clone(),
+            reason: format!("no parameter {param}"),
+        })?;
+    let evaluator = LobeEvaluator::new(gpu, model)?;
+    let theta = incidence_deg.to_radians();
+    let l = DVec3::new(theta.sin(), 0.0, theta.cos());
+    let views: Vec<DVec3> = (0..=1800)
+        .map(|i| {
+            // Positive angles on the mirror side.
+            let a = (f64::from(i) / 10.0 - 90.0).to_radians();
+            DVec3::new(-a.sin(), 0.0, a.cos())
+        })
+        .collect();
+    let wanted = peak_normalized(
+        views
+            .iter()
+            .map(|v| shading::light_terms(DVec3::Z, l, *v, target, exponent, false).specular)
+            .collect(),
+    );
+    let cases: Vec<LobeCase> = views
+        .iter()
+        .map(|v| {
+            LobeCase::new(
+                DVec3::Z.as_vec3().to_array(),
+                l.as_vec3().to_array(),
+                v.as_vec3().to_array(),
+            )
+        })
+        .collect();
+    let defaults = model.default_params();
+    // From the scan coordinate t in [0, 1] to the parameter's value, in its scale.
+    let value_at = |t: f64| match decl.scale {
+        ParamScale::Linear => decl.min + t * (decl.max - decl.min),
+        ParamScale::Log => (decl.min.ln() + t * (decl.max.ln() - decl.min.ln())).exp(),
+    };
+    let failure = std::cell::RefCell::new(None);
+    let rms_at = |t: f64| {
+        let mut params: Vec<f32> = defaults.iter().map(|p| *p as f32).collect();
+        params[param] = value_at(t) as f32;
+        match evaluator.evaluate(gpu, &cases, &params) {
+            Ok(values) => {
+                let got = peak_normalized(values.iter().map(|v| f64::from(*v)).collect());
+                let sum: f64 = got.iter().zip(&wanted).map(|(a, b)| (a - b).powi(2)).sum();
+                (sum / got.len() as f64).sqrt()
+            }
+            Err(e) => {
+                failure.borrow_mut().get_or_insert(e);
+                f64::INFINITY
+            }
+        }
+    };
+    let step = 1.0 / (SCAN_POINTS - 1) as f64;
+    let scan: Vec<f64> = (0..SCAN_POINTS).map(|i| rms_at(i as f64 * step)).collect();
+    if let Some(e) = failure.borrow_mut().take() {
+        return Err(e);
+    }
+    let best = scan
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(b.1))
+        .map_or(0, |(i, _)| i);
+    let centre = best as f64 * step;
+    let (t, rms) = golden_section(
+        &|t| rms_at(t),
+        (centre - step).max(0.0),
+        (centre + step).min(1.0),
+    );
+    if let Some(e) = failure.borrow_mut().take() {
+        return Err(e);
+    }
+    // The scan's own ends are candidates too: golden-section search never evaluates them.
+    let (t, rms) = if scan[best] < rms {
+        (centre, scan[best])
+    } else {
+        (t, rms)
+    };
+    Ok(ParamFit {
+        name: decl.name.clone(),
+        value: value_at(t),
+        rms,
+        at_range_end: t <= 1e-9 || t >= 1.0 - 1e-9,
+    })
+}
+
+/// `values` scaled to a largest value of 1 (all zero, or NaN where a value is not finite,
+/// stays as it is).
+fn peak_normalized(values: Vec<f64>) -> Vec<f64> {
+    let peak = values
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    if peak > 0.0 {
+        values.into_iter().map(|v| v / peak).collect()
+    } else {
+        values
+    }
+}
