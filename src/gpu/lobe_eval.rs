@@ -2,6 +2,8 @@
 //! after it, run over a buffer of (N, L, V) cases. There is no f64 mirror of a user's code, so
 //! its plots and its check are these f32 GPU values (the plots say so).
 
+use std::fmt::Write as _;
+
 use wgpu::util::DeviceExt as _;
 
 use super::GpuContext;
@@ -60,9 +62,10 @@ pub struct LobeEvaluator {
 /// parameters.
 #[must_use]
 pub fn eval_source(model: &ModelFile) -> String {
-    let params: String = (0..model.header.params.len())
-        .map(|i| format!(", specular_lab_param({i}u)"))
-        .collect();
+    let mut params = String::new();
+    for i in 0..model.header.params.len() {
+        let _ = write!(params, ", specular_lab_param({i}u)");
+    }
     let wrapper = include_str!("../../shaders/lobe_eval.wgsl").replace("/*PARAMS*/", &params);
     format!("{}\n{wrapper}", model.source)
 }

@@ -245,8 +245,16 @@ mod tests {
         assert!(header.normalized);
         assert_eq!(header.bound, Some(1000.0));
         assert_eq!(header.params.len(), 2);
-        assert_eq!(header.params[1].scale, ParamScale::Log);
-        assert_eq!(header.params[1].default, 32.0);
+        assert_eq!(
+            header.params[1],
+            ParamDecl {
+                name: "exponent".to_owned(),
+                min: 0.5,
+                max: 4096.0,
+                default: 32.0,
+                scale: ParamScale::Log,
+            }
+        );
     }
 
     #[test]

@@ -52,7 +52,7 @@ pub fn check_wgsl(source: &str, origin: &str, header: &Header) -> Result<(), Mod
         let offset = e
             .spans()
             .filter_map(|(span, _)| span.to_range())
-            .min_by_key(|range| range.len())
+            .min_by_key(|range| range.end - range.start)
             .map_or(0, |range| range.start);
         fail(offset, type_names(&error_chain(e.as_inner())))
     })?;
@@ -102,10 +102,10 @@ fn check_rules(
     }
     for (handle, function) in module.functions.iter() {
         let start = span_start(module.functions.get_span(handle));
-        if let Some(offset) = find_loop(&function.body) {
+        if let Some(span) = find_loop(&function.body) {
             let name = function.name.as_deref().unwrap_or("?");
             return Err((
-                offset.unwrap_or(start),
+                span.to_range().map_or(start, |range| range.start),
                 format!(
                     "a loop in '{name}': model files may not loop (a loop that never ends \
                      would hang the GPU); write the terms out or use a closed form"
@@ -113,6 +113,11 @@ fn check_rules(
             ));
         }
     }
+    check_signature(module, header)
+}
+
+/// The one function `specular`, with the model's signature.
+fn check_signature(module: &naga::Module, header: &Header) -> Result<(), (usize, String)> {
     let signature = expected_signature(header);
     let Some((handle, function)) = module
         .functions
@@ -171,11 +176,11 @@ fn check_rules(
     Ok(())
 }
 
-/// The first loop in `block`: Some(its offset, if naga kept its span).
-fn find_loop(block: &naga::Block) -> Option<Option<usize>> {
+/// The span of the first loop in `block` (undefined where naga kept none).
+fn find_loop(block: &naga::Block) -> Option<naga::Span> {
     for (statement, span) in block.span_iter() {
         let found = match statement {
-            naga::Statement::Loop { .. } => Some(span.to_range().map(|range| range.start)),
+            naga::Statement::Loop { .. } => Some(*span),
             naga::Statement::Block(inner) => find_loop(inner),
             naga::Statement::If { accept, reject, .. } => {
                 find_loop(accept).or_else(|| find_loop(reject))
@@ -257,15 +262,12 @@ fn type_names(text: &str) -> String {
     while let Some(open) = rest.find("(of type ") {
         out.push_str(&rest[..open]);
         let inner = &rest[open + "(of type ".len()..];
-        match inner.find(')') {
-            Some(close) => {
-                out.push_str(&inner[..close]);
-                rest = &inner[close + 1..];
-            }
-            None => {
-                out.push_str(&rest[open..]);
-                rest = "";
-            }
+        if let Some(close) = inner.find(')') {
+            out.push_str(&inner[..close]);
+            rest = &inner[close + 1..];
+        } else {
+            out.push_str(&rest[open..]);
+            rest = "";
         }
     }
     out.push_str(rest);
