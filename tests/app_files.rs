@@ -496,3 +496,77 @@ fn an_edit_marks_the_title_and_closing_with_it_asks_first() {
     assert_eq!(on_disk.light.position.x, 1.5);
     assert_eq!(harness.state().window_title(), "edited.toml — specular-lab");
 }
+
+/// The plot export read back as a user's spreadsheet would: every row of the angular CSV holds
+/// the chapter's two lobes at its angle, computed here from their formulas (Phong cos^8 α up to
+/// its 90° cut-off, Blinn-Phong cos^32(α/2), the half vector lying half-way in the plane).
+#[test]
+fn the_plot_csv_parses_back_to_the_chapters_formulas() {
+    let (angular, profile) = specular_lab::app::plot_csv(&Scene::default());
+    let mut reader = csv::Reader::from_reader(angular.as_bytes());
+    let header: Vec<String> = reader
+        .headers()
+        .expect("header")
+        .iter()
+        .map(str::to_owned)
+        .collect();
+    assert_eq!(header, ["angle_deg", "phong", "blinn_phong"]);
+    let mut last = f64::NEG_INFINITY;
+    let mut rows = 0;
+    for record in reader.records() {
+        let record = record.expect("a row");
+        let value = |i: usize| -> f64 { record[i].parse().expect("a number") };
+        let (angle, phong, blinn) = (value(0), value(1), value(2));
+        assert!(angle > last, "angles increase: {angle} after {last}");
+        last = angle;
+        let a = angle.to_radians();
+        let expected_phong = if angle < 90.0 { a.cos().powi(8) } else { 0.0 };
+        let expected_blinn = (a / 2.0).cos().powi(32);
+        assert!(
+            (phong - expected_phong).abs() < 1e-12,
+            "{angle}°: Phong {phong}"
+        );
+        assert!(
+            (blinn - expected_blinn).abs() < 1e-12,
+            "{angle}°: Blinn-Phong {blinn}"
+        );
+        rows += 1;
+    }
+    assert!(rows > 100 && last >= 179.0, "{rows} rows up to {last}°");
+    let profile_rows = csv::Reader::from_reader(profile.as_bytes())
+        .records()
+        .count();
+    assert!(profile_rows > 100, "{profile_rows} profile rows");
+}
+
+/// A saved session comes back whole: the scene with its view, the recent files and the plot
+/// options, each as they were (saving alone is checked by `the_session_is_persisted`).
+#[test]
+fn a_saved_session_is_restored_scene_view_recent_files_and_plot_options() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("app.ron");
+    std::fs::write(&file, "{}").expect("write");
+    let mut harness = harness(egui::vec2(1280.0, 800.0));
+    harness.run();
+    let scene = common::a_changed_scene();
+    harness.state_mut().scene = scene.clone();
+    let recent = vec![
+        PathBuf::from("/somewhere/a.toml"),
+        PathBuf::from("/elsewhere/b.png"),
+    ];
+    harness.state_mut().files.recent = recent.clone();
+    harness.state_mut().plots.log_y = true;
+    let mut storage = MemoryStorage::default();
+    eframe::App::save(harness.state_mut(), &mut storage);
+    drop(harness);
+    let restored = started_on(&storage, &file);
+    let app = restored.state();
+    assert_eq!(app.scene, scene);
+    assert_eq!(app.scene.view.mode, specular_lab::scene::ViewMode::Wipe);
+    assert_eq!(app.files.recent, recent);
+    assert!(app.plots.log_y);
+    assert_eq!(
+        app.message, None,
+        "a good session restores without a notice"
+    );
+}

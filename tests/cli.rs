@@ -866,3 +866,39 @@ fn an_export_killed_mid_write_leaves_the_previous_file_untouched() {
         start.elapsed().as_secs_f64()
     );
 }
+
+/// `stability` through the CLI: exit 0 with PASS, and its CSV read back holds every stable row
+/// within the contract's 1/1024 and free of NaN/Inf.
+#[test]
+fn stability_passes_through_the_cli_and_its_csv_reads_back() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = crate::common::cli_command(&["stability", "--csv", "stability.csv"], dir.path())
+        .output()
+        .expect("runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    assert!(stdout.contains("PASS"), "{stdout}");
+    let mut reader = csv::Reader::from_path(dir.path().join("stability.csv")).expect("csv");
+    let header = reader.headers().expect("header").clone();
+    let column = |name: &str| header.iter().position(|h| h == name).expect(name);
+    let (form, well, err, nan) = (
+        column("form"),
+        column("well_conditioned"),
+        column("max_abs_err"),
+        column("nan_inf"),
+    );
+    let mut stable_rows = 0;
+    for record in reader.records() {
+        let record = record.expect("row");
+        if &record[form] != "stable" {
+            continue;
+        }
+        stable_rows += 1;
+        assert_eq!(&record[nan], "0", "{record:?}");
+        if record[well].parse::<u64>().expect("count") > 0 {
+            let e: f64 = record[err].parse().expect("error");
+            assert!(e <= 1.0 / 1024.0, "{record:?}");
+        }
+    }
+    assert!(stable_rows >= 20, "{stable_rows} stable rows");
+}
