@@ -145,8 +145,8 @@ fn ctrl_s_saves_a_screenshot() {
     let mut harness = harness();
     harness.state_mut().screenshot_folder = dir.path().to_path_buf();
     harness.run();
-    // The scene on screen when the keys are pressed. (The camera's S key also moves the camera
-    // back on Ctrl+S, after the shot is taken: a separate defect, not what this test checks.)
+    // The scene on screen when the keys are pressed (Ctrl+S leaves the camera alone:
+    // app_keys.rs checks that).
     let scene = harness.state().scene.clone();
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
     harness.run();

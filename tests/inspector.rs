@@ -125,3 +125,134 @@ fn side_by_side_picks_in_each_half_with_its_own_view() {
     let single = pick(&half, [W, H], [100.5, 120.5]).expect("on the floor");
     assert!((left - single).length() < 1e-12 && (right - single).length() < 1e-12);
 }
+
+#[test]
+fn a_floor_point_projects_back_onto_its_pixel_centre() {
+    use specular_lab::analysis::inspector::project_to_pixel;
+    let scene = chapter_scene();
+    let mut checked = 0;
+    for (px, py) in [(100, 120), (30, 80), (180, 140), (5, 149)] {
+        let Some(point) = hand_picked_point(&scene, px, py) else {
+            continue;
+        };
+        checked += 1;
+        let [x, y] = project_to_pixel(&scene, W, H, point).expect("in front of the eye");
+        let (ex, ey) = (f64::from(px) + 0.5, f64::from(py) + 0.5);
+        assert!(
+            (x - ex).abs() < 1e-6 && (y - ey).abs() < 1e-6,
+            "pixel ({px}, {py}): projected to ({x}, {y})"
+        );
+    }
+    assert!(checked >= 3, "{checked} pixels on the floor");
+    // Behind the eye there is no pixel.
+    let behind = scene.camera.position.as_dvec3() + DVec3::new(0.0, 0.0, 1.0);
+    assert!(project_to_pixel(&scene, W, H, behind).is_none());
+}
+
+mod in_the_app {
+    use crate::common::{self, click_at, frame_shapes};
+    use eframe::egui;
+    use specular_lab::app::{INSPECTOR_WINDOW, VIEWPORT_MARKER_RADIUS};
+    use specular_lab::scene::ViewMode;
+
+    /// The centres of the inspected point's discs drawn in the last frame.
+    fn marker_centres(
+        harness: &egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    ) -> Vec<egui::Pos2> {
+        frame_shapes(harness.output())
+            .into_iter()
+            .filter_map(|s| match s {
+                egui::Shape::Circle(c)
+                    if c.radius == VIEWPORT_MARKER_RADIUS && c.fill == egui::Color32::WHITE =>
+                {
+                    Some(c.center)
+                }
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_picked_point_is_marked_on_its_pixel_with_its_vectors() {
+        let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
+        harness.run();
+        assert!(
+            marker_centres(&harness).is_empty(),
+            "nothing picked, nothing marked"
+        );
+        let rect = harness.state().viewport.as_ref().expect("viewport").rect();
+        let at = rect.center() + egui::vec2(0.12 * rect.width(), 0.3 * rect.height());
+        click_at(&mut harness, at);
+        assert!(
+            harness.state().inspector.point.is_some(),
+            "the click picked a point"
+        );
+        let centres = marker_centres(&harness);
+        assert_eq!(centres.len(), 1, "{centres:?}");
+        // The marker lies on the picked point's pixel: the floor point under the marker's
+        // centre is the inspected one, to within what one pixel spans there. (Measured against
+        // the view as it is now: the click's own frame may be laid out a few points wider, see
+        // the report of issue 16.)
+        let app = harness.state();
+        let v = app.viewport.as_ref().expect("viewport");
+        let (size, r, ppp) = (v.size(), v.rect(), harness.ctx.pixels_per_point());
+        let floor_at = |pos: egui::Pos2| {
+            let d = (pos - r.min) * ppp;
+            specular_lab::app::pick(&app.scene, size, [f64::from(d.x), f64::from(d.y)])
+                .expect("the marker is on the floor")
+        };
+        let picked = app.inspector.point.expect("picked");
+        let under = floor_at(centres[0]);
+        let one_pixel = (floor_at(centres[0] + egui::vec2(1.0, 0.0)) - under)
+            .length()
+            .max((floor_at(centres[0] + egui::vec2(0.0, 1.0)) - under).length());
+        let off = (under - picked).length() / one_pixel;
+        eprintln!(
+            "marker at {:?}: {off:.3} px from the picked point",
+            centres[0]
+        );
+        assert!(off <= 1.0, "{off} px off");
+        // N, L, R and H, labelled beside their arrows.
+        let texts: Vec<String> = common::painted_texts(harness.output())
+            .into_iter()
+            .filter(|(r, _)| rect.contains(r.center()))
+            .map(|(_, t)| t)
+            .collect();
+        for name in ["N", "L", "R", "H"] {
+            assert!(
+                texts.iter().any(|t| t == name),
+                "{name} missing in {texts:?}"
+            );
+        }
+        // Side by side marks it in both halves, each its own view of the same point.
+        harness.state_mut().scene.view.mode = ViewMode::SideBySide;
+        harness.run();
+        let centres = marker_centres(&harness);
+        assert_eq!(centres.len(), 2, "{centres:?}");
+        assert!(centres[0].x < rect.center().x && centres[1].x > rect.center().x);
+    }
+
+    #[test]
+    fn the_inspector_window_opens_beside_the_viewport() {
+        let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
+        harness.run();
+        let viewport = harness.state().viewport.as_ref().expect("viewport").rect();
+        click_at(
+            &mut harness,
+            viewport.center() + egui::vec2(0.0, 0.3 * viewport.height()),
+        );
+        let window = harness
+            .ctx
+            .memory(|m| m.area_rect(egui::Id::unique(INSPECTOR_WINDOW)))
+            .expect("the inspector window is shown");
+        eprintln!("viewport {viewport:?}, inspector {window:?}");
+        assert!(
+            !window.intersects(viewport),
+            "{window:?} lies over the viewport {viewport:?}"
+        );
+        assert!(
+            harness.ctx.content_rect().contains_rect(window),
+            "{window:?} is off screen"
+        );
+    }
+}

@@ -87,3 +87,83 @@ fn a_light_beyond_the_floor_says_why_the_profile_is_empty() {
     harness.run();
     harness.get_by_label_contains("beyond the floor's edge");
 }
+
+/// The rects of every widget labelled `label`.
+fn label_rects(harness: &Harness<'_, SpecularApp>, label: &str) -> Vec<egui::Rect> {
+    harness.get_all_by_label(label).map(|n| n.rect()).collect()
+}
+
+#[test]
+fn legends_lie_outside_the_plots_data_with_a_point_inspected() {
+    let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
+    harness.run();
+    let viewport = harness.state().viewport.as_ref().expect("viewport").rect();
+    common::click_at(
+        &mut harness,
+        viewport.center() + egui::vec2(0.12 * viewport.width(), 0.3 * viewport.height()),
+    );
+    assert!(harness.state().inspector.point.is_some());
+    for (plot, labels) in [
+        (
+            specular_lab::app::ANGULAR_PLOT,
+            &["Phong cut-off (90°)", "inspected (Phong)"][..],
+        ),
+        (
+            specular_lab::app::PROFILE_PLOT,
+            &["light's foot point", "inspected (Blinn-Phong)"][..],
+        ),
+        (specular_lab::app::POLAR_PLOT, &["mirror direction"][..]),
+    ] {
+        let frame = common::plot_frame(&harness.ctx, plot);
+        for label in labels {
+            let rects = label_rects(&harness, label);
+            assert!(!rects.is_empty(), "{plot}: no legend entry {label}");
+            for rect in rects {
+                assert!(
+                    !rect.intersects(frame),
+                    "{plot}: legend entry {label} {rect:?} over the data {frame:?}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_report_plots_legend_is_outside_its_data_and_its_log_axis_has_several_labels() {
+    let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
+    harness.run();
+    harness
+        .state_mut()
+        .report
+        .show_report(crate::shots::docs_report());
+    harness.run();
+    let frame = common::plot_frame(&harness.ctx, specular_lab::app::REPORT_PLOT);
+    let report = crate::shots::docs_report();
+    for v in &report.variants {
+        // The variant's name is in the picker and the table too: none of them over the data.
+        for rect in label_rects(&harness, &v.name) {
+            assert!(
+                !rect.intersects(frame),
+                "{} at {rect:?} over the data {frame:?}",
+                v.name
+            );
+        }
+    }
+    // The x axis' tick labels: painted text just below the frame, across it.
+    let ticks: Vec<String> = common::painted_texts(harness.output())
+        .into_iter()
+        .filter(|(r, _)| {
+            r.center().y > frame.bottom()
+                && r.center().y < frame.bottom() + 20.0
+                && r.center().x >= frame.left()
+                && r.center().x <= frame.right()
+        })
+        .map(|(_, t)| t)
+        .collect();
+    eprintln!("x tick labels: {ticks:?}");
+    // docs/report spans 5.9 to 106 ms: 10, 20, 50 and 100 at least.
+    assert!(ticks.len() >= 4, "{ticks:?}");
+    for t in ["10", "20", "50", "100"] {
+        assert!(ticks.iter().any(|x| x == t), "{t} missing in {ticks:?}");
+    }
+}

@@ -60,6 +60,29 @@ pub fn pick_floor(scene: &Scene, width: u32, height: u32, pixel: [f64; 2]) -> Op
     (p.x.abs() <= half && p.z.abs() <= half).then_some(p)
 }
 
+/// The pixel coordinate (x to the right, y down, as [`pick_floor`] takes it) where `point`
+/// appears in a `width` × `height` view of `scene`: the renderer's own camera
+/// (`Camera::view_projection_f64`, the matrix the GPU gets in f32), so that a picked point maps
+/// back onto the pixel it was picked at. None for a point behind the eye, a target with no
+/// pixels, or a non-finite result.
+#[must_use]
+pub fn project_to_pixel(scene: &Scene, width: u32, height: u32, point: DVec3) -> Option<[f64; 2]> {
+    if width == 0 || height == 0 {
+        return None;
+    }
+    let aspect = f64::from(width) / f64::from(height);
+    let clip = scene.camera.view_projection_f64(aspect) * point.extend(1.0);
+    if clip.w <= 0.0 {
+        return None;
+    }
+    let ndc = clip.truncate() / clip.w;
+    let pixel = [
+        (ndc.x + 1.0) * 0.5 * f64::from(width),
+        (1.0 - ndc.y) * 0.5 * f64::from(height),
+    ];
+    pixel.iter().all(|c| c.is_finite()).then_some(pixel)
+}
+
 /// The angle between `a` and `b` in degrees, as atan2(|a × b|, a·b), which stays accurate near 0
 /// and 180° where acos of the dot product loses its digits; NaN if either is zero.
 fn angle_deg(a: DVec3, b: DVec3) -> f64 {

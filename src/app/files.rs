@@ -12,8 +12,8 @@ use eframe::egui;
 use crate::analysis::{falloff, profile};
 use crate::bounded_read::read_head;
 use crate::export;
-use crate::scene::Scene;
 use crate::scene::presets;
+use crate::scene::{Scene, ViewMode};
 use crate::scene_io::png_scene;
 use crate::scene_io::scene_file;
 use crate::scene_io::scene_source;
@@ -38,6 +38,9 @@ pub struct FileState {
     pub recent: Vec<PathBuf>,
     /// Size of "Export image", independent of the window.
     pub export_size: [u32; 2],
+    /// Whether side-by-side and wipe exports carry the model names and the divider (on by
+    /// default; see `export_labels`).
+    pub export_labels: bool,
     /// A Save as that waits for the user to confirm overwriting.
     #[serde(skip)]
     pub pending_overwrite: Option<PathBuf>,
@@ -59,6 +62,7 @@ impl Default for FileState {
             current: None,
             recent: Vec::new(),
             export_size: [3840, 2160],
+            export_labels: true,
             pending_overwrite: None,
             saved: SavedScene::Unknown,
             window_shot: Arc::default(),
@@ -236,7 +240,8 @@ impl FileState {
     fn overwrite_prompt(&mut self, ui: &mut egui::Ui, scene: &Scene) -> Option<String> {
         let path = self.pending_overwrite.clone()?;
         let mut message = None;
-        ui.horizontal(|ui| {
+        // Wrapped: a long path must not push the buttons out of the panel's fixed width.
+        ui.horizontal_wrapped(|ui| {
             ui.colored_label(
                 egui::Color32::YELLOW,
                 format!("Overwrite {}?", path.display()),
@@ -316,8 +321,17 @@ impl FileState {
 
     /// The export rows: the size, Export image… (a dialog) and Export to folder (a new name in
     /// `folder`); returns the export asked for.
-    fn export_rows(&mut self, ui: &mut egui::Ui, folder: &Path) -> Option<FileAction> {
+    fn export_rows(
+        &mut self,
+        ui: &mut egui::Ui,
+        folder: &Path,
+        mode: ViewMode,
+    ) -> Option<FileAction> {
         let mut action = None;
+        if super::export_labels::has_labels(mode) {
+            ui.checkbox(&mut self.export_labels, "Labels and divider")
+                .on_hover_text("Exports carry the model names and the divider, as the view shows");
+        }
         ui.horizontal(|ui| {
             let width = ui.label("Export size");
             ui.add(egui::DragValue::new(&mut self.export_size[0]).range(1..=16384))
@@ -386,7 +400,7 @@ impl FileState {
                     }
                 }
                 ui.separator();
-                if let Some(asked) = self.export_rows(ui, folder) {
+                if let Some(asked) = self.export_rows(ui, folder, scene.view.mode) {
                     action = Some(asked);
                 }
                 ui.horizontal(|ui| {

@@ -5,12 +5,15 @@ mod camera_control;
 mod clamp_note;
 mod dialogs;
 mod error_readout;
+mod export_labels;
 mod files;
 mod icon;
 mod job;
+mod log_axis;
 mod matching;
 mod panel;
 pub mod persistence;
+mod plot_legend;
 mod plots;
 mod shininess_slider;
 mod sweep;
@@ -31,9 +34,11 @@ use crate::shading::Model;
 pub use dialogs::{DialogPurpose, DialogRequest, FileChooser, FileDialogs, native_chooser};
 pub use files::{FileAction, FileState, plot_csv};
 pub use matching::MatchState;
-pub use plots::PlotSettings;
+pub use plots::{ANGULAR_PLOT, POLAR_PLOT, PROFILE_PLOT, PlotSettings};
 pub use sweep::SWEEP_VAR;
 pub use viewport::{Pick, Viewport, pick};
+pub use windows::inspector::{INSPECTOR_WINDOW, VIEWPORT_MARKER_RADIUS};
+pub use windows::report::REPORT_PLOT;
 
 const fn rgb([r, g, b]: [u8; 3]) -> egui::Color32 {
     egui::Color32::from_rgb(r, g, b)
@@ -56,6 +61,11 @@ pub fn mark_process_start() {
     let _ = PROCESS_START.set(Instant::now());
 }
 
+/// The controls panel's width, in points.
+const CONTROLS_WIDTH: f32 = 270.0;
+/// The plots panel's width, in points.
+const PLOTS_WIDTH: f32 = 360.0;
+
 /// The storage key of the file state (recent scenes, export size).
 const FILES_KEY: &str = "specular-lab.files";
 /// The storage key of the plot options.
@@ -68,6 +78,16 @@ fn new_undoer() -> egui::util::undoer::Undoer<Scene> {
         stable_time: 0.25,
         auto_save_interval: 30.0,
     })
+}
+
+/// What the undoer keeps of `scene`: all of it but the view mode. Switching between single,
+/// side by side, wipe and difference only looks at the scene another way, so it is no undo
+/// step: after a slider change and then a view change, Ctrl+Z undoes the slider, and the view
+/// stays as chosen.
+fn undo_state(scene: &Scene) -> Scene {
+    let mut state = scene.clone();
+    state.view.mode = ViewMode::default();
+    state
 }
 
 /// The app's state: the scene being edited and everything that shows it.
@@ -212,7 +232,8 @@ impl SpecularApp {
     }
 
     /// Renders the scene offscreen at `width` × `height` (independent of the window) with the
-    /// viewport's renderer and saves it as a PNG carrying the scene: at `to` (replacing a file
+    /// viewport's renderer, with the model names and the divider of side by side and wipe while
+    /// `files.export_labels` is on, and saves it as a PNG carrying the scene: at `to` (replacing a file
     /// there: the file dialog that named it asked first), or under a new name in the screenshot
     /// folder; returns its path. Sizes beyond the adapter's largest texture are refused with a
     /// message naming the limit.
@@ -229,7 +250,11 @@ impl SpecularApp {
             .viewport
             .as_mut()
             .ok_or_else(|| anyhow::anyhow!("no GPU to render on"))?;
-        let image = viewport.render_offscreen(&self.scene, width, height)?;
+        let mut image = viewport.render_offscreen(&self.scene, width, height)?;
+        if self.files.export_labels {
+            export_labels::label_export(&mut image, &self.scene)
+                .map_err(|e| anyhow::anyhow!("export labels: {e}"))?;
+        }
         let Some(path) = to else {
             let stem = format!("specular-lab-{width}x{height}");
             return files::save_png_new_name(&self.screenshot_folder, &stem, &image, &self.scene);
@@ -297,20 +322,25 @@ impl SpecularApp {
         if ui.ctx().egui_wants_keyboard_input() {
             return;
         }
-        let (toggle, save, undo, redo) = ui.input(|i| {
-            let z = i.modifiers.command && i.key_pressed(egui::Key::Z);
-            (
-                i.key_pressed(egui::Key::B) && !i.modifiers.command,
-                i.modifiers.command && i.key_pressed(egui::Key::S),
-                z && !i.modifiers.shift,
-                (z && i.modifiers.shift) || (i.modifiers.command && i.key_pressed(egui::Key::Y)),
-            )
+        // Shortcuts through consume_shortcut, which reads each key event's own modifiers: a
+        // quick chord whose Ctrl is already up when the frame runs still counts. Ctrl+Shift+Z
+        // first: Ctrl+Z matches it too (extra Shift is ignored).
+        let shortcut = egui::KeyboardShortcut::new;
+        let (redo, undo, save) = ui.input_mut(|i| {
+            let redo = i.consume_shortcut(&shortcut(
+                egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+                egui::Key::Z,
+            )) | i.consume_shortcut(&shortcut(egui::Modifiers::COMMAND, egui::Key::Y));
+            let undo = i.consume_shortcut(&shortcut(egui::Modifiers::COMMAND, egui::Key::Z));
+            let save = i.consume_shortcut(&shortcut(egui::Modifiers::COMMAND, egui::Key::S));
+            (redo, undo, save)
         });
-        if undo && let Some(previous) = self.undoer.undo(&self.scene) {
-            self.scene = previous.clone();
+        let toggle = ui.input(|i| i.key_pressed(egui::Key::B) && !i.modifiers.command);
+        if undo && let Some(previous) = self.undoer.undo(&undo_state(&self.scene)).cloned() {
+            self.restore_undone(previous);
         }
-        if redo && let Some(next) = self.undoer.redo(&self.scene) {
-            self.scene = next.clone();
+        if redo && let Some(next) = self.undoer.redo(&undo_state(&self.scene)).cloned() {
+            self.restore_undone(next);
         }
         if toggle {
             self.scene.model = self.scene.model.toggled();
@@ -329,6 +359,14 @@ impl SpecularApp {
         if save {
             self.screenshot_clicked();
         }
+    }
+
+    /// An undone or redone scene, with the view mode kept: a view mode is no undo step (see
+    /// [`undo_state`]).
+    fn restore_undone(&mut self, state: Scene) {
+        let mode = self.scene.view.mode;
+        self.scene = state;
+        self.scene.view.mode = mode;
     }
 
     /// After the viewport's device reported a fault (lost, or a validation error), the viewport
@@ -393,6 +431,37 @@ impl SpecularApp {
     #[must_use]
     pub fn device_recoveries(&self) -> u32 {
         self.device_recoveries
+    }
+
+    /// The floating windows, after the viewport took this frame's pick.
+    fn show_windows(&mut self, ui: &egui::Ui) {
+        match self.viewport.as_mut().and_then(Viewport::take_pick) {
+            Some(Pick::Floor(point)) => self.inspector.point = Some(point),
+            Some(Pick::Missed) => self.inspector.point = None,
+            None => {}
+        }
+        let env = windows::WindowEnv {
+            scene: &self.scene,
+            gpu: self.viewport.as_ref().map(Viewport::gpu),
+            viewport_rect: self.viewport.as_ref().map(Viewport::rect),
+        };
+        self.inspector.show(ui, &env);
+        self.stability.show(ui, &env);
+        self.report.show(ui, &env);
+    }
+
+    /// Says in the status line what a panel button did; true when a screenshot was asked for.
+    fn panel_action(&mut self, action: Option<panel::PanelAction>) -> bool {
+        match action {
+            Some(panel::PanelAction::Screenshot) => true,
+            Some(panel::PanelAction::ResetScene) => {
+                // Reset asks nothing, because it can be undone: say so where the user looks.
+                self.message =
+                    Some("scene reset to the chapter's defaults; Ctrl+Z undoes it".to_owned());
+                false
+            }
+            None => false,
+        }
     }
 
     fn screenshot_clicked(&mut self) {
@@ -479,8 +548,10 @@ impl eframe::App for SpecularApp {
             self.message = Some(message);
         }
         egui::Panel::left("controls")
-            .resizable(true)
-            .default_size(270.0)
+            // A fixed width: a section that opens with wider content must not take the room
+            // from the viewport (its rows wrap or scroll instead).
+            .resizable(false)
+            .exact_size(CONTROLS_WIDTH)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.heading("specular-lab");
@@ -492,7 +563,8 @@ impl eframe::App for SpecularApp {
                     }
                     file_action = action;
                     ui.separator();
-                    screenshot = panel::show(ui, &mut self.scene, &mut self.files.dialogs);
+                    let action = panel::show(ui, &mut self.scene, &mut self.files.dialogs);
+                    screenshot = self.panel_action(action);
                     ui.separator();
                     matching::show(ui, &mut self.scene, &mut self.matching);
                     ui.separator();
@@ -507,13 +579,18 @@ impl eframe::App for SpecularApp {
                 });
             });
         egui::Panel::right("plots")
-            .resizable(true)
-            .default_size(360.0)
+            // Fixed as the controls are: the inspected point's legend entries, or any wider
+            // row, must not move the viewport under the point it marks.
+            .resizable(false)
+            .exact_size(PLOTS_WIDTH)
             .show(ui, |ui| {
                 let inspection = self.inspector.inspection(&self.scene);
                 plots::show(ui, &self.scene, &mut self.plots, inspection.as_ref());
             });
         self.check_gpu_fault();
+        if let Some(viewport) = &mut self.viewport {
+            viewport.set_inspected(self.inspector.inspection(&self.scene));
+        }
         // The link applies before the viewport renders, so the frame shows the linked exponent.
         self.scene.apply_link();
         let before_viewport = self.scene.clone();
@@ -551,20 +628,9 @@ impl eframe::App for SpecularApp {
         // Undo steps: only while no button is held, so a slider drag becomes one step.
         if !ui.input(|i| i.pointer.any_down()) {
             let time = ui.input(|i| i.time);
-            self.undoer.feed_state(time, &self.scene);
+            self.undoer.feed_state(time, &undo_state(&self.scene));
         }
-        match self.viewport.as_mut().and_then(Viewport::take_pick) {
-            Some(Pick::Floor(point)) => self.inspector.point = Some(point),
-            Some(Pick::Missed) => self.inspector.point = None,
-            None => {}
-        }
-        let env = windows::WindowEnv {
-            scene: &self.scene,
-            gpu: self.viewport.as_ref().map(Viewport::gpu),
-        };
-        self.inspector.show(ui, &env);
-        self.stability.show(ui, &env);
-        self.report.show(ui, &env);
+        self.show_windows(ui);
         self.report_first_frame(ui);
         if self.scene != before_viewport {
             // The camera moved in the viewport after the plots were drawn: draw them again at

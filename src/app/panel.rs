@@ -9,9 +9,22 @@ use crate::shading::Model;
 use super::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
 use super::{clamp_note, model_color, shininess_slider};
 
-/// Shows the controls; returns true when "Save screenshot" was clicked. The texture's file
+/// A panel button whose work (or whose word in the status line) is the app's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PanelAction {
+    /// "Save screenshot" was clicked.
+    Screenshot,
+    /// "Reset scene" was clicked: the scene is already the default one.
+    ResetScene,
+}
+
+/// Shows the controls; returns the button clicked whose work is the app's. The texture's file
 /// dialog opens through `dialogs` (its answer is taken with the file section's).
-pub fn show(ui: &mut egui::Ui, scene: &mut Scene, dialogs: &mut FileDialogs) -> bool {
+pub fn show(
+    ui: &mut egui::Ui,
+    scene: &mut Scene,
+    dialogs: &mut FileDialogs,
+) -> Option<PanelAction> {
     view_controls(ui, &mut scene.view);
     ui.separator();
     model_controls(ui, scene);
@@ -41,14 +54,23 @@ pub fn show(ui: &mut egui::Ui, scene: &mut Scene, dialogs: &mut FileDialogs) -> 
     });
     ui.label("Drag: orbit · wheel: zoom · W A S D: fly");
     ui.separator();
-    let save = ui
+    let mut action = None;
+    if ui
         .button("Save screenshot")
         .on_hover_text("Writes the viewport as a new PNG in the working folder (Ctrl+S)")
-        .clicked();
-    if ui.button("Reset scene").clicked() {
-        *scene = Scene::default();
+        .clicked()
+    {
+        action = Some(PanelAction::Screenshot);
     }
-    save
+    if ui
+        .button("Reset scene")
+        .on_hover_text("Back to the chapter's scene; Ctrl+Z undoes it")
+        .clicked()
+    {
+        *scene = Scene::default();
+        action = Some(PanelAction::ResetScene);
+    }
+    action
 }
 
 fn view_controls(ui: &mut egui::Ui, view: &mut View) {

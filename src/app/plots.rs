@@ -2,7 +2,7 @@
 //! come from the f64 mirror through [`crate::analysis`], never from the GPU.
 
 use eframe::egui;
-use egui_plot::{Legend, Line, Plot, PlotPoints, Points, VLine};
+use egui_plot::{Line, Plot, PlotPoints, Points, VLine};
 
 use crate::analysis::falloff::{self, Curve};
 use crate::analysis::inspector::{Inspection, profile_coordinate};
@@ -14,6 +14,35 @@ use crate::scene::Scene;
 use crate::shading::Model;
 
 use super::model_color;
+use super::plot_legend::{LegendEntry, legend_row};
+
+/// The id of the angular falloff plot (its memory holds the plot's frame, for tests).
+pub const ANGULAR_PLOT: &str = "angular falloff";
+/// The id of the floor-profile plot.
+pub const PROFILE_PLOT: &str = "floor profile";
+/// The id of the polar plot.
+pub const POLAR_PLOT: &str = "polar lobes";
+/// The inspected point's markers, as the plots and their legends name them.
+const INSPECTED: [(Model, &str); 2] = [
+    (Model::Phong, "inspected (Phong)"),
+    (Model::BlinnPhong, "inspected (Blinn-Phong)"),
+];
+
+/// Both models' curves, then `extra`, then the inspected point's markers if there is one: the
+/// legend of each falloff plot, drawn above it so that it never covers the data.
+fn legend(ui: &mut egui::Ui, extra: &[LegendEntry], inspected: bool) {
+    let mut entries: Vec<LegendEntry> = Model::ALL
+        .iter()
+        .map(|&m| LegendEntry::line(m.name(), model_color(m)))
+        .collect();
+    entries.extend_from_slice(extra);
+    if inspected {
+        entries.extend(INSPECTED.iter().map(|&(m, name)| {
+            LegendEntry::marker(name, model_color(m), egui_plot::MarkerShape::Diamond)
+        }));
+    }
+    legend_row(ui, &entries);
+}
 
 /// The most points one curve may have.
 pub const MAX_POINTS: usize = 2000;
@@ -116,7 +145,8 @@ pub fn show(
         ui.checkbox(&mut settings.log_y, "log y");
     });
     let log_y = settings.log_y;
-    let height = ((ui.available_height() - 90.0) / 3.0).max(110.0);
+    // Each plot has a line of title and one of legend above it.
+    let height = ((ui.available_height() - 150.0) / 3.0).max(100.0);
 
     angular_plot(ui, scene, log_y, height, inspection);
     profile_plot(ui, scene, log_y, height, inspection);
@@ -134,9 +164,15 @@ fn angular_plot(
     let shininess = |model: Model| f64::from(scene.material.shininess(model));
     ui.label("Angle α between V and the mirror direction R (plane of incidence)");
     let hover_scene = scene.clone();
-    Plot::new("angular falloff")
+    let cutoff_color = model_color(Model::Phong).gamma_multiply(0.6);
+    legend(
+        ui,
+        &[LegendEntry::line("Phong cut-off (90°)", cutoff_color)],
+        inspection.is_some(),
+    );
+    Plot::new(ANGULAR_PLOT)
+        .id(egui::Id::unique(ANGULAR_PLOT))
         .height(height)
-        .legend(Legend::default())
         .x_axis_label("α (degrees)")
         .y_axis_label(y_label(log_y))
         .y_axis_formatter(move |mark, _| format_y(mark.value, log_y))
@@ -175,7 +211,7 @@ fn angular_plot(
             if let Some(cutoff) = falloff::cutoff_angle_deg(Model::Phong) {
                 plot.vline(
                     VLine::new("Phong cut-off (90°)", cutoff)
-                        .color(model_color(Model::Phong).gamma_multiply(0.6))
+                        .color(cutoff_color)
                         .style(egui_plot::LineStyle::dashed_loose()),
                 );
             }
@@ -195,13 +231,13 @@ fn angular_plot(
                     normalized,
                 );
                 plot.points(marker(
-                    "inspected (Phong)",
+                    INSPECTED[0].1,
                     Model::Phong,
                     i.alpha_deg,
                     to_y(phong, log_y),
                 ));
                 plot.points(marker(
-                    "inspected (Blinn-Phong)",
+                    INSPECTED[1].1,
                     Model::BlinnPhong,
                     blinn_alpha,
                     to_y(blinn, log_y),
@@ -227,9 +263,14 @@ fn profile_plot(
     {
         ui.colored_label(egui::Color32::YELLOW, setup.explanation());
     }
-    Plot::new("floor profile")
+    legend(
+        ui,
+        &[LegendEntry::line("light's foot point", egui::Color32::GRAY)],
+        inspection.is_some(),
+    );
+    Plot::new(PROFILE_PLOT)
+        .id(egui::Id::unique(PROFILE_PLOT))
         .height(height)
-        .legend(Legend::default())
         .x_axis_label("distance from the light's foot point")
         // The line may only graze the floor (a light far off it): keep the axes from
         // collapsing to a point, which egui_plot refuses.
@@ -247,13 +288,13 @@ fn profile_plot(
             if let Some(i) = inspection {
                 let s = profile_coordinate(scene, i.point);
                 plot.points(marker(
-                    "inspected (Phong)",
+                    INSPECTED[0].1,
                     Model::Phong,
                     s,
                     to_y(i.phong, log_y),
                 ));
                 plot.points(marker(
-                    "inspected (Blinn-Phong)",
+                    INSPECTED[1].1,
                     Model::BlinnPhong,
                     s,
                     to_y(i.blinn_phong, log_y),
@@ -275,9 +316,14 @@ fn polar_plot(ui: &mut egui::Ui, scene: &Scene, height: f32) {
             "Polar lobes in the plane of incidence, light at {incidence:.1}° from the normal"
         ));
     }
-    Plot::new("polar lobes")
+    legend(
+        ui,
+        &[LegendEntry::line("mirror direction", egui::Color32::GRAY)],
+        false,
+    );
+    Plot::new(POLAR_PLOT)
+        .id(egui::Id::unique(POLAR_PLOT))
         .height(height)
-        .legend(Legend::default())
         .data_aspect(1.0)
         .x_axis_label("toward the mirror side")
         .y_axis_label("along the normal")

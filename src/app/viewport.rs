@@ -16,7 +16,8 @@ use glam::DVec3;
 
 use super::camera_control;
 use super::model_color;
-use crate::analysis::inspector::pick_floor;
+use super::windows::inspector;
+use crate::analysis::inspector::{Inspection, pick_floor, project_to_pixel};
 use crate::analysis::setup::LightSetup;
 use crate::cpu::reference::{self, DifferenceStats};
 use crate::gpu::floor::RenderVariant;
@@ -70,6 +71,8 @@ pub struct Viewport {
     orbit_pivot: Option<glam::Vec3>,
     dragging_divider: bool,
     picked: Option<Pick>,
+    // The point under inspection, marked over the image.
+    inspected: Option<Inspection>,
     rect: egui::Rect,
     difference: Option<((Scene, [u32; 2]), DifferenceStats)>,
 }
@@ -94,6 +97,7 @@ impl Viewport {
             orbit_pivot: None,
             dragging_divider: false,
             picked: None,
+            inspected: None,
             rect: egui::Rect::NOTHING,
             difference: None,
         }
@@ -134,6 +138,11 @@ impl Viewport {
         self.target
             .as_ref()
             .map_or([0, 0], |t| [t.width(), t.height()])
+    }
+
+    /// The point under inspection, marked in the view from the next frame on (None: no mark).
+    pub fn set_inspected(&mut self, inspection: Option<Inspection>) {
+        self.inspected = inspection;
     }
 
     /// What was picked since the last call, if anything.
@@ -388,6 +397,9 @@ impl Viewport {
                 paint_difference_legend(&painter, rect, scene.view.difference_scale, &stats);
             }
         }
+        if let Some(inspection) = &self.inspected {
+            paint_inspected(&painter, rect, scene, pixels, inspection);
+        }
     }
 
     fn ensure_target(&mut self, pixels: [u32; 2]) {
@@ -453,7 +465,13 @@ impl Viewport {
             return;
         }
         let (forward, right, dt) = ui.input(|i| {
+            // A key held with Ctrl, Cmd or Alt is a shortcut (Ctrl+S saves), not a camera move.
+            let m = i.modifiers;
+            let chord = m.ctrl || m.command || m.mac_cmd || m.alt;
             let axis = |plus: egui::Key, minus: egui::Key| {
+                if chord {
+                    return 0.0;
+                }
                 f32::from(u8::from(i.key_down(plus))) - f32::from(u8::from(i.key_down(minus)))
             };
             (
@@ -519,6 +537,34 @@ fn paint_difference_legend(
         font,
         white,
     );
+}
+
+/// The inspected point marked in each view of the image (side by side: in both halves, each its
+/// own view, split as the renderer and [`pick`] split them), with the renderer's camera.
+fn paint_inspected(
+    painter: &egui::Painter,
+    rect: egui::Rect,
+    scene: &Scene,
+    pixels: [u32; 2],
+    inspection: &Inspection,
+) {
+    let [w, h] = pixels;
+    let views: Vec<(u32, u32)> = if scene.view.mode == ViewMode::SideBySide {
+        vec![(0, w / 2), (w / 2, w - w / 2)]
+    } else {
+        vec![(0, w)]
+    };
+    // Pixels to points: the image fills the rect.
+    let scale = egui::vec2(rect.width() / w as f32, rect.height() / h as f32);
+    let eye = scene.camera.position.as_dvec3();
+    for (offset, width) in views {
+        let to_screen = |p: DVec3| {
+            project_to_pixel(scene, width, h, p).map(|[x, y]| {
+                rect.min + egui::vec2((f64::from(offset) + x) as f32 * scale.x, y as f32 * scale.y)
+            })
+        };
+        inspector::paint_in_viewport(painter, inspection, eye, to_screen);
+    }
 }
 
 /// The floor point under pixel coordinate `pixel` of a viewport of `size` pixels, with the same

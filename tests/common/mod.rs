@@ -101,3 +101,52 @@ pub fn cli_command(args: &[&str], dir: &std::path::Path) -> std::process::Comman
         .env_remove("WAYLAND_DISPLAY");
     command
 }
+
+/// Every shape of the last frame's output, nested lists flattened, with its clip rect.
+pub fn frame_shapes(output: &eframe::egui::FullOutput) -> Vec<eframe::egui::Shape> {
+    fn walk(shape: &eframe::egui::Shape, out: &mut Vec<eframe::egui::Shape>) {
+        match shape {
+            eframe::egui::Shape::Vec(shapes) => shapes.iter().for_each(|s| walk(s, out)),
+            other => out.push(other.clone()),
+        }
+    }
+    let mut out = Vec::new();
+    for clipped in &output.shapes {
+        walk(&clipped.shape, &mut out);
+    }
+    out
+}
+
+/// The texts painted in the last frame with their screen rects (tick labels and other painted
+/// text that has no accessibility node).
+pub fn painted_texts(output: &eframe::egui::FullOutput) -> Vec<(eframe::egui::Rect, String)> {
+    frame_shapes(output)
+        .into_iter()
+        .filter_map(|s| match s {
+            eframe::egui::Shape::Text(t) => {
+                Some((t.visual_bounding_rect(), t.galley.text().to_owned()))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// The frame (the data area) of the plot with id `name` in its last frame.
+pub fn plot_frame(ctx: &eframe::egui::Context, name: &str) -> eframe::egui::Rect {
+    *egui_plot::PlotMemory::load(ctx, eframe::egui::Id::unique(name))
+        .expect("the plot was shown")
+        .transform()
+        .frame()
+}
+
+/// Clicks the viewport at `at` (a press and release without motion: a pick) and lets the app
+/// settle.
+pub fn click_at(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    at: eframe::egui::Pos2,
+) {
+    harness.hover_at(at);
+    harness.drag_at(at);
+    harness.drop_at(at);
+    harness.run();
+}

@@ -9,6 +9,18 @@ use crate::app::model_color;
 use crate::shading::Model;
 
 const NAMES: [&str; 5] = ["N", "L", "V", "R", "H"];
+/// The vectors drawn in the viewport, by index into [`NAMES`]: V points at the eye, so it
+/// projects onto the point itself and is left out.
+const VIEWPORT_VECTORS: [usize; 4] = [0, 1, 3, 4];
+/// The radius of the inspected point's disc in the viewport, in points.
+pub const VIEWPORT_MARKER_RADIUS: f32 = 5.0;
+/// The length of the viewport's arrows in the world, as a share of the eye's distance to the
+/// point: short arrows of about the same size on screen wherever the point is.
+const ARROW_SHARE: f64 = 0.12;
+/// The inspector window's title and id.
+pub const INSPECTOR_WINDOW: &str = "Inspector";
+/// The window's largest width: it fits in the plots panel beside the viewport.
+const MAX_WIDTH: f32 = 320.0;
 
 fn vector_color(i: usize) -> egui::Color32 {
     match i {
@@ -34,21 +46,84 @@ impl InspectorWindow {
         self.point.map(|p| inspect(scene, p))
     }
 
-    /// Shows the window while a point is picked; closing it drops the point.
+    /// Shows the window while a point is picked; closing it drops the point. It opens beside
+    /// the viewport, at the bottom of the plots panel on its right (over the polar plot, the
+    /// one plot that does not mark the point), so that the marked point stays in sight.
     pub fn show(&mut self, ui: &egui::Ui, env: &WindowEnv<'_>) {
         let Some(inspection) = self.inspection(env.scene) else {
             return;
         };
+        let content = ui.ctx().content_rect();
+        let bottom = env.viewport_rect.map_or(content.bottom(), |r| r.bottom());
         let mut open = true;
-        egui::Window::new("Inspector")
+        egui::Window::new(INSPECTOR_WINDOW)
+            .id(egui::Id::unique(INSPECTOR_WINDOW))
             .open(&mut open)
-            .default_pos(egui::pos2(320.0, 80.0))
+            .pivot(egui::Align2::RIGHT_BOTTOM)
+            .default_pos(egui::pos2(content.right() - 8.0, bottom - 8.0))
+            .max_width(MAX_WIDTH)
             .resizable(false)
             .show(ui.ctx(), |ui| contents(ui, &inspection));
         if !open {
             self.point = None;
         }
     }
+}
+
+/// Marks the inspected point in the viewport: a disc at the point and N, L, R and H as short
+/// arrows from it, labelled, each in the window's colour. `to_screen` maps a world point to
+/// the screen with the renderer's camera (None behind the eye).
+pub fn paint_in_viewport(
+    painter: &egui::Painter,
+    inspection: &Inspection,
+    eye: glam::DVec3,
+    to_screen: impl Fn(glam::DVec3) -> Option<egui::Pos2>,
+) {
+    let Some(origin) = to_screen(inspection.point) else {
+        return;
+    };
+    let length = ARROW_SHARE * eye.distance(inspection.point);
+    let vectors = [
+        inspection.n,
+        inspection.l,
+        inspection.v,
+        inspection.r,
+        inspection.h,
+    ];
+    for i in VIEWPORT_VECTORS {
+        let v = vectors[i];
+        if v == glam::DVec3::ZERO {
+            continue;
+        }
+        let Some(tip) = to_screen(inspection.point + length * v) else {
+            continue;
+        };
+        // A dark outline under each arrow keeps it legible on the bright highlight.
+        painter.arrow(
+            origin,
+            tip - origin,
+            egui::Stroke::new(4.0, egui::Color32::BLACK),
+        );
+        painter.arrow(
+            origin,
+            tip - origin,
+            egui::Stroke::new(2.0, vector_color(i)),
+        );
+        let away = (tip - origin).normalized() * 8.0;
+        painter.text(
+            tip + away,
+            egui::Align2::CENTER_CENTER,
+            NAMES[i],
+            egui::FontId::proportional(14.0),
+            vector_color(i),
+        );
+    }
+    painter.circle(
+        origin,
+        VIEWPORT_MARKER_RADIUS,
+        egui::Color32::WHITE,
+        egui::Stroke::new(1.5, egui::Color32::BLACK),
+    );
 }
 
 /// The inspection of a point, drawn in `ui`.

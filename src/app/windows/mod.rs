@@ -18,4 +18,6 @@ pub struct WindowEnv<'a> {
     pub scene: &'a Scene,
     /// The viewport's GPU, shared by background jobs.
     pub gpu: Option<&'a GpuContext>,
+    /// Where the viewport is on screen (None without one): windows open beside it.
+    pub viewport_rect: Option<eframe::egui::Rect>,
 }

@@ -3,20 +3,25 @@
 //! variant can be shown in the viewport.
 
 use eframe::egui;
-use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
+use egui_plot::{Line, Plot, PlotPoints, Points};
 
 use super::WindowEnv;
 use crate::app::job::{Job, is_running};
-use crate::experiments::plot_style::decade_label;
+use crate::app::log_axis::{log_grid_marks, log_tick_label};
+use crate::app::plot_legend::{LegendEntry, legend_row};
 use crate::experiments::report::{
-    ERROR_AXIS_TITLE, Marker, Report, ReportOptions, VariantSpec, palette_colour, pareto_front,
-    run_report, time_axis_title, variants,
+    ERROR_AXIS_TITLE, Marker, RMSE_TIE_LSB, Report, ReportOptions, VariantSpec, palette_colour,
+    pareto_front, run_report, time_axis_title, variants,
 };
 use crate::gpu::GpuContext;
 use crate::scene::Scene;
 
 /// Size the in-app report renders at: small enough to finish in seconds on a CPU rasterizer.
 const APP_REPORT_SIZE: [u32; 2] = [480, 270];
+/// The table's height before its rows scroll (its header stays).
+const TABLE_HEIGHT: f32 = 200.0;
+/// The id of the Report window's plot (its memory holds the plot's frame, for tests).
+pub const REPORT_PLOT: &str = "report plot";
 
 /// The report window's state.
 #[derive(Default)]
@@ -24,11 +29,18 @@ pub struct ReportWindow {
     /// Whether the window is shown.
     pub open: bool,
     job: Option<Job<Result<Report, String>>>,
-    /// The variant the viewport shows (None: the shipped per-pixel rendering).
+    /// The variant the viewport shows (None: the shipped rendering, the viewport's own).
     pub shown_variant: Option<VariantSpec>,
 }
 
 impl ReportWindow {
+    /// Opens the window on a finished `report` (one read back from report.csv, or a test's), as
+    /// if its run had just ended.
+    pub fn show_report(&mut self, report: Report) {
+        self.job = Some(Job::done(Ok(report)));
+        self.open = true;
+    }
+
     fn start(&mut self, gpu: &GpuContext, scene: &Scene, ctx: &egui::Context) {
         if is_running(self.job.as_ref()) {
             return;
@@ -83,9 +95,7 @@ impl ReportWindow {
                     Ok(report) => {
                         self.show_variant_picker(ui, report);
                         report_plot(ui, report);
-                        egui::ScrollArea::both().max_height(220.0).show(ui, |ui| {
-                            report_table(ui, report);
-                        });
+                        report_table(ui, report);
                     }
                     Err(e) => {
                         ui.colored_label(egui::Color32::LIGHT_RED, e);
@@ -100,12 +110,6 @@ impl ReportWindow {
         let specs = variants();
         ui.horizontal_wrapped(|ui| {
             ui.label("Show in the viewport:");
-            if ui
-                .selectable_label(self.shown_variant.is_none(), "shipped")
-                .clicked()
-            {
-                self.shown_variant = None;
-            }
             for spec in specs
                 .iter()
                 .filter(|s| report.variants.iter().any(|v| v.name == s.name))
@@ -114,63 +118,87 @@ impl ReportWindow {
                 if spec.supersample > 1 {
                     continue;
                 }
-                let selected = self.shown_variant.as_ref() == Some(spec);
+                // The shipped variant is the viewport's own rendering: one choice, "None".
+                let choice = (!spec.is_shipped()).then(|| spec.clone());
+                let selected = self.shown_variant == choice;
                 if ui.selectable_label(selected, &spec.name).clicked() {
-                    self.shown_variant = Some(spec.clone());
+                    self.shown_variant = choice;
                 }
             }
         });
     }
 }
 
-/// The report's table, as the CLI's report.md has it (its main columns).
+/// The report's table, as the CLI's report.md has it (its main columns), its header fixed
+/// while the rows scroll.
 fn report_table(ui: &mut egui::Ui, report: &Report) {
+    use egui_extras::{Column, TableBuilder};
+    const HEADER: [&str; 10] = [
+        "variant",
+        "ms median",
+        "ms min–max",
+        "wall clock ms",
+        "RMSE",
+        "max",
+        "PSNR dB",
+        "% > 1 LSB",
+        "spec RMSE",
+        "Pareto",
+    ];
     let front = pareto_front(&report.variants);
-    egui::Grid::new("report table")
-        .striped(true)
-        .show(ui, |ui| {
-            for title in [
-                "variant",
-                "ms median",
-                "ms min–max",
-                "wall clock ms",
-                "RMSE",
-                "max",
-                "PSNR dB",
-                "% > 1 LSB",
-                "spec RMSE",
-                "Pareto",
-            ] {
-                ui.strong(title);
-            }
-            ui.end_row();
-            for (i, v) in report.variants.iter().enumerate() {
-                ui.label(&v.name);
-                ui.label(format!("{:.3}", v.timing.median_ms));
-                ui.label(format!("{:.3}–{:.3}", v.timing.min_ms, v.timing.max_ms));
-                ui.label(format!("{:.3}", v.timing.wall_median_ms));
-                ui.label(format!("{:.3}", v.full.rmse));
-                ui.label(format!("{:.1}", v.full.max_abs));
-                ui.label(format!("{:.2}", v.full.psnr_db));
-                ui.label(format!("{:.2}", 100.0 * v.full.share_over_1_lsb));
-                ui.label(format!("{:.3}", v.specular.rmse));
-                ui.label(if front.contains(&i) { "yes" } else { "" });
-                ui.end_row();
-            }
-        });
+    egui::ScrollArea::horizontal().show(ui, |ui| {
+        TableBuilder::new(ui)
+            .id_salt("report table")
+            .striped(true)
+            .max_scroll_height(TABLE_HEIGHT)
+            .columns(Column::auto().at_least(40.0), HEADER.len())
+            .header(20.0, |mut header| {
+                for title in HEADER {
+                    header.col(|ui| {
+                        ui.strong(title);
+                    });
+                }
+            })
+            .body(|mut body| {
+                for (i, v) in report.variants.iter().enumerate() {
+                    let cells = [
+                        v.name.clone(),
+                        format!("{:.3}", v.timing.median_ms),
+                        format!("{:.3}–{:.3}", v.timing.min_ms, v.timing.max_ms),
+                        format!("{:.3}", v.timing.wall_median_ms),
+                        format!("{:.3}", v.full.rmse),
+                        format!("{:.1}", v.full.max_abs),
+                        format!("{:.2}", v.full.psnr_db),
+                        format!("{:.2}", 100.0 * v.full.share_over_1_lsb),
+                        format!("{:.3}", v.specular.rmse),
+                        if front.contains(&i) { "yes" } else { "" }.to_owned(),
+                    ];
+                    body.row(18.0, |mut row| {
+                        for cell in cells {
+                            row.col(|ui| {
+                                ui.label(cell);
+                            });
+                        }
+                    });
+                }
+            });
+    });
     let method = report
         .variants
         .first()
         .map_or("", |v| v.timing.method.as_str());
     ui.label(format!(
-        "adapter: {}; ms columns: {method}, wall clock (submit to idle) beside it",
+        "adapter: {}; ms columns: {method}, wall clock (submit to idle) beside it; Pareto: \
+         differences within the noise are ties (RMSE within {RMSE_TIE_LSB} LSB, the \
+         reference's own uncertainty; a median within the other's min–max)",
         report.adapter
     ));
 }
 
-/// Error against time on log-log axes (log10 plotted, as `egui_plot` has no log axis, with the
-/// decades labelled as values), each variant a point in the colour and marker report.png gives
-/// it, the Pareto front a line, the legend outside the data's corner.
+/// Error against time on log-log axes (log10 plotted, as `egui_plot` has no log axis, with a
+/// mark at every 1–9 × 10^k and labels at 1, 2 and 5 × 10^k), each variant a point in the
+/// colour and marker report.png gives it, the Pareto front a line, the legend above the plot,
+/// outside the data.
 fn report_plot(ui: &mut egui::Ui, report: &Report) {
     let point = |i: usize| {
         let v = &report.variants[i];
@@ -179,40 +207,44 @@ fn report_plot(ui: &mut egui::Ui, report: &Report) {
             v.full.rmse.max(1e-3).log10(),
         ]
     };
-    let decade = |mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>| {
-        // Only whole decades get a label: 10^k read as a value, as report.png writes it.
-        let k = mark.value.round();
-        if (mark.value - k).abs() < 1e-9 {
-            decade_label(10f64.powf(k))
-        } else {
-            String::new()
-        }
+    let shape = |i: usize| match Marker::of(i) {
+        Marker::Disc => egui_plot::MarkerShape::Circle,
+        Marker::Triangle => egui_plot::MarkerShape::Up,
+        Marker::Square => egui_plot::MarkerShape::Square,
+        Marker::Diamond => egui_plot::MarkerShape::Diamond,
+        Marker::Cross => egui_plot::MarkerShape::Cross,
     };
-    Plot::new("report plot")
+    let colour = |i: usize| {
+        let [r, g, b] = palette_colour(i);
+        egui::Color32::from_rgb(r, g, b)
+    };
+    let mut legend: Vec<LegendEntry> = report
+        .variants
+        .iter()
+        .enumerate()
+        .map(|(i, v)| LegendEntry::marker(v.name.clone(), colour(i), shape(i)))
+        .collect();
+    legend.push(LegendEntry::line("Pareto front", egui::Color32::WHITE));
+    legend_row(ui, &legend);
+    let label =
+        |mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>| log_tick_label(mark);
+    Plot::new(REPORT_PLOT)
+        .id(egui::Id::unique(REPORT_PLOT))
         .height(260.0)
-        .legend(Legend::default().position(egui_plot::Corner::LeftBottom))
         .x_axis_label(time_axis_title(report))
         .y_axis_label(ERROR_AXIS_TITLE)
-        .x_axis_formatter(decade)
-        .y_axis_formatter(decade)
-        .x_grid_spacer(egui_plot::log_grid_spacer(10))
-        .y_grid_spacer(egui_plot::log_grid_spacer(10))
+        .x_axis_formatter(label)
+        .y_axis_formatter(label)
+        .x_grid_spacer(|input| log_grid_marks(&input))
+        .y_grid_spacer(|input| log_grid_marks(&input))
         .show(ui, |plot| {
             for (i, v) in report.variants.iter().enumerate() {
-                let [r, g, b] = palette_colour(i);
-                let shape = match Marker::of(i) {
-                    Marker::Disc => egui_plot::MarkerShape::Circle,
-                    Marker::Triangle => egui_plot::MarkerShape::Up,
-                    Marker::Square => egui_plot::MarkerShape::Square,
-                    Marker::Diamond => egui_plot::MarkerShape::Diamond,
-                    Marker::Cross => egui_plot::MarkerShape::Cross,
-                };
                 plot.points(
                     Points::new(v.name.clone(), vec![point(i)])
                         .radius(5.0)
-                        .shape(shape)
+                        .shape(shape(i))
                         .filled(true)
-                        .color(egui::Color32::from_rgb(r, g, b)),
+                        .color(colour(i)),
                 );
             }
             let front: Vec<[f64; 2]> = pareto_front(&report.variants)

@@ -1,34 +1,80 @@
-//! The Pareto front of the report: the variants no other beats in both time and error.
+//! The Pareto front of the report: the variants no other beats in time and error, where a
+//! difference smaller than the measurement's own noise is a tie.
 
 use super::VariantResult;
 
-/// Indices of the Pareto-optimal variants for (time = `timing.median_ms`, error = `full.rmse`):
-/// those that no other variant matches or beats in both with one strictly better. Equal points
-/// do not dominate each other, so both stay. Variants with a NaN time or error cannot be
-/// compared and are left out. Sorted by time, then error, then index.
+/// RMSE differences up to this many 8-bit LSB are ties: the reference's own uncertainty. The
+/// 8×8-supersampled reference the report measures against is 0.19 LSB (RMSE) from a 16×16 one
+/// (`tests/report.rs`, `the_8x8_reference_is_within_a_quarter_of_an_lsb_of_16x16`), so two
+/// variants whose RMSE differ by less cannot be told apart by it.
+pub const RMSE_TIE_LSB: f64 = 0.19;
+
+/// Whether `a` is faster than `b` beyond the timing noise: `a`'s median frame is faster than
+/// `b`'s fastest one. Medians within the other's printed min–max spread are ties.
+fn faster(a: &VariantResult, b: &VariantResult) -> bool {
+    a.timing.median_ms < b.timing.min_ms
+}
+
+/// Whether `a`'s error is lower than `b`'s by more than the reference's uncertainty.
+fn more_accurate(a: &VariantResult, b: &VariantResult) -> bool {
+    a.full.rmse < b.full.rmse - RMSE_TIE_LSB
+}
+
+/// Whether `a` and `b` cannot be told apart in time (neither is faster beyond the noise).
+#[must_use]
+pub fn time_tie(a: &VariantResult, b: &VariantResult) -> bool {
+    !faster(a, b) && !faster(b, a)
+}
+
+/// Whether `a` and `b` cannot be told apart in error: RMSE within [`RMSE_TIE_LSB`].
+#[must_use]
+pub fn error_tie(a: &VariantResult, b: &VariantResult) -> bool {
+    !more_accurate(a, b) && !more_accurate(b, a)
+}
+
+/// Whether `a` dominates `b`: not worse beyond the noise in time or error, and better beyond it
+/// in at least one.
+fn dominates(a: &VariantResult, b: &VariantResult) -> bool {
+    let no_slower = !faster(b, a);
+    let no_worse = !more_accurate(b, a);
+    no_slower && no_worse && (faster(a, b) || more_accurate(a, b))
+}
+
+/// Indices of the Pareto-optimal variants for (time = `timing.median_ms`, error = `full.rmse`),
+/// with differences within the noise as ties ([`time_tie`], [`error_tie`]): a variant is left
+/// out when another dominates it (no worse beyond the noise in either, better beyond it in one),
+/// and of variants tied in both the front keeps only the first in time order (the lower median,
+/// then the lower RMSE, then the table's order), as one point stands for them all. Variants with
+/// a NaN time or error cannot be compared and are left out. Sorted by time, then error, then
+/// index.
 #[must_use]
 pub fn pareto_front(variants: &[VariantResult]) -> Vec<usize> {
-    let point = |v: &VariantResult| (v.timing.median_ms, v.full.rmse);
-    let comparable = |v: &VariantResult| {
-        let (t, e) = point(v);
-        !t.is_nan() && !e.is_nan()
-    };
-    let dominates =
-        |a: (f64, f64), b: (f64, f64)| a.0 <= b.0 && a.1 <= b.1 && (a.0 < b.0 || a.1 < b.1);
-    let mut front: Vec<usize> = (0..variants.len())
+    let comparable = |v: &VariantResult| !v.timing.median_ms.is_nan() && !v.full.rmse.is_nan();
+    let mut order: Vec<usize> = (0..variants.len())
         .filter(|&i| comparable(&variants[i]))
-        .filter(|&i| {
-            !variants
-                .iter()
-                .filter(|v| comparable(v))
-                .any(|v| dominates(point(v), point(&variants[i])))
-        })
         .collect();
-    front.sort_by(|&a, &b| {
-        let (pa, pb) = (point(&variants[a]), point(&variants[b]));
-        pa.0.total_cmp(&pb.0)
-            .then(pa.1.total_cmp(&pb.1))
+    order.sort_by(|&a, &b| {
+        let (va, vb) = (&variants[a], &variants[b]);
+        va.timing
+            .median_ms
+            .total_cmp(&vb.timing.median_ms)
+            .then(va.full.rmse.total_cmp(&vb.full.rmse))
             .then(a.cmp(&b))
     });
+    let undominated: Vec<usize> = order
+        .iter()
+        .copied()
+        .filter(|&i| !order.iter().any(|&j| dominates(&variants[j], &variants[i])))
+        .collect();
+    let mut front: Vec<usize> = Vec::with_capacity(undominated.len());
+    for i in undominated {
+        let v = &variants[i];
+        let represented = front
+            .iter()
+            .any(|&k| time_tie(&variants[k], v) && error_tie(&variants[k], v));
+        if !represented {
+            front.push(i);
+        }
+    }
     front
 }

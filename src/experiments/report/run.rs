@@ -47,6 +47,15 @@ pub struct VariantSpec {
     pub note: &'static str,
 }
 
+impl VariantSpec {
+    /// Whether this is the rendering the app and the CLI ship (per-pixel, the stable form, no
+    /// supersampling): the viewport's own, named "(shipped)" in the table.
+    #[must_use]
+    pub fn is_shipped(&self) -> bool {
+        self.render == RenderVariant::default() && self.supersample <= 1
+    }
+}
+
 /// The variants the report measures, in table order.
 #[must_use]
 pub fn variants() -> Vec<VariantSpec> {

@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 
 use super::chart::{RMSE_FLOOR, chart_point, chart_ranges, format_decade, palette_colour};
-use super::{ErrorMetrics, Report, ReportError, Timing, VariantResult, pareto_front};
+use super::{ErrorMetrics, RMSE_TIE_LSB, Report, ReportError, Timing, VariantResult, pareto_front};
 use crate::experiments::csv_text;
 use crate::gpu::timing::TimingMethod;
 
@@ -242,8 +242,14 @@ impl Report {
         } else {
             front.join(" → ")
         };
-        writeln!(out, "Pareto front (time vs full-image RMSE): {front}")?;
-        writeln!(out)?;
+        // The tie rule in the words of pareto.rs.
+        writeln!(
+            out,
+            "Pareto front (time vs full-image RMSE): {front}\n\nDifferences within the \
+             measurement's noise are ties: RMSE within {RMSE_TIE_LSB} LSB (the reference's own \
+             uncertainty) and a median within the other's min–max; of variants tied in both the \
+             front names the faster.\n"
+        )?;
         let ((x_lo, x_hi), (y_lo, y_hi)) = chart_ranges(self);
         writeln!(out, "![Error against run time](report.png)")?;
         writeln!(out)?;

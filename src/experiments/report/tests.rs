@@ -177,25 +177,69 @@ fn specular_error_counts_floor_pixels_only() {
 
 #[test]
 fn pareto_front_of_a_hand_made_set() {
+    // `variant` times spread from 0.9× to 1.2× the median.
     let variants = vec![
         variant("a", 1.0, 5.0),
         variant("b", 2.0, 3.0),
-        // The same point as b: neither dominates the other.
+        // The same point as b: b stands for both.
         variant("b-twin", 2.0, 3.0),
-        // Slower than b at the same error: dominated.
+        // Slower than b beyond the noise (2.0 < 0.9 × 3.0) at the same error: dominated.
         variant("slow-b", 3.0, 3.0),
         variant("fastest", 0.5, 10.0),
         variant("best", 4.0, 1.0),
-        // As fast as best but worse: dominated.
+        // As fast as best but worse beyond the reference's uncertainty: dominated.
         variant("worse-best", 4.0, 2.0),
         // Dominated by b on both counts.
         variant("bad", 5.0, 5.0),
         // Cannot be compared.
         variant("nan", f64::NAN, 0.0),
+        // Within the noise of b in both (slower, 0.05 LSB better): a tie, b stands for it.
+        variant("noisy-b", 2.1, 2.95),
     ];
-    assert_eq!(pareto_front(&variants), vec![4, 0, 1, 2, 5]);
+    assert_eq!(pareto_front(&variants), vec![4, 0, 1, 5]);
     assert!(pareto_front(&[]).is_empty());
     assert_eq!(pareto_front(&variants[..1]), vec![0]);
+}
+
+#[test]
+fn differences_within_the_noise_are_ties() {
+    use super::{RMSE_TIE_LSB, error_tie, time_tie};
+    assert!((RMSE_TIE_LSB - 0.19).abs() < 1e-12);
+    // RMSE: within 0.19 LSB a tie, beyond it not.
+    assert!(error_tie(
+        &variant("x", 1.0, 1.85),
+        &variant("y", 1.0, 1.85 + 0.18)
+    ));
+    assert!(!error_tie(
+        &variant("x", 1.0, 1.85),
+        &variant("y", 1.0, 1.85 + 0.20)
+    ));
+    // Time: a median inside the other's min–max is a tie; one below the other's fastest frame
+    // is not.
+    assert!(time_tie(&variant("x", 10.0, 1.0), &variant("y", 11.0, 1.0)));
+    assert!(!time_tie(&variant("x", 8.0, 1.0), &variant("y", 10.0, 1.0)));
+}
+
+#[test]
+fn naive_pow_at_the_shipped_rmse_and_a_slower_time_is_not_pareto_optimal() {
+    // As the app's Report showed it: the same RMSE to a few thousandths (the strict rule
+    // kept naive pow for being 0.002 LSB better), slower.
+    let shipped = variant("per-pixel (shipped)", 7.7, 1.849);
+    for naive_ms in [8.0, 12.0] {
+        let naive = variant("naive pow", naive_ms, 1.847);
+        let front = pareto_front(&[
+            shipped.clone(),
+            naive,
+            variant("supersampled 2×2", 30.0, 1.03),
+        ]);
+        assert_eq!(front, vec![0, 2], "naive pow at {naive_ms} ms");
+    }
+    // A real gain in error beyond the noise keeps a variant slower beyond the noise on the
+    // front; at a time within the noise it takes the shipped one's place.
+    let better = variant("better", 12.0, 1.5);
+    assert_eq!(pareto_front(&[shipped.clone(), better]), vec![0, 1]);
+    let as_fast = variant("as fast, better", 8.0, 1.5);
+    assert_eq!(pareto_front(&[shipped, as_fast]), vec![1]);
 }
 
 #[test]
@@ -233,6 +277,8 @@ fn csv_round_trip() {
     report.variants[1].name = "Gouraud, \"coarse\" 4×4".to_owned();
     report.variants[1].note = "two\nlines, with comma".to_owned();
     report.variants[2].timing.median_ms = 1.0 / 3.0;
+    report.variants[2].timing.min_ms = 0.3;
+    report.variants[2].timing.max_ms = 0.4;
     report.variants[2].full.max_abs = 1e-300;
     let csv = report.to_csv();
     assert!(csv.starts_with("variant,median_ms,"));

@@ -1,0 +1,72 @@
+//! The app's Report window on a finished report (the one in docs/report/): one choice for the
+//! shipped rendering, a table whose header stays while its rows scroll.
+
+use crate::common;
+use eframe::egui;
+use egui_kittest::kittest::Queryable as _;
+
+fn harness_on_the_docs_report() -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
+    let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
+    harness.run();
+    harness
+        .state_mut()
+        .report
+        .show_report(crate::shots::docs_report());
+    harness.run();
+    harness
+}
+
+#[test]
+fn the_shipped_variant_is_one_choice_in_the_picker() {
+    let mut harness = harness_on_the_docs_report();
+    assert!(
+        harness.query_by_label("shipped").is_none(),
+        "a \"shipped\" choice beside \"per-pixel (shipped)\""
+    );
+    harness
+        .get_all_by_label("Gouraud 4×4")
+        .next()
+        .expect("offered")
+        .click();
+    harness.run();
+    assert!(harness.state().report.shown_variant.is_some());
+    // The picker's button comes first (the legend and the table name it too).
+    harness
+        .get_all_by_label("per-pixel (shipped)")
+        .next()
+        .expect("offered")
+        .click();
+    harness.run();
+    assert_eq!(
+        harness.state().report.shown_variant,
+        None,
+        "the shipped one is the viewport's own"
+    );
+}
+
+#[test]
+fn the_report_tables_header_stays_while_its_rows_scroll() {
+    let mut harness = harness_on_the_docs_report();
+    let header = harness.get_by_label("spec RMSE").rect();
+    // Gouraud 1×1's median, a cell of the table's second row.
+    let row = harness.get_by_label("7.502").rect();
+    harness.hover_at(row.center());
+    harness.event(egui::Event::MouseWheel {
+        unit: egui::MouseWheelUnit::Point,
+        delta: egui::vec2(0.0, -60.0),
+        phase: egui::TouchPhase::Move,
+        source: egui::MouseWheelSource::Unknown,
+        modifiers: egui::Modifiers::NONE,
+    });
+    harness.run();
+    let scrolled = harness.get_by_label("7.502").rect();
+    assert!(
+        scrolled.top() < row.top() - 10.0,
+        "the rows scrolled: {row:?} → {scrolled:?}"
+    );
+    assert_eq!(
+        harness.get_by_label("spec RMSE").rect(),
+        header,
+        "the header stayed"
+    );
+}

@@ -1,0 +1,56 @@
+//! Screenshots of the app made by the app itself (kittest's wgpu renderer), for the before and
+//! after notes of an issue: with `SPECULAR_LAB_SHOTS` naming a folder, the test writes
+//! `inspector.png` (a picked floor point) and `legends.png` (the plots and the Report window on
+//! the report in docs/report/) there. Without the variable it only checks that both render.
+
+use crate::common;
+use eframe::egui;
+use specular_lab::experiments::report::Report;
+
+/// The Report window's report: the one in docs/report/, read back from its CSV.
+pub fn docs_report() -> Report {
+    let csv = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/docs/report/report.csv"
+    ))
+    .expect("docs/report/report.csv");
+    Report {
+        title: "docs/report".to_owned(),
+        adapter: "llvmpipe (docs/report)".to_owned(),
+        width: 800,
+        height: 600,
+        variants: Report::from_csv(&csv).expect("parses"),
+        ..Report::default()
+    }
+}
+
+fn save(image: &image::RgbaImage, name: &str) {
+    if let Some(folder) = std::env::var_os("SPECULAR_LAB_SHOTS") {
+        let path = std::path::Path::new(&folder).join(name);
+        image.save(&path).expect("screenshot written");
+        eprintln!("wrote {}", path.display());
+    }
+}
+
+#[test]
+fn screenshots_of_the_inspector_and_the_legends() {
+    let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
+    harness.run();
+    let rect = harness.state().viewport.as_ref().expect("viewport").rect();
+    // A floor point in the lower half of the view, right of the middle, where the highlight is.
+    let at = rect.center() + egui::vec2(0.12 * rect.width(), 0.3 * rect.height());
+    harness.hover_at(at);
+    harness.drag_at(at);
+    harness.drop_at(at);
+    harness.run();
+    assert!(
+        harness.state().inspector.point.is_some(),
+        "the click picked a point"
+    );
+    let image = harness.render().expect("renders");
+    save(&image, "inspector.png");
+    harness.state_mut().report.show_report(docs_report());
+    harness.run();
+    let image = harness.render().expect("renders");
+    save(&image, "legends.png");
+}
