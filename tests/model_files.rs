@@ -291,3 +291,24 @@ fn fitting_a_model_file_finds_its_twin_and_agrees_with_the_exponent_fit() {
         fit.value
     );
 }
+
+/// Every shipped model passes its own check (no NaN/Inf, no negative value at any setting), and
+/// the unsafe example fails it: the check finds what it is for, and the examples are sane.
+#[test]
+fn every_shipped_model_checks_clean_but_the_unsafe_one() {
+    let gpu = crate::common::gpu();
+    for entry in std::fs::read_dir(data("assets/models")).expect("assets/models") {
+        let path = entry.expect("entry").path();
+        let model = model_file::load_model_file(&path).expect("loads");
+        let check = specular_lab::experiments::model_check::check_model(gpu, &model)
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let unsafe_example = path.ends_with("unsafe-phong.wgsl");
+        assert_eq!(
+            check.broken(),
+            unsafe_example,
+            "{}:\n{}",
+            path.display(),
+            check.to_markdown()
+        );
+    }
+}

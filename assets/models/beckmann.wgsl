@@ -25,6 +25,12 @@ fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>, m: f32) -> f
         return 0.0;
     }
     let c2 = nh * nh;
+    // Far from the normal D is exp(-999) or less for every m up to 1: 0 in f32. Returning it
+    // here keeps cos^4 from underflowing to 0 under it (0 / 0 = NaN with the light and the
+    // viewer at grazing, where N.H is 1e-17), which `model check` found.
+    if (c2 < 1e-3) {
+        return 0.0;
+    }
     let m2 = m * m;
     let d = exp((c2 - 1.0) / (c2 * m2)) / (PI * m2 * c2 * c2);
     let g = smith_g1(m, nl) * smith_g1(m, nv);
