@@ -135,10 +135,10 @@ fn the_report_plots_legend_is_outside_its_data_and_its_log_axis_has_several_labe
     harness
         .state_mut()
         .report
-        .show_report(crate::shots::docs_report());
+        .show_report(crate::shots::fixed_report());
     harness.run();
     let frame = common::plot_frame(&harness.ctx, specular_lab::app::REPORT_PLOT);
-    let report = crate::shots::docs_report();
+    let report = crate::shots::fixed_report();
     for v in &report.variants {
         // The variant's name is in the picker and the table too: none of them over the data.
         for rect in label_rects(&harness, &v.name) {
@@ -161,7 +161,7 @@ fn the_report_plots_legend_is_outside_its_data_and_its_log_axis_has_several_labe
         .map(|(_, t)| t)
         .collect();
     eprintln!("x tick labels: {ticks:?}");
-    // docs/report spans 5.9 to 106 ms: 10, 20, 50 and 100 at least.
+    // The fixed report spans 5.9 to 106 ms: 10, 20, 50 and 100 at least.
     assert!(ticks.len() >= 4, "{ticks:?}");
     for t in ["10", "20", "50", "100"] {
         assert!(ticks.iter().any(|x| x == t), "{t} missing in {ticks:?}");

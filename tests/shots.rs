@@ -1,22 +1,24 @@
 //! Screenshots of the app made by the app itself (kittest's wgpu renderer), for the before and
 //! after notes of an issue: with `SPECULAR_LAB_SHOTS` naming a folder, the test writes
 //! `inspector.png` (a picked floor point) and `legends.png` (the plots and the Report window on
-//! the report in docs/report/) there. Without the variable it only checks that both render.
+//! a fixed 800×600 report, tests/data/report-800x600.csv) there. Without the variable it only checks that both render.
 
 use crate::common;
 use eframe::egui;
 use specular_lab::experiments::report::Report;
 
-/// The Report window's report: the one in docs/report/, read back from its CSV.
-pub fn docs_report() -> Report {
+/// The Report window's report: a finished 800×600 report of this machine, read back from its
+/// CSV (tests/data/report-800x600.csv, a copy kept apart from docs/report/ so that remaking the
+/// docs cannot move what the tests expect).
+pub fn fixed_report() -> Report {
     let csv = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/docs/report/report.csv"
+        "/tests/data/report-800x600.csv"
     ))
-    .expect("docs/report/report.csv");
+    .expect("tests/data/report-800x600.csv");
     Report {
-        title: "docs/report".to_owned(),
-        adapter: "llvmpipe (docs/report)".to_owned(),
+        title: "tests/data/report-800x600.csv".to_owned(),
+        adapter: "llvmpipe (tests/data)".to_owned(),
         width: 800,
         height: 600,
         variants: Report::from_csv(&csv).expect("parses"),
@@ -49,7 +51,7 @@ fn screenshots_of_the_inspector_and_the_legends() {
     );
     let image = harness.render().expect("renders");
     save(&image, "inspector.png");
-    harness.state_mut().report.show_report(docs_report());
+    harness.state_mut().report.show_report(fixed_report());
     harness.run();
     let image = harness.render().expect("renders");
     save(&image, "legends.png");
