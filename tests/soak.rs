@@ -46,9 +46,23 @@ fn rss_mib() -> f64 {
         / 1024.0
 }
 
+/// Makes resident memory measure what the process holds. glibc raises its mmap threshold each
+/// time a large block is freed, so after the first few frames the viewport's 4 MiB frame copies
+/// (readback, egui image, upload) come from malloc's arenas on whichever thread allocates them,
+/// and each arena's high-water mark then shows in RSS as a step of tens of MiB that no later
+/// step frees or repeats: not a leak, but indistinguishable from one in a flat-memory check.
+/// A fixed threshold keeps large blocks in mmap, returned to the system when freed.
+#[allow(unsafe_code)]
+fn measure_live_memory() {
+    // SAFETY: mallopt only sets a malloc tunable; called before the test allocates anything big.
+    let set = unsafe { libc::mallopt(libc::M_MMAP_THRESHOLD, 256 << 10) };
+    assert_eq!(set, 1, "mallopt(M_MMAP_THRESHOLD)");
+}
+
 #[test]
 #[allow(clippy::too_many_lines)] // One scripted run: setup, the random steps, the verdict.
 fn soak_ten_thousand_random_steps() {
+    measure_live_memory();
     let dir = tempfile::tempdir().expect("tempdir");
     // Random clicks may press "Save as" with a preset's name in the path field: relative paths
     // land in the temporary folder, never in the checkout. This binary holds only this test, so
