@@ -100,6 +100,8 @@ fn soak_ten_thousand_random_steps() {
         egui::Key::A,
     ];
     let mut warm_rss = 0.0;
+    // RSS after every 1000 steps.
+    let mut per_thousand: Vec<f64> = Vec::new();
     let mut early_rss = 0.0;
     let steps = 10_000;
     for step in 0..steps {
@@ -173,7 +175,9 @@ fn soak_ten_thousand_random_steps() {
             early_rss = rss_mib();
         }
         if step % 1000 == 999 {
-            eprintln!("soak: step {}: RSS {:.1} MiB", step + 1, rss_mib());
+            let rss = rss_mib();
+            eprintln!("soak: step {}: RSS {rss:.1} MiB", step + 1);
+            per_thousand.push(rss);
         }
     }
     let end_rss = rss_mib();
@@ -186,19 +190,32 @@ fn soak_ten_thousand_random_steps() {
     eprintln!(
         "soak: {steps} steps, {renders} viewport renders, RSS {warm_rss:.1} MiB after warm-up, {end_rss:.1} MiB at the end"
     );
-    // Bounded over the whole run, and flat (allocator noise only) over the last 3000 steps: a
-    // leak of even 3 KiB a step would show there. The bound over the run is 128 MiB: each
-    // changed frame now travels from the viewport's own device through a readback buffer and an
-    // egui upload (up to 4 MiB each at 1280×800, sized anew whenever the window size changes),
-    // and the allocator's high-water mark grows once with them (measured: 83 MiB, then flat).
+    // Bounded over the whole run: each changed frame travels from the viewport's own device
+    // through a readback buffer and an egui upload (up to 4 MiB each at 1280×800, sized anew
+    // whenever the window size changes), and memory grows in a few one-off steps with them
+    // (measured: up to 83 MiB in all, each step at a random point of the run).
     assert!(
         end_rss - early_rss < 128.0,
         "memory grew {:.1} MiB after step 2000",
         end_rss - early_rss
     );
+    // A leak grows in every stretch of the run; a one-off step (a new high-water mark, the
+    // glyph atlas doubling) in one. So most 1000-step stretches after the first 2000 must be
+    // flat: the median growth per stretch under 1 MiB, which a leak of even 1 KiB a step
+    // exceeds in all of them.
+    let mut growth: Vec<f64> = per_thousand[2..]
+        .windows(2)
+        .map(|pair| pair[1] - pair[0])
+        .collect();
+    growth.sort_by(f64::total_cmp);
+    let median = growth[growth.len() / 2];
     assert!(
-        end_rss - warm_rss < 8.0,
-        "memory grew {:.1} MiB",
+        median < 1.0,
+        "memory grows {median:.2} MiB per 1000 steps (median of {growth:?})"
+    );
+    assert!(
+        end_rss - warm_rss < 48.0,
+        "memory grew {:.1} MiB over the last 3000 steps",
         end_rss - warm_rss
     );
 }
