@@ -62,6 +62,12 @@ pub fn kind_name(kind: std::fs::FileType) -> &'static str {
 /// [`BoundedReadError::TooLarge`].
 pub fn check_regular_file(path: &Path, limit: u64) -> Result<u64, BoundedReadError> {
     let meta = std::fs::metadata(path).map_err(BoundedReadError::Missing)?;
+    regular_within(&meta, limit)
+}
+
+/// What [`check_regular_file`] and [`open_regular`] both ask of a file's metadata: a regular
+/// file of at most `limit` bytes. Returns its size.
+fn regular_within(meta: &std::fs::Metadata, limit: u64) -> Result<u64, BoundedReadError> {
     if !meta.is_file() {
         return Err(BoundedReadError::NotRegular(kind_name(meta.file_type())));
     }
@@ -131,16 +137,8 @@ fn open_regular(path: &Path, limit: u64) -> Result<(std::fs::File, u64), Bounded
         }
     })?;
     let meta = file.metadata().map_err(BoundedReadError::Read)?;
-    if !meta.is_file() {
-        return Err(BoundedReadError::NotRegular(kind_name(meta.file_type())));
-    }
-    if meta.len() > limit {
-        return Err(BoundedReadError::TooLarge {
-            size: meta.len(),
-            limit,
-        });
-    }
-    Ok((file, meta.len()))
+    let size = regular_within(&meta, limit)?;
+    Ok((file, size))
 }
 
 #[cfg(test)]

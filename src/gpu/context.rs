@@ -126,20 +126,7 @@ impl GpuContext {
             "adapter chosen: {} (real GPUs first, then software rasterizers; Vulkan before GL)",
             summary(&adapter.get_info())
         );
-        let (device, queue) = pollster::block_on(
-            adapter.request_device(&device_descriptor(&adapter)),
-        )
-        .map_err(|source| GpuError::RequestDevice {
-            adapter: summary(&adapter.get_info()),
-            source,
-        })?;
-        Ok(Self {
-            faults: GpuFaults::install(&device),
-            blocking_waits: Arc::default(),
-            adapter,
-            device,
-            queue,
-        })
+        Self::new_device(&adapter)
     }
 
     /// A device of its own on `adapter` (eframe's, say), apart from every other device there:

@@ -36,7 +36,6 @@ impl LobeCase {
 
 /// Cases per dispatch: 16 384 workgroups of 64, well inside every adapter's limit.
 const CHUNK: usize = 1 << 20;
-const WORKGROUP: usize = 64;
 
 /// A model could not be evaluated.
 #[derive(Debug, thiserror::Error)]
@@ -191,12 +190,6 @@ impl LobeEvaluator {
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
             mapped_at_creation: false,
         });
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("lobe readback"),
-            size,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("lobe eval"),
             layout: &self.layout,
@@ -215,37 +208,16 @@ impl LobeEvaluator {
                 },
             ],
         });
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("lobe eval"),
-        });
-        {
-            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                label: Some("lobe eval"),
-                timestamp_writes: None,
-            });
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &bind_group, &[]);
-            pass.dispatch_workgroups(cases.len().div_ceil(WORKGROUP) as u32, 1, 1);
-        }
-        encoder.copy_buffer_to_buffer(&output, 0, &readback, 0, size);
-        gpu.queue.submit([encoder.finish()]);
-        let (sender, receiver) = std::sync::mpsc::channel();
-        readback.map_async(wgpu::MapMode::Read, .., move |result| {
-            let _ = sender.send(result);
-        });
-        gpu.wait().map_err(|e| self.fail(e.to_string()))?;
-        receiver
-            .recv()
-            .map_err(|e| self.fail(e.to_string()))?
-            .map_err(|e| self.fail(e.to_string()))?;
-        let values = {
-            let view = readback
-                .get_mapped_range(..)
-                .map_err(|e| self.fail(e.to_string()))?;
-            bytemuck::pod_collect_to_vec::<u8, f32>(&view)
-        };
-        readback.unmap();
-        Ok(values)
+        super::dispatch_and_read(
+            gpu,
+            "lobe eval",
+            &self.pipeline,
+            &bind_group,
+            cases.len(),
+            &output,
+            size,
+        )
+        .map_err(|reason| self.fail(reason))
     }
 }
 

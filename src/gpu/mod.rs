@@ -37,3 +37,56 @@ pub fn shading_module(device: &wgpu::Device, label: &str, source: &str) -> wgpu:
         source: wgpu::ShaderSource::Wgsl(format!("{SHADING_WGSL}\n{source}").into()),
     })
 }
+
+/// The `@workgroup_size` of every compute shader (`stability.wgsl`, `lobe_eval.wgsl`).
+const COMPUTE_WORKGROUP: usize = 64;
+
+/// Runs `pipeline` with `bind_group` once per invocation (`invocations`, in workgroups of
+/// [`COMPUTE_WORKGROUP`]),
+/// then copies `output` (its first `size` bytes) back and waits for it: the compute passes of the
+/// stability probe and of model files. The error is the device's, in words.
+pub(crate) fn dispatch_and_read<T: bytemuck::Pod>(
+    gpu: &GpuContext,
+    label: &str,
+    pipeline: &wgpu::ComputePipeline,
+    bind_group: &wgpu::BindGroup,
+    invocations: usize,
+    output: &wgpu::Buffer,
+    size: u64,
+) -> Result<Vec<T>, String> {
+    let device = &gpu.device;
+    let readback = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size,
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let mut encoder =
+        device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
+    {
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some(label),
+            timestamp_writes: None,
+        });
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(0, bind_group, &[]);
+        pass.dispatch_workgroups(invocations.div_ceil(COMPUTE_WORKGROUP) as u32, 1, 1);
+    }
+    encoder.copy_buffer_to_buffer(output, 0, &readback, 0, size);
+    gpu.queue.submit([encoder.finish()]);
+    let (sender, receiver) = std::sync::mpsc::channel();
+    readback.map_async(wgpu::MapMode::Read, .., move |result| {
+        let _ = sender.send(result);
+    });
+    gpu.wait().map_err(|e| e.to_string())?;
+    receiver
+        .recv()
+        .map_err(|e| e.to_string())?
+        .map_err(|e| e.to_string())?;
+    let values = {
+        let view = readback.get_mapped_range(..).map_err(|e| e.to_string())?;
+        bytemuck::pod_collect_to_vec::<u8, T>(&view)
+    };
+    readback.unmap();
+    Ok(values)
+}

@@ -107,7 +107,6 @@ pub struct StabilityOutput {
 
 /// Cases per dispatch: small enough for every adapter's storage-buffer and dispatch limits.
 const CHUNK: usize = 1 << 16;
-const WORKGROUP: usize = 64;
 
 /// A probe failed on the GPU.
 #[derive(Debug, thiserror::Error)]
@@ -196,12 +195,6 @@ impl StabilityPass {
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
             mapped_at_creation: false,
         });
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("probe readback"),
-            size,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("probe"),
             layout: &self.layout,
@@ -216,37 +209,16 @@ impl StabilityPass {
                 },
             ],
         });
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("probe"),
-        });
-        {
-            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                label: Some("probe"),
-                timestamp_writes: None,
-            });
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &bind_group, &[]);
-            pass.dispatch_workgroups(cases.len().div_ceil(WORKGROUP) as u32, 1, 1);
-        }
-        encoder.copy_buffer_to_buffer(&output, 0, &readback, 0, size);
-        gpu.queue.submit([encoder.finish()]);
-        let (sender, receiver) = std::sync::mpsc::channel();
-        readback.map_async(wgpu::MapMode::Read, .., move |result| {
-            let _ = sender.send(result);
-        });
-        gpu.wait().map_err(|e| StabilityPassError(e.to_string()))?;
-        receiver
-            .recv()
-            .map_err(|e| StabilityPassError(e.to_string()))?
-            .map_err(|e| StabilityPassError(e.to_string()))?;
-        let results = {
-            let view = readback
-                .get_mapped_range(..)
-                .map_err(|e| StabilityPassError(e.to_string()))?;
-            bytemuck::pod_collect_to_vec::<u8, StabilityOutput>(&view)
-        };
-        readback.unmap();
-        Ok(results)
+        super::dispatch_and_read(
+            gpu,
+            "probe",
+            &self.pipeline,
+            &bind_group,
+            cases.len(),
+            &output,
+            size,
+        )
+        .map_err(StabilityPassError)
     }
 }
 
