@@ -130,13 +130,7 @@ fn legends_lie_outside_the_plots_data_with_a_point_inspected() {
 
 #[test]
 fn the_report_plots_legend_is_outside_its_data_and_its_log_axis_has_several_labels() {
-    let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
-    harness.run();
-    harness
-        .state_mut()
-        .report
-        .show_report(crate::shots::fixed_report());
-    harness.run();
+    let harness = crate::shots::harness_on_the_fixed_report();
     let frame = common::plot_frame(&harness.ctx, specular_lab::app::REPORT_PLOT);
     let report = crate::shots::fixed_report();
     for v in &report.variants {

@@ -1,24 +1,12 @@
 //! The app's Report window on a finished report (the fixed one in tests/data/report-800x600.csv): one choice for the
 //! shipped rendering, a table whose header stays while its rows scroll.
 
-use crate::common;
 use eframe::egui;
 use egui_kittest::kittest::Queryable as _;
 
-fn harness_on_the_fixed_report() -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
-    let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
-    harness.run();
-    harness
-        .state_mut()
-        .report
-        .show_report(crate::shots::fixed_report());
-    harness.run();
-    harness
-}
-
 #[test]
 fn the_shipped_variant_is_one_choice_in_the_picker() {
-    let mut harness = harness_on_the_fixed_report();
+    let mut harness = crate::shots::harness_on_the_fixed_report();
     assert!(
         harness.query_by_label("shipped").is_none(),
         "a \"shipped\" choice beside \"per-pixel (shipped)\""
@@ -46,7 +34,7 @@ fn the_shipped_variant_is_one_choice_in_the_picker() {
 
 #[test]
 fn the_report_tables_header_stays_while_its_rows_scroll() {
-    let mut harness = harness_on_the_fixed_report();
+    let mut harness = crate::shots::harness_on_the_fixed_report();
     let header = harness.get_by_label("spec RMSE").rect();
     // Gouraud 1×1's median, a cell of the table's second row.
     let row = harness.get_by_label("7.502").rect();

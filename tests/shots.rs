@@ -26,6 +26,16 @@ pub fn fixed_report() -> Report {
     }
 }
 
+/// The app at 1280×800 showing [`fixed_report`] in its Report window.
+pub fn harness_on_the_fixed_report()
+-> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
+    let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
+    harness.run();
+    harness.state_mut().report.show_report(fixed_report());
+    harness.run();
+    harness
+}
+
 fn save(image: &image::RgbaImage, name: &str) {
     if let Some(folder) = std::env::var_os("SPECULAR_LAB_SHOTS") {
         let path = std::path::Path::new(&folder).join(name);
