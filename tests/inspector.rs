@@ -233,6 +233,43 @@ mod in_the_app {
     }
 
     #[test]
+    fn the_viewport_keeps_its_place_in_every_frame_of_a_pick() {
+        // A point is picked in one frame and marked in the next: if the viewport's rect moved
+        // between the two (a side panel's content wider than the panel for a frame), the mark
+        // lands points away from the pixel that was clicked.
+        let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
+        harness.run();
+        let rect_now = |h: &egui_kittest::Harness<'_, specular_lab::app::SpecularApp>| {
+            h.state().viewport.as_ref().expect("viewport").rect()
+        };
+        let first = rect_now(&harness);
+        let at = first.center() + egui::vec2(0.12 * first.width(), 0.3 * first.height());
+        let mut rects = vec![first];
+        harness.hover_at(at);
+        harness.step();
+        rects.push(rect_now(&harness));
+        harness.drag_at(at);
+        harness.step();
+        rects.push(rect_now(&harness));
+        harness.drop_at(at);
+        for _ in 0..6 {
+            harness.step();
+            rects.push(rect_now(&harness));
+        }
+        // Shift-hover inspects too; and the view modes change what the plots list.
+        harness.state_mut().scene.view.mode = ViewMode::SideBySide;
+        for _ in 0..3 {
+            harness.step();
+            rects.push(rect_now(&harness));
+        }
+        assert!(harness.state().inspector.point.is_some(), "the click picked a point");
+        eprintln!("{rects:?}");
+        for (frame, r) in rects.iter().enumerate() {
+            assert_eq!(*r, first, "frame {frame}: the viewport moved from {first:?}");
+        }
+    }
+
+    #[test]
     fn the_inspector_window_opens_beside_the_viewport() {
         let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
         harness.run();

@@ -47,15 +47,45 @@ impl LegendEntry {
     }
 }
 
+/// The width of an entry's swatch, in points.
+const SWATCH_WIDTH: f32 = 16.0;
+
 /// Shows `entries` as a wrapped row, to be placed just above (or below) the plot it explains.
+///
+/// Each entry (swatch and name) is one widget, so a row wraps between entries and never past
+/// the panel's edge: a gap added after an entry does not wrap and would widen the panel for the
+/// frame, moving the viewport beside it.
 pub fn legend_row(ui: &mut egui::Ui, entries: &[LegendEntry]) {
     ui.horizontal_wrapped(|ui| {
-        ui.spacing_mut().item_spacing = egui::vec2(4.0, 2.0);
+        ui.spacing_mut().item_spacing = egui::vec2(12.0, 2.0);
         for entry in entries {
-            let (rect, _) = ui.allocate_exact_size(egui::vec2(16.0, 12.0), egui::Sense::hover());
-            paint_swatch(ui.painter(), rect, entry);
-            ui.label(egui::RichText::new(&entry.name).small());
-            ui.add_space(8.0);
+            let galley = egui::WidgetText::from(egui::RichText::new(&entry.name).small())
+                .into_galley(
+                    ui,
+                    Some(egui::TextWrapMode::Extend),
+                    f32::INFINITY,
+                    egui::TextStyle::Small,
+                );
+            let size = egui::vec2(
+                SWATCH_WIDTH + 4.0 + galley.size().x,
+                galley.size().y.max(12.0),
+            );
+            let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
+            // Read out by screen readers (and found by tests) as the label it looks like.
+            response.widget_info(|| {
+                egui::WidgetInfo::labeled(egui::Role::Label, true, &entry.name)
+            });
+            let swatch = egui::Rect::from_min_size(
+                egui::pos2(rect.left(), rect.center().y - 6.0),
+                egui::vec2(SWATCH_WIDTH, 12.0),
+            );
+            paint_swatch(ui.painter(), swatch, entry);
+            let text_at = egui::pos2(
+                swatch.right() + 4.0,
+                rect.center().y - 0.5 * galley.size().y,
+            );
+            ui.painter()
+                .galley(text_at, galley, ui.visuals().text_color());
         }
     });
 }
