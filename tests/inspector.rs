@@ -262,10 +262,16 @@ mod in_the_app {
             harness.step();
             rects.push(rect_now(&harness));
         }
-        assert!(harness.state().inspector.point.is_some(), "the click picked a point");
+        assert!(
+            harness.state().inspector.point.is_some(),
+            "the click picked a point"
+        );
         eprintln!("{rects:?}");
         for (frame, r) in rects.iter().enumerate() {
-            assert_eq!(*r, first, "frame {frame}: the viewport moved from {first:?}");
+            assert_eq!(
+                *r, first,
+                "frame {frame}: the viewport moved from {first:?}"
+            );
         }
     }
 

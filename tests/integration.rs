@@ -31,3 +31,4 @@ mod stability;
 mod stability_window;
 mod timing;
 mod view_modes;
+mod walkthrough;

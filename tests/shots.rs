@@ -1,7 +1,9 @@
 //! Screenshots of the app made by the app itself (kittest's wgpu renderer), for the before and
-//! after notes of an issue: with `SPECULAR_LAB_SHOTS` naming a folder, the test writes
-//! `inspector.png` (a picked floor point) and `legends.png` (the plots and the Report window on
-//! a fixed 800×600 report, tests/data/report-800x600.csv) there. Without the variable it only checks that both render.
+//! after notes of an issue: with `SPECULAR_LAB_SHOTS` naming a folder, the tests write
+//! `inspector.png` (a picked floor point), `legends.png` (the plots and the Report window on a
+//! fixed 800×600 report, tests/data/report-800x600.csv), `item1-falloff.png` (the plots at Phong
+//! 0.5), `item3-shininess.png` (the controls) and `item7-light-below.png` (the light below the
+//! floor) there: docs/shots/issue16-*.png. Without the variable they only check that all render.
 
 use crate::common;
 use eframe::egui;
@@ -65,4 +67,44 @@ fn screenshots_of_the_inspector_and_the_legends() {
     harness.run();
     let image = harness.render().expect("renders");
     save(&image, "legends.png");
+}
+
+/// Steps frames for about a second: the viewport copies each frame back without waiting, and
+/// kittest's `run` does not wait for the repaint the copy asks for, so a shot taken at once can
+/// show the frame before the last change.
+fn settle(harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>) {
+    for _ in 0..50 {
+        harness.step();
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    harness.run();
+}
+
+/// Saves the part of `image` between x = `from` and `to` (in points at 1 pixel per point).
+fn save_columns(image: &image::RgbaImage, from: u32, to: u32, name: &str) {
+    let part = image::imageops::crop_imm(image, from, 0, to - from, image.height()).to_image();
+    save(&part, name);
+}
+
+#[test]
+fn screenshots_of_the_cut_off_the_shininess_rail_and_a_light_below_the_floor() {
+    // Only the scene is set, through fields every version of the app has, so that the same test
+    // makes the "before" shots on the old code and the "after" shots on this one.
+    let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
+    harness.run();
+    // Item 1: Phong at exponent 0.5, where the lobe is cut off at 90°: the angular plot.
+    harness.state_mut().scene.material.phong_shininess = 0.5;
+    settle(&mut harness);
+    let image = harness.render().expect("renders");
+    save_columns(&image, 900, 1280, "item1-falloff.png");
+    // Item 3: the shininess control, in the controls panel.
+    harness.state_mut().scene.material.phong_shininess = 16.0;
+    settle(&mut harness);
+    let image = harness.render().expect("renders");
+    save_columns(&image, 0, 300, "item3-shininess.png");
+    // Item 7: the light below the floor (the floor lies at y = -0.5).
+    harness.state_mut().scene.light.position.y = -1.5;
+    settle(&mut harness);
+    let image = harness.render().expect("renders");
+    save(&image, "item7-light-below.png");
 }

@@ -72,9 +72,8 @@ pub fn legend_row(ui: &mut egui::Ui, entries: &[LegendEntry]) {
             );
             let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
             // Read out by screen readers (and found by tests) as the label it looks like.
-            response.widget_info(|| {
-                egui::WidgetInfo::labeled(egui::Role::Label, true, &entry.name)
-            });
+            response
+                .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &entry.name));
             let swatch = egui::Rect::from_min_size(
                 egui::pos2(rect.left(), rect.center().y - 6.0),
                 egui::vec2(SWATCH_WIDTH, 12.0),

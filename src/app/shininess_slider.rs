@@ -73,9 +73,10 @@ pub fn show(ui: &mut egui::Ui, value: &mut f32, label: egui::RichText, name: &st
     let previous = *value;
     let typed = ui
         .horizontal(|ui| {
-            ui.label(label);
+            let label = ui.label(label);
             // No range on the field: a typed value outside [0, 1e7] reaches the note below.
             ui.add(egui::DragValue::new(value).speed(0.0).max_decimals(3))
+                .labelled_by(label.id)
                 .on_hover_text("Type an exact exponent")
         })
         .inner;

@@ -1,0 +1,260 @@
+//! The trial of issue 16, walked through as a user does it, through the UI only (clicks, drags,
+//! keys, typing): every task of its list, each in at most the steps a user expects. A step is one
+//! user action: a click, a drag, a key press, or typing one value into one field.
+// Typed and fitted values are compared exactly where the UI must keep what was typed.
+#![allow(clippy::float_cmp)]
+
+use std::path::Path;
+
+use crate::common;
+use eframe::egui;
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use specular_lab::app::SpecularApp;
+use specular_lab::scene::model_colors::model_rgb;
+use specular_lab::scene::{Scene, ViewMode};
+use specular_lab::shading::Model;
+
+// Tall enough that the open file section, the match section and its plot fit on screen.
+const SIZE: egui::Vec2 = egui::vec2(1400.0, 1400.0);
+
+/// The app under the trial's hands, counting its steps.
+struct Trial {
+    harness: Harness<'static, SpecularApp>,
+    steps: usize,
+}
+
+impl Trial {
+    fn new(folder: &Path) -> Self {
+        let mut harness = common::app_harness(SIZE);
+        // Where "Export to folder" writes: set up as a user's working folder is, not a step.
+        harness.state_mut().screenshot_folder = folder.to_path_buf();
+        harness.run();
+        Self { harness, steps: 0 }
+    }
+
+    /// Steps frames for half a second: the undoer takes a scene that has rested 0.25 s as a
+    /// step, and the viewport's copy-back lands a frame or two late.
+    fn settle(&mut self) {
+        for _ in 0..30 {
+            self.harness.step();
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        self.harness.run();
+    }
+
+    fn click(&mut self, label: &str) {
+        self.harness.get_by_label(label).click();
+        self.harness.run();
+        self.steps += 1;
+    }
+
+    fn key(&mut self, key: egui::Key) {
+        self.harness.key_press(key);
+        self.harness.run();
+        self.steps += 1;
+    }
+
+    /// Types `text` over the value of the field named `label` with `role`, then Enter.
+    fn type_into(&mut self, role: Role, label: &str, text: &str) {
+        self.harness.get_by_role_and_label(role, label).focus();
+        self.harness.run();
+        self.harness
+            .key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        self.harness.key_press(egui::Key::Delete);
+        self.harness
+            .get_by_role_and_label(role, label)
+            .type_text(text);
+        self.harness.key_press(egui::Key::Enter);
+        self.harness.run();
+        self.steps += 1;
+    }
+
+    /// Presses at `from`, moves to `to` and releases: one drag.
+    fn drag(&mut self, from: egui::Pos2, to: egui::Pos2) {
+        self.harness.drag_at(from);
+        self.harness.step();
+        self.harness.drop_at(to);
+        self.harness.run();
+        self.steps += 1;
+    }
+
+    /// The steps taken since the last call.
+    fn task_done(&mut self) -> usize {
+        std::mem::take(&mut self.steps)
+    }
+
+    fn scene(&self) -> &Scene {
+        &self.harness.state().scene
+    }
+}
+
+/// 1. Find the cut-off: the preset of Phong's cut-off, then side by side (key 2).
+fn find_the_cut_off(trial: &mut Trial) {
+    trial.click("Scene file and export");
+    trial.click("Phong's hard cut-off at exponent 1");
+    trial.key(egui::Key::Num2);
+    assert_eq!(trial.scene().material.phong_shininess, 1.0);
+    assert_eq!(trial.scene().view.mode, ViewMode::SideBySide);
+}
+
+/// 2. Match Blinn-Phong to Phong 16 and apply it.
+fn match_and_apply(trial: &mut Trial) {
+    trial.type_into(Role::SpinButton, "Phong shininess", "16");
+    assert_eq!(trial.scene().material.phong_shininess, 16.0);
+    trial.click("Match Blinn-Phong to Phong");
+    trial.click("Match: plane of incidence");
+    trial.click("Use the fitted exponent");
+    let blinn = trial.scene().material.blinn_phong_shininess;
+    // The README's figure: the plane-of-incidence fit of Phong 16 is Blinn-Phong 65.1 (4.07×);
+    // the fit is deterministic, so its third figure is held.
+    assert!((blinn - 65.1).abs() < 0.1, "fitted Blinn-Phong {blinn}");
+}
+
+/// 3. Move the light below the floor and read why the plots are empty: a press at the left end
+///    of the light y slider (-2).
+fn light_below_the_floor(trial: &mut Trial) {
+    let slider = trial
+        .harness
+        .get_by_role_and_label(Role::Slider, "light y")
+        .rect();
+    let left = slider.left_center() + egui::vec2(1.0, 0.0);
+    trial.drag(left, left);
+    assert!(trial.scene().light.position.y < trial.scene().floor.height);
+    let why = trial
+        .harness
+        .get_all_by_label_contains("The light is at or below the floor")
+        .count();
+    // The viewport says it, and so do the floor profile and the polar plot.
+    assert!(why >= 3, "the explanation shows {why} times");
+}
+
+/// 4. Inspect a point and see it marked (side by side: in both halves).
+fn inspect_a_point(trial: &mut Trial) {
+    let rect = trial
+        .harness
+        .state()
+        .viewport
+        .as_ref()
+        .expect("viewport")
+        .rect();
+    let at = rect.center() + egui::vec2(-0.25 * rect.width(), 0.3 * rect.height());
+    trial.drag(at, at);
+    assert!(
+        trial.harness.state().inspector.point.is_some(),
+        "a point picked"
+    );
+    let marks = common::frame_shapes(trial.harness.output())
+        .into_iter()
+        .filter(|s| {
+            matches!(s, egui::Shape::Circle(c)
+                if c.radius == specular_lab::app::VIEWPORT_MARKER_RADIUS
+                    && c.fill == egui::Color32::WHITE)
+        })
+        .count();
+    assert_eq!(marks, 2, "marks drawn");
+}
+
+/// 5. Export a labelled 1920×1080 side by side (labels are on by default).
+fn export_labelled(trial: &mut Trial, folder: &Path) {
+    trial.type_into(Role::SpinButton, "Export size", "1920");
+    trial.type_into(Role::SpinButton, "×", "1080");
+    trial.click("Export to folder");
+    let exported: Vec<_> = std::fs::read_dir(folder)
+        .expect("folder")
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "png"))
+        .collect();
+    assert_eq!(exported.len(), 1, "{exported:?}");
+    let image = image::open(&exported[0]).expect("png").into_rgba8();
+    assert_eq!(image.dimensions(), (1920, 1080));
+    // The divider: a black line down the middle (the clear colour is 0.1 grey, the floor is
+    // lit wood: neither is black).
+    assert!(
+        (0..1080).all(|y| image.get_pixel(960, y).0 == [0, 0, 0, 255]),
+        "no divider at the middle"
+    );
+    // Each half's name at its top left, in its model's colour.
+    for (model, x0) in [(Model::Phong, 0), (Model::BlinnPhong, 960)] {
+        let [r, g, b] = model_rgb(model);
+        let inked = (0..108)
+            .flat_map(|y| (x0..x0 + 400).map(move |x| (x, y)))
+            .filter(|&(x, y)| image.get_pixel(x, y).0 == [r, g, b, 255])
+            .count();
+        assert!(inked > 50, "{model:?}: {inked} label pixels in its colour");
+    }
+}
+
+/// 7. Undo a slider change: drag light x, then Ctrl+Z.
+fn undo_a_slider_change(trial: &mut Trial) {
+    trial.settle();
+    let x = trial.scene().light.position.x;
+    let slider = trial
+        .harness
+        .get_by_role_and_label(Role::Slider, "light x")
+        .rect();
+    trial.drag(slider.center(), slider.center() + egui::vec2(40.0, 0.0));
+    assert!(trial.scene().light.position.x > x);
+    trial.settle();
+    trial
+        .harness
+        .key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    trial.harness.run();
+    trial.steps += 1;
+    assert_eq!(trial.scene().light.position.x, x, "undone");
+}
+
+#[test]
+fn the_trials_task_list_works_in_the_steps_a_user_expects() {
+    let folder = tempfile::tempdir().expect("tempdir");
+    let mut trial = Trial::new(folder.path());
+    // Each task with the most steps a user expects it to take.
+    let mut report = Vec::new();
+    find_the_cut_off(&mut trial);
+    report.push(("find the cut-off", trial.task_done(), 3));
+    match_and_apply(&mut trial);
+    report.push((
+        "match Blinn-Phong to Phong 16 and apply",
+        trial.task_done(),
+        4,
+    ));
+    light_below_the_floor(&mut trial);
+    report.push(("light below the floor, read why", trial.task_done(), 1));
+    trial.click("Reset");
+    trial.task_done();
+    trial.settle();
+    inspect_a_point(&mut trial);
+    report.push(("inspect a point and see it marked", trial.task_done(), 1));
+    export_labelled(&mut trial, folder.path());
+    report.push((
+        "export a labelled 1920×1080 side by side",
+        trial.task_done(),
+        3,
+    ));
+    // 6. Save, reset, reopen (from the Recent list).
+    let saved = folder.path().join("trial.toml");
+    trial.type_into(Role::TextInput, "Path", &saved.display().to_string());
+    trial.click("Save as");
+    assert!(saved.is_file(), "saved");
+    let before_reset = trial.scene().clone();
+    report.push(("save", trial.task_done(), 2));
+    trial.click("Reset scene");
+    assert_eq!(trial.scene(), &Scene::default());
+    report.push(("reset", trial.task_done(), 1));
+    trial.click(&saved.display().to_string());
+    assert_eq!(trial.scene(), &before_reset, "reopened as saved");
+    report.push(("reopen", trial.task_done(), 1));
+    undo_a_slider_change(&mut trial);
+    report.push(("undo a slider change", trial.task_done(), 2));
+    for (task, steps, expected) in &report {
+        eprintln!("{task}: {steps} steps (at most {expected})");
+    }
+    for (task, steps, expected) in report {
+        assert!(
+            steps <= expected,
+            "{task}: {steps} steps, expected at most {expected}"
+        );
+    }
+}
