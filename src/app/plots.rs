@@ -147,10 +147,15 @@ pub fn show(
     let log_y = settings.log_y;
     // Each plot has a line of title and one of legend above it.
     let height = ((ui.available_height() - 150.0) / 3.0).max(100.0);
-
-    angular_plot(ui, scene, log_y, height, inspection);
-    profile_plot(ui, scene, log_y, height, inspection);
-    polar_plot(ui, scene, height);
+    // The plots keep their height when a note (light below the floor, beyond its edge) adds
+    // lines above them; the panel scrolls then, so the last plot is cut off nowhere.
+    egui::ScrollArea::vertical()
+        .auto_shrink(false)
+        .show(ui, |ui| {
+            angular_plot(ui, scene, log_y, height, inspection);
+            profile_plot(ui, scene, log_y, height, inspection);
+            polar_plot(ui, scene, height);
+        });
 }
 
 fn angular_plot(
