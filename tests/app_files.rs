@@ -8,7 +8,6 @@
 use crate::common;
 
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 
 use eframe::egui;
 use egui_kittest::Harness;
@@ -19,20 +18,6 @@ use specular_lab::scene_io::png_scene;
 
 fn harness(size: egui::Vec2) -> Harness<'static, SpecularApp> {
     common::app_harness(size)
-}
-
-/// A file dropped on the window, as the desktop hands it over.
-#[derive(Debug)]
-struct Dropped(PathBuf);
-
-impl egui::DroppedFile for Dropped {
-    fn path(&self) -> &Path {
-        &self.0
-    }
-
-    fn bytes(&self) -> Result<Vec<u8>, String> {
-        std::fs::read(&self.0).map_err(|e| e.to_string())
-    }
 }
 
 #[test]
@@ -94,12 +79,27 @@ fn dropping_an_exported_png_restores_its_scene() {
     assert_eq!(png_scene::load_scene_from_png(&shot).expect("chunk"), scene);
     harness.state_mut().scene = Scene::default();
     harness.run();
-    harness
-        .input_mut()
-        .dropped_files
-        .push(Arc::new(Dropped(shot.clone())));
-    harness.run();
+    common::drop_file(&mut harness, &shot);
     assert_eq!(harness.state().scene, scene);
+}
+
+#[test]
+fn dropping_a_toml_scene_file_opens_it_as_the_document() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("dropped.toml");
+    let scene = common::a_changed_scene();
+    specular_lab::scene_io::scene_file::save_scene(&path, &scene, false).expect("written");
+    let mut harness = harness(egui::vec2(1280.0, 800.0));
+    harness.run();
+    assert_eq!(harness.state().scene, Scene::default());
+    common::drop_file(&mut harness, &path);
+    assert_eq!(harness.state().scene, scene, "the dropped file's scene");
+    let files = &harness.state().files;
+    assert!(files.recent.contains(&path), "{:?}", files.recent);
+    // A dropped .toml becomes the open document, as an opened one does: Save writes it.
+    assert_eq!(files.current.as_deref(), Some(path.as_path()));
+    let message = harness.state().message.clone().unwrap_or_default();
+    assert!(message.contains("dropped.toml"), "{message}");
 }
 
 #[test]
@@ -356,11 +356,7 @@ fn fifo_with_late_writer(path: &Path, after: std::time::Duration) {
 /// Drops `path` on the app; the status line's message and how long the frames took.
 fn drop_on(harness: &mut Harness<'_, SpecularApp>, path: &Path) -> (String, std::time::Duration) {
     let start = std::time::Instant::now();
-    harness
-        .input_mut()
-        .dropped_files
-        .push(Arc::new(Dropped(path.to_path_buf())));
-    harness.run();
+    common::drop_file(harness, path);
     let took = start.elapsed();
     let message = harness.state().message.clone().expect("a message");
     harness.get_by_label(&message);

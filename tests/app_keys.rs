@@ -18,14 +18,6 @@ fn harness() -> Harness<'static, SpecularApp> {
     harness
 }
 
-/// Steps half a second of frames, so that the undoer takes the scene as a step (it waits for
-/// the scene to rest 0.25 s).
-fn settle(harness: &mut Harness<'_, SpecularApp>) {
-    for _ in 0..40 {
-        harness.step();
-    }
-}
-
 fn key(key: egui::Key, pressed: bool, modifiers: egui::Modifiers) -> egui::Event {
     egui::Event::Key {
         key,
@@ -84,9 +76,9 @@ fn quick_chord(harness: &mut Harness<'_, SpecularApp>, k: egui::Key) {
 #[test]
 fn a_quick_ctrl_z_is_not_missed() {
     let mut harness = harness();
-    settle(&mut harness);
+    common::settle(&mut harness);
     harness.state_mut().scene.light.position.x = 1.0;
-    settle(&mut harness);
+    common::settle(&mut harness);
     quick_chord(&mut harness, egui::Key::Z);
     harness.step();
     let x = harness.state().scene.light.position.x;
@@ -101,11 +93,11 @@ fn a_quick_ctrl_z_is_not_missed() {
 #[test]
 fn a_view_mode_change_is_no_undo_step() {
     let mut harness = harness();
-    settle(&mut harness);
+    common::settle(&mut harness);
     harness.state_mut().scene.light.position.x = 1.0;
-    settle(&mut harness);
+    common::settle(&mut harness);
     harness.key_press(egui::Key::Num2);
-    settle(&mut harness);
+    common::settle(&mut harness);
     assert_eq!(harness.state().scene.view.mode, ViewMode::SideBySide);
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     harness.step();

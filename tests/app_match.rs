@@ -1,5 +1,8 @@
 //! The Match section in the app: what each fit means, and a result marked stale once its inputs
-//! change.
+//! change; the link Blinn-Phong = k × Phong.
+
+// Exponents set exactly (8, 4 × 8) are compared exactly on purpose.
+#![allow(clippy::float_cmp)]
 
 use crate::common;
 
@@ -40,4 +43,113 @@ fn a_fit_is_marked_stale_when_the_light_moves_or_the_scene_resets() {
     harness.get_by_label("Reset scene").click();
     harness.run();
     harness.get_by_label_contains("Stale");
+}
+
+/// Opens the Match section and presses `button`; the fitted Blinn-Phong exponent.
+fn press_match(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    button: &str,
+) -> f64 {
+    harness.get_by_label("Match Blinn-Phong to Phong").click();
+    harness.run();
+    harness.get_by_label(button).click();
+    harness.run();
+    harness
+        .state()
+        .matching
+        .result
+        .as_ref()
+        .expect("pressing Match gave a result")
+        .fit
+        .blinn_phong_shininess
+}
+
+#[test]
+fn match_on_the_chapters_scene_gives_the_quoted_exponents_and_using_one_sets_the_scene() {
+    // The figures src/analysis/matching.rs's docs quote for the chapter's scene (Phong 8, the
+    // camera 0.5 above the floor looking horizontally): the plane-of-incidence fit m = 33.2,
+    // the floor-pixel fit m = 5.54. Tolerance: half a unit of the last quoted digit, so that a
+    // fit that moved a quoted figure fails; the search converges far finer than that.
+    for (button, quoted, tolerance) in [
+        ("Match: plane of incidence", 33.2, 0.05),
+        ("Match: floor pixels", 5.54, 0.005),
+    ] {
+        let mut harness = common::app_harness(SIZE);
+        harness.run();
+        let m = press_match(&mut harness, button);
+        assert!(
+            (m - quoted).abs() <= tolerance,
+            "{button}: m = {m} where the docs quote {quoted}"
+        );
+        // The result line shows that exponent and its ratio to Phong's 8.
+        harness.get_by_label_contains(&format!("Blinn-Phong {m:.3} = {:.3} × Phong 8", m / 8.0));
+        harness.get_by_label("Use the fitted exponent").click();
+        harness.run();
+        let material = &harness.state().scene.material;
+        // Applied as f32: within one f32 rounding of the f64 fit.
+        assert!(
+            (f64::from(material.blinn_phong_shininess) - m).abs() <= 1e-6 * m,
+            "{button}: the scene's Blinn-Phong exponent is {} after using the fit {m}",
+            material.blinn_phong_shininess
+        );
+        assert_eq!(
+            material.phong_shininess, 8.0,
+            "{button}: Phong is left alone"
+        );
+    }
+}
+
+#[test]
+fn the_link_keeps_blinn_phong_at_k_times_phong_while_phongs_rail_moves() {
+    let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
+    // Both models on screen, so that both exponents and the link are shown.
+    harness.state_mut().scene.view.mode = specular_lab::scene::ViewMode::SideBySide;
+    harness.run();
+    harness.get_by_label("link: Blinn-Phong =").click();
+    harness.run();
+    let material = &harness.state().scene.material;
+    assert!(material.link, "the checkbox turned the link on");
+    let k = material.link_ratio;
+    assert_eq!(k, 4.0, "the default ratio");
+    // Linking alone applies the ratio to the current Phong exponent (8).
+    assert_eq!(material.blinn_phong_shininess, 32.0);
+    // Two arrow presses on Phong's rail: 8 × 10^0.2.
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "Phong shininess")
+        .focus();
+    harness.run();
+    for _ in 0..2 {
+        harness.key_press(egui::Key::ArrowRight);
+        harness.run();
+    }
+    let material = &harness.state().scene.material;
+    let phong = f64::from(material.phong_shininess);
+    let expected_phong = 8.0 * 10f64.powf(0.2);
+    // The rail steps in f64 and stores f32: a relative 1e-6 is a few f32 ulps.
+    assert!(
+        (phong / expected_phong - 1.0).abs() < 1e-6,
+        "Phong moved to {phong}, expected {expected_phong}"
+    );
+    let blinn = f64::from(material.blinn_phong_shininess);
+    assert!(
+        (blinn / (4.0 * phong) - 1.0).abs() < 1e-6,
+        "Blinn-Phong {blinn} where the link keeps 4 × {phong}"
+    );
+    // Unlinked, Phong's rail moves Phong alone.
+    harness.get_by_label("link: Blinn-Phong =").click();
+    harness.run();
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "Phong shininess")
+        .focus();
+    harness.run();
+    harness.key_press(egui::Key::ArrowLeft);
+    harness.run();
+    let material = &harness.state().scene.material;
+    assert!(!material.link);
+    assert_eq!(
+        f64::from(material.blinn_phong_shininess),
+        blinn,
+        "unlinked, Blinn-Phong stays"
+    );
+    assert!(f64::from(material.phong_shininess) < phong);
 }

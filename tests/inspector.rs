@@ -13,16 +13,23 @@ const W: u32 = 200;
 const H: u32 = 150;
 
 /// The floor point seen at pixel centre (px + 0.5, py + 0.5) of a `W` × `H` view of the
-/// chapter's camera, by hand: a pinhole at the eye looking along −z (yaw −90°, pitch 0) with the
-/// scene's vertical field of view, its ray intersected with the plane y = floor height and kept
-/// if it lands on the floor's square. Written out here, not taken from `reference::Rays`.
+/// chapter's camera, by hand (see [`hand_floor_point`]).
 fn hand_picked_point(scene: &Scene, px: u32, py: u32) -> Option<DVec3> {
+    hand_floor_point(scene, [W, H], [f64::from(px) + 0.5, f64::from(py) + 0.5])
+}
+
+/// The floor point seen at pixel coordinate `pixel` of a `size` view of the chapter's camera,
+/// by hand: a pinhole at the eye looking along −z (yaw −90°, pitch 0) with the scene's vertical
+/// field of view, its ray intersected with the plane y = floor height and kept if it lands on
+/// the floor's square. Written out here, not taken from `reference::Rays`.
+pub(crate) fn hand_floor_point(scene: &Scene, size: [u32; 2], pixel: [f64; 2]) -> Option<DVec3> {
     assert_eq!((scene.camera.yaw_deg, scene.camera.pitch_deg), (-90.0, 0.0));
+    let [w, h] = size.map(f64::from);
     let eye = scene.camera.position.as_dvec3();
     let tan = (0.5 * f64::from(scene.camera.fov_y_deg)).to_radians().tan();
-    let aspect = f64::from(W) / f64::from(H);
-    let ndc_x = 2.0 * (f64::from(px) + 0.5) / f64::from(W) - 1.0;
-    let ndc_y = 1.0 - 2.0 * (f64::from(py) + 0.5) / f64::from(H);
+    let aspect = w / h;
+    let ndc_x = 2.0 * pixel[0] / w - 1.0;
+    let ndc_y = 1.0 - 2.0 * pixel[1] / h;
     let dir = DVec3::new(ndc_x * tan * aspect, ndc_y * tan, -1.0);
     let t = (f64::from(scene.floor.height) - eye.y) / dir.y;
     let p = eye + t * dir;
@@ -34,7 +41,7 @@ fn hand_picked_point(scene: &Scene, px: u32, py: u32) -> Option<DVec3> {
 /// directions to the light and the eye, Phong max(V·R, 0)^n with R = 2(N·L)N − L, Blinn-Phong
 /// max(N·H, 0)^n with H = normalize(L + V), each times the specular strength. The chapter's
 /// scene has the light and the eye above the floor and no normalization.
-fn hand_specular(scene: &Scene, model: Model, p: DVec3) -> f64 {
+pub(crate) fn hand_specular(scene: &Scene, model: Model, p: DVec3) -> f64 {
     assert!(!scene.material.normalized);
     let n = DVec3::Y;
     let l = (scene.light.position.as_dvec3() - p).normalize();
@@ -152,8 +159,10 @@ fn a_floor_point_projects_back_onto_its_pixel_centre() {
 mod in_the_app {
     use crate::common::{self, click_at, frame_shapes};
     use eframe::egui;
+    use egui_kittest::kittest::Queryable as _;
     use specular_lab::app::{INSPECTOR_WINDOW, VIEWPORT_MARKER_RADIUS};
     use specular_lab::scene::ViewMode;
+    use specular_lab::shading::Model;
 
     /// The centres of the inspected point's discs drawn in the last frame.
     fn marker_centres(
@@ -230,6 +239,59 @@ mod in_the_app {
         let centres = marker_centres(&harness);
         assert_eq!(centres.len(), 2, "{centres:?}");
         assert!(centres[0].x < rect.center().x && centres[1].x > rect.center().x);
+    }
+
+    #[test]
+    fn wipe_and_difference_pick_over_the_whole_view_and_show_both_models_values() {
+        // Wipe and difference draw one view over the whole viewport (only side by side splits
+        // it), so a click on either side of the divider picks the floor point of that pixel of
+        // the full-width view, and the window reports both models there, whichever side the
+        // click was on.
+        for mode in [ViewMode::Wipe, ViewMode::Difference] {
+            let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
+            harness.state_mut().scene.view.mode = mode;
+            harness.run();
+            let rect = harness.state().viewport.as_ref().expect("viewport").rect();
+            // A first pick opens the window and the plots' markers; the view's layout settles
+            // with it (the first click's frame may be laid out a point wider, see the report
+            // of issue 16). The picks measured below come after it.
+            click_at(
+                &mut harness,
+                rect.center() + egui::vec2(0.0, 0.4 * rect.height()),
+            );
+            for (side, dx) in [("left", -0.25), ("right", 0.25)] {
+                let at = rect.center() + egui::vec2(dx * rect.width(), 0.3 * rect.height());
+                click_at(&mut harness, at);
+                let app = harness.state();
+                let picked = app.inspector.point.expect("the click picked a point");
+                let v = app.viewport.as_ref().expect("viewport");
+                let (size, r, ppp) = (v.size(), v.rect(), harness.ctx.pixels_per_point());
+                let by_hand = |pos: egui::Pos2| {
+                    let d = (pos - r.min) * ppp;
+                    super::hand_floor_point(&app.scene, size, [f64::from(d.x), f64::from(d.y)])
+                        .expect("on the floor")
+                };
+                let expected = by_hand(at);
+                // Both are one ray–plane intersection through the same pointer position in
+                // f64, measured in what one pixel spans on the floor there: they agree to
+                // ~1e-12 px; 0.01 px leaves room for the f32 pointer positions. A half-width
+                // view would put it hundreds of pixels away.
+                let one_pixel = (by_hand(at + egui::vec2(1.0, 0.0)) - expected)
+                    .length()
+                    .max((by_hand(at + egui::vec2(0.0, 1.0)) - expected).length());
+                let off = (picked - expected).length() / one_pixel;
+                eprintln!("{mode:?} {side}: picked {picked}, by hand {expected}: {off:.3} px");
+                assert!(off <= 0.01, "{mode:?} {side}: {off} px off");
+                for (model, name) in [(Model::Phong, "Phong"), (Model::BlinnPhong, "Blinn-Phong")] {
+                    let value = super::hand_specular(&app.scene, model, picked);
+                    let label = format!("{name} specular {value:.5}");
+                    assert!(
+                        harness.query_by_label(&label).is_some(),
+                        "{mode:?} {side}: no \"{label}\" in the inspector"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

@@ -7,11 +7,14 @@
 mod common;
 
 mod app;
+mod app_camera;
 mod app_files;
 mod app_keys;
 mod app_match;
+mod app_undo;
 mod architecture;
 mod cli;
+mod cli_report;
 mod dialogs;
 mod fuzz_corpus;
 mod gpu_reference;

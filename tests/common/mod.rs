@@ -150,3 +150,37 @@ pub fn click_at(
     harness.drop_at(at);
     harness.run();
 }
+
+/// Steps ten seconds of frames at the harness's default 0.25 s a step, so that the undoer takes
+/// the scene as a step (it waits for the scene to rest 0.25 s).
+pub fn settle(harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>) {
+    for _ in 0..40 {
+        harness.step();
+    }
+}
+
+/// A file dropped on the window, as the desktop hands it over.
+#[derive(Debug)]
+pub struct Dropped(pub std::path::PathBuf);
+
+impl eframe::egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+/// Drops `path` on the window, as the desktop does, and lets the app take it.
+pub fn drop_file(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    path: &std::path::Path,
+) {
+    harness
+        .input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(path.to_path_buf())));
+    harness.run();
+}

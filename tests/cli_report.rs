@@ -1,0 +1,272 @@
+//! `report`, `bench` and `render --no-marker` through the binary, at sizes small enough for a
+//! software rasterizer, their output read back and checked field by field.
+
+use std::path::Path;
+use std::process::Output;
+
+use crate::common::cli_command;
+
+fn specular_lab(args: &[&str], dir: &Path) -> Output {
+    cli_command(args, dir).output().expect("the binary runs")
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// The report's variants, in the order the README's example report lists them.
+const VARIANTS: [&str; 11] = [
+    "per-pixel (shipped)",
+    "Gouraud 1×1",
+    "Gouraud 4×4",
+    "Gouraud 16×16",
+    "Gouraud 64×64",
+    "Gouraud 256×256",
+    "supersampled 2×2",
+    "supersampled 4×4",
+    "MSAA 4×",
+    "naive pow",
+    "Schlick approx.",
+];
+
+fn number(record: &csv::StringRecord, headers: &csv::StringRecord, column: &str) -> f64 {
+    let i = headers
+        .iter()
+        .position(|h| h == column)
+        .unwrap_or_else(|| panic!("no column {column} in {headers:?}"));
+    record[i]
+        .parse()
+        .unwrap_or_else(|e| panic!("{column} = {:?}: {e}", &record[i]))
+}
+
+#[test]
+fn report_writes_a_csv_of_every_variant_with_finite_times_and_errors_and_its_chart() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = specular_lab(
+        &["report", "--width", "64", "--height", "36", "--out", "out"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let folder = dir.path().join("out");
+    let mut reader = csv::Reader::from_path(folder.join("report.csv")).expect("report.csv");
+    let headers = reader.headers().expect("a header").clone();
+    let rows: Vec<csv::StringRecord> = reader
+        .records()
+        .map(|r| r.expect("a well-formed row"))
+        .collect();
+    let names: Vec<&str> = rows.iter().map(|r| &r[0]).collect();
+    assert_eq!(names, VARIANTS, "the variants, each once, in order");
+    let method = headers
+        .iter()
+        .position(|h| h == "timing_method")
+        .expect("a timing_method column");
+    let pareto = headers
+        .iter()
+        .position(|h| h == "pareto")
+        .expect("a pareto column");
+    for row in &rows {
+        let name = &row[0];
+        let [median, min, max, wall] = ["median_ms", "min_ms", "max_ms", "wall_clock_median_ms"]
+            .map(|c| number(row, &headers, c));
+        for (what, t) in [
+            ("median", median),
+            ("min", min),
+            ("max", max),
+            ("wall", wall),
+        ] {
+            assert!(t.is_finite() && t > 0.0, "{name}: {what} {t} ms");
+        }
+        assert!(
+            min <= median && median <= max,
+            "{name}: {min} ≤ {median} ≤ {max}"
+        );
+        // `report` times 30 frames a variant unless told otherwise.
+        assert_eq!(number(row, &headers, "frames"), 30.0, "{name}");
+        assert!(
+            ["GPU timestamps", "wall clock"].contains(&&row[method]),
+            "{name}: method {:?}",
+            &row[method]
+        );
+        // Every variant differs from the supersampled reference somewhere (none is it), by at
+        // most the full 8-bit range, and its largest difference is at least its RMSE.
+        let (rmse, max_abs) = (
+            number(row, &headers, "rmse"),
+            number(row, &headers, "max_abs"),
+        );
+        assert!(rmse.is_finite() && rmse > 0.0, "{name}: rmse {rmse}");
+        assert!(
+            max_abs >= rmse && max_abs <= 255.0,
+            "{name}: max {max_abs}, rmse {rmse}"
+        );
+        let share = number(row, &headers, "share_over_1_lsb");
+        assert!((0.0..=1.0).contains(&share), "{name}: share {share}");
+        assert!(["true", "false"].contains(&&row[pareto]), "{name}");
+    }
+    assert!(
+        rows.iter().any(|r| &r[pareto] == "true"),
+        "the Pareto front names at least one variant"
+    );
+    // The Markdown names every variant; the chart is a 900 × 600 PNG and an SVG.
+    let markdown = std::fs::read_to_string(folder.join("report.md")).expect("report.md");
+    for name in VARIANTS {
+        assert!(markdown.contains(name), "report.md lacks {name}");
+    }
+    let png = image::open(folder.join("report.png")).expect("report.png decodes");
+    assert_eq!((png.width(), png.height()), (900, 600));
+    let svg = std::fs::read_to_string(folder.join("report.svg")).expect("report.svg");
+    assert!(svg.contains("<svg"), "report.svg is no SVG");
+}
+
+/// The figures of every "median M ms (min A, max B, N frames)" in `text`.
+fn frame_stats(text: &str) -> Vec<[f64; 4]> {
+    text.match_indices("median ")
+        .filter_map(|(i, _)| {
+            // Within its line: "Phong median of rounds …" is no frame-time figure.
+            let rest = text[i + "median ".len()..].lines().next()?;
+            let (median, rest) = rest.split_once(" ms (min ")?;
+            let (min, rest) = rest.split_once(", max ")?;
+            let (max, rest) = rest.split_once(", ")?;
+            let (frames, _) = rest.split_once(" frames)")?;
+            Some([median, min, max, frames].map(|s| s.parse().expect("a number")))
+        })
+        .collect()
+}
+
+/// The number after `prefix` on the first line that has it.
+fn figure_after(text: &str, prefix: &str) -> f64 {
+    let i = text.find(prefix).unwrap_or_else(|| panic!("no {prefix:?}"));
+    let rest = &text[i + prefix.len()..];
+    let end = rest
+        .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .unwrap_or(rest.len());
+    rest[..end]
+        .parse()
+        .unwrap_or_else(|e| panic!("{prefix:?}: {:?}: {e}", &rest[..end]))
+}
+
+#[test]
+fn bench_prints_every_section_with_finite_positive_figures() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = specular_lab(
+        &[
+            "bench", "--width", "64", "--height", "36", "--frames", "3", "--rounds", "1",
+        ],
+        dir.path(),
+    );
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
+    eprintln!("{text}");
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    for section in [
+        "1. floor frame vs fill-limit pass at 64×36",
+        "2. specialized vs all-features pipeline",
+        "3. floor frame without vs with a depth buffer",
+        "4. Phong vs Blinn-Phong at 64×36, 1 interleaved rounds",
+        "5. start to first rendered frame",
+        "6. interactive frame rate",
+        "7. 4K export",
+    ] {
+        assert!(text.contains(section), "no section {section:?}");
+    }
+    // Without a display the two windowed sections say why instead of timing nothing.
+    assert_eq!(text.matches("skipped: no DISPLAY").count(), 2);
+    // Sections 1-3 print two timings each (3 repeats section 1's floor frame), and the frame
+    // times at 800×600 and 1920×1080 one each: eight, every one of 3 frames.
+    let stats = frame_stats(&text);
+    assert_eq!(stats.len(), 8, "{stats:?}");
+    for [median, min, max, frames] in stats {
+        assert!(
+            min.is_finite() && min > 0.0 && min <= median && median <= max,
+            "{min} ≤ {median} ≤ {max}"
+        );
+        assert_eq!(frames, 3.0);
+    }
+    for prefix in [
+        "ratio floor / fill (medians): ",
+        "ratio specialized / all-features: ",
+        "ratio without / with: ",
+    ] {
+        let ratio = figure_after(&text, prefix);
+        assert!(ratio.is_finite() && ratio > 0.0, "{prefix}{ratio}");
+    }
+    for variant in ["textured: ", "untextured: "] {
+        let line = text
+            .lines()
+            .find(|l| l.trim_start().starts_with(variant))
+            .unwrap_or_else(|| panic!("no {variant} line"));
+        for prefix in ["Phong median of rounds ", "ms, Blinn-Phong ", "/ Phong "] {
+            let ms = figure_after(line, prefix);
+            assert!(ms.is_finite() && ms > 0.0, "{line}");
+        }
+    }
+    // The 4K export wrote a file of a few MiB at least (3840 × 2160 × 4 bytes compress to more
+    // than 100 KiB for the textured floor).
+    let kib = figure_after(&text, ", file ");
+    assert!(kib > 100.0, "the 4K export is {kib} KiB");
+}
+
+/// The light marker's core colour (marker.wgsl: 1.0, 0.95, 0.6), written to an 8-bit target.
+const MARKER_CORE: [u8; 3] = [255, 242, 153];
+
+#[test]
+fn no_marker_removes_the_light_disc_and_nothing_else() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (w, h) = (400u32, 300u32);
+    let size = [w.to_string(), h.to_string()];
+    let render = |name: &str, extra: &[&str]| {
+        let mut args = vec![
+            "render",
+            "--out",
+            name,
+            "--width",
+            size[0].as_str(),
+            "--height",
+            size[1].as_str(),
+        ];
+        args.extend_from_slice(extra);
+        let out = specular_lab(&args, dir.path());
+        assert_eq!(out.status.code(), Some(0), "{extra:?}: {}", stderr(&out));
+        image::open(dir.path().join(name))
+            .expect("png")
+            .into_rgba8()
+    };
+    let with = render("with.png", &[]);
+    let without = render("without.png", &["--no-marker"]);
+    // The chapter's light is at the origin and the eye at (0, 0, 3) looks straight at it along
+    // −z: the light projects onto the image centre. The disc's radius is 1.2 % of the height
+    // (3.6 px here).
+    let (cx, cy) = (f64::from(w) / 2.0, f64::from(h) / 2.0);
+    let radius = 0.012 * f64::from(h);
+    let core = with.get_pixel(w / 2, h / 2).0;
+    eprintln!(
+        "centre with the marker {core:?}, without {:?}",
+        without.get_pixel(w / 2, h / 2).0
+    );
+    // Rasterized and written as 8 bits: within 1 of the shader's colour.
+    for k in 0..3 {
+        assert!(
+            core[k].abs_diff(MARKER_CORE[k]) <= 1,
+            "centre {core:?}: the marker's core is {MARKER_CORE:?}"
+        );
+    }
+    let mut inside_changed = 0;
+    for (x, y, p) in without.enumerate_pixels() {
+        let d = (f64::from(x) + 0.5 - cx).hypot(f64::from(y) + 0.5 - cy);
+        let differs = p != with.get_pixel(x, y);
+        // One pixel of margin for the disc's rasterized edge.
+        if d > radius + 1.0 {
+            assert!(
+                !differs,
+                "--no-marker changed ({x}, {y}), {d:.1} px from the light"
+            );
+        } else if d < 0.7 * radius {
+            // The core, where the marker was drawn: no marker colour without it.
+            inside_changed += usize::from(differs);
+            let q = p.0;
+            assert!(
+                (0..3).any(|k| q[k].abs_diff(MARKER_CORE[k]) > 8),
+                "({x}, {y}) still has the marker's colour {q:?}"
+            );
+        }
+    }
+    assert!(inside_changed > 0, "the marker's core was not removed");
+}
