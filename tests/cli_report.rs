@@ -81,7 +81,8 @@ fn report_writes_a_csv_of_every_variant_with_finite_times_and_errors_and_its_cha
             "{name}: {min} ≤ {median} ≤ {max}"
         );
         // `report` times 30 frames a variant unless told otherwise.
-        assert_eq!(number(row, &headers, "frames"), 30.0, "{name}");
+        let frames = headers.iter().position(|h| h == "frames").expect("frames");
+        assert_eq!(row[frames].parse::<usize>(), Ok(30), "{name}");
         assert!(
             ["GPU timestamps", "wall clock"].contains(&&row[method]),
             "{name}: method {:?}",
@@ -117,8 +118,8 @@ fn report_writes_a_csv_of_every_variant_with_finite_times_and_errors_and_its_cha
     assert!(svg.contains("<svg"), "report.svg is no SVG");
 }
 
-/// The figures of every "median M ms (min A, max B, N frames)" in `text`.
-fn frame_stats(text: &str) -> Vec<[f64; 4]> {
+/// The figures of every "median M ms (min A, max B, N frames)" in `text`: M, A, B and N.
+fn frame_stats(text: &str) -> Vec<([f64; 3], usize)> {
     text.match_indices("median ")
         .filter_map(|(i, _)| {
             // Within its line: "Phong median of rounds …" is no frame-time figure.
@@ -127,7 +128,10 @@ fn frame_stats(text: &str) -> Vec<[f64; 4]> {
             let (min, rest) = rest.split_once(", max ")?;
             let (max, rest) = rest.split_once(", ")?;
             let (frames, _) = rest.split_once(" frames)")?;
-            Some([median, min, max, frames].map(|s| s.parse().expect("a number")))
+            Some((
+                [median, min, max].map(|s| s.parse().expect("a number")),
+                frames.parse().expect("a frame count"),
+            ))
         })
         .collect()
 }
@@ -173,12 +177,12 @@ fn bench_prints_every_section_with_finite_positive_figures() {
     // times at 800×600 and 1920×1080 one each: eight, every one of 3 frames.
     let stats = frame_stats(&text);
     assert_eq!(stats.len(), 8, "{stats:?}");
-    for [median, min, max, frames] in stats {
+    for ([median, min, max], frames) in stats {
         assert!(
             min.is_finite() && min > 0.0 && min <= median && median <= max,
             "{min} ≤ {median} ≤ {max}"
         );
-        assert_eq!(frames, 3.0);
+        assert_eq!(frames, 3);
     }
     for prefix in [
         "ratio floor / fill (medians): ",

@@ -275,7 +275,7 @@ mod in_the_app {
                 // Both are one ray–plane intersection through the same pointer position in
                 // f64, measured in what one pixel spans on the floor there: they agree to
                 // ~1e-12 px; 0.01 px leaves room for the f32 pointer positions. A half-width
-                // view would put it hundreds of pixels away.
+                // view puts it ~40 pixels away.
                 let one_pixel = (by_hand(at + egui::vec2(1.0, 0.0)) - expected)
                     .length()
                     .max((by_hand(at + egui::vec2(0.0, 1.0)) - expected).length());
