@@ -19,6 +19,7 @@ mod hostile_inputs;
 mod inspector;
 mod logging;
 mod model_files;
+mod model_floor;
 mod panel;
 mod plots;
 mod report;

@@ -24,6 +24,7 @@ fn key(shade: Shade, textured: bool) -> PipelineKey {
         srgb: false,
         normalized: false,
         variant: RenderVariant::default(),
+        model: None,
     }
 }
 

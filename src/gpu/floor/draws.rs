@@ -80,6 +80,9 @@ pub struct PipelineKey {
     pub normalized: bool,
     /// The report's variant (the default for everything the app shows).
     pub variant: RenderVariant,
+    /// The content hash of the model file that shades this draw in place of the built-in
+    /// model (`shaders/floor_model.wgsl`), None for the built-in shader.
+    pub model: Option<u64>,
 }
 
 /// One draw of a frame: which uniforms slot, what it shades, and where (x, y, w, h in pixels).
@@ -113,6 +116,7 @@ pub fn plan_draws(
         srgb: scene.color_mode == ColorMode::Srgb,
         normalized: scene.material.normalized,
         variant,
+        model: None,
     };
     let full = [0, 0, width, height];
     match scene.view.mode {

@@ -4,6 +4,10 @@
 //! A frame is planned as draws ([`draws`]), each needing a specialized pipeline
 //! ([`pipelines`]), a uniform block ([`uniforms`]) and, when textured, the albedo
 //! ([`albedo`]); all of them are created on first use, for what the scenes rendered need.
+//!
+//! A [`CustomModel`] (a model file and its parameter values) shades the draws of the scene's
+//! model in its place ([`FloorRenderer::render_with`]); its pipelines are cached by the file's
+//! content hash, its parameters are a uniform block.
 
 pub mod albedo;
 pub mod draws;
@@ -13,15 +17,27 @@ pub mod uniforms;
 use albedo::FloorAlbedo;
 pub use draws::{Draw, PipelineKey, RenderVariant, Shade, plan_draws};
 use pipelines::FloorPipelines;
+pub use pipelines::{ModelParams, ModelPipelineError};
 use uniforms::FloorUniforms;
 
 use super::GpuContext;
 use super::marker::LightMarker;
 use super::target::{ReadbackError, RenderTarget};
 use super::timing::{PassTimer, pass_writes};
+use crate::model_file::ModelFile;
 use crate::scene::{CLEAR_GREY, Scene, ViewMode};
-use crate::shading::Model;
+use crate::shading::{Model, SpecForm};
 use crate::texture::TextureError;
+
+/// A model file with its parameter values (in header order): what shades the floor in place of
+/// the scene's built-in model.
+#[derive(Clone, Copy, Debug)]
+pub struct CustomModel<'a> {
+    /// The checked model file.
+    pub file: &'a ModelFile,
+    /// One value per declared parameter, in header order.
+    pub params: &'a [f64],
+}
 
 /// A render that could not be made. Each variant names what failed.
 #[derive(Debug, thiserror::Error)]
@@ -32,6 +48,19 @@ pub enum RenderError {
     /// The image could not be read back.
     #[error(transparent)]
     Readback(#[from] ReadbackError),
+    /// A model file's floor shader could not be built.
+    #[error(transparent)]
+    Model(#[from] ModelPipelineError),
+    /// A model file was given the wrong number of parameter values.
+    #[error("{origin}: {given} parameter values for {declared} parameters")]
+    ModelParams {
+        /// The model file.
+        origin: String,
+        /// Values given.
+        given: usize,
+        /// Parameters its header declares.
+        declared: usize,
+    },
     /// The requested size exceeds what the adapter can render in one target.
     #[error("{width}×{height} exceeds this adapter's largest texture ({max}×{max})")]
     TooLarge {
@@ -60,6 +89,8 @@ pub struct ResourceReport {
     pub uniform_slots: usize,
     /// Whether the light-marker pipeline was built.
     pub marker: bool,
+    /// Model files' floor shaders compiled (one per content hash).
+    pub model_modules: usize,
 }
 
 /// One draw's uniforms and bind group.
@@ -70,11 +101,18 @@ struct Slot {
     bound: Option<u64>,
 }
 
+/// One draw's model-file parameters (group 1 of a model pipeline).
+struct ParamsSlot {
+    buffer: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
 /// Renders a [`Scene`]'s floor (and the light marker) into a [`RenderTarget`], in any view mode.
 pub struct FloorRenderer {
     pipelines: FloorPipelines,
     albedo: FloorAlbedo,
     slots: Vec<Slot>,
+    params_slots: Vec<ParamsSlot>,
     marker: LightMarker,
     warnings: Vec<String>,
     draws: Vec<Draw>,
@@ -93,6 +131,7 @@ impl FloorRenderer {
             pipelines: FloorPipelines::new(&gpu.device),
             albedo: FloorAlbedo::default(),
             slots: Vec::new(),
+            params_slots: Vec::new(),
             marker: LightMarker::new(),
             warnings: Vec::new(),
             draws: Vec::new(),
@@ -116,6 +155,7 @@ impl FloorRenderer {
             sampler: self.albedo.has_sampler(),
             uniform_slots: self.slots.len(),
             marker: self.marker.is_built(),
+            model_modules: self.pipelines.model_modules(),
         }
     }
 
@@ -129,12 +169,38 @@ impl FloorRenderer {
         scene: &Scene,
         target: &RenderTarget,
     ) -> Result<(), RenderError> {
+        self.prepare_with(gpu, scene, None, target)
+    }
+
+    /// As [`Self::prepare`], with `custom` (when given) shading the draws of the scene's model
+    /// in its place: the single view, or that model's side of side by side and wipe. The
+    /// difference view and the report's Gouraud variants stay built-in.
+    ///
+    /// # Errors
+    /// As [`Self::prepare`]; [`RenderError::Model`] when the device refuses the model's shader,
+    /// [`RenderError::ModelParams`] when `custom` has the wrong number of values.
+    pub fn prepare_with(
+        &mut self,
+        gpu: &GpuContext,
+        scene: &Scene,
+        custom: Option<CustomModel<'_>>,
+        target: &RenderTarget,
+    ) -> Result<(), RenderError> {
+        if let Some(c) = custom
+            && c.params.len() != c.file.header.params.len()
+        {
+            return Err(RenderError::ModelParams {
+                origin: c.file.origin.clone(),
+                given: c.params.len(),
+                declared: c.file.header.params.len(),
+            });
+        }
         let variant = RenderVariant {
             msaa: target.samples(),
             depth_buffer: target.has_depth(),
             ..self.variant
         };
-        let draws = plan_draws(
+        let mut draws = plan_draws(
             scene,
             target.width(),
             target.height(),
@@ -144,8 +210,36 @@ impl FloorRenderer {
         if draws.iter().any(|d| d.key.textured) {
             self.albedo.ensure(gpu, scene, &mut self.warnings)?;
         }
+        let custom = custom
+            .filter(|_| scene.view.mode != ViewMode::Difference && variant.gouraud_quads.is_none());
+        for draw in &mut draws {
+            let model = match draw.key.shade {
+                Shade::BlinnPhong => Model::BlinnPhong,
+                Shade::Runtime if draw.slot == 1 => Model::BlinnPhong,
+                Shade::Runtime if scene.view.mode == ViewMode::Single => scene.model,
+                _ => Model::Phong,
+            };
+            if let Some(c) = custom
+                && model == scene.model
+            {
+                // What the model pipeline is specialized on: the built-in forms of c^n and
+                // normalization are not its business.
+                draw.key.shade = Shade::of_model(model);
+                draw.key.normalized = false;
+                draw.key.variant.form = SpecForm::Stable;
+                draw.key.variant.specular_only = false;
+                draw.key.model = Some(c.file.content_hash);
+                self.ensure_params_slot(&gpu.device, draw.slot);
+                gpu.queue.write_buffer(
+                    &self.params_slots[draw.slot].buffer,
+                    0,
+                    bytemuck::bytes_of(&ModelParams::new(c.params)),
+                );
+            }
+        }
         for draw in &draws {
-            self.pipelines.ensure(&gpu.device, draw.key);
+            self.pipelines
+                .ensure(&gpu.device, draw.key, custom.map(|c| c.file))?;
             self.ensure_slot(&gpu.device, draw.slot, draw.key.textured);
             let [_, _, w, h] = draw.viewport;
             let aspect = f64::from(w.max(1)) / f64::from(h.max(1));
@@ -213,6 +307,12 @@ impl FloorRenderer {
             pass.set_scissor_rect(sx, sy, sw, sh);
             pass.set_pipeline(pipeline);
             pass.set_bind_group(0, &slot.bind_group, &[]);
+            if draw.key.model.is_some() {
+                let Some(params) = self.params_slots.get(draw.slot) else {
+                    continue;
+                };
+                pass.set_bind_group(1, &params.bind_group, &[]);
+            }
             let quads = draw.key.variant.gouraud_quads.unwrap_or(1);
             pass.draw(0..6 * quads * quads, 0..1);
             if scene.show_light_marker {
@@ -244,9 +344,25 @@ impl FloorRenderer {
         gpu: &GpuContext,
         scene: &Scene,
         target: &RenderTarget,
+        timer: Option<&mut PassTimer>,
+    ) -> Result<wgpu::SubmissionIndex, RenderError> {
+        self.render_timed_with(gpu, scene, None, target, timer)
+    }
+
+    /// As [`Self::render_timed`], with `custom` in place of the scene's model (see
+    /// [`Self::prepare_with`]).
+    ///
+    /// # Errors
+    /// As [`Self::prepare_with`].
+    pub fn render_timed_with(
+        &mut self,
+        gpu: &GpuContext,
+        scene: &Scene,
+        custom: Option<CustomModel<'_>>,
+        target: &RenderTarget,
         mut timer: Option<&mut PassTimer>,
     ) -> Result<wgpu::SubmissionIndex, RenderError> {
-        self.prepare(gpu, scene, target)?;
+        self.prepare_with(gpu, scene, custom, target)?;
         let mut encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -269,6 +385,21 @@ impl FloorRenderer {
         Ok(submission)
     }
 
+    /// As [`Self::render`], with `custom` in place of the scene's model (see
+    /// [`Self::prepare_with`]).
+    ///
+    /// # Errors
+    /// As [`Self::prepare_with`].
+    pub fn render_with(
+        &mut self,
+        gpu: &GpuContext,
+        scene: &Scene,
+        custom: Option<CustomModel<'_>>,
+        target: &RenderTarget,
+    ) -> Result<wgpu::SubmissionIndex, RenderError> {
+        self.render_timed_with(gpu, scene, custom, target, None)
+    }
+
     /// Renders `scene` offscreen at `width` × `height` and reads it back.
     ///
     /// # Errors
@@ -280,13 +411,50 @@ impl FloorRenderer {
         width: u32,
         height: u32,
     ) -> Result<image::RgbaImage, RenderError> {
+        self.render_image_with(gpu, scene, None, width, height)
+    }
+
+    /// As [`Self::render_image`], with `custom` in place of the scene's model (see
+    /// [`Self::prepare_with`]).
+    ///
+    /// # Errors
+    /// As [`Self::render_image`] and [`Self::prepare_with`].
+    pub fn render_image_with(
+        &mut self,
+        gpu: &GpuContext,
+        scene: &Scene,
+        custom: Option<CustomModel<'_>>,
+        width: u32,
+        height: u32,
+    ) -> Result<image::RgbaImage, RenderError> {
         let max = gpu.max_texture_size();
         if width > max || height > max {
             return Err(RenderError::TooLarge { width, height, max });
         }
         let target = RenderTarget::new(&gpu.device, width, height);
-        self.render(gpu, scene, &target)?;
+        self.render_with(gpu, scene, custom, &target)?;
         Ok(target.read_rgba(gpu)?)
+    }
+
+    fn ensure_params_slot(&mut self, device: &wgpu::Device, index: usize) {
+        let layout = self.pipelines.params_layout(device);
+        while self.params_slots.len() <= index {
+            let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("floor model params"),
+                size: std::mem::size_of::<ModelParams>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("floor model params"),
+                layout: &layout,
+                entries: &[wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: buffer.as_entire_binding(),
+                }],
+            });
+            self.params_slots.push(ParamsSlot { buffer, bind_group });
+        }
     }
 
     fn ensure_slot(&mut self, device: &wgpu::Device, index: usize, textured: bool) {

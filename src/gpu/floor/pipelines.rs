@@ -1,12 +1,66 @@
 //! `FloorPipelines`: the floor shader, its two bind group layouts (plain, textured) and the
 //! specialized pipelines, each built once, on first use, for the [`PipelineKey`] a draw needs.
+//!
+//! A draw shaded by a model file ([`PipelineKey::model`]) uses `shaders/floor_model.wgsl` after
+//! the model's source instead (one module per content hash, compiled on first use), with its
+//! parameters in a uniform block of group 1 ([`ModelParams`]): a new parameter value is a buffer
+//! write, never a new pipeline.
 
 use std::collections::HashMap;
+use std::fmt::Write as _;
 
 use super::draws::PipelineKey;
 use crate::gpu::pipeline::{PipelineSpec, pipeline_layout, render_pipeline, uniform_entry};
 use crate::gpu::shading_module;
+use crate::model_file::{MAX_PARAMS, ModelFile};
 use crate::shading::SpecForm;
+
+/// A model file's parameter values as `floor_model.wgsl`'s `specular_lab_Params` holds them:
+/// eight f32s in two `vec4`s, in header order, unused ones zero.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct ModelParams {
+    /// The values, four to a `vec4`.
+    pub values: [[f32; 4]; 2],
+}
+
+impl ModelParams {
+    /// The block holding `values` (at most [`MAX_PARAMS`]; more are left out).
+    #[must_use]
+    pub fn new(values: &[f64]) -> Self {
+        let mut flat = [0.0_f32; MAX_PARAMS];
+        for (slot, value) in flat.iter_mut().zip(values) {
+            *slot = *value as f32;
+        }
+        let mut block = Self::default();
+        for (i, value) in flat.into_iter().enumerate() {
+            block.values[i / 4][i % 4] = value;
+        }
+        block
+    }
+}
+
+/// The shader a model file shades the floor with: its source, then `floor_model.wgsl` calling
+/// it with its parameters.
+#[must_use]
+pub fn floor_model_source(model: &ModelFile) -> String {
+    let mut params = String::new();
+    for i in 0..model.header.params.len() {
+        let _ = write!(params, ", specular_lab_param({i}u)");
+    }
+    let wrapper = include_str!("../../../shaders/floor_model.wgsl").replace("/*PARAMS*/", &params);
+    format!("{}\n{wrapper}", model.source)
+}
+
+/// A model file's shader could not be built (the device refused it, though naga had checked it).
+#[derive(Debug, thiserror::Error)]
+#[error("{origin}: the floor shader of this model could not be built: {reason}")]
+pub struct ModelPipelineError {
+    /// The model file.
+    pub origin: String,
+    /// The device's message.
+    pub reason: String,
+}
 
 /// A bind group layout with its pipeline layout.
 struct Layout {
@@ -21,6 +75,11 @@ pub struct FloorPipelines {
     plain_layout: Option<Layout>,
     pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
     built: usize,
+    // Model files' floor shaders by content hash, and their pipeline layouts (plain, textured)
+    // with the parameters' group.
+    model_modules: HashMap<u64, wgpu::ShaderModule>,
+    params_layout: Option<wgpu::BindGroupLayout>,
+    model_layouts: [Option<wgpu::PipelineLayout>; 2],
 }
 
 fn make_layout(device: &wgpu::Device, textured: bool) -> Layout {
@@ -74,6 +133,9 @@ impl FloorPipelines {
             plain_layout: None,
             pipelines: HashMap::new(),
             built: 0,
+            model_modules: HashMap::new(),
+            params_layout: None,
+            model_layouts: [None, None],
         }
     }
 
@@ -93,10 +155,34 @@ impl FloorPipelines {
         (layout.bind_group.clone(), layout.pipeline.clone())
     }
 
-    /// Builds the pipeline for `key` unless it exists.
-    pub fn ensure(&mut self, device: &wgpu::Device, key: PipelineKey) {
+    /// The bind group layout of a model file's parameters (group 1).
+    pub fn params_layout(&mut self, device: &wgpu::Device) -> wgpu::BindGroupLayout {
+        self.params_layout
+            .get_or_insert_with(|| {
+                device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some("floor model params"),
+                    entries: &[uniform_entry(0, wgpu::ShaderStages::FRAGMENT)],
+                })
+            })
+            .clone()
+    }
+
+    /// Builds the pipeline for `key` unless it exists; `model` is the model file of a key with
+    /// [`PipelineKey::model`] set (its content hash), else ignored.
+    ///
+    /// # Errors
+    /// [`ModelPipelineError`] when the device refuses a model file's shader or pipeline.
+    pub fn ensure(
+        &mut self,
+        device: &wgpu::Device,
+        key: PipelineKey,
+        model: Option<&ModelFile>,
+    ) -> Result<(), ModelPipelineError> {
         if self.pipelines.contains_key(&key) {
-            return;
+            return Ok(());
+        }
+        if let (Some(_), Some(model)) = (key.model, model) {
+            return self.ensure_model(device, key, model);
         }
         let (_, layout) = self.layout(device, key.textured);
         let variant = key.variant;
@@ -136,6 +222,71 @@ impl FloorPipelines {
         );
         self.pipelines.insert(key, pipeline);
         self.built += 1;
+        Ok(())
+    }
+
+    fn ensure_model(
+        &mut self,
+        device: &wgpu::Device,
+        key: PipelineKey,
+        model: &ModelFile,
+    ) -> Result<(), ModelPipelineError> {
+        let (group0, _) = self.layout(device, key.textured);
+        let params = self.params_layout(device);
+        let layout = self.model_layouts[usize::from(key.textured)]
+            .get_or_insert_with(|| {
+                device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                    label: Some("floor model"),
+                    bind_group_layouts: &[Some(&group0), Some(&params)],
+                    immediate_size: 0,
+                })
+            })
+            .clone();
+        // The model was checked on its own by naga; the device could still refuse the whole
+        // shader (a limit, a driver): catch that here instead of as an uncaptured fault.
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = self
+            .model_modules
+            .entry(model.content_hash)
+            .or_insert_with(|| {
+                device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label: Some(&model.origin),
+                    source: wgpu::ShaderSource::Wgsl(floor_model_source(model).into()),
+                })
+            })
+            .clone();
+        let fragment_entry = if key.textured {
+            "specular_lab_fs_textured"
+        } else {
+            "specular_lab_fs_plain"
+        };
+        let pipeline = render_pipeline(
+            device,
+            &PipelineSpec {
+                label: "floor model",
+                layout: &layout,
+                module: &module,
+                vertex_entry: "specular_lab_vs_floor",
+                fragment_entry,
+                constants: &[("specular_lab_SRGB_OUTPUT", f64::from(u8::from(key.srgb)))],
+                depth_compare: key
+                    .variant
+                    .depth_buffer
+                    .then_some(wgpu::CompareFunction::Less),
+                samples: key.variant.msaa,
+            },
+        );
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            // A module the device refused is not kept: a fixed file has another hash anyway.
+            self.model_modules.remove(&model.content_hash);
+            return Err(ModelPipelineError {
+                origin: model.origin.clone(),
+                reason: error.to_string(),
+            });
+        }
+        self.pipelines.insert(key, pipeline);
+        self.built += 1;
+        Ok(())
     }
 
     /// The pipeline for `key`, if built.
@@ -150,6 +301,12 @@ impl FloorPipelines {
         let mut keys: Vec<PipelineKey> = self.pipelines.keys().copied().collect();
         keys.sort();
         keys
+    }
+
+    /// How many model files' floor shaders were compiled (one per content hash).
+    #[must_use]
+    pub fn model_modules(&self) -> usize {
+        self.model_modules.len()
     }
 
     /// How many pipelines were built in all.

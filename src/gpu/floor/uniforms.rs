@@ -1,5 +1,6 @@
-//! The floor's uniform block, laid out as `shaders/floor.wgsl`'s `FloorUniforms` (a test holds
-//! the size and every offset against naga's layout of the WGSL struct).
+//! The floor's uniform block, laid out as `shaders/floor.wgsl`'s `FloorUniforms` and
+//! `shaders/floor_model.wgsl`'s `specular_lab_FloorUniforms` (a test holds the size and every
+//! offset against naga's layout of both WGSL structs).
 
 use crate::scene::{ColorMode, Scene};
 use crate::shading::Model;
@@ -63,6 +64,36 @@ mod tests {
     use std::mem::{offset_of, size_of};
 
     use super::FloorUniforms;
+    use crate::gpu::floor::ModelParams;
+
+    fn fields() -> [(&'static str, usize); 12] {
+        [
+            ("view_proj", offset_of!(FloorUniforms, view_proj)),
+            ("eye", offset_of!(FloorUniforms, eye)),
+            ("light", offset_of!(FloorUniforms, light)),
+            ("floor", offset_of!(FloorUniforms, floor)),
+            ("ambient", offset_of!(FloorUniforms, ambient)),
+            (
+                "specular_strength",
+                offset_of!(FloorUniforms, specular_strength),
+            ),
+            (
+                "phong_shininess",
+                offset_of!(FloorUniforms, phong_shininess),
+            ),
+            (
+                "blinn_phong_shininess",
+                offset_of!(FloorUniforms, blinn_phong_shininess),
+            ),
+            ("model", offset_of!(FloorUniforms, model)),
+            ("srgb", offset_of!(FloorUniforms, srgb)),
+            ("normalized", offset_of!(FloorUniforms, normalized)),
+            (
+                "difference_scale",
+                offset_of!(FloorUniforms, difference_scale),
+            ),
+        ]
+    }
 
     #[test]
     fn matches_the_wgsl_declaration() {
@@ -75,32 +106,29 @@ mod tests {
             &source,
             "FloorUniforms",
             size_of::<FloorUniforms>(),
-            &[
-                ("view_proj", offset_of!(FloorUniforms, view_proj)),
-                ("eye", offset_of!(FloorUniforms, eye)),
-                ("light", offset_of!(FloorUniforms, light)),
-                ("floor", offset_of!(FloorUniforms, floor)),
-                ("ambient", offset_of!(FloorUniforms, ambient)),
-                (
-                    "specular_strength",
-                    offset_of!(FloorUniforms, specular_strength),
-                ),
-                (
-                    "phong_shininess",
-                    offset_of!(FloorUniforms, phong_shininess),
-                ),
-                (
-                    "blinn_phong_shininess",
-                    offset_of!(FloorUniforms, blinn_phong_shininess),
-                ),
-                ("model", offset_of!(FloorUniforms, model)),
-                ("srgb", offset_of!(FloorUniforms, srgb)),
-                ("normalized", offset_of!(FloorUniforms, normalized)),
-                (
-                    "difference_scale",
-                    offset_of!(FloorUniforms, difference_scale),
-                ),
-            ],
+            &fields(),
+        );
+    }
+
+    #[test]
+    fn matches_the_model_floors_declarations() {
+        // The wrapper calls the model's function: a stand-in one makes it a whole module.
+        let source = format!(
+            "fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 \
+             {{ return 0.0; }}\n{}",
+            include_str!("../../../shaders/floor_model.wgsl").replace("/*PARAMS*/", "")
+        );
+        crate::gpu::wgsl_layout::assert_matches_wgsl(
+            &source,
+            "specular_lab_FloorUniforms",
+            size_of::<FloorUniforms>(),
+            &fields(),
+        );
+        crate::gpu::wgsl_layout::assert_matches_wgsl(
+            &source,
+            "specular_lab_Params",
+            size_of::<ModelParams>(),
+            &[("values", offset_of!(ModelParams, values))],
         );
     }
 }

@@ -1,0 +1,200 @@
+//! The floor shaded by a model file (`shaders/floor_model.wgsl`): the chapter's Phong and
+//! Blinn-Phong as files render as the built-in models do, a file whose names clash with the
+//! floor shader's renders, every shipped model shows its highlight, and pipelines are built
+//! once per file content, never per parameter value.
+
+use std::path::{Path, PathBuf};
+
+use specular_lab::gpu::FloorRenderer;
+use specular_lab::gpu::floor::CustomModel;
+use specular_lab::model_file::{self, ModelFile};
+use specular_lab::scene::{ColorMode, Scene, ViewMode};
+use specular_lab::shading::Model;
+
+use crate::common::{chapter_scene, gpu};
+
+const W: u32 = 200;
+const H: u32 = 150;
+
+fn models_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models")
+}
+
+fn load(file: &str) -> ModelFile {
+    model_file::load_model_file(&models_dir().join(file)).expect("loads")
+}
+
+fn max_difference(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
+    assert_eq!(a.dimensions(), b.dimensions());
+    a.pixels()
+        .zip(b.pixels())
+        .flat_map(|(pa, pb)| (0..3).map(move |k| pa[k].abs_diff(pb[k])))
+        .max()
+        .unwrap_or(0)
+}
+
+fn render_custom(
+    renderer: &mut FloorRenderer,
+    scene: &Scene,
+    file: &ModelFile,
+    params: &[f64],
+) -> image::RgbaImage {
+    renderer
+        .render_image_with(gpu(), scene, Some(CustomModel { file, params }), W, H)
+        .unwrap_or_else(|e| panic!("{}: {e}", file.origin))
+}
+
+/// The honesty test: the chapter's scene, textured, in both colour modes, through the
+/// model-file path and the built-in one, at most 1 of 255 apart in any channel.
+#[test]
+fn the_chapters_models_as_files_render_within_one_lsb_of_the_built_in_ones() {
+    let mut renderer = FloorRenderer::new(gpu());
+    let mut figures = Vec::new();
+    for (file, model) in [
+        ("phong.wgsl", Model::Phong),
+        ("blinn-phong.wgsl", Model::BlinnPhong),
+    ] {
+        let model_file = load(file);
+        for color_mode in [ColorMode::Legacy, ColorMode::Srgb] {
+            let mut scene = chapter_scene();
+            scene.model = model;
+            scene.color_mode = color_mode;
+            assert!(scene.floor.textured);
+            let built_in = renderer.render_image(gpu(), &scene, W, H).expect("renders");
+            let params = [f64::from(scene.shininess())];
+            let custom = render_custom(&mut renderer, &scene, &model_file, &params);
+            let worst = max_difference(&built_in, &custom);
+            figures.push(format!("{file} {}: {worst}", color_mode.name()));
+            assert!(worst <= 1, "{file} in {}: {worst} LSB", color_mode.name());
+        }
+    }
+    eprintln!("max LSB differences: {}", figures.join(", "));
+}
+
+/// A model whose helper names are the floor shader's own globals (`shade`, `combine`, `u`,
+/// `CORNERS`, `light_terms`, `linear_to_srgb`) renders, and as the same lobe without them does.
+#[test]
+fn a_model_with_the_floor_shaders_names_renders() {
+    let source = "// @model Clash\n// @param shininess 0.1..1000 = 8 log\n\
+        const CORNERS: f32 = 0.0;\n\
+        const u: f32 = 1.0;\n\
+        struct FloorUniforms { x: f32 }\n\
+        fn combine(a: f32, b: f32) -> f32 { return a * b; }\n\
+        fn shade(c: f32, e: f32) -> f32 { return pow(min(c, 1.0), e); }\n\
+        fn light_terms(x: f32) -> f32 { return x; }\n\
+        fn linear_to_srgb(x: f32) -> f32 { return x; }\n\
+        fn vs_floor() -> f32 { return CORNERS; }\n\
+        fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>, shininess: f32) \
+        -> f32 {\n\
+            if (dot(n, l) <= 0.0 || dot(n, v) <= 0.0) { return vs_floor(); }\n\
+            let c = light_terms(dot(reflect(-l, n), v));\n\
+            if (c <= 0.0) { return 0.0; }\n\
+            return combine(u, linear_to_srgb(shade(c, shininess)));\n\
+        }\n";
+    let clash = model_file::parse_model(source, "clash.wgsl").expect("a valid model file");
+    let plain = load("phong.wgsl");
+    let scene = chapter_scene();
+    let mut renderer = FloorRenderer::new(gpu());
+    let a = render_custom(&mut renderer, &scene, &clash, &[8.0]);
+    let b = render_custom(&mut renderer, &scene, &plain, &[8.0]);
+    assert_eq!(max_difference(&a, &b), 0, "the same lobe, the same image");
+    assert_eq!(renderer.resources().model_modules, 2);
+}
+
+/// Pipelines for a model file are built on first use and cached by its content hash: a new
+/// parameter value is a uniform write; the same source from another file is the same shader.
+#[test]
+fn model_pipelines_are_built_once_per_content_not_per_value() {
+    let scene = chapter_scene();
+    let mut renderer = FloorRenderer::new(gpu());
+    renderer.render_image(gpu(), &scene, W, H).expect("renders");
+    assert_eq!(renderer.resources().pipelines_built, 1);
+    let file = load("blinn-phong.wgsl");
+    let low = render_custom(&mut renderer, &scene, &file, &[4.0]);
+    let after_first = renderer.resources();
+    assert_eq!(after_first.pipelines_built, 2, "{after_first:?}");
+    assert_eq!(after_first.model_modules, 1);
+    let high = render_custom(&mut renderer, &scene, &file, &[512.0]);
+    assert!(
+        max_difference(&low, &high) > 10,
+        "the parameter reaches the GPU"
+    );
+    let copy = model_file::parse_model(&file.source, "elsewhere/copy.wgsl").expect("parses");
+    render_custom(&mut renderer, &scene, &copy, &[100.0]);
+    let after = renderer.resources();
+    assert_eq!(after.pipelines_built, 2, "{after:?}");
+    assert_eq!(after.model_modules, 1);
+    // The srgb mode is another specialization of the same shader.
+    let srgb = Scene {
+        color_mode: ColorMode::Srgb,
+        ..scene.clone()
+    };
+    render_custom(&mut renderer, &srgb, &file, &[32.0]);
+    let after = renderer.resources();
+    assert_eq!(
+        (after.pipelines_built, after.model_modules),
+        (3, 1),
+        "{after:?}"
+    );
+    eprintln!(
+        "pipelines built: {} ({} model shader)",
+        after.pipelines_built, after.model_modules
+    );
+    // Wrong number of values: an error naming the file, not a panic.
+    let e = renderer
+        .render_image_with(
+            gpu(),
+            &scene,
+            Some(CustomModel {
+                file: &file,
+                params: &[],
+            }),
+            W,
+            H,
+        )
+        .expect_err("no values");
+    assert!(e.to_string().contains("0 parameter values for 1"), "{e}");
+}
+
+/// Every shipped model renders on the floor and shows a highlight: its image differs from the
+/// floor lit by ambient and diffuse only.
+#[test]
+fn every_shipped_model_renders_with_its_highlight() {
+    let mut renderer = FloorRenderer::new(gpu());
+    let mut scene = chapter_scene();
+    scene.material.specular_strength = 0.0;
+    let unlit = renderer.render_image(gpu(), &scene, W, H).expect("renders");
+    scene.material.specular_strength = 0.3;
+    let mut count = 0;
+    for entry in std::fs::read_dir(models_dir()).expect("assets/models") {
+        let path = entry.expect("entry").path();
+        let file = model_file::load_model_file(&path).expect("loads");
+        let image = render_custom(&mut renderer, &scene, &file, &file.default_params());
+        let worst = max_difference(&unlit, &image);
+        eprintln!("{}: highlight up to {worst} of 255", path.display());
+        assert!(worst >= 20, "{}: no highlight ({worst})", path.display());
+        count += 1;
+    }
+    assert_eq!(count, 7);
+}
+
+/// Side by side, a model file takes the scene's model's side and the other side stays
+/// built-in.
+#[test]
+fn side_by_side_puts_the_model_file_on_the_scenes_models_side() {
+    let mut scene = chapter_scene();
+    scene.view.mode = ViewMode::SideBySide;
+    let mut renderer = FloorRenderer::new(gpu());
+    let built_in = renderer.render_image(gpu(), &scene, W, H).expect("renders");
+    let file = load("blinn-phong.wgsl");
+    // Blinn-Phong at Phong's exponent on Phong's (left) side: the left changes, the right not.
+    let custom = render_custom(&mut renderer, &scene, &file, &[8.0]);
+    let half = |image: &image::RgbaImage, x: u32| {
+        image::imageops::crop_imm(image, x, 0, W / 2, H).to_image()
+    };
+    assert!(max_difference(&half(&built_in, 0), &half(&custom, 0)) > 10);
+    assert_eq!(
+        max_difference(&half(&built_in, W / 2), &half(&custom, W / 2)),
+        0
+    );
+}
