@@ -198,3 +198,161 @@ fn side_by_side_puts_the_model_file_on_the_scenes_models_side() {
         0
     );
 }
+
+/// `render --model-file F --param ...` as planned before the GPU starts: every bad input is
+/// refused naming its flag (or the file's place), and good values reach the job.
+#[test]
+fn render_plans_model_files_and_refuses_bad_params_by_name() {
+    use clap::Parser as _;
+    use specular_lab::cli::render::plan;
+    use specular_lab::cli::{Cli, Command, Failure};
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("x.png");
+    let out = out.to_str().expect("utf-8");
+    let ggx = models_dir().join("ggx.wgsl");
+    let ggx = ggx.to_str().expect("utf-8");
+    let bad_file = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/bad_models/unknown-identifier.wgsl")
+        .display()
+        .to_string();
+    let planned = |extra: &[&str]| {
+        let argv = ["specular-lab", "render", "--out", out]
+            .into_iter()
+            .chain(extra.iter().copied());
+        let Some(Command::Render(args)) = Cli::try_parse_from(argv).expect("parses").command else {
+            panic!("not render");
+        };
+        plan(&args)
+    };
+    let accepted = |extra: &[&str]| match planned(extra) {
+        Ok(jobs) => jobs,
+        Err(Failure::Usage(message)) => panic!("{extra:?}: {message}"),
+        Err(Failure::Runtime(e)) => panic!("{extra:?}: runtime {e}"),
+    };
+    let refusal = |extra: &[&str]| match planned(extra) {
+        Err(Failure::Usage(message)) => message,
+        Err(Failure::Runtime(e)) => panic!("{extra:?}: runtime {e}"),
+        Ok(_) => panic!("{extra:?}: accepted"),
+    };
+    let jobs = accepted(&["--model-file", ggx, "--param", "roughness=0.5"]);
+    let model = jobs[0].model.as_ref().expect("the model");
+    assert_eq!(model.params, [0.5]);
+    assert_eq!(model.describe(), "GGX (Trowbridge-Reitz) roughness=0.5");
+    let jobs = accepted(&["--model-file", ggx]);
+    assert_eq!(jobs[0].model.as_ref().expect("the model").params, [0.25]);
+    assert!(accepted(&[])[0].model.is_none());
+
+    for (extra, wanted) in [
+        (
+            vec!["--model-file", ggx, "--param", "shininess=8"],
+            "--param: unknown parameter 'shininess' of ",
+        ),
+        (
+            vec!["--model-file", ggx, "--param", "shininess=8"],
+            "; it declares: roughness",
+        ),
+        (
+            vec!["--model-file", ggx, "--param", "roughness=rough"],
+            "--param: roughness: expected a finite number, found 'rough'",
+        ),
+        (
+            vec!["--model-file", ggx, "--param", "roughness=NaN"],
+            "--param: roughness: expected a finite number, found 'NaN'",
+        ),
+        (
+            vec!["--model-file", ggx, "--param", "roughness=2"],
+            "--param: roughness = 2 lies outside its declared range 0.02..1",
+        ),
+        (
+            vec!["--model-file", ggx, "--param", "roughness=-0.5"],
+            "--param: roughness = -0.5 lies outside",
+        ),
+        (
+            vec!["--model-file", ggx, "--param", "roughness"],
+            "--param: expected NAME=VALUE, found 'roughness'",
+        ),
+        (
+            vec![
+                "--model-file",
+                ggx,
+                "--param",
+                "roughness=0.3",
+                "--param",
+                "roughness=0.4",
+            ],
+            "--param: roughness is given twice",
+        ),
+        (
+            vec!["--param", "roughness=0.3"],
+            "--param: 'roughness=0.3' needs --model-file FILE.wgsl",
+        ),
+        (vec!["--model-file", &bad_file], "--model-file: "),
+        (
+            vec!["--model-file", &bad_file],
+            "unknown-identifier.wgsl:6:20: unknown identifier 'nh'",
+        ),
+        (
+            vec!["--model-file", "/no/such/model.wgsl"],
+            "--model-file: /no/such/model.wgsl: cannot read the model file",
+        ),
+    ] {
+        let message = refusal(&extra);
+        assert!(message.contains(wanted), "{extra:?}: {message}");
+        assert!(message.starts_with("--"), "{extra:?}: {message}");
+    }
+}
+
+/// The real binary: a model file renders to a PNG (exit 0, its name in the summary line); a
+/// bad parameter exits 2 and writes nothing.
+#[test]
+fn render_with_a_model_file_writes_the_png_or_exits_2() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let ggx = models_dir().join("ggx.wgsl");
+    let ggx = ggx.to_str().expect("utf-8");
+    let run = |extra: &[&str]| {
+        let args: Vec<&str> = ["render", "--width", "64", "--height", "48"]
+            .into_iter()
+            .chain(extra.iter().copied())
+            .collect();
+        crate::common::cli_command(&args, dir.path())
+            .output()
+            .expect("runs")
+    };
+    let ok = run(&[
+        "--model-file",
+        ggx,
+        "--param",
+        "roughness=0.3",
+        "--out",
+        "ggx.png",
+    ]);
+    let stdout = String::from_utf8_lossy(&ok.stdout);
+    assert_eq!(
+        ok.status.code(),
+        Some(0),
+        "{stdout}{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    assert!(
+        stdout.contains("GGX (Trowbridge-Reitz) roughness=0.3"),
+        "{stdout}"
+    );
+    let image = image::open(dir.path().join("ggx.png")).expect("a PNG");
+    assert_eq!((image.width(), image.height()), (64, 48));
+
+    let bad = run(&[
+        "--model-file",
+        ggx,
+        "--param",
+        "alpha=0.3",
+        "--out",
+        "bad.png",
+    ]);
+    let stderr = String::from_utf8_lossy(&bad.stderr);
+    assert_eq!(bad.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--param: unknown parameter 'alpha'"),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("bad.png").exists());
+}

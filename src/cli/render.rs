@@ -1,10 +1,13 @@
 //! `specular-lab render`: one scene to one PNG, or a batch of scenes into a folder. Every PNG
 //! carries its scene in a text chunk.
 
+use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use crate::export::{self, ExportError};
+use crate::gpu::floor::CustomModel;
 use crate::gpu::{FloorRenderer, GpuContext};
+use crate::model_file::{self, ModelFile};
 use crate::scene::presets;
 use crate::scene::{ColorMode, Scene};
 use crate::scene_io::png_scene;
@@ -50,6 +53,14 @@ pub struct RenderArgs {
     /// Specular model (default: the scene's, Phong for the chapter).
     #[arg(long, value_enum)]
     pub model: Option<ModelArg>,
+    /// A model file (WGSL with a `// @model` header, see `model check`) shading the floor in
+    /// place of the scene's model.
+    #[arg(long, value_name = "FILE.wgsl")]
+    pub model_file: Option<PathBuf>,
+    /// A parameter of the model file as NAME=VALUE, within its declared range; repeat for
+    /// several (default: the header's defaults).
+    #[arg(long = "param", value_name = "NAME=VALUE", allow_hyphen_values = true)]
+    pub params: Vec<String>,
     /// Exponent of the chosen model, in [0, 1e7] (default: the scene's; the chapter's 8 or 32).
     #[arg(long, value_name = "N", value_parser = parse_shininess, allow_negative_numbers = true)]
     pub shininess: Option<f32>,
@@ -119,12 +130,107 @@ fn output_name(arg: &str) -> String {
         .map_or_else(|| arg.to_owned(), |s| s.to_string_lossy().into_owned())
 }
 
+/// A model file and the values of its parameters, from `--model-file` and `--param`.
+#[derive(Clone, Debug)]
+pub struct ModelChoice {
+    /// The checked model file.
+    pub file: ModelFile,
+    /// One value per declared parameter, in header order, each within its range.
+    pub params: Vec<f64>,
+}
+
+impl ModelChoice {
+    /// What the renderer takes.
+    #[must_use]
+    pub fn as_custom(&self) -> CustomModel<'_> {
+        CustomModel {
+            file: &self.file,
+            params: &self.params,
+        }
+    }
+
+    /// The model's name and its values, `GGX (Trowbridge-Reitz) roughness=0.25`.
+    #[must_use]
+    pub fn describe(&self) -> String {
+        let mut text = self.file.header.name.clone();
+        for (decl, value) in self.file.header.params.iter().zip(&self.params) {
+            let _ = write!(text, " {}={value}", decl.name);
+        }
+        text
+    }
+}
+
+/// Loads `--model-file` and resolves each `--param NAME=VALUE` against its header.
+///
+/// # Errors
+/// [`Failure::Usage`] naming `--model-file` (with the file's `file:line:col`) or `--param`.
+pub fn model_choice(
+    model_file: Option<&Path>,
+    params: &[String],
+) -> Result<Option<ModelChoice>, Failure> {
+    let Some(path) = model_file else {
+        return match params.first() {
+            Some(first) => Err(Failure::Usage(format!(
+                "--param: '{first}' needs --model-file FILE.wgsl, whose parameter it sets"
+            ))),
+            None => Ok(None),
+        };
+    };
+    let file = model_file::load_model_file(path)
+        .map_err(|e| Failure::Usage(format!("--model-file: {e}")))?;
+    let mut values = file.default_params();
+    let mut given = vec![false; values.len()];
+    for param in params {
+        let usage = |message: String| Failure::Usage(format!("--param: {message}"));
+        let (name, text) = param
+            .split_once('=')
+            .ok_or_else(|| usage(format!("expected NAME=VALUE, found '{param}'")))?;
+        let name = name.trim();
+        let declared: Vec<&str> = file.header.params.iter().map(|p| p.name.as_str()).collect();
+        let index = declared.iter().position(|d| *d == name).ok_or_else(|| {
+            let list = if declared.is_empty() {
+                "none".to_owned()
+            } else {
+                declared.join(", ")
+            };
+            usage(format!(
+                "unknown parameter '{name}' of {}; it declares: {list}",
+                file.origin
+            ))
+        })?;
+        let decl = &file.header.params[index];
+        let value: f64 = text
+            .trim()
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite())
+            .ok_or_else(|| usage(format!("{name}: expected a finite number, found '{text}'")))?;
+        if !(decl.min..=decl.max).contains(&value) {
+            return Err(usage(format!(
+                "{name} = {value} lies outside its declared range {}..{} ({})",
+                decl.min, decl.max, file.origin
+            )));
+        }
+        if given[index] {
+            return Err(usage(format!("{name} is given twice")));
+        }
+        given[index] = true;
+        values[index] = value;
+    }
+    Ok(Some(ModelChoice {
+        file,
+        params: values,
+    }))
+}
+
 /// One scene to render and where it goes.
 pub struct Job {
     /// The scene, with the flags' overrides applied and validated.
     pub scene: Scene,
     /// The PNG it is written to.
     pub out: PathBuf,
+    /// The model file shading the scene's model's draws, if `--model-file` names one.
+    pub model: Option<ModelChoice>,
 }
 
 /// Resolves the scenes and outputs, checking everything before the GPU starts: nothing is
@@ -133,6 +239,7 @@ pub struct Job {
 /// # Errors
 /// [`Failure::Usage`] naming the flag whose value is refused.
 pub fn plan(args: &RenderArgs) -> Result<Vec<Job>, Failure> {
+    let model = model_choice(args.model_file.as_deref(), &args.params)?;
     let sources: Vec<Option<&str>> = if args.scene.is_empty() {
         vec![None]
     } else {
@@ -201,7 +308,11 @@ pub fn plan(args: &RenderArgs) -> Result<Vec<Job>, Failure> {
             };
             Failure::Usage(format!("{flag}: {e}"))
         })?;
-        jobs.push(Job { scene, out });
+        jobs.push(Job {
+            scene,
+            out,
+            model: model.clone(),
+        });
     }
     Ok(jobs)
 }
@@ -231,7 +342,8 @@ pub fn run(
     super::inject_test_fault(&gpu);
     for job in &jobs {
         super::check_gpu_faults(&gpu)?;
-        let rendered = renderer.render_image(&gpu, &job.scene, width, height);
+        let custom = job.model.as_ref().map(ModelChoice::as_custom);
+        let rendered = renderer.render_image_with(&gpu, &job.scene, custom, width, height);
         // A lost device or a validation error is the cause of whatever failed after it, and
         // makes even an image that came back untrustworthy: report it and write nothing.
         super::check_gpu_faults(&gpu)?;
@@ -241,13 +353,15 @@ pub fn run(
             eprintln!("warning: {warning}");
         }
         write_output(&job.out, &image, &job.scene, args.force)?;
+        let model = job.model.as_ref().map_or_else(
+            || format!("{} {}", job.scene.model.name(), job.scene.shininess()),
+            ModelChoice::describe,
+        );
         println!(
-            "wrote {} ({width}×{height}, {}, {}, {} {}, adapter {})",
+            "wrote {} ({width}×{height}, {}, {}, {model}, adapter {})",
             job.out.display(),
             job.scene.view.mode.name(),
             job.scene.color_mode.name(),
-            job.scene.model.name(),
-            job.scene.shininess(),
             gpu.adapter_summary()
         );
     }
