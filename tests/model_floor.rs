@@ -356,3 +356,150 @@ fn render_with_a_model_file_writes_the_png_or_exits_2() {
     );
     assert!(!dir.path().join("bad.png").exists());
 }
+
+/// A scene file names its model file relative to itself, with parameter values; saving writes
+/// it back relative; an exported PNG carries the source, so rendering that PNG again restores
+/// the exact lobe with the file gone.
+#[test]
+fn scene_files_and_pngs_carry_the_model_file() {
+    use specular_lab::scene::ModelFileRef;
+    use specular_lab::scene_io::{png_scene, scene_file};
+    let (dir, scene_path) = scene_with_model_file();
+    let scenes = dir.path().join("scenes");
+    // Read: the path is resolved against the scene file's folder; save writes it relative.
+    let scene = scene_file::load_scene(&scene_path).expect("loads");
+    let reference = scene.model_file.clone().expect("the model file");
+    assert_eq!(reference.path, scenes.join("lobe.wgsl"));
+    assert_eq!(reference.params.get("roughness"), Some(&0.4));
+    let (file, values) = model_file::resolve_scene_model(&reference).expect("resolves");
+    assert_eq!(
+        (file.header.name.as_str(), values.clone()),
+        ("GGX (Trowbridge-Reitz)", vec![0.4])
+    );
+    let saved = scenes.join("saved.toml");
+    scene_file::save_scene(&saved, &scene, false).expect("saves");
+    let text = std::fs::read_to_string(&saved).expect("reads");
+    assert!(text.contains("path = \"lobe.wgsl\""), "{text}");
+    assert_eq!(scene_file::load_scene(&saved).expect("loads again"), scene);
+    // An old scene file (no model_file) still reads, and writes no model_file table.
+    let old = scene_file::parse_scene("model = \"phong\"\n", "old.toml").expect("reads");
+    assert!(old.model_file.is_none());
+    assert!(
+        !scene_file::to_toml(&old)
+            .expect("toml")
+            .contains("model_file")
+    );
+
+    // The PNG chunk carries the source: the lobe comes back from it alone.
+    let carried = Scene {
+        model_file: Some(model_file::scene_model_ref(&file, &reference.path, &values)),
+        ..scene.clone()
+    };
+    let png =
+        png_scene::encode_png_with_scene(&image::RgbaImage::new(4, 4), &carried).expect("encodes");
+    let back = png_scene::read_scene_from_png(&png, "x.png").expect("reads");
+    assert_eq!(back, carried);
+    let gone = ModelFileRef {
+        path: dir.path().join("no-such.wgsl"),
+        ..back.model_file.clone().expect("kept")
+    };
+    let (again, again_values) = model_file::resolve_scene_model(&gone).expect("from the source");
+    assert_eq!(again.content_hash, file.content_hash);
+    assert_eq!(again_values, values);
+
+    // Bad references name their field.
+    for (name, value, wanted) in [
+        ("alpha", 1.0, "model_file.params.alpha: "),
+        (
+            "roughness",
+            3.0,
+            "model_file.params.roughness: 3 lies outside",
+        ),
+    ] {
+        let bad = ModelFileRef {
+            params: [(name.to_owned(), value)].into_iter().collect(),
+            ..reference.clone()
+        };
+        let e = model_file::resolve_scene_model(&bad).expect_err(name);
+        assert!(e.to_string().starts_with(wanted), "{e}");
+    }
+    let e = scene_file::parse_scene("[model_file]\npath = \"\"\n", "e.toml").expect_err("empty");
+    assert!(
+        e.to_string().contains("e.toml:2:8: model_file.path: "),
+        "{e}"
+    );
+    let e = scene_file::parse_scene(
+        "[model_file]\npath = \"m.wgsl\"\nparams = { n = \"x\" }\n",
+        "k.toml",
+    )
+    .expect_err("not a number");
+    assert!(e.to_string().contains("model_file.params"), "{e}");
+}
+
+/// A folder holding `scenes/s.toml`, which names `scenes/lobe.wgsl` (GGX) at roughness 0.4.
+fn scene_with_model_file() -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scenes = dir.path().join("scenes");
+    std::fs::create_dir(&scenes).expect("mkdir");
+    std::fs::copy(models_dir().join("ggx.wgsl"), scenes.join("lobe.wgsl")).expect("copy");
+    let scene_path = scenes.join("s.toml");
+    std::fs::write(
+        &scene_path,
+        "[model_file]\npath = \"lobe.wgsl\"\nparams = { roughness = 0.4 }\n",
+    )
+    .expect("write");
+
+    (dir, scene_path)
+}
+
+/// Through the CLI: a scene file's model file renders from another folder, and the PNG it wrote
+/// renders the same image again with the model file gone.
+#[test]
+fn render_restores_the_lobe_from_a_png_without_the_file() {
+    let (dir, scene_path) = scene_with_model_file();
+    let scenes = dir.path().join("scenes");
+    let run = |args: &[&str]| {
+        let args: Vec<&str> = ["render", "--width", "64", "--height", "48"]
+            .into_iter()
+            .chain(args.iter().copied())
+            .collect();
+        crate::common::cli_command(&args, dir.path())
+            .output()
+            .expect("runs")
+    };
+    let scene_arg = scene_path.to_str().expect("utf-8");
+    let first = run(&["--scene", scene_arg, "--out", "a.png"]);
+    let stdout = String::from_utf8_lossy(&first.stdout);
+    assert_eq!(
+        first.status.code(),
+        Some(0),
+        "{stdout}{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    assert!(
+        stdout.contains("GGX (Trowbridge-Reitz) roughness=0.4"),
+        "{stdout}"
+    );
+    std::fs::remove_file(scenes.join("lobe.wgsl")).expect("remove");
+    let second = run(&["--scene", "a.png", "--out", "b.png"]);
+    assert_eq!(
+        second.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&second.stderr)
+    );
+    let a = image::open(dir.path().join("a.png")).expect("a").to_rgba8();
+    let b = image::open(dir.path().join("b.png")).expect("b").to_rgba8();
+    assert_eq!(a, b, "the PNG restored the exact lobe");
+    let plain = run(&["--out", "plain.png"]);
+    assert_eq!(plain.status.code(), Some(0));
+    let plain = image::open(dir.path().join("plain.png"))
+        .expect("plain")
+        .to_rgba8();
+    assert_ne!(a, plain, "the model file shaded the floor");
+    // A scene whose model file is gone and not carried: exit 2 naming the field.
+    let missing = run(&["--scene", scene_arg, "--out", "c.png"]);
+    let stderr = String::from_utf8_lossy(&missing.stderr);
+    assert_eq!(missing.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("--scene: model_file.path: "), "{stderr}");
+}

@@ -133,6 +133,8 @@ fn output_name(arg: &str) -> String {
 /// A model file and the values of its parameters, from `--model-file` and `--param`.
 #[derive(Clone, Debug)]
 pub struct ModelChoice {
+    /// The file as named (on the command line or in the scene).
+    pub path: PathBuf,
     /// The checked model file.
     pub file: ModelFile,
     /// One value per declared parameter, in header order, each within its range.
@@ -218,6 +220,7 @@ pub fn model_choice(
         values[index] = value;
     }
     Ok(Some(ModelChoice {
+        path: path.to_path_buf(),
         file,
         params: values,
     }))
@@ -239,7 +242,7 @@ pub struct Job {
 /// # Errors
 /// [`Failure::Usage`] naming the flag whose value is refused.
 pub fn plan(args: &RenderArgs) -> Result<Vec<Job>, Failure> {
-    let model = model_choice(args.model_file.as_deref(), &args.params)?;
+    let flag_model = model_choice(args.model_file.as_deref(), &args.params)?;
     let sources: Vec<Option<&str>> = if args.scene.is_empty() {
         vec![None]
     } else {
@@ -308,11 +311,31 @@ pub fn plan(args: &RenderArgs) -> Result<Vec<Job>, Failure> {
             };
             Failure::Usage(format!("{flag}: {e}"))
         })?;
-        jobs.push(Job {
-            scene,
-            out,
-            model: model.clone(),
-        });
+        // `--model-file` overrides the scene's own model file; the scene the PNG carries names
+        // the one used, with its source, so the PNG restores the exact lobe.
+        let model = match &flag_model {
+            Some(choice) => Some(choice.clone()),
+            None => scene
+                .model_file
+                .as_ref()
+                .map(|r| {
+                    model_file::resolve_scene_model(r).map(|(file, params)| ModelChoice {
+                        path: r.path.clone(),
+                        file,
+                        params,
+                    })
+                })
+                .transpose()
+                .map_err(|e| Failure::Usage(format!("--scene: {e}")))?,
+        };
+        if let Some(choice) = &model {
+            scene.model_file = Some(model_file::scene_model_ref(
+                &choice.file,
+                &choice.path,
+                &choice.params,
+            ));
+        }
+        jobs.push(Job { scene, out, model });
     }
     Ok(jobs)
 }

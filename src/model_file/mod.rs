@@ -21,9 +21,11 @@ use std::path::Path;
 use crate::bounded_read::read_bounded;
 
 pub mod header;
+pub mod scene_ref;
 pub mod wgsl;
 
 pub use header::{Header, MAX_PARAMS, ParamDecl, ParamScale};
+pub use scene_ref::{SceneModelError, resolve_scene_model, scene_model_ref};
 
 /// The largest model file read, in bytes: a lobe is a few dozen lines.
 pub const MAX_MODEL_FILE_BYTES: u64 = 256 << 10;

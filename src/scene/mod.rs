@@ -4,6 +4,7 @@
 //! renderer (GPU floor, CPU reference, falloff plots) reads nothing else. The defaults are the
 //! numbers of the `LearnOpenGL` "Advanced Lighting" demo.
 
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use glam::{DMat4, DVec3, Mat4, Vec3};
@@ -283,6 +284,22 @@ impl Material {
     }
 }
 
+/// A model file (a user's lobe in WGSL) shading the floor in place of [`Scene::model`], by
+/// reference: plain data, read and checked where it is used (`model_file::scene_ref`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelFileRef {
+    /// The file. In a scene file a relative path is relative to the scene file's folder.
+    pub path: PathBuf,
+    /// Values of its parameters by name; a parameter left out takes its header's default.
+    #[serde(default)]
+    pub params: BTreeMap<String, f64>,
+    /// The model's source, as exported PNGs carry it: when present it is used instead of the
+    /// file, so the exact lobe comes back without it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<String>,
+}
+
 /// Everything a render depends on.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -303,6 +320,9 @@ pub struct Scene {
     pub show_light_marker: bool,
     /// How the two models are compared.
     pub view: View,
+    /// A model file shading the floor in place of `model`, if any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub model_file: Option<ModelFileRef>,
 }
 
 impl Default for Scene {
@@ -316,6 +336,7 @@ impl Default for Scene {
             color_mode: ColorMode::default(),
             show_light_marker: true,
             view: View::default(),
+            model_file: None,
         }
     }
 }
@@ -462,6 +483,22 @@ impl Scene {
             0.0,
             100.0,
         )?;
+        if let Some(model) = &self.model_file {
+            if model.path.as_os_str().is_empty() {
+                return Err(SceneError::new(
+                    "model_file.path",
+                    "expected the path of a model file (.wgsl), found an empty string",
+                ));
+            }
+            for (name, value) in &model.params {
+                if !value.is_finite() {
+                    return Err(SceneError::new(
+                        format!("model_file.params.{name}"),
+                        format!("expected a finite number, found {value}"),
+                    ));
+                }
+            }
+        }
         Ok(())
     }
 }

@@ -155,6 +155,7 @@ pub fn load_scene_from_png(path: &Path) -> Result<Scene, PngSceneError> {
     })?;
     let mut scene = read_scene_from_png(&bytes, &origin)?;
     scene_file::resolve_texture_path(&mut scene, path);
+    scene_file::resolve_model_path(&mut scene, path);
     Ok(scene)
 }
 

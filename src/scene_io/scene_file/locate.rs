@@ -357,6 +357,11 @@ impl Schema {
         // Every field written out, the optional texture path included.
         let mut full = Scene::default();
         full.floor.texture_path = Some(PathBuf::from("texture.png"));
+        full.model_file = Some(crate::scene::ModelFileRef {
+            path: PathBuf::from("model.wgsl"),
+            params: std::collections::BTreeMap::new(),
+            source: None,
+        });
         Self {
             root: toml::Value::try_from(&full).ok(),
         }

@@ -13,8 +13,9 @@
 //! scenes/a.toml:3:5: light.position.y: expected a finite number in [-10000, 10000], found NaN
 //! ```
 //!
-//! A relative `floor.texture_path` in a file loaded by [`load_scene`] names a file beside the
-//! scene file, not one in the working folder; [`save_scene`] writes it back the same way.
+//! A relative `floor.texture_path` or `model_file.path` in a file loaded by [`load_scene`] names
+//! a file beside the scene file, not one in the working folder; [`save_scene`] writes it back the
+//! same way.
 
 use std::path::{Path, PathBuf};
 
@@ -88,6 +89,7 @@ pub fn load_scene(path: &Path) -> Result<Scene, SceneFileError> {
     })?;
     let mut scene = parse_scene_bytes(&bytes, &origin)?;
     resolve_texture_path(&mut scene, path);
+    resolve_model_path(&mut scene, path);
     Ok(scene)
 }
 
@@ -129,6 +131,16 @@ pub(crate) fn resolve_texture_path(scene: &mut Scene, scene_file: &Path) {
     }
 }
 
+/// Makes a relative `model_file.path` relative to the folder of `scene_file`.
+pub(crate) fn resolve_model_path(scene: &mut Scene, scene_file: &Path) {
+    if let Some(model) = &mut scene.model_file
+        && model.path.is_relative()
+        && let Some(folder) = scene_file.parent()
+    {
+        model.path = folder.join(&model.path);
+    }
+}
+
 /// The scene as TOML text, every field written out (f32 values in their shortest form that
 /// reads back to the same number).
 ///
@@ -153,6 +165,9 @@ pub fn save_scene(path: &Path, scene: &Scene, overwrite: bool) -> Result<(), Sce
     let mut scene = scene.clone();
     if let Some(texture) = &scene.floor.texture_path {
         scene.floor.texture_path = Some(texture_path_for_file(texture, path));
+    }
+    if let Some(model) = &mut scene.model_file {
+        model.path = texture_path_for_file(&model.path, path);
     }
     let text = to_toml(&scene)?;
     crate::export::write_atomic(path, text.as_bytes(), overwrite)?;
@@ -391,7 +406,13 @@ mod tests {
         strings.sort();
         assert_eq!(
             strings,
-            ["color_mode", "floor.texture_path", "model", "view.mode"]
+            [
+                "color_mode",
+                "floor.texture_path",
+                "model",
+                "model_file.path",
+                "view.mode"
+            ]
         );
         for path in ["color_mode", "model", "view.mode"] {
             assert!(enum_choices(path).is_some_and(|c| c.len() >= 2), "{path}");
