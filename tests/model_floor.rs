@@ -1,0 +1,505 @@
+//! The floor shaded by a model file (`shaders/floor_model.wgsl`): the chapter's Phong and
+//! Blinn-Phong as files render as the built-in models do, a file whose names clash with the
+//! floor shader's renders, every shipped model shows its highlight, and pipelines are built
+//! once per file content, never per parameter value.
+
+use std::path::{Path, PathBuf};
+
+use specular_lab::gpu::FloorRenderer;
+use specular_lab::gpu::floor::CustomModel;
+use specular_lab::model_file::{self, ModelFile};
+use specular_lab::scene::{ColorMode, Scene, ViewMode};
+use specular_lab::shading::Model;
+
+use crate::common::{chapter_scene, gpu};
+
+const W: u32 = 200;
+const H: u32 = 150;
+
+fn models_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models")
+}
+
+fn load(file: &str) -> ModelFile {
+    model_file::load_model_file(&models_dir().join(file)).expect("loads")
+}
+
+fn max_difference(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
+    assert_eq!(a.dimensions(), b.dimensions());
+    a.pixels()
+        .zip(b.pixels())
+        .flat_map(|(pa, pb)| (0..3).map(move |k| pa[k].abs_diff(pb[k])))
+        .max()
+        .unwrap_or(0)
+}
+
+fn render_custom(
+    renderer: &mut FloorRenderer,
+    scene: &Scene,
+    file: &ModelFile,
+    params: &[f64],
+) -> image::RgbaImage {
+    renderer
+        .render_image_with(gpu(), scene, Some(CustomModel { file, params }), W, H)
+        .unwrap_or_else(|e| panic!("{}: {e}", file.origin))
+}
+
+/// The honesty test: the chapter's scene, textured, in both colour modes, through the
+/// model-file path and the built-in one, at most 1 of 255 apart in any channel.
+#[test]
+fn the_chapters_models_as_files_render_within_one_lsb_of_the_built_in_ones() {
+    let mut renderer = FloorRenderer::new(gpu());
+    let mut figures = Vec::new();
+    for (file, model) in [
+        ("phong.wgsl", Model::Phong),
+        ("blinn-phong.wgsl", Model::BlinnPhong),
+    ] {
+        let model_file = load(file);
+        for color_mode in [ColorMode::Legacy, ColorMode::Srgb] {
+            let mut scene = chapter_scene();
+            scene.model = model;
+            scene.color_mode = color_mode;
+            assert!(scene.floor.textured);
+            let built_in = renderer.render_image(gpu(), &scene, W, H).expect("renders");
+            let params = [f64::from(scene.shininess())];
+            let custom = render_custom(&mut renderer, &scene, &model_file, &params);
+            let worst = max_difference(&built_in, &custom);
+            figures.push(format!("{file} {}: {worst}", color_mode.name()));
+            assert!(worst <= 1, "{file} in {}: {worst} LSB", color_mode.name());
+        }
+    }
+    eprintln!("max LSB differences: {}", figures.join(", "));
+}
+
+/// A model whose helper names are the floor shader's own globals (`shade`, `combine`, `u`,
+/// `CORNERS`, `light_terms`, `linear_to_srgb`) renders, and as the same lobe without them does.
+#[test]
+fn a_model_with_the_floor_shaders_names_renders() {
+    let source = "// @model Clash\n// @param shininess 0.1..1000 = 8 log\n\
+        const CORNERS: f32 = 0.0;\n\
+        const u: f32 = 1.0;\n\
+        struct FloorUniforms { x: f32 }\n\
+        fn combine(a: f32, b: f32) -> f32 { return a * b; }\n\
+        fn shade(c: f32, e: f32) -> f32 { return pow(min(c, 1.0), e); }\n\
+        fn light_terms(x: f32) -> f32 { return x; }\n\
+        fn linear_to_srgb(x: f32) -> f32 { return x; }\n\
+        fn vs_floor() -> f32 { return CORNERS; }\n\
+        fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>, shininess: f32) \
+        -> f32 {\n\
+            if (dot(n, l) <= 0.0 || dot(n, v) <= 0.0) { return vs_floor(); }\n\
+            let c = light_terms(dot(reflect(-l, n), v));\n\
+            if (c <= 0.0) { return 0.0; }\n\
+            return combine(u, linear_to_srgb(shade(c, shininess)));\n\
+        }\n";
+    let clash = model_file::parse_model(source, "clash.wgsl").expect("a valid model file");
+    let plain = load("phong.wgsl");
+    let scene = chapter_scene();
+    let mut renderer = FloorRenderer::new(gpu());
+    let a = render_custom(&mut renderer, &scene, &clash, &[8.0]);
+    let b = render_custom(&mut renderer, &scene, &plain, &[8.0]);
+    assert_eq!(max_difference(&a, &b), 0, "the same lobe, the same image");
+    assert_eq!(renderer.resources().model_modules, 2);
+}
+
+/// Pipelines for a model file are built on first use and cached by its content hash: a new
+/// parameter value is a uniform write; the same source from another file is the same shader.
+#[test]
+fn model_pipelines_are_built_once_per_content_not_per_value() {
+    let scene = chapter_scene();
+    let mut renderer = FloorRenderer::new(gpu());
+    renderer.render_image(gpu(), &scene, W, H).expect("renders");
+    assert_eq!(renderer.resources().pipelines_built, 1);
+    let file = load("blinn-phong.wgsl");
+    let low = render_custom(&mut renderer, &scene, &file, &[4.0]);
+    let after_first = renderer.resources();
+    assert_eq!(after_first.pipelines_built, 2, "{after_first:?}");
+    assert_eq!(after_first.model_modules, 1);
+    let high = render_custom(&mut renderer, &scene, &file, &[512.0]);
+    assert!(
+        max_difference(&low, &high) > 10,
+        "the parameter reaches the GPU"
+    );
+    let copy = model_file::parse_model(&file.source, "elsewhere/copy.wgsl").expect("parses");
+    render_custom(&mut renderer, &scene, &copy, &[100.0]);
+    let after = renderer.resources();
+    assert_eq!(after.pipelines_built, 2, "{after:?}");
+    assert_eq!(after.model_modules, 1);
+    // The srgb mode is another specialization of the same shader.
+    let srgb = Scene {
+        color_mode: ColorMode::Srgb,
+        ..scene.clone()
+    };
+    render_custom(&mut renderer, &srgb, &file, &[32.0]);
+    let after = renderer.resources();
+    assert_eq!(
+        (after.pipelines_built, after.model_modules),
+        (3, 1),
+        "{after:?}"
+    );
+    eprintln!(
+        "pipelines built: {} ({} model shader)",
+        after.pipelines_built, after.model_modules
+    );
+    // Wrong number of values: an error naming the file, not a panic.
+    let e = renderer
+        .render_image_with(
+            gpu(),
+            &scene,
+            Some(CustomModel {
+                file: &file,
+                params: &[],
+            }),
+            W,
+            H,
+        )
+        .expect_err("no values");
+    assert!(e.to_string().contains("0 parameter values for 1"), "{e}");
+}
+
+/// Every shipped model renders on the floor and shows a highlight: its image differs from the
+/// floor lit by ambient and diffuse only.
+#[test]
+fn every_shipped_model_renders_with_its_highlight() {
+    let mut renderer = FloorRenderer::new(gpu());
+    let mut scene = chapter_scene();
+    scene.material.specular_strength = 0.0;
+    let unlit = renderer.render_image(gpu(), &scene, W, H).expect("renders");
+    scene.material.specular_strength = 0.3;
+    let mut count = 0;
+    for entry in std::fs::read_dir(models_dir()).expect("assets/models") {
+        let path = entry.expect("entry").path();
+        let file = model_file::load_model_file(&path).expect("loads");
+        let image = render_custom(&mut renderer, &scene, &file, &file.default_params());
+        let worst = max_difference(&unlit, &image);
+        eprintln!("{}: highlight up to {worst} of 255", path.display());
+        assert!(worst >= 20, "{}: no highlight ({worst})", path.display());
+        count += 1;
+    }
+    assert_eq!(count, 7);
+}
+
+/// Side by side, a model file takes the scene's model's side and the other side stays
+/// built-in.
+#[test]
+fn side_by_side_puts_the_model_file_on_the_scenes_models_side() {
+    let mut scene = chapter_scene();
+    scene.view.mode = ViewMode::SideBySide;
+    let mut renderer = FloorRenderer::new(gpu());
+    let built_in = renderer.render_image(gpu(), &scene, W, H).expect("renders");
+    let file = load("blinn-phong.wgsl");
+    // Blinn-Phong at Phong's exponent on Phong's (left) side: the left changes, the right not.
+    let custom = render_custom(&mut renderer, &scene, &file, &[8.0]);
+    let half = |image: &image::RgbaImage, x: u32| {
+        image::imageops::crop_imm(image, x, 0, W / 2, H).to_image()
+    };
+    assert!(max_difference(&half(&built_in, 0), &half(&custom, 0)) > 10);
+    assert_eq!(
+        max_difference(&half(&built_in, W / 2), &half(&custom, W / 2)),
+        0
+    );
+}
+
+/// `render --model-file F --param ...` as planned before the GPU starts: every bad input is
+/// refused naming its flag (or the file's place), and good values reach the job.
+#[test]
+fn render_plans_model_files_and_refuses_bad_params_by_name() {
+    use clap::Parser as _;
+    use specular_lab::cli::render::plan;
+    use specular_lab::cli::{Cli, Command, Failure};
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("x.png");
+    let out = out.to_str().expect("utf-8");
+    let ggx = models_dir().join("ggx.wgsl");
+    let ggx = ggx.to_str().expect("utf-8");
+    let bad_file = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/bad_models/unknown-identifier.wgsl")
+        .display()
+        .to_string();
+    let planned = |extra: &[&str]| {
+        let argv = ["specular-lab", "render", "--out", out]
+            .into_iter()
+            .chain(extra.iter().copied());
+        let Some(Command::Render(args)) = Cli::try_parse_from(argv).expect("parses").command else {
+            panic!("not render");
+        };
+        plan(&args)
+    };
+    let accepted = |extra: &[&str]| match planned(extra) {
+        Ok(jobs) => jobs,
+        Err(Failure::Usage(message)) => panic!("{extra:?}: {message}"),
+        Err(Failure::Runtime(e)) => panic!("{extra:?}: runtime {e}"),
+    };
+    let refusal = |extra: &[&str]| match planned(extra) {
+        Err(Failure::Usage(message)) => message,
+        Err(Failure::Runtime(e)) => panic!("{extra:?}: runtime {e}"),
+        Ok(_) => panic!("{extra:?}: accepted"),
+    };
+    let jobs = accepted(&["--model-file", ggx, "--param", "roughness=0.5"]);
+    let model = jobs[0].model.as_ref().expect("the model");
+    assert_eq!(model.params, [0.5]);
+    assert_eq!(model.describe(), "GGX (Trowbridge-Reitz) roughness=0.5");
+    let jobs = accepted(&["--model-file", ggx]);
+    assert_eq!(jobs[0].model.as_ref().expect("the model").params, [0.25]);
+    assert!(accepted(&[])[0].model.is_none());
+
+    for (extra, wanted) in [
+        (
+            vec!["--model-file", ggx, "--param", "shininess=8"],
+            "--param: unknown parameter 'shininess' of ",
+        ),
+        (
+            vec!["--model-file", ggx, "--param", "shininess=8"],
+            "; it declares: roughness",
+        ),
+        (
+            vec!["--model-file", ggx, "--param", "roughness=rough"],
+            "--param: roughness: expected a finite number, found 'rough'",
+        ),
+        (
+            vec!["--model-file", ggx, "--param", "roughness=NaN"],
+            "--param: roughness: expected a finite number, found 'NaN'",
+        ),
+        (
+            vec!["--model-file", ggx, "--param", "roughness=2"],
+            "--param: roughness = 2 lies outside its declared range 0.02..1",
+        ),
+        (
+            vec!["--model-file", ggx, "--param", "roughness=-0.5"],
+            "--param: roughness = -0.5 lies outside",
+        ),
+        (
+            vec!["--model-file", ggx, "--param", "roughness"],
+            "--param: expected NAME=VALUE, found 'roughness'",
+        ),
+        (
+            vec![
+                "--model-file",
+                ggx,
+                "--param",
+                "roughness=0.3",
+                "--param",
+                "roughness=0.4",
+            ],
+            "--param: roughness is given twice",
+        ),
+        (
+            vec!["--param", "roughness=0.3"],
+            "--param: 'roughness=0.3' needs --model-file FILE.wgsl",
+        ),
+        (vec!["--model-file", &bad_file], "--model-file: "),
+        (
+            vec!["--model-file", &bad_file],
+            "unknown-identifier.wgsl:6:20: unknown identifier 'nh'",
+        ),
+        (
+            vec!["--model-file", "/no/such/model.wgsl"],
+            "--model-file: /no/such/model.wgsl: cannot read the model file",
+        ),
+    ] {
+        let message = refusal(&extra);
+        assert!(message.contains(wanted), "{extra:?}: {message}");
+        assert!(message.starts_with("--"), "{extra:?}: {message}");
+    }
+}
+
+/// The real binary: a model file renders to a PNG (exit 0, its name in the summary line); a
+/// bad parameter exits 2 and writes nothing.
+#[test]
+fn render_with_a_model_file_writes_the_png_or_exits_2() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let ggx = models_dir().join("ggx.wgsl");
+    let ggx = ggx.to_str().expect("utf-8");
+    let run = |extra: &[&str]| {
+        let args: Vec<&str> = ["render", "--width", "64", "--height", "48"]
+            .into_iter()
+            .chain(extra.iter().copied())
+            .collect();
+        crate::common::cli_command(&args, dir.path())
+            .output()
+            .expect("runs")
+    };
+    let ok = run(&[
+        "--model-file",
+        ggx,
+        "--param",
+        "roughness=0.3",
+        "--out",
+        "ggx.png",
+    ]);
+    let stdout = String::from_utf8_lossy(&ok.stdout);
+    assert_eq!(
+        ok.status.code(),
+        Some(0),
+        "{stdout}{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    assert!(
+        stdout.contains("GGX (Trowbridge-Reitz) roughness=0.3"),
+        "{stdout}"
+    );
+    let image = image::open(dir.path().join("ggx.png")).expect("a PNG");
+    assert_eq!((image.width(), image.height()), (64, 48));
+
+    let bad = run(&[
+        "--model-file",
+        ggx,
+        "--param",
+        "alpha=0.3",
+        "--out",
+        "bad.png",
+    ]);
+    let stderr = String::from_utf8_lossy(&bad.stderr);
+    assert_eq!(bad.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--param: unknown parameter 'alpha'"),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("bad.png").exists());
+}
+
+/// A scene file names its model file relative to itself, with parameter values; saving writes
+/// it back relative; an exported PNG carries the source, so rendering that PNG again restores
+/// the exact lobe with the file gone.
+#[test]
+fn scene_files_and_pngs_carry_the_model_file() {
+    use specular_lab::scene::ModelFileRef;
+    use specular_lab::scene_io::{png_scene, scene_file};
+    let (dir, scene_path) = scene_with_model_file();
+    let scenes = dir.path().join("scenes");
+    // Read: the path is resolved against the scene file's folder; save writes it relative.
+    let scene = scene_file::load_scene(&scene_path).expect("loads");
+    let reference = scene.model_file.clone().expect("the model file");
+    assert_eq!(reference.path, scenes.join("lobe.wgsl"));
+    assert_eq!(reference.params.get("roughness"), Some(&0.4));
+    let (file, values) = model_file::resolve_scene_model(&reference).expect("resolves");
+    assert_eq!(
+        (file.header.name.as_str(), values.clone()),
+        ("GGX (Trowbridge-Reitz)", vec![0.4])
+    );
+    let saved = scenes.join("saved.toml");
+    scene_file::save_scene(&saved, &scene, false).expect("saves");
+    let text = std::fs::read_to_string(&saved).expect("reads");
+    assert!(text.contains("path = \"lobe.wgsl\""), "{text}");
+    assert_eq!(scene_file::load_scene(&saved).expect("loads again"), scene);
+    // An old scene file (no model_file) still reads, and writes no model_file table.
+    let old = scene_file::parse_scene("model = \"phong\"\n", "old.toml").expect("reads");
+    assert!(old.model_file.is_none());
+    assert!(
+        !scene_file::to_toml(&old)
+            .expect("toml")
+            .contains("model_file")
+    );
+
+    // The PNG chunk carries the source: the lobe comes back from it alone.
+    let carried = Scene {
+        model_file: Some(model_file::scene_model_ref(&file, &reference.path, &values)),
+        ..scene.clone()
+    };
+    let png =
+        png_scene::encode_png_with_scene(&image::RgbaImage::new(4, 4), &carried).expect("encodes");
+    let back = png_scene::read_scene_from_png(&png, "x.png").expect("reads");
+    assert_eq!(back, carried);
+    let gone = ModelFileRef {
+        path: dir.path().join("no-such.wgsl"),
+        ..back.model_file.clone().expect("kept")
+    };
+    let (again, again_values) = model_file::resolve_scene_model(&gone).expect("from the source");
+    assert_eq!(again.content_hash, file.content_hash);
+    assert_eq!(again_values, values);
+
+    // Bad references name their field.
+    for (name, value, wanted) in [
+        ("alpha", 1.0, "model_file.params.alpha: "),
+        (
+            "roughness",
+            3.0,
+            "model_file.params.roughness: 3 lies outside",
+        ),
+    ] {
+        let bad = ModelFileRef {
+            params: [(name.to_owned(), value)].into_iter().collect(),
+            ..reference.clone()
+        };
+        let e = model_file::resolve_scene_model(&bad).expect_err(name);
+        assert!(e.to_string().starts_with(wanted), "{e}");
+    }
+    let e = scene_file::parse_scene("[model_file]\npath = \"\"\n", "e.toml").expect_err("empty");
+    assert!(
+        e.to_string().contains("e.toml:2:8: model_file.path: "),
+        "{e}"
+    );
+    let e = scene_file::parse_scene(
+        "[model_file]\npath = \"m.wgsl\"\nparams = { n = \"x\" }\n",
+        "k.toml",
+    )
+    .expect_err("not a number");
+    assert!(e.to_string().contains("model_file.params"), "{e}");
+}
+
+/// A folder holding `scenes/s.toml`, which names `scenes/lobe.wgsl` (GGX) at roughness 0.4.
+fn scene_with_model_file() -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scenes = dir.path().join("scenes");
+    std::fs::create_dir(&scenes).expect("mkdir");
+    std::fs::copy(models_dir().join("ggx.wgsl"), scenes.join("lobe.wgsl")).expect("copy");
+    let scene_path = scenes.join("s.toml");
+    std::fs::write(
+        &scene_path,
+        "[model_file]\npath = \"lobe.wgsl\"\nparams = { roughness = 0.4 }\n",
+    )
+    .expect("write");
+
+    (dir, scene_path)
+}
+
+/// Through the CLI: a scene file's model file renders from another folder, and the PNG it wrote
+/// renders the same image again with the model file gone.
+#[test]
+fn render_restores_the_lobe_from_a_png_without_the_file() {
+    let (dir, scene_path) = scene_with_model_file();
+    let scenes = dir.path().join("scenes");
+    let run = |args: &[&str]| {
+        let args: Vec<&str> = ["render", "--width", "64", "--height", "48"]
+            .into_iter()
+            .chain(args.iter().copied())
+            .collect();
+        crate::common::cli_command(&args, dir.path())
+            .output()
+            .expect("runs")
+    };
+    let scene_arg = scene_path.to_str().expect("utf-8");
+    let first = run(&["--scene", scene_arg, "--out", "a.png"]);
+    let stdout = String::from_utf8_lossy(&first.stdout);
+    assert_eq!(
+        first.status.code(),
+        Some(0),
+        "{stdout}{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    assert!(
+        stdout.contains("GGX (Trowbridge-Reitz) roughness=0.4"),
+        "{stdout}"
+    );
+    std::fs::remove_file(scenes.join("lobe.wgsl")).expect("remove");
+    let second = run(&["--scene", "a.png", "--out", "b.png"]);
+    assert_eq!(
+        second.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&second.stderr)
+    );
+    let a = image::open(dir.path().join("a.png")).expect("a").to_rgba8();
+    let b = image::open(dir.path().join("b.png")).expect("b").to_rgba8();
+    assert_eq!(a, b, "the PNG restored the exact lobe");
+    let plain = run(&["--out", "plain.png"]);
+    assert_eq!(plain.status.code(), Some(0));
+    let plain = image::open(dir.path().join("plain.png"))
+        .expect("plain")
+        .to_rgba8();
+    assert_ne!(a, plain, "the model file shaded the floor");
+    // A scene whose model file is gone and not carried: exit 2 naming the field.
+    let missing = run(&["--scene", scene_arg, "--out", "c.png"]);
+    let stderr = String::from_utf8_lossy(&missing.stderr);
+    assert_eq!(missing.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("--scene: model_file.path: "), "{stderr}");
+}
