@@ -135,6 +135,60 @@ fn export_renders_at_the_asked_size_not_the_window_size() {
 }
 
 #[test]
+fn an_export_at_a_size_unlike_the_window_has_the_pixels_of_a_cli_render_of_its_scene() {
+    // The app's export renders offscreen at the asked size (here 2:1 from a 4:3 window, so a
+    // scaled or cropped copy of the viewport would differ); the CLI, given the exported PNG as
+    // its scene, renders the same scene at the same size on the same adapter. The two go through
+    // the same renderer, so they must agree exactly: any difference is a different scene, size
+    // or camera aspect.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut harness = harness(egui::vec2(800.0, 600.0));
+    harness.state_mut().screenshot_folder = dir.path().to_path_buf();
+    harness.state_mut().scene.light.position.x = 0.7;
+    harness.run();
+    let exported = harness
+        .state_mut()
+        .export_image(1000, 500, Some(&dir.path().join("app.png")))
+        .expect("export");
+    let output = common::cli_command(
+        &[
+            "render",
+            "--scene",
+            &exported.display().to_string(),
+            "--width",
+            "1000",
+            "--height",
+            "500",
+            "--out",
+            "cli.png",
+        ],
+        dir.path(),
+    )
+    .output()
+    .expect("runs");
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let app = image::open(&exported).expect("app png").into_rgba8();
+    let cli = image::open(dir.path().join("cli.png"))
+        .expect("cli png")
+        .into_rgba8();
+    assert_eq!(app.dimensions(), (1000, 500));
+    assert_eq!(cli.dimensions(), (1000, 500));
+    let differing = app
+        .pixels()
+        .zip(cli.pixels())
+        .filter(|(a, b)| a != b)
+        .count();
+    assert_eq!(
+        differing, 0,
+        "{differing} pixels differ from the CLI render"
+    );
+}
+
+#[test]
 fn one_slider_drag_is_one_undo_step() {
     let mut harness = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))

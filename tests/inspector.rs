@@ -338,6 +338,44 @@ mod in_the_app {
     }
 
     #[test]
+    fn hovering_with_shift_held_inspects_the_point_under_the_pointer() {
+        // Shift-hover inspects without a click, and follows the pointer: two hovers, two points,
+        // each the floor point of its own pixel (by hand, as the click test above).
+        let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
+        harness.run();
+        let rect = harness.state().viewport.as_ref().expect("viewport").rect();
+        harness.hover_at(rect.center() + egui::vec2(0.0, 0.3 * rect.height()));
+        harness.run();
+        assert!(
+            harness.state().inspector.point.is_none(),
+            "a hover without Shift inspects nothing"
+        );
+        let mut points = Vec::new();
+        harness.event(egui::Event::ModifiersChanged(egui::Modifiers::SHIFT));
+        for dx in [-0.2, 0.2] {
+            let at = rect.center() + egui::vec2(dx * rect.width(), 0.3 * rect.height());
+            harness.hover_at(at);
+            harness.run();
+            let app = harness.state();
+            let picked = app.inspector.point.expect("Shift-hover picked a point");
+            let v = app.viewport.as_ref().expect("viewport");
+            let d = (at - v.rect().min) * harness.ctx.pixels_per_point();
+            let by_hand =
+                super::hand_floor_point(&app.scene, v.size(), [f64::from(d.x), f64::from(d.y)])
+                    .expect("on the floor");
+            assert!(
+                (picked - by_hand).length() < 1e-6,
+                "picked {picked}, by hand {by_hand}"
+            );
+            points.push(picked);
+        }
+        assert!(
+            points[0].x < points[1].x,
+            "the inspection follows the pointer"
+        );
+    }
+
+    #[test]
     fn the_inspector_window_opens_beside_the_viewport() {
         let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
         harness.run();
