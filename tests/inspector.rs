@@ -198,10 +198,17 @@ mod in_the_app {
         );
         let centres = marker_centres(&harness);
         assert_eq!(centres.len(), 1, "{centres:?}");
-        // The marker lies on the picked point's pixel: the floor point under the marker's
-        // centre is the inspected one, to within what one pixel spans there. (Measured against
-        // the view as it is now: the click's own frame may be laid out a few points wider, see
-        // the report of issue 16.)
+        // The marker sits where the click was: the viewport keeps its rect from the click's
+        // frame to the mark's (see the next test), so the projected point is the clicked pixel.
+        // Within one point: the pick takes the pixel under the pointer, the pointer is anywhere
+        // inside it.
+        assert!(
+            (centres[0] - at).length() <= 1.0,
+            "marker at {:?}, clicked at {at:?}",
+            centres[0]
+        );
+        // And the floor point under the marker's centre is the inspected one, to within what one
+        // pixel spans there.
         let app = harness.state();
         let v = app.viewport.as_ref().expect("viewport");
         let (size, r, ppp) = (v.size(), v.rect(), harness.ctx.pixels_per_point());
@@ -252,13 +259,6 @@ mod in_the_app {
             harness.state_mut().scene.view.mode = mode;
             harness.run();
             let rect = harness.state().viewport.as_ref().expect("viewport").rect();
-            // A first pick opens the window and the plots' markers; the view's layout settles
-            // with it (the first click's frame may be laid out a point wider, see the report
-            // of issue 16). The picks measured below come after it.
-            click_at(
-                &mut harness,
-                rect.center() + egui::vec2(0.0, 0.4 * rect.height()),
-            );
             for (side, dx) in [("left", -0.25), ("right", 0.25)] {
                 let at = rect.center() + egui::vec2(dx * rect.width(), 0.3 * rect.height());
                 click_at(&mut harness, at);
