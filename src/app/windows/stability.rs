@@ -148,13 +148,26 @@ fn table(ui: &mut egui::Ui, report: &StabilityReport) {
 /// Max abs error against the shininess decade for each model and form (log10 plotted, as
 /// `egui_plot` has no log axis), the 1/1024 tolerance across.
 fn chart(ui: &mut egui::Ui, report: &StabilityReport) {
+    use crate::app::plot_legend::{LegendEntry, legend_row};
     use crate::experiments::stability::chart::{curve_rgb, decade_axis_label};
-    use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
+    use egui_plot::{Line, Plot, PlotPoints, Points};
     let curves: Vec<ErrorCurve> = error_curves(report);
     let decades = crate::experiments::stability::decades().len();
+    let colour_of = |curve: &ErrorCurve| {
+        let [r, g, b] = curve_rgb(curve.model, curve.form);
+        egui::Color32::from_rgb(r, g, b)
+    };
+    // The legend in a row above the chart: inside it, it covered the naive forms' points at
+    // the small decades.
+    let mut legend = vec![LegendEntry::line("tolerance 1/1024", egui::Color32::WHITE)];
+    legend.extend(
+        curves
+            .iter()
+            .map(|c| LegendEntry::marker(c.name(), colour_of(c), egui_plot::MarkerShape::Circle)),
+    );
+    legend_row(ui, &legend);
     Plot::new("stability chart")
-        .height(440.0)
-        .legend(Legend::default().position(egui_plot::Corner::LeftTop))
+        .height(420.0)
         .x_axis_label("shininess n (upper end of each decade)")
         .y_axis_label("max abs error (log scale)")
         // A label under every decade.
@@ -188,8 +201,7 @@ fn chart(ui: &mut egui::Ui, report: &StabilityReport) {
                 .style(egui_plot::LineStyle::dashed_loose()),
             );
             for curve in &curves {
-                let [r, g, b] = curve_rgb(curve.model, curve.form);
-                let colour = egui::Color32::from_rgb(r, g, b);
+                let colour = colour_of(curve);
                 let points: Vec<[f64; 2]> = curve
                     .points
                     .iter()
