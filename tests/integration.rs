@@ -21,6 +21,7 @@ mod gpu_reference;
 mod hostile_inputs;
 mod inspector;
 mod logging;
+mod model_curves;
 mod model_files;
 mod model_floor;
 mod panel;

@@ -1,10 +1,12 @@
 //! The analyses behind the plots, the fit and the inspector: pure f64 math on a scene and the
-//! shading mirror, no UI and no GPU.
+//! shading mirror, no UI; only a model file's curves touch the GPU.
 //!
 //! - [`falloff`]: the lobe against the angle to the mirror direction (the falloff plot).
 //! - [`profile`]: the specular term along the floor's centre line (the profile plot).
 //! - [`polar`]: both lobes in the plane of incidence (the polar plot).
 //! - [`matching`]: the exponent of one model that best matches the other (the Match fit).
+//! - [`model_curves`]: a model file's falloff, profile and polar curves, GPU f32 (no f64
+//!   mirror of a user's code), one compute dispatch per curve.
 //! - [`inspector`]: every quantity of the shading at one floor point.
 //! - [`setup`]: set-ups that leave the plots or the view empty, and the line that says why.
 //! - [`numeric`]: the sampling and search helpers they share.
@@ -12,6 +14,7 @@
 pub mod falloff;
 pub mod inspector;
 pub mod matching;
+pub mod model_curves;
 pub mod numeric;
 pub mod polar;
 pub mod profile;

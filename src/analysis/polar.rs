@@ -118,6 +118,20 @@ fn sample_angles(model: Model, shininess: f64, incidence: f64, budget: usize) ->
     angles
 }
 
+/// The outgoing angles φ in degrees (sorted, no duplicates) at which [`polar_lobe`] samples
+/// `model` with these arguments: for evaluating another lobe at the very same directions (a
+/// model file's, on the GPU). Empty where [`polar_lobe`] is.
+#[must_use]
+pub fn polar_angles(model: Model, shininess: f64, incidence_deg: f64, points: usize) -> Vec<f64> {
+    let (Ok(n), Some(incidence)) = (
+        shading::validate_shininess(shininess),
+        clamp_incidence(incidence_deg),
+    ) else {
+        return Vec::new();
+    };
+    sample_angles(model, n, incidence, points.clamp(MIN_POINTS, MAX_POINTS))
+}
+
 /// The polar lobe of `model` in the plane of incidence for a light at `incidence_deg` from the
 /// normal: the points r(φ)·(sin φ, cos φ) for outgoing directions φ from −90° to 90°, in order
 /// of increasing φ.

@@ -181,6 +181,18 @@ fn clip_to_square(origin: DVec3, dir: DVec3, half: f64) -> Option<(f64, f64)> {
     (lo.is_finite() && hi.is_finite() && hi > lo).then_some((lo, hi))
 }
 
+/// The floor profile's line: the foot point (light.x, floor height, light.z), the unit
+/// direction ([`profile_direction`]) and the range of s inside the floor's square, or `None`
+/// where the line misses the floor. The point at s is `foot + s·dir`, as [`floor_profile`]
+/// samples it.
+#[must_use]
+pub fn profile_line(scene: &Scene) -> Option<(DVec3, DVec3, (f64, f64))> {
+    let light = scene.light.position.as_dvec3();
+    let foot = DVec3::new(light.x, f64::from(scene.floor.height), light.z);
+    let dir = profile_direction(&scene.camera);
+    clip_to_square(foot, dir, 0.5 * f64::from(scene.floor.size)).map(|range| (foot, dir, range))
+}
+
 /// The specular contribution along the floor's centre line through the light's foot point, with
 /// at most `samples` points.
 ///
