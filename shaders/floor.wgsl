@@ -150,6 +150,15 @@ fn fs_plain(in: FloorVertex) -> @location(0) vec4<f32> {
     return shade(vec3<f32>(1.0), on_floor(in.world));
 }
 
+// The specular factor alone, unclamped and unencoded, into a float target (r; g = 1 marks the
+// floor): one side of the difference of any two shading sources, composed by
+// difference_compose.wgsl. SHADE picks the model (0 Phong, 1 Blinn-Phong).
+@fragment
+fn fs_specular_value(in: FloorVertex) -> @location(0) vec4<f32> {
+    let terms = specular_of(SHADE, on_floor(in.world), NORMALIZED);
+    return vec4<f32>(terms.specular, 1.0, 0.0, 0.0);
+}
+
 // Gouraud (per-vertex) shading, the classic cheap alternative, for the report: the floor is
 // tessellated into GOURAUD_QUADS × GOURAUD_QUADS quads and lit at the vertices only.
 override GOURAUD_QUADS: u32 = 1u;

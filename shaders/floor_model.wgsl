@@ -118,3 +118,16 @@ fn specular_lab_fs_textured(in: specular_lab_FloorVertex) -> @location(0) vec4<f
 fn specular_lab_fs_plain(in: specular_lab_FloorVertex) -> @location(0) vec4<f32> {
     return specular_lab_shade(vec3<f32>(1.0), specular_lab_on_floor(in.world));
 }
+
+// floor.wgsl's fs_specular_value: the model's value alone into a float target (r; g = 1 marks
+// the floor), one side of a difference composed by difference_compose.wgsl.
+@fragment
+fn specular_lab_fs_specular_value(in: specular_lab_FloorVertex) -> @location(0) vec4<f32> {
+    let u = specular_lab_u;
+    let world = specular_lab_on_floor(in.world);
+    let n = vec3<f32>(0.0, 1.0, 0.0);
+    let l = specular_lab_unit(u.light.xyz - world);
+    let v = specular_lab_unit(u.eye.xyz - world);
+    let h = specular_lab_unit(l + v);
+    return vec4<f32>(specular(n, l, v, h/*PARAMS*/), 1.0, 0.0, 0.0);
+}

@@ -9,13 +9,18 @@
 //! shapes. The model's values are GPU f32 (there is no f64 mirror of a user's code), the target's
 //! the f64 mirror. The parameter is scanned over its declared range (evenly in its scale) and
 //! refined by golden-section search in the best cell.
+//!
+//! [`fit_param_floor`] fits over the floor pixels of a scene's camera instead: the same least
+//! squares of peak-normalized lobes, at each pixel's (N, L, V), one dispatch per value tried.
 
 use glam::DVec3;
 
+use crate::analysis::matching::floor_configs;
 use crate::analysis::numeric::golden_section;
 use crate::gpu::GpuContext;
 use crate::gpu::lobe_eval::{LobeCase, LobeEvalError, LobeEvaluator};
 use crate::model_file::{ModelFile, ParamScale};
+use crate::scene::Scene;
 use crate::shading::{self, Model};
 
 /// Parameter values scanned before the refinement.
@@ -48,15 +53,6 @@ pub fn fit_param(
     exponent: f64,
     incidence_deg: f64,
 ) -> Result<ParamFit, LobeEvalError> {
-    let decl = model
-        .header
-        .params
-        .get(param)
-        .ok_or_else(|| LobeEvalError {
-            model: model.origin.clone(),
-            reason: format!("no parameter {param}"),
-        })?;
-    let evaluator = LobeEvaluator::new(gpu, model)?;
     let theta = incidence_deg.to_radians();
     let l = DVec3::new(theta.sin(), 0.0, theta.cos());
     let views: Vec<DVec3> = (0..=1800)
@@ -66,17 +62,69 @@ pub fn fit_param(
             DVec3::new(-a.sin(), 0.0, a.cos())
         })
         .collect();
+    let configs: Vec<(DVec3, DVec3, DVec3)> = views.iter().map(|v| (DVec3::Z, l, *v)).collect();
+    fit_over(gpu, model, param, target, exponent, &configs)
+}
+
+/// Fits parameter `param` of `model` (the others at their default) to the built-in `target`
+/// lobe at exponent `exponent` over the floor pixels that `scene`'s camera sees through a
+/// `width` × `height` target: the least squares of the two lobes, each scaled to a peak of 1
+/// over those pixels, at each pixel's (N, L, V) (the reference renderer's rays through the
+/// pixel centres, [`crate::analysis::matching::floor_configs`]). One GPU dispatch over every
+/// pixel per parameter value tried. The scene's material (strength, exponents, normalization)
+/// is not used: the target is `target` at `exponent`, unnormalized.
+///
+/// # Errors
+/// [`LobeEvalError`] when the model cannot be built or run, `param` is out of range, or no
+/// floor pixel is in view.
+pub fn fit_param_floor(
+    gpu: &GpuContext,
+    model: &ModelFile,
+    param: usize,
+    target: Model,
+    exponent: f64,
+    scene: &Scene,
+    (width, height): (u32, u32),
+) -> Result<ParamFit, LobeEvalError> {
+    let configs = floor_configs(scene, width, height, 1);
+    if configs.is_empty() {
+        return Err(LobeEvalError {
+            model: model.origin.clone(),
+            reason: format!("no floor pixel in view at {width}×{height}"),
+        });
+    }
+    fit_over(gpu, model, param, target, exponent, &configs)
+}
+
+/// The fit of parameter `param` over the shading configurations `configs` (N, L, V).
+fn fit_over(
+    gpu: &GpuContext,
+    model: &ModelFile,
+    param: usize,
+    target: Model,
+    exponent: f64,
+    configs: &[(DVec3, DVec3, DVec3)],
+) -> Result<ParamFit, LobeEvalError> {
+    let decl = model
+        .header
+        .params
+        .get(param)
+        .ok_or_else(|| LobeEvalError {
+            model: model.origin.clone(),
+            reason: format!("no parameter {param}"),
+        })?;
+    let evaluator = LobeEvaluator::new(gpu, model)?;
     let wanted = peak_normalized(
-        views
+        configs
             .iter()
-            .map(|v| shading::light_terms(DVec3::Z, l, *v, target, exponent, false).specular)
+            .map(|(n, l, v)| shading::light_terms(*n, *l, *v, target, exponent, false).specular)
             .collect(),
     );
-    let cases: Vec<LobeCase> = views
+    let cases: Vec<LobeCase> = configs
         .iter()
-        .map(|v| {
+        .map(|(n, l, v)| {
             LobeCase::new(
-                DVec3::Z.as_vec3().to_array(),
+                n.as_vec3().to_array(),
                 l.as_vec3().to_array(),
                 v.as_vec3().to_array(),
             )

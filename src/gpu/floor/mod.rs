@@ -7,14 +7,19 @@
 //!
 //! A [`CustomModel`] (a model file and its parameter values) shades the draws of the scene's
 //! model in its place ([`FloorRenderer::render_with`]); its pipelines are cached by the file's
-//! content hash, its parameters are a uniform block.
+//! content hash, its parameters are a uniform block. The difference of any two shading sources
+//! (built-in models, model files) is drawn by [`FloorRenderer::render_difference_with`]
+//! ([`difference`]).
 
 pub mod albedo;
+pub mod difference;
 pub mod draws;
 pub mod pipelines;
 pub mod uniforms;
 
 use albedo::FloorAlbedo;
+use difference::DifferencePass;
+pub use difference::ShadeSource;
 pub use draws::{Draw, PipelineKey, RenderVariant, Shade, plan_draws};
 use pipelines::FloorPipelines;
 pub use pipelines::{ModelParams, ModelPipelineError};
@@ -91,6 +96,9 @@ pub struct ResourceReport {
     pub marker: bool,
     /// Model files' floor shaders compiled (one per content hash).
     pub model_modules: usize,
+    /// Pipelines of the difference of any two sources ([`ShadeSource`]): one per source drawn
+    /// and one compose pipeline per target kind; none until one is drawn.
+    pub difference_pipelines: usize,
 }
 
 /// One draw's uniforms and bind group.
@@ -114,6 +122,7 @@ pub struct FloorRenderer {
     slots: Vec<Slot>,
     params_slots: Vec<ParamsSlot>,
     marker: LightMarker,
+    difference: Option<DifferencePass>,
     warnings: Vec<String>,
     draws: Vec<Draw>,
     /// Use the unspecialized all-features pipeline (for benchmarks).
@@ -133,6 +142,7 @@ impl FloorRenderer {
             slots: Vec::new(),
             params_slots: Vec::new(),
             marker: LightMarker::new(),
+            difference: None,
             warnings: Vec::new(),
             draws: Vec::new(),
             all_features: false,
@@ -156,6 +166,10 @@ impl FloorRenderer {
             uniform_slots: self.slots.len(),
             marker: self.marker.is_built(),
             model_modules: self.pipelines.model_modules(),
+            difference_pipelines: self
+                .difference
+                .as_ref()
+                .map_or(0, DifferencePass::pipelines),
         }
     }
 

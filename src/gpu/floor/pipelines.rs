@@ -231,30 +231,11 @@ impl FloorPipelines {
         key: PipelineKey,
         model: &ModelFile,
     ) -> Result<(), ModelPipelineError> {
-        let (group0, _) = self.layout(device, key.textured);
-        let params = self.params_layout(device);
-        let layout = self.model_layouts[usize::from(key.textured)]
-            .get_or_insert_with(|| {
-                device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                    label: Some("floor model"),
-                    bind_group_layouts: &[Some(&group0), Some(&params)],
-                    immediate_size: 0,
-                })
-            })
-            .clone();
+        let layout = self.model_layout(device, key.textured);
         // The model was checked on its own by naga; the device could still refuse the whole
         // shader (a limit, a driver): catch that here instead of as an uncaptured fault.
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = self
-            .model_modules
-            .entry(model.content_hash)
-            .or_insert_with(|| {
-                device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                    label: Some(&model.origin),
-                    source: wgpu::ShaderSource::Wgsl(floor_model_source(model).into()),
-                })
-            })
-            .clone();
+        let module = self.model_module(device, model);
         let fragment_entry = if key.textured {
             "specular_lab_fs_textured"
         } else {
@@ -287,6 +268,54 @@ impl FloorPipelines {
         self.pipelines.insert(key, pipeline);
         self.built += 1;
         Ok(())
+    }
+
+    /// The compiled `floor.wgsl` (after `shading.wgsl`).
+    pub(super) fn module(&self) -> &wgpu::ShaderModule {
+        &self.module
+    }
+
+    /// The floor shader of `model` (its source, then `floor_model.wgsl`), compiled on first
+    /// use, one per content hash. Call it inside an error scope: the device may refuse it.
+    pub(super) fn model_module(
+        &mut self,
+        device: &wgpu::Device,
+        model: &ModelFile,
+    ) -> wgpu::ShaderModule {
+        self.model_modules
+            .entry(model.content_hash)
+            .or_insert_with(|| {
+                device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label: Some(&model.origin),
+                    source: wgpu::ShaderSource::Wgsl(floor_model_source(model).into()),
+                })
+            })
+            .clone()
+    }
+
+    /// Forgets a model's floor shader the device refused (a fixed file has another hash).
+    pub(super) fn drop_model_module(&mut self, content_hash: u64) {
+        self.model_modules.remove(&content_hash);
+    }
+
+    /// The pipeline layouts of a model file's draws: group 0 plain or textured, group 1 its
+    /// parameters.
+    pub(super) fn model_layout(
+        &mut self,
+        device: &wgpu::Device,
+        textured: bool,
+    ) -> wgpu::PipelineLayout {
+        let (group0, _) = self.layout(device, textured);
+        let params = self.params_layout(device);
+        self.model_layouts[usize::from(textured)]
+            .get_or_insert_with(|| {
+                device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                    label: Some("floor model"),
+                    bind_group_layouts: &[Some(&group0), Some(&params)],
+                    immediate_size: 0,
+                })
+            })
+            .clone()
     }
 
     /// The pipeline for `key`, if built.
