@@ -368,10 +368,10 @@ fn scene_files_and_pngs_carry_the_model_file() {
     let scenes = dir.path().join("scenes");
     // Read: the path is resolved against the scene file's folder; save writes it relative.
     let scene = scene_file::load_scene(&scene_path).expect("loads");
-    let reference = scene.model_file.clone().expect("the model file");
+    let reference = scene.model_files.first().cloned().expect("the model file");
     assert_eq!(reference.path, scenes.join("lobe.wgsl"));
     assert_eq!(reference.params.get("roughness"), Some(&0.4));
-    let (file, values) = model_file::resolve_scene_model(&reference).expect("resolves");
+    let (file, values) = model_file::resolve_scene_model(&reference, 0).expect("resolves");
     assert_eq!(
         (file.header.name.as_str(), values.clone()),
         ("GGX (Trowbridge-Reitz)", vec![0.4])
@@ -381,9 +381,9 @@ fn scene_files_and_pngs_carry_the_model_file() {
     let text = std::fs::read_to_string(&saved).expect("reads");
     assert!(text.contains("path = \"lobe.wgsl\""), "{text}");
     assert_eq!(scene_file::load_scene(&saved).expect("loads again"), scene);
-    // An old scene file (no model_file) still reads, and writes no model_file table.
+    // An old scene file (no model files) still reads, and writes no model_files table.
     let old = scene_file::parse_scene("model = \"phong\"\n", "old.toml").expect("reads");
-    assert!(old.model_file.is_none());
+    assert!(old.model_files.is_empty() && old.shown_model_file.is_none());
     assert!(
         !scene_file::to_toml(&old)
             .expect("toml")
@@ -392,7 +392,7 @@ fn scene_files_and_pngs_carry_the_model_file() {
 
     // The PNG chunk carries the source: the lobe comes back from it alone.
     let carried = Scene {
-        model_file: Some(model_file::scene_model_ref(&file, &reference.path, &values)),
+        model_files: vec![model_file::scene_model_ref(&file, &reference.path, &values)],
         ..scene.clone()
     };
     let png =
@@ -401,39 +401,39 @@ fn scene_files_and_pngs_carry_the_model_file() {
     assert_eq!(back, carried);
     let gone = ModelFileRef {
         path: dir.path().join("no-such.wgsl"),
-        ..back.model_file.clone().expect("kept")
+        ..back.model_files.first().cloned().expect("kept")
     };
-    let (again, again_values) = model_file::resolve_scene_model(&gone).expect("from the source");
+    let (again, again_values) = model_file::resolve_scene_model(&gone, 0).expect("from the source");
     assert_eq!(again.content_hash, file.content_hash);
     assert_eq!(again_values, values);
 
     // Bad references name their field.
     for (name, value, wanted) in [
-        ("alpha", 1.0, "model_file.params.alpha: "),
+        ("alpha", 1.0, "model_files[0].params.alpha: "),
         (
             "roughness",
             3.0,
-            "model_file.params.roughness: 3 lies outside",
+            "model_files[0].params.roughness: 3 lies outside",
         ),
     ] {
         let bad = ModelFileRef {
             params: [(name.to_owned(), value)].into_iter().collect(),
             ..reference.clone()
         };
-        let e = model_file::resolve_scene_model(&bad).expect_err(name);
+        let e = model_file::resolve_scene_model(&bad, 0).expect_err(name);
         assert!(e.to_string().starts_with(wanted), "{e}");
     }
-    let e = scene_file::parse_scene("[model_file]\npath = \"\"\n", "e.toml").expect_err("empty");
+    let e = scene_file::parse_scene("[[model_files]]\npath = \"\"\n", "e.toml").expect_err("empty");
     assert!(
-        e.to_string().contains("e.toml:2:8: model_file.path: "),
+        e.to_string().contains("e.toml:2:8: model_files[0].path: "),
         "{e}"
     );
     let e = scene_file::parse_scene(
-        "[model_file]\npath = \"m.wgsl\"\nparams = { n = \"x\" }\n",
+        "[[model_files]]\npath = \"m.wgsl\"\nparams = { n = \"x\" }\n",
         "k.toml",
     )
     .expect_err("not a number");
-    assert!(e.to_string().contains("model_file.params"), "{e}");
+    assert!(e.to_string().contains("model_files[0].params"), "{e}");
 }
 
 /// A folder holding `scenes/s.toml`, which names `scenes/lobe.wgsl` (GGX) at roughness 0.4.
@@ -445,7 +445,7 @@ fn scene_with_model_file() -> (tempfile::TempDir, PathBuf) {
     let scene_path = scenes.join("s.toml");
     std::fs::write(
         &scene_path,
-        "[model_file]\npath = \"lobe.wgsl\"\nparams = { roughness = 0.4 }\n",
+        "shown_model_file = 0\n\n[[model_files]]\npath = \"lobe.wgsl\"\nparams = { roughness = 0.4 }\n",
     )
     .expect("write");
 
@@ -501,5 +501,5 @@ fn render_restores_the_lobe_from_a_png_without_the_file() {
     let missing = run(&["--scene", scene_arg, "--out", "c.png"]);
     let stderr = String::from_utf8_lossy(&missing.stderr);
     assert_eq!(missing.status.code(), Some(2), "{stderr}");
-    assert!(stderr.contains("--scene: model_file.path: "), "{stderr}");
+    assert!(stderr.contains("--scene: model_files[0].path: "), "{stderr}");
 }

@@ -5,11 +5,11 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use crate::export::{self, ExportError};
-use crate::gpu::floor::CustomModel;
+use crate::gpu::floor::{CustomModel, scene_sides};
 use crate::gpu::{FloorRenderer, GpuContext};
 use crate::model_file::{self, ModelFile};
 use crate::scene::presets;
-use crate::scene::{ColorMode, Scene};
+use crate::scene::{ColorMode, MAX_MODEL_FILES, ModelChoice as SceneChoice, Scene, ViewMode};
 use crate::scene_io::png_scene;
 use crate::scene_io::scene_source;
 use crate::shading::Model;
@@ -54,7 +54,8 @@ pub struct RenderArgs {
     #[arg(long, value_enum)]
     pub model: Option<ModelArg>,
     /// A model file (WGSL with a `// @model` header, see `model check`) shading the floor in
-    /// place of the scene's model.
+    /// place of the scene's model (in single view, or that model's side of side by side and
+    /// wipe); it joins the scene's model files, at most 4.
     #[arg(long, value_name = "FILE.wgsl")]
     pub model_file: Option<PathBuf>,
     /// A parameter of the model file as NAME=VALUE, within its declared range; repeat for
@@ -154,12 +155,17 @@ impl ModelChoice {
     /// The model's name and its values, `GGX (Trowbridge-Reitz) roughness=0.25`.
     #[must_use]
     pub fn describe(&self) -> String {
-        let mut text = self.file.header.name.clone();
-        for (decl, value) in self.file.header.params.iter().zip(&self.params) {
-            let _ = write!(text, " {}={value}", decl.name);
-        }
-        text
+        describe_model(&self.file, &self.params)
     }
+}
+
+/// A model file's name and its values, `GGX (Trowbridge-Reitz) roughness=0.25`.
+fn describe_model(file: &ModelFile, params: &[f64]) -> String {
+    let mut text = file.header.name.clone();
+    for (decl, value) in file.header.params.iter().zip(params) {
+        let _ = write!(text, " {}={value}", decl.name);
+    }
+    text
 }
 
 /// Loads `--model-file` and resolves each `--param NAME=VALUE` against its header.
@@ -232,8 +238,11 @@ pub struct Job {
     pub scene: Scene,
     /// The PNG it is written to.
     pub out: PathBuf,
-    /// The model file shading the scene's model's draws, if `--model-file` names one.
+    /// The model file `--model-file` names, if any (it is also among `models`).
     pub model: Option<ModelChoice>,
+    /// The scene's model files read and checked, `models[i]` for `scene.model_files[i]`, with
+    /// their values in header order.
+    pub models: Vec<Option<(ModelFile, Vec<f64>)>>,
 }
 
 /// Resolves the scenes and outputs, checking everything before the GPU starts: nothing is
@@ -311,31 +320,53 @@ pub fn plan(args: &RenderArgs) -> Result<Vec<Job>, Failure> {
             };
             Failure::Usage(format!("{flag}: {e}"))
         })?;
-        // `--model-file` overrides the scene's own model file; the scene the PNG carries names
-        // the one used, with its source, so the PNG restores the exact lobe.
-        let model = match &flag_model {
-            Some(choice) => Some(choice.clone()),
-            None => scene
-                .model_file
-                .as_ref()
-                .map(|r| {
-                    model_file::resolve_scene_model(r).map(|(file, params)| ModelChoice {
-                        path: r.path.clone(),
-                        file,
-                        params,
-                    })
-                })
-                .transpose()
-                .map_err(|e| Failure::Usage(format!("--scene: {e}")))?,
-        };
-        if let Some(choice) = &model {
-            scene.model_file = Some(model_file::scene_model_ref(
-                &choice.file,
-                &choice.path,
-                &choice.params,
-            ));
+        // The scene's model files, each read and checked; `--model-file` joins them in the
+        // place of the scene's model. The scene the PNG carries names each with its source, so
+        // the PNG restores the exact lobes.
+        let mut models = Vec::with_capacity(scene.model_files.len() + 1);
+        for (index, reference) in scene.model_files.iter().enumerate() {
+            let resolved = model_file::resolve_scene_model(reference, index)
+                .map_err(|e| Failure::Usage(format!("--scene: {e}")))?;
+            models.push((reference.path.clone(), resolved));
         }
-        jobs.push(Job { scene, out, model });
+        let model = flag_model.clone();
+        if let Some(choice) = &model {
+            if models.len() >= MAX_MODEL_FILES {
+                return Err(Failure::Usage(format!(
+                    "--model-file: the scene holds {MAX_MODEL_FILES} model files already, the \
+                     most a scene shows"
+                )));
+            }
+            let index = models.len();
+            models.push((
+                choice.path.clone(),
+                (choice.file.clone(), choice.params.clone()),
+            ));
+            match scene.view.mode {
+                ViewMode::Single => scene.shown_model_file = Some(index),
+                ViewMode::SideBySide | ViewMode::Wipe if scene.model == Model::Phong => {
+                    scene.view.left = SceneChoice::File(index);
+                }
+                ViewMode::SideBySide | ViewMode::Wipe => {
+                    scene.view.right = SceneChoice::File(index);
+                }
+                ViewMode::Difference => {}
+            }
+        }
+        scene.model_files = models
+            .iter()
+            .map(|(path, (file, params))| model_file::scene_model_ref(file, path, params))
+            .collect();
+        let models = models
+            .into_iter()
+            .map(|(_, resolved)| Some(resolved))
+            .collect();
+        jobs.push(Job {
+            scene,
+            out,
+            model,
+            models,
+        });
     }
     Ok(jobs)
 }
@@ -365,8 +396,8 @@ pub fn run(
     super::inject_test_fault(&gpu);
     for job in &jobs {
         super::check_gpu_faults(&gpu)?;
-        let custom = job.model.as_ref().map(ModelChoice::as_custom);
-        let rendered = renderer.render_image_with(&gpu, &job.scene, custom, width, height);
+        let sides = scene_sides(&job.scene, &job.models);
+        let rendered = renderer.render_image_sides(&gpu, &job.scene, sides, width, height);
         // A lost device or a validation error is the cause of whatever failed after it, and
         // makes even an image that came back untrustworthy: report it and write nothing.
         super::check_gpu_faults(&gpu)?;
@@ -376,10 +407,7 @@ pub fn run(
             eprintln!("warning: {warning}");
         }
         write_output(&job.out, &image, &job.scene, args.force)?;
-        let model = job.model.as_ref().map_or_else(
-            || format!("{} {}", job.scene.model.name(), job.scene.shininess()),
-            ModelChoice::describe,
-        );
+        let model = describe_shown(job);
         println!(
             "wrote {} ({width}×{height}, {}, {}, {model}, adapter {})",
             job.out.display(),
@@ -394,6 +422,28 @@ pub fn run(
         println!("peak memory: {mib:.0} MiB");
     }
     Ok(())
+}
+
+/// The models a job shows, as its summary line names them: `Phong 8`, `GGX (Trowbridge-Reitz)
+/// roughness=0.25`, or both of a pair, `Phong 8 | Blinn-Phong 32`.
+fn describe_shown(job: &Job) -> String {
+    let scene = &job.scene;
+    let describe = |choice: SceneChoice| match choice {
+        SceneChoice::Builtin(model) => {
+            format!("{} {}", model.name(), scene.material.shininess(model))
+        }
+        SceneChoice::File(index) => match job.models.get(index) {
+            Some(Some((file, params))) => describe_model(file, params),
+            _ => format!("model_files[{index}]"),
+        },
+    };
+    match scene.view.mode {
+        ViewMode::Single => describe(scene.single_choice()),
+        _ => {
+            let [left, right] = scene.side_choices();
+            format!("{} | {}", describe(left), describe(right))
+        }
+    }
 }
 
 fn write_output(

@@ -9,32 +9,36 @@ use crate::scene::ModelFileRef;
 #[derive(Debug, thiserror::Error)]
 #[error("{field}: {problem}")]
 pub struct SceneModelError {
-    /// The dotted scene field, `model_file.path` or `model_file.params.NAME`.
+    /// The dotted scene field, `model_files[I].path` or `model_files[I].params.NAME`.
     pub field: String,
     /// What is wrong (for a bad file, its `file:line:col: ...`).
     pub problem: String,
 }
 
-/// Reads and checks the model file `model` names (from its `source` when the scene carries it,
+/// Reads and checks the model file `model` (the scene's `model_files[index]`) names (from its `source` when the scene carries it,
 /// so the file need not exist) and returns it with one value per declared parameter, in header
 /// order: the scene's value, else the header's default.
 ///
 /// # Errors
-/// [`SceneModelError`] at `model_file.path` for a file that cannot be read or checked, at
-/// `model_file.params.NAME` for a name the header does not declare or a value outside its range.
-pub fn resolve_scene_model(model: &ModelFileRef) -> Result<(ModelFile, Vec<f64>), SceneModelError> {
+/// [`SceneModelError`] at `model_files[I].path` for a file that cannot be read or checked, at
+/// `model_files[I].params.NAME` for a name the header does not declare or a value outside its
+/// range.
+pub fn resolve_scene_model(
+    model: &ModelFileRef,
+    index: usize,
+) -> Result<(ModelFile, Vec<f64>), SceneModelError> {
     let origin = model.path.display().to_string();
     let file = match &model.source {
         Some(source) => parse_model(source, &origin),
         None => load_model_file(&model.path),
     }
     .map_err(|e| SceneModelError {
-        field: "model_file.path".to_owned(),
+        field: format!("model_files[{index}].path"),
         problem: e.to_string(),
     })?;
     let mut values = file.default_params();
     for (name, value) in &model.params {
-        let field = format!("model_file.params.{name}");
+        let field = format!("model_files[{index}].params.{name}");
         let Some(index) = file.header.params.iter().position(|p| &p.name == name) else {
             let declared: Vec<&str> = file.header.params.iter().map(|p| p.name.as_str()).collect();
             return Err(SceneModelError {

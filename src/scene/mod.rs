@@ -93,6 +93,10 @@ pub struct View {
     pub wipe_position: f32,
     /// Full scale of the difference heat map (|Phong − Blinn-Phong| that maps to full colour).
     pub difference_scale: f32,
+    /// The model on the left of side by side and wipe (Phong unless chosen).
+    pub left: ModelChoice,
+    /// The model on the right of side by side and wipe (Blinn-Phong unless chosen).
+    pub right: ModelChoice,
 }
 
 impl Default for View {
@@ -101,7 +105,68 @@ impl Default for View {
             mode: ViewMode::Single,
             wipe_position: 0.5,
             difference_scale: 0.3,
+            left: ModelChoice::Builtin(Model::Phong),
+            right: ModelChoice::Builtin(Model::BlinnPhong),
         }
+    }
+}
+
+/// The most model files a scene holds at once.
+pub const MAX_MODEL_FILES: usize = 4;
+
+/// A model that can shade a side of the view: a built-in one, or one of the scene's model files
+/// ([`Scene::model_files`], by index). Written `"phong"`, `"blinn-phong"` or `"model_files[0]"`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ModelChoice {
+    /// Phong or Blinn-Phong.
+    Builtin(Model),
+    /// The scene's model file at this index of [`Scene::model_files`].
+    File(usize),
+}
+
+impl std::fmt::Display for ModelChoice {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Builtin(Model::Phong) => f.write_str("phong"),
+            Self::Builtin(Model::BlinnPhong) => f.write_str("blinn-phong"),
+            Self::File(index) => write!(f, "model_files[{index}]"),
+        }
+    }
+}
+
+impl std::str::FromStr for ModelChoice {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        match text {
+            "phong" => Ok(Self::Builtin(Model::Phong)),
+            "blinn-phong" => Ok(Self::Builtin(Model::BlinnPhong)),
+            _ => text
+                .strip_prefix("model_files[")
+                .and_then(|rest| rest.strip_suffix(']'))
+                .and_then(|index| index.parse::<usize>().ok())
+                .filter(|&index| index < MAX_MODEL_FILES)
+                .map(Self::File)
+                .ok_or_else(|| {
+                    format!(
+                        "expected \"phong\", \"blinn-phong\" or \"model_files[N]\" with N \
+                         below {MAX_MODEL_FILES}, found \"{text}\""
+                    )
+                }),
+        }
+    }
+}
+
+impl Serialize for ModelChoice {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_str(self)
+    }
+}
+
+impl<'de> Deserialize<'de> for ModelChoice {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let text = String::deserialize(deserializer)?;
+        text.parse().map_err(serde::de::Error::custom)
     }
 }
 
@@ -284,8 +349,8 @@ impl Material {
     }
 }
 
-/// A model file (a user's lobe in WGSL) shading the floor in place of [`Scene::model`], by
-/// reference: plain data, read and checked where it is used (`model_file::scene_ref`).
+/// A model file (a user's lobe in WGSL) the scene holds, by reference: plain data, read and
+/// checked where it is used (`model_file::scene_ref`). A [`ModelChoice::File`] shows it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ModelFileRef {
@@ -312,7 +377,8 @@ pub struct Scene {
     pub floor: Floor,
     /// Strengths and exponents.
     pub material: Material,
-    /// The model that shades the floor.
+    /// The built-in model that shades the floor in single view (unless `shown_model_file`
+    /// names a model file), and whose exponent the plots and the B key follow.
     pub model: Model,
     /// Legacy (as the chapter) or sRGB-correct colour handling.
     pub color_mode: ColorMode,
@@ -320,9 +386,12 @@ pub struct Scene {
     pub show_light_marker: bool,
     /// How the two models are compared.
     pub view: View,
-    /// A model file shading the floor in place of `model`, if any.
+    /// The model files loaded (at most [`MAX_MODEL_FILES`]), with their parameter values.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub model_files: Vec<ModelFileRef>,
+    /// The index in `model_files` of the model file shown in single view in place of `model`.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub model_file: Option<ModelFileRef>,
+    pub shown_model_file: Option<usize>,
 }
 
 impl Default for Scene {
@@ -336,7 +405,8 @@ impl Default for Scene {
             color_mode: ColorMode::default(),
             show_light_marker: true,
             view: View::default(),
-            model_file: None,
+            model_files: Vec::new(),
+            shown_model_file: None,
         }
     }
 }
@@ -419,6 +489,53 @@ impl Scene {
         }
     }
 
+    /// What shades the single view: the shown model file, else `model`.
+    #[must_use]
+    pub fn single_choice(&self) -> ModelChoice {
+        self.shown_model_file
+            .map_or(ModelChoice::Builtin(self.model), ModelChoice::File)
+    }
+
+    /// What shades each side of the view, left then right: the single view's model twice, the
+    /// chosen pair in side by side and wipe, and Phong and Blinn-Phong in the difference view
+    /// (its heat map is of the built-in models).
+    #[must_use]
+    pub fn side_choices(&self) -> [ModelChoice; 2] {
+        match self.view.mode {
+            ViewMode::Single => [self.single_choice(); 2],
+            ViewMode::SideBySide | ViewMode::Wipe => [self.view.left, self.view.right],
+            ViewMode::Difference => Model::ALL.map(ModelChoice::Builtin),
+        }
+    }
+
+    /// The choices the view shows, each once, left first.
+    #[must_use]
+    pub fn choices_shown(&self) -> Vec<ModelChoice> {
+        let [left, right] = self.side_choices();
+        if left == right { vec![left] } else { vec![left, right] }
+    }
+
+    /// The model files a removal of `model_files[index]` leaves, every choice renumbered: a
+    /// choice of the removed file falls back to the built-in model of its place.
+    pub fn remove_model_file(&mut self, index: usize) {
+        if index >= self.model_files.len() {
+            return;
+        }
+        self.model_files.remove(index);
+        let renumber = |choice: ModelChoice, fallback: Model| match choice {
+            ModelChoice::File(i) if i == index => ModelChoice::Builtin(fallback),
+            ModelChoice::File(i) if i > index => ModelChoice::File(i - 1),
+            other => other,
+        };
+        self.view.left = renumber(self.view.left, Model::Phong);
+        self.view.right = renumber(self.view.right, Model::BlinnPhong);
+        self.shown_model_file = match self.shown_model_file {
+            Some(i) if i == index => None,
+            Some(i) if i > index => Some(i - 1),
+            other => other,
+        };
+    }
+
     /// Applies the link between the exponents, if set: Blinn-Phong = ratio × Phong, within the
     /// accepted range.
     pub fn apply_link(&mut self) {
@@ -483,20 +600,45 @@ impl Scene {
             0.0,
             100.0,
         )?;
-        if let Some(model) = &self.model_file {
+        if self.model_files.len() > MAX_MODEL_FILES {
+            return Err(SceneError::new(
+                "model_files",
+                format!(
+                    "at most {MAX_MODEL_FILES} model files, found {}",
+                    self.model_files.len()
+                ),
+            ));
+        }
+        for (index, model) in self.model_files.iter().enumerate() {
             if model.path.as_os_str().is_empty() {
                 return Err(SceneError::new(
-                    "model_file.path",
+                    format!("model_files[{index}].path"),
                     "expected the path of a model file (.wgsl), found an empty string",
                 ));
             }
             for (name, value) in &model.params {
                 if !value.is_finite() {
                     return Err(SceneError::new(
-                        format!("model_file.params.{name}"),
+                        format!("model_files[{index}].params.{name}"),
                         format!("expected a finite number, found {value}"),
                     ));
                 }
+            }
+        }
+        let files = self.model_files.len();
+        let missing = |index: usize| {
+            format!("model_files[{index}] is not there: the scene has {files} model files")
+        };
+        if let Some(index) = self.shown_model_file
+            && index >= files
+        {
+            return Err(SceneError::new("shown_model_file", missing(index)));
+        }
+        for (field, choice) in [("view.left", self.view.left), ("view.right", self.view.right)] {
+            if let ModelChoice::File(index) = choice
+                && index >= files
+            {
+                return Err(SceneError::new(field, missing(index)));
             }
         }
         Ok(())

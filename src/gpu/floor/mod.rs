@@ -12,12 +12,14 @@
 pub mod albedo;
 pub mod draws;
 pub mod pipelines;
+pub mod sides;
 pub mod uniforms;
 
 use albedo::FloorAlbedo;
 pub use draws::{Draw, PipelineKey, RenderVariant, Shade, plan_draws};
 use pipelines::FloorPipelines;
 pub use pipelines::{ModelParams, ModelPipelineError};
+pub use sides::{SideModel, replacing_scene_model, scene_sides};
 use uniforms::FloorUniforms;
 
 use super::GpuContext;
@@ -186,14 +188,32 @@ impl FloorRenderer {
         custom: Option<CustomModel<'_>>,
         target: &RenderTarget,
     ) -> Result<(), RenderError> {
-        if let Some(c) = custom
-            && c.params.len() != c.file.header.params.len()
-        {
-            return Err(RenderError::ModelParams {
-                origin: c.file.origin.clone(),
-                given: c.params.len(),
-                declared: c.file.header.params.len(),
-            });
+        self.prepare_sides(gpu, scene, replacing_scene_model(scene, custom), target)
+    }
+
+    /// As [`Self::prepare`], with each side of the view shaded by `sides` (left, right; the
+    /// single view draws `sides[0]`): any pair of built-in models and model files in side by
+    /// side and wipe. The difference view and the report's Gouraud variants stay built-in.
+    ///
+    /// # Errors
+    /// As [`Self::prepare_with`].
+    pub fn prepare_sides(
+        &mut self,
+        gpu: &GpuContext,
+        scene: &Scene,
+        sides: [SideModel<'_>; 2],
+        target: &RenderTarget,
+    ) -> Result<(), RenderError> {
+        for side in sides {
+            if let SideModel::Custom(c) = side
+                && c.params.len() != c.file.header.params.len()
+            {
+                return Err(RenderError::ModelParams {
+                    origin: c.file.origin.clone(),
+                    given: c.params.len(),
+                    declared: c.file.header.params.len(),
+                });
+            }
         }
         let variant = RenderVariant {
             msaa: target.samples(),
@@ -210,45 +230,49 @@ impl FloorRenderer {
         if draws.iter().any(|d| d.key.textured) {
             self.albedo.ensure(gpu, scene, &mut self.warnings)?;
         }
-        let custom = custom
-            .filter(|_| scene.view.mode != ViewMode::Difference && variant.gouraud_quads.is_none());
+        let chosen = scene.view.mode != ViewMode::Difference && variant.gouraud_quads.is_none();
+        // The model of each draw: its side's, where sides apply; else the plan's.
+        let mut models = Vec::with_capacity(draws.len());
         for draw in &mut draws {
-            let model = match draw.key.shade {
+            let planned = match draw.key.shade {
                 Shade::BlinnPhong => Model::BlinnPhong,
                 Shade::Runtime if draw.slot == 1 => Model::BlinnPhong,
                 Shade::Runtime if scene.view.mode == ViewMode::Single => scene.model,
                 _ => Model::Phong,
             };
-            if let Some(c) = custom
-                && model == scene.model
-            {
-                // What the model pipeline is specialized on: the built-in forms of c^n and
-                // normalization are not its business.
-                draw.key.shade = Shade::of_model(model);
-                draw.key.normalized = false;
-                draw.key.variant.form = SpecForm::Stable;
-                draw.key.variant.specular_only = false;
-                draw.key.model = Some(c.file.content_hash);
-                self.ensure_params_slot(&gpu.device, draw.slot);
-                gpu.queue.write_buffer(
-                    &self.params_slots[draw.slot].buffer,
-                    0,
-                    bytemuck::bytes_of(&ModelParams::new(c.params)),
-                );
-            }
+            let side = sides[draw.slot.min(1)];
+            let (model, file) = match side {
+                _ if !chosen => (planned, None),
+                SideModel::Builtin(model) => {
+                    if draw.key.shade != Shade::Runtime {
+                        draw.key.shade = Shade::of_model(model);
+                    }
+                    (model, None)
+                }
+                SideModel::Custom(c) => {
+                    // What the model pipeline is specialized on: the built-in forms of c^n and
+                    // normalization are not its business.
+                    draw.key.shade = Shade::of_model(planned);
+                    draw.key.normalized = false;
+                    draw.key.variant.form = SpecForm::Stable;
+                    draw.key.variant.specular_only = false;
+                    draw.key.model = Some(c.file.content_hash);
+                    self.ensure_params_slot(&gpu.device, draw.slot);
+                    gpu.queue.write_buffer(
+                        &self.params_slots[draw.slot].buffer,
+                        0,
+                        bytemuck::bytes_of(&ModelParams::new(c.params)),
+                    );
+                    (planned, Some(c.file))
+                }
+            };
+            models.push((model, file));
         }
-        for draw in &draws {
-            self.pipelines
-                .ensure(&gpu.device, draw.key, custom.map(|c| c.file))?;
+        for (draw, &(model, file)) in draws.iter().zip(&models) {
+            self.pipelines.ensure(&gpu.device, draw.key, file)?;
             self.ensure_slot(&gpu.device, draw.slot, draw.key.textured);
             let [_, _, w, h] = draw.viewport;
             let aspect = f64::from(w.max(1)) / f64::from(h.max(1));
-            let model = match draw.key.shade {
-                Shade::BlinnPhong => Model::BlinnPhong,
-                Shade::Runtime if draw.slot == 1 => Model::BlinnPhong,
-                Shade::Runtime if scene.view.mode == ViewMode::Single => scene.model,
-                _ => Model::Phong,
-            };
             let uniforms = FloorUniforms::new(scene, aspect, model);
             gpu.queue.write_buffer(
                 &self.slots[draw.slot].uniforms,
@@ -360,9 +384,25 @@ impl FloorRenderer {
         scene: &Scene,
         custom: Option<CustomModel<'_>>,
         target: &RenderTarget,
+        timer: Option<&mut PassTimer>,
+    ) -> Result<wgpu::SubmissionIndex, RenderError> {
+        self.render_timed_sides(gpu, scene, replacing_scene_model(scene, custom), target, timer)
+    }
+
+    /// As [`Self::render_timed`], with each side shaded by `sides` (see
+    /// [`Self::prepare_sides`]).
+    ///
+    /// # Errors
+    /// As [`Self::prepare_sides`].
+    pub fn render_timed_sides(
+        &mut self,
+        gpu: &GpuContext,
+        scene: &Scene,
+        sides: [SideModel<'_>; 2],
+        target: &RenderTarget,
         mut timer: Option<&mut PassTimer>,
     ) -> Result<wgpu::SubmissionIndex, RenderError> {
-        self.prepare_with(gpu, scene, custom, target)?;
+        self.prepare_sides(gpu, scene, sides, target)?;
         let mut encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -427,12 +467,34 @@ impl FloorRenderer {
         width: u32,
         height: u32,
     ) -> Result<image::RgbaImage, RenderError> {
+        self.render_image_sides(
+            gpu,
+            scene,
+            replacing_scene_model(scene, custom),
+            width,
+            height,
+        )
+    }
+
+    /// As [`Self::render_image`], with each side shaded by `sides` (see
+    /// [`Self::prepare_sides`]).
+    ///
+    /// # Errors
+    /// As [`Self::render_image`] and [`Self::prepare_sides`].
+    pub fn render_image_sides(
+        &mut self,
+        gpu: &GpuContext,
+        scene: &Scene,
+        sides: [SideModel<'_>; 2],
+        width: u32,
+        height: u32,
+    ) -> Result<image::RgbaImage, RenderError> {
         let max = gpu.max_texture_size();
         if width > max || height > max {
             return Err(RenderError::TooLarge { width, height, max });
         }
         let target = RenderTarget::new(&gpu.device, width, height);
-        self.render_with(gpu, scene, custom, &target)?;
+        self.render_timed_sides(gpu, scene, sides, &target, None)?;
         Ok(target.read_rgba(gpu)?)
     }
 

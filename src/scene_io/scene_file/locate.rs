@@ -357,11 +357,16 @@ impl Schema {
         // Every field written out, the optional texture path included.
         let mut full = Scene::default();
         full.floor.texture_path = Some(PathBuf::from("texture.png"));
-        full.model_file = Some(crate::scene::ModelFileRef {
-            path: PathBuf::from("model.wgsl"),
-            params: std::collections::BTreeMap::new(),
-            source: None,
-        });
+        // Every model file a scene may hold, so that each index has its shape.
+        full.model_files = vec![
+            crate::scene::ModelFileRef {
+                path: PathBuf::from("model.wgsl"),
+                params: std::collections::BTreeMap::new(),
+                source: None,
+            };
+            crate::scene::MAX_MODEL_FILES
+        ];
+        full.shown_model_file = Some(0);
         Self {
             root: toml::Value::try_from(&full).ok(),
         }

@@ -13,7 +13,7 @@
 //! scenes/a.toml:3:5: light.position.y: expected a finite number in [-10000, 10000], found NaN
 //! ```
 //!
-//! A relative `floor.texture_path` or `model_file.path` in a file loaded by [`load_scene`] names
+//! A relative `floor.texture_path` or `model_files[I].path` in a file loaded by [`load_scene`] names
 //! a file beside the scene file, not one in the working folder; [`save_scene`] writes it back the
 //! same way.
 
@@ -131,13 +131,15 @@ pub(crate) fn resolve_texture_path(scene: &mut Scene, scene_file: &Path) {
     }
 }
 
-/// Makes a relative `model_file.path` relative to the folder of `scene_file`.
+/// Makes each relative `model_files[I].path` relative to the folder of `scene_file`.
 pub(crate) fn resolve_model_path(scene: &mut Scene, scene_file: &Path) {
-    if let Some(model) = &mut scene.model_file
-        && model.path.is_relative()
-        && let Some(folder) = scene_file.parent()
-    {
-        model.path = folder.join(&model.path);
+    let Some(folder) = scene_file.parent() else {
+        return;
+    };
+    for model in &mut scene.model_files {
+        if model.path.is_relative() {
+            model.path = folder.join(&model.path);
+        }
     }
 }
 
@@ -166,7 +168,7 @@ pub fn save_scene(path: &Path, scene: &Scene, overwrite: bool) -> Result<(), Sce
     if let Some(texture) = &scene.floor.texture_path {
         scene.floor.texture_path = Some(texture_path_for_file(texture, path));
     }
-    if let Some(model) = &mut scene.model_file {
+    for model in &mut scene.model_files {
         model.path = texture_path_for_file(&model.path, path);
     }
     let text = to_toml(&scene)?;
@@ -410,8 +412,9 @@ mod tests {
                 "color_mode",
                 "floor.texture_path",
                 "model",
-                "model_file.path",
-                "view.mode"
+                "view.left",
+                "view.mode",
+                "view.right"
             ]
         );
         for path in ["color_mode", "model", "view.mode"] {
