@@ -21,6 +21,8 @@ pub enum DialogPurpose {
     ExportImage([u32; 2]),
     /// Choose the floor's texture image.
     FloorTexture,
+    /// Load a model file (a lobe in WGSL).
+    ModelFile,
 }
 
 impl DialogPurpose {
@@ -38,6 +40,7 @@ impl DialogPurpose {
             Self::SaveSceneAs => "Save the scene as",
             Self::ExportImage(_) => "Export the image",
             Self::FloorTexture => "Choose the floor texture",
+            Self::ModelFile => "Load a model file",
         }
     }
 
@@ -49,6 +52,7 @@ impl DialogPurpose {
             Self::SaveSceneAs => ("Scene file", &["toml"]),
             Self::ExportImage(_) => ("PNG image", &["png"]),
             Self::FloorTexture => ("Image", &["png", "jpg", "jpeg"]),
+            Self::ModelFile => ("Model file (WGSL)", &["wgsl"]),
         }
     }
 
@@ -61,6 +65,7 @@ impl DialogPurpose {
             Self::SaveSceneAs => "type the path and press Save as",
             Self::ExportImage(_) => "Export to folder writes a new PNG in the working folder",
             Self::FloorTexture => "type the texture's path into the field",
+            Self::ModelFile => "type the model file's path and press Load",
         };
         format!(
             "No file chosen. If no dialog opened, there is no xdg-desktop-portal here: {route}."

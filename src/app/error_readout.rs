@@ -18,14 +18,15 @@ impl ErrorReadout {
     /// The button and the last figure, in the status line.
     pub fn show(&mut self, ui: &mut egui::Ui, viewport: Option<&mut Viewport>, scene: &Scene) {
         ui.separator();
-        let single = scene.view.mode == ViewMode::Single;
+        // The f64 reference has the built-in models only: a model file has no mirror.
+        let single = scene.view.mode == ViewMode::Single && scene.shown_model_file.is_none();
         let running = is_running(self.job.as_ref());
         let button = ui
             .add_enabled(
                 single && !running && viewport.is_some(),
                 egui::Button::new("measure error"),
             )
-            .on_disabled_hover_text("in single view");
+            .on_disabled_hover_text("in single view, of a built-in model");
         if button.clicked()
             && let Some(viewport) = viewport
         {
@@ -34,7 +35,7 @@ impl ErrorReadout {
             measured.show_light_marker = false;
             let [w, h] = viewport.size();
             self.job = Some(
-                match viewport.render_offscreen(&measured, w.max(1), h.max(1)) {
+                match viewport.render_offscreen(&measured, &Vec::new(), w.max(1), h.max(1)) {
                     Ok(image) => Job::spawn(ui.ctx(), move |_| {
                         match reference_image(&measured, image.width(), image.height(), 8) {
                             Ok(reference) => {

@@ -6,8 +6,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::experiments::plot_style::{FONT, register_font};
-use crate::scene::{Scene, ViewMode, model_colors::model_rgb, wipe_divider};
-use crate::shading::Model;
+use crate::scene::{Scene, ViewMode, wipe_divider};
 
 /// Whether an export of `mode` can carry labels: side by side and wipe show two models in one
 /// image; single and difference name themselves in the scene the PNG carries.
@@ -23,7 +22,11 @@ pub fn has_labels(mode: ViewMode) -> bool {
 ///
 /// # Errors
 /// plotters' message when the text cannot be drawn.
-pub fn label_export(image: &mut image::RgbaImage, scene: &Scene) -> Result<(), String> {
+pub fn label_export(
+    image: &mut image::RgbaImage,
+    scene: &Scene,
+    names: [(String, [u8; 3]); 2],
+) -> Result<(), String> {
     let (w, h) = image.dimensions();
     if !has_labels(scene.view.mode) || w < 2 || h < 2 {
         return Ok(());
@@ -48,24 +51,21 @@ pub fn label_export(image: &mut image::RgbaImage, scene: &Scene) -> Result<(), S
         ViewMode::SideBySide => (divider as i32 + pad, HPos::Left),
         _ => (w as i32 - pad, HPos::Right),
     };
-    let labels = [
-        (Model::Phong, (pad, HPos::Left)),
-        (Model::BlinnPhong, right),
-    ];
+    let [left_name, right_name] = names;
+    let labels = [(left_name, (pad, HPos::Left)), (right_name, right)];
     register_font();
     let mut rgb: Vec<u8> = image.pixels().flat_map(|p| [p[0], p[1], p[2]]).collect();
     {
         let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
         // A dark shadow under each name keeps it legible on the bright floor.
         let shadow = (size / 14.0).max(1.0) as i32;
-        for (model, (x, anchor)) in labels {
-            let [r, g, b] = model_rgb(model);
+        for ((name, [r, g, b]), (x, anchor)) in labels {
             for (dx, colour) in [(shadow, RGBColor(0, 0, 0)), (0, RGBColor(r, g, b))] {
                 let style = (FONT, size)
                     .into_font()
                     .color(&colour)
                     .pos(Pos::new(anchor, VPos::Top));
-                root.draw(&Text::new(model.name(), (x + dx, pad + dx), style))
+                root.draw(&Text::new(name.as_str(), (x + dx, pad + dx), style))
                     .map_err(|e| e.to_string())?;
             }
         }

@@ -89,6 +89,8 @@ pub enum FileAction {
     /// Render the scene offscreen at this size and save it: to the path (chosen in the file
     /// dialog, which asked before an existing file), or under a new name in the working folder.
     ExportImage([u32; 2], Option<PathBuf>),
+    /// Load the model file the dialog chose (the model files' section does it).
+    LoadModelFile(PathBuf),
 }
 
 impl FileState {
@@ -215,6 +217,9 @@ impl FileState {
             DialogPurpose::SaveSceneAs => self.save(&path, scene, true),
             DialogPurpose::ExportImage(size) => {
                 return (None, Some(FileAction::ExportImage(size, Some(path))));
+            }
+            DialogPurpose::ModelFile => {
+                return (None, Some(FileAction::LoadModelFile(path)));
             }
             DialogPurpose::FloorTexture => {
                 let message = format!("floor texture {}", path.display());
@@ -436,10 +441,14 @@ impl FileState {
     }
 }
 
-/// Opens a file dropped on the window, if any.
+/// Opens a file dropped on the window, if any; model files (`.wgsl`) are left to the model
+/// files' section ([`super::model_files::is_model_file`]).
 pub fn handle_drop(ui: &egui::Ui, files: &mut FileState, scene: &mut Scene) -> Option<String> {
     let dropped = ui.input(|i| i.raw.dropped_files.clone());
-    let path = dropped.first()?.path().to_path_buf();
+    let path = dropped
+        .iter()
+        .map(|d| d.path().to_path_buf())
+        .find(|p| !super::model_files::is_model_file(p))?;
     let arg = path.display().to_string();
     Some(files.open(&arg, scene).unwrap_or_else(|e| e))
 }

@@ -11,6 +11,7 @@ mod icon;
 mod job;
 mod log_axis;
 mod matching;
+mod model_files;
 mod panel;
 pub mod persistence;
 mod plot_legend;
@@ -34,6 +35,7 @@ use crate::shading::Model;
 pub use dialogs::{DialogPurpose, DialogRequest, FileChooser, FileDialogs, native_chooser};
 pub use files::{FileAction, FileState, plot_csv};
 pub use matching::MatchState;
+pub use model_files::{ModelFiles, Resolved};
 pub use plots::{ANGULAR_PLOT, POLAR_PLOT, PROFILE_PLOT, PlotSettings};
 pub use sweep::SWEEP_VAR;
 pub use viewport::{Pick, Viewport, pick};
@@ -114,6 +116,8 @@ pub struct SpecularApp {
     pub error_readout: error_readout::ErrorReadout,
     /// Scene files, recent scenes and exports.
     pub files: FileState,
+    /// The model files loaded, checked and watched for changes.
+    pub models: ModelFiles,
     /// Undo and redo of scene edits: one step per finished edit, not per frame.
     pub undoer: egui::util::undoer::Undoer<Scene>,
     /// Why there is no viewport, if there is none.
@@ -203,6 +207,7 @@ impl SpecularApp {
             report: windows::report::ReportWindow::default(),
             error_readout: error_readout::ErrorReadout::default(),
             files: FileState::default(),
+            models: ModelFiles::default(),
             undoer: new_undoer(),
             gpu_problem,
             adapter,
@@ -228,7 +233,8 @@ impl SpecularApp {
             .as_mut()
             .ok_or_else(|| anyhow::anyhow!("no viewport to save"))?;
         let image = viewport.read_image()?;
-        files::save_png_new_name(&self.screenshot_folder, "specular-lab", &image, &self.scene)
+        let scene = model_files::scene_with_sources(&self.scene, self.models.resolved());
+        files::save_png_new_name(&self.screenshot_folder, "specular-lab", &image, &scene)
     }
 
     /// Renders the scene offscreen at `width` × `height` (independent of the window) with the
@@ -250,16 +256,23 @@ impl SpecularApp {
             .viewport
             .as_mut()
             .ok_or_else(|| anyhow::anyhow!("no GPU to render on"))?;
-        let mut image = viewport.render_offscreen(&self.scene, width, height)?;
+        let resolved = self.models.resolved();
+        let mut image = viewport.render_offscreen(&self.scene, resolved, width, height)?;
         if self.files.export_labels {
-            export_labels::label_export(&mut image, &self.scene)
+            let names = self.scene.side_choices().map(|c| {
+                let (name, color) = model_files::choice_label(c, resolved);
+                (name, [color.r(), color.g(), color.b()])
+            });
+            export_labels::label_export(&mut image, &self.scene, names)
                 .map_err(|e| anyhow::anyhow!("export labels: {e}"))?;
         }
+        // The PNG carries each model file's source: it restores the exact lobes without them.
+        let scene = model_files::scene_with_sources(&self.scene, resolved);
         let Some(path) = to else {
             let stem = format!("specular-lab-{width}x{height}");
-            return files::save_png_new_name(&self.screenshot_folder, &stem, &image, &self.scene);
+            return files::save_png_new_name(&self.screenshot_folder, &stem, &image, &scene);
         };
-        files::save_png_at(path, &image, &self.scene)?;
+        files::save_png_at(path, &image, &scene)?;
         Ok(path.to_path_buf())
     }
 
@@ -343,7 +356,9 @@ impl SpecularApp {
             self.restore_undone(next);
         }
         if toggle {
+            // B shows the other built-in model, in place of a model file too.
             self.scene.model = self.scene.model.toggled();
+            self.scene.shown_model_file = None;
         }
         let keys = [
             egui::Key::Num1,
@@ -547,6 +562,10 @@ impl eframe::App for SpecularApp {
         if let Some(message) = files::handle_drop(ui, &mut self.files, &mut self.scene) {
             self.message = Some(message);
         }
+        if let Some(message) = model_files::handle_drop(ui, &mut self.models, &mut self.scene) {
+            self.message = Some(message);
+        }
+        self.models.sync(ui.ctx(), &self.scene);
         egui::Panel::left("controls")
             // A fixed width: a section that opens with wider content must not take the room
             // from the viewport (its rows wrap or scroll instead).
@@ -563,7 +582,13 @@ impl eframe::App for SpecularApp {
                     }
                     file_action = action;
                     ui.separator();
-                    let action = panel::show(ui, &mut self.scene, &mut self.files.dialogs);
+                    let action = panel::show(
+                        ui,
+                        &mut self.scene,
+                        &mut self.files.dialogs,
+                        &mut self.models,
+                        &mut self.message,
+                    );
                     screenshot = self.panel_action(action);
                     ui.separator();
                     matching::show(ui, &mut self.scene, &mut self.matching);
@@ -593,13 +618,23 @@ impl eframe::App for SpecularApp {
         }
         // The link applies before the viewport renders, so the frame shows the linked exponent.
         self.scene.apply_link();
+        if let Some(FileAction::LoadModelFile(path)) = &file_action {
+            let message = self
+                .models
+                .add(path, &mut self.scene)
+                .unwrap_or_else(|e| e);
+            self.models.message = Some(message.clone());
+            self.message = Some(message);
+        }
+        // What the panel loaded, removed or changed shows in this frame.
+        self.models.sync(ui.ctx(), &self.scene);
         let before_viewport = self.scene.clone();
         egui::CentralPanel::default().show(ui, |ui| {
             match (&mut self.viewport, &self.gpu_problem) {
                 (Some(viewport), _) => {
                     let variant = self.report.shown_variant.as_ref().map(|v| v.render);
                     viewport.set_variant(variant.unwrap_or_default());
-                    if let Err(e) = viewport.show(ui, &mut self.scene) {
+                    if let Err(e) = viewport.show(ui, &mut self.scene, self.models.resolved()) {
                         self.message = Some(format!("render failed: {e}"));
                     }
                 }

@@ -3,10 +3,11 @@
 
 use eframe::egui;
 
-use crate::scene::{Camera, ColorMode, Floor, Light, Material, Scene, View, ViewMode};
+use crate::scene::{Camera, ColorMode, Floor, Light, Material, ModelChoice, Scene, View, ViewMode};
 use crate::shading::Model;
 
 use super::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
+use super::model_files::{ModelFiles, Resolved, all_choices, choice_label};
 use super::{clamp_note, model_color, shininess_slider};
 
 /// A panel button whose work (or whose word in the status line) is the app's.
@@ -19,15 +20,23 @@ pub enum PanelAction {
 }
 
 /// Shows the controls; returns the button clicked whose work is the app's. The texture's file
-/// dialog opens through `dialogs` (its answer is taken with the file section's).
+/// dialog opens through `dialogs` (its answer is taken with the file section's); `models` are
+/// the model files' section (loaded files, Load, their sliders), which puts what it says for
+/// the status line into `status`.
 pub fn show(
     ui: &mut egui::Ui,
     scene: &mut Scene,
     dialogs: &mut FileDialogs,
+    models: &mut ModelFiles,
+    status: &mut Option<String>,
 ) -> Option<PanelAction> {
     view_controls(ui, &mut scene.view);
     ui.separator();
-    model_controls(ui, scene);
+    model_controls(ui, scene, models.resolved());
+    ui.separator();
+    if let Some(said) = models.show(ui, scene, dialogs) {
+        *status = Some(said);
+    }
     ui.separator();
     light_controls(ui, &mut scene.light);
     ui.separator();
@@ -100,17 +109,55 @@ fn view_controls(ui: &mut egui::Ui, view: &mut View) {
     }
 }
 
-fn model_controls(ui: &mut egui::Ui, scene: &mut Scene) {
-    ui.horizontal(|ui| {
+fn model_controls(ui: &mut egui::Ui, scene: &mut Scene, models: &Resolved) {
+    ui.horizontal_wrapped(|ui| {
         ui.label("Model (B)");
         for model in Model::ALL {
             let text = egui::RichText::new(model.name()).color(model_color(model));
-            ui.selectable_value(&mut scene.model, model, text);
+            let selected = scene.model == model && scene.shown_model_file.is_none();
+            if ui.selectable_label(selected, text).clicked() {
+                scene.model = model;
+                scene.shown_model_file = None;
+            }
+        }
+        // The loaded model files join the single view's picker.
+        if scene.view.mode == ViewMode::Single {
+            for index in 0..scene.model_files.len() {
+                let (name, color) = choice_label(ModelChoice::File(index), models);
+                let text = egui::RichText::new(name).color(color);
+                if ui
+                    .selectable_label(scene.shown_model_file == Some(index), text)
+                    .clicked()
+                {
+                    scene.shown_model_file = Some(index);
+                }
+            }
         }
     });
-    // Only the exponents of the models the scene shows: a Blinn-Phong-only view has no Phong
-    // exponent to set (B brings it back).
-    let shown = scene.models_shown();
+    if matches!(scene.view.mode, ViewMode::SideBySide | ViewMode::Wipe) {
+        let choices = all_choices(scene);
+        for (side, choice) in [("Left", &mut scene.view.left), ("Right", &mut scene.view.right)] {
+            let (name, color) = choice_label(*choice, models);
+            egui::ComboBox::from_label(side)
+                .selected_text(egui::RichText::new(name).color(color))
+                .show_ui(ui, |ui| {
+                    for option in &choices {
+                        let (name, color) = choice_label(*option, models);
+                        ui.selectable_value(choice, *option, egui::RichText::new(name).color(color));
+                    }
+                });
+        }
+    }
+    // Only the exponents of the built-in models the view shows: a Blinn-Phong-only view has no
+    // Phong exponent to set (B brings it back).
+    let shown: Vec<Model> = scene
+        .choices_shown()
+        .into_iter()
+        .filter_map(|c| match c {
+            ModelChoice::Builtin(model) => Some(model),
+            ModelChoice::File(_) => None,
+        })
+        .collect();
     for model in Model::ALL.into_iter().filter(|m| shown.contains(m)) {
         let name = format!("{} shininess", model.name());
         let label = egui::RichText::new(&name).color(model_color(model));

@@ -15,18 +15,17 @@ use eframe::egui;
 use glam::DVec3;
 
 use super::camera_control;
-use super::model_color;
+use super::model_files::{Resolved, choice_label};
 use super::windows::inspector;
 use crate::analysis::inspector::{Inspection, pick_floor, project_to_pixel};
 use crate::analysis::setup::LightSetup;
 use crate::cpu::reference::{self, DifferenceStats};
-use crate::gpu::floor::RenderVariant;
+use crate::gpu::floor::{RenderVariant, scene_sides};
 use crate::gpu::timing::{PassTimer, TimingMethod};
 use crate::gpu::{FloorRenderer, GpuContext, Readback, RenderError, RenderTarget};
 use crate::scene::model_colors::difference_color;
 use crate::scene::wipe_divider;
 use crate::scene::{Scene, ViewMode};
-use crate::shading::Model;
 
 /// Degrees of orbit per point of mouse drag.
 const ORBIT_DEG_PER_POINT: f32 = 0.3;
@@ -57,7 +56,8 @@ pub struct Viewport {
     texture: Option<egui::TextureHandle>,
     // Copies of submitted frames on their way back, oldest first.
     readbacks: VecDeque<Readback>,
-    rendered: Option<(Scene, [u32; 2])>,
+    // What the last render showed: the scene, the size, and each model file's content hash.
+    rendered: Option<(Scene, [u32; 2], Vec<Option<u64>>)>,
     renders: u64,
     // The last render's GPU time from timestamps, once it has come back.
     last_gpu_ms: Option<f64>,
@@ -151,17 +151,20 @@ impl Viewport {
     }
 
     /// Renders `scene` offscreen at any size with the viewport's own renderer (its pipelines are
-    /// reused) and reads it back.
+    /// reused), its model files from `models`, and reads it back.
     ///
     /// # Errors
     /// [`RenderError::TooLarge`] beyond the adapter's texture limit, or the render's error.
     pub fn render_offscreen(
         &mut self,
         scene: &Scene,
+        models: &Resolved,
         width: u32,
         height: u32,
     ) -> Result<image::RgbaImage, RenderError> {
-        self.renderer.render_image(&self.gpu, scene, width, height)
+        let sides = scene_sides(scene, models);
+        self.renderer
+            .render_image_sides(&self.gpu, scene, sides, width, height)
     }
 
     /// Shows a report variant instead of the shipped rendering (MSAA variants render into a
@@ -206,11 +209,17 @@ impl Viewport {
     }
 
     /// Shows the viewport in the rest of `ui`, applies camera input to `scene`, and re-renders
-    /// if the scene or the size changed.
+    /// if the scene, the size or a shown model file (from `models`) changed. Only the model
+    /// files the view shows are built into pipelines.
     ///
     /// # Errors
-    /// [`RenderError`] when the scene's texture cannot be used.
-    pub fn show(&mut self, ui: &mut egui::Ui, scene: &mut Scene) -> Result<(), RenderError> {
+    /// [`RenderError`] when the scene's texture or a model file's shader cannot be used.
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        scene: &mut Scene,
+        models: &Resolved,
+    ) -> Result<(), RenderError> {
         let size = ui.available_size().max(egui::vec2(1.0, 1.0));
         let ppp = ui.ctx().pixels_per_point();
         let pixels = [
@@ -230,7 +239,11 @@ impl Viewport {
             self.picked = Some(point.map_or(Pick::Missed, Pick::Floor));
         }
         self.ensure_target(pixels);
-        let key = (scene.clone(), pixels);
+        let hashes = models
+            .iter()
+            .map(|m| m.as_ref().map(|(file, _)| file.content_hash))
+            .collect();
+        let key = (scene.clone(), pixels, hashes);
         let mut result = Ok(());
         if self.rendered.as_ref() != Some(&key) {
             if self.in_flight >= MAX_RENDERS_IN_FLIGHT {
@@ -244,9 +257,16 @@ impl Viewport {
                     // done callback, collected on a later frame. Nothing here waits.
                     let submitted = Instant::now();
                     // A timer without timestamps records nothing: handing it over is free.
+                    let sides = scene_sides(scene, models);
                     result = self
                         .renderer
-                        .render_timed(&self.gpu, scene, target, Some(&mut self.timer))
+                        .render_timed_sides(
+                            &self.gpu,
+                            scene,
+                            sides,
+                            target,
+                            Some(&mut self.timer),
+                        )
                         .map(|_| ());
                     if result.is_ok() {
                         self.readbacks.push_back(target.start_readback(&self.gpu));
@@ -268,7 +288,7 @@ impl Viewport {
             ui.painter()
                 .image(texture.id(), rect, uv, egui::Color32::WHITE);
         }
-        self.paint_overlay(ui, rect, scene, pixels);
+        self.paint_overlay(ui, rect, scene, models, pixels);
         if LightSetup::of(scene) == Some(LightSetup::BelowFloor) {
             // A dark view says why, over the view itself. Not selectable: a drag over the line
             // still orbits the camera.
@@ -349,26 +369,34 @@ impl Viewport {
         stats
     }
 
-    fn paint_overlay(&mut self, ui: &egui::Ui, rect: egui::Rect, scene: &Scene, pixels: [u32; 2]) {
+    fn paint_overlay(
+        &mut self,
+        ui: &egui::Ui,
+        rect: egui::Rect,
+        scene: &Scene,
+        models: &Resolved,
+        pixels: [u32; 2],
+    ) {
         let painter = ui.painter_at(rect);
         let font = egui::FontId::proportional(15.0);
-        let label = |pos: egui::Pos2, model: Model| {
+        let [left, right] = scene.side_choices().map(|c| choice_label(c, models));
+        let label = |pos: egui::Pos2, (name, color): &(String, egui::Color32)| {
             painter.text(
                 pos + egui::vec2(8.0, 6.0),
                 egui::Align2::LEFT_TOP,
-                model.name(),
+                name,
                 font.clone(),
-                model_color(model),
+                *color,
             );
         };
         // Pixel columns to points, as the renderer split them.
         let column_x = |column: u32| rect.left() + rect.width() * column as f32 / pixels[0] as f32;
         match scene.view.mode {
-            ViewMode::Single => label(rect.left_top(), scene.model),
+            ViewMode::Single => label(rect.left_top(), &left),
             ViewMode::SideBySide => {
                 let x = column_x(pixels[0] / 2);
-                label(rect.left_top(), Model::Phong);
-                label(egui::pos2(x, rect.top()), Model::BlinnPhong);
+                label(rect.left_top(), &left);
+                label(egui::pos2(x, rect.top()), &right);
                 painter.vline(
                     x,
                     rect.y_range(),
@@ -377,13 +405,13 @@ impl Viewport {
             }
             ViewMode::Wipe => {
                 let x = column_x(wipe_divider(scene.view.wipe_position, pixels[0]));
-                label(rect.left_top(), Model::Phong);
+                label(rect.left_top(), &left);
                 painter.text(
                     egui::pos2(rect.right() - 8.0, rect.top() + 6.0),
                     egui::Align2::RIGHT_TOP,
-                    Model::BlinnPhong.name(),
+                    &right.0,
                     font.clone(),
-                    model_color(Model::BlinnPhong),
+                    right.1,
                 );
                 painter.vline(
                     x,

@@ -93,9 +93,13 @@ pub struct View {
     pub wipe_position: f32,
     /// Full scale of the difference heat map (|Phong − Blinn-Phong| that maps to full colour).
     pub difference_scale: f32,
-    /// The model on the left of side by side and wipe (Phong unless chosen).
+    /// The model on the left of side by side and wipe (Phong unless chosen; not written when
+    /// it is, so files and PNGs of the two built-in models read as before).
+    #[serde(skip_serializing_if = "ModelChoice::is_phong")]
     pub left: ModelChoice,
-    /// The model on the right of side by side and wipe (Blinn-Phong unless chosen).
+    /// The model on the right of side by side and wipe (Blinn-Phong unless chosen, and then
+    /// not written).
+    #[serde(skip_serializing_if = "ModelChoice::is_blinn_phong")]
     pub right: ModelChoice,
 }
 
@@ -122,6 +126,22 @@ pub enum ModelChoice {
     Builtin(Model),
     /// The scene's model file at this index of [`Scene::model_files`].
     File(usize),
+}
+
+// serde's `skip_serializing_if` hands these a reference.
+#[allow(clippy::trivially_copy_pass_by_ref)]
+impl ModelChoice {
+    /// Whether this is the built-in Phong (the default left side).
+    #[must_use]
+    pub fn is_phong(&self) -> bool {
+        *self == Self::Builtin(Model::Phong)
+    }
+
+    /// Whether this is the built-in Blinn-Phong (the default right side).
+    #[must_use]
+    pub fn is_blinn_phong(&self) -> bool {
+        *self == Self::Builtin(Model::BlinnPhong)
+    }
 }
 
 impl std::fmt::Display for ModelChoice {

@@ -245,7 +245,9 @@ impl<'a> Document<'a> {
     }
 
     pub(crate) fn value_error(&self, root: &DeTable<'_>, e: &SceneError) -> SceneFileError {
-        let wanted: Vec<&str> = e.field.split('.').collect();
+        // `model_files[0].path` steps through the array as `model_files.0.path` does.
+        let dotted = e.field.replace('[', ".").replace(']', "");
+        let wanted: Vec<&str> = dotted.split('.').collect();
         let mut table = Some(root);
         let mut found: Vec<&Spanned<DeValue<'_>>> = Vec::new();
         for segment in &wanted {
@@ -367,6 +369,8 @@ impl Schema {
             crate::scene::MAX_MODEL_FILES
         ];
         full.shown_model_file = Some(0);
+        full.view.left = crate::scene::ModelChoice::File(0);
+        full.view.right = crate::scene::ModelChoice::File(1);
         Self {
             root: toml::Value::try_from(&full).ok(),
         }

@@ -1,0 +1,484 @@
+//! The "Model files" section: users' lobes in WGSL loaded by dialog, typed path or drop (at most
+//! [`MAX_MODEL_FILES`]), their parameters as sliders while a shown model uses them, and hot
+//! reload: each loaded file's folder is watched (`notify`, not recursive: editors replace a file
+//! on save), a changed file is read again, and a broken save keeps the last good version with
+//! its message (`file:line:col: ...`) shown.
+//!
+//! The scene holds what is loaded (`Scene::model_files`: paths and values), so undo, scene
+//! files and PNG exports carry it; this section keeps the checked files themselves, keyed by
+//! the scene's entries.
+
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+use std::sync::mpsc;
+
+use eframe::egui;
+use notify::Watcher as _;
+
+use super::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
+use super::model_color;
+use crate::model_file::{self, ModelFile, ParamScale};
+use crate::scene::{MAX_MODEL_FILES, ModelChoice, ModelFileRef, Scene, ViewMode};
+
+/// The colours of model files' labels, by their index in the scene (after Phong orange and
+/// Blinn-Phong blue: green, purple, teal, pink).
+const FILE_COLORS: [[u8; 3]; MAX_MODEL_FILES] =
+    [[60, 180, 75], [170, 110, 220], [0, 175, 175], [230, 100, 160]];
+
+/// Whether `path` names a model file (`.wgsl`), which a drop loads as a model, not a scene.
+#[must_use]
+pub fn is_model_file(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("wgsl"))
+}
+
+/// The colour of a model file's labels and sliders.
+#[must_use]
+pub fn file_color(index: usize) -> egui::Color32 {
+    let [r, g, b] = FILE_COLORS[index % MAX_MODEL_FILES];
+    egui::Color32::from_rgb(r, g, b)
+}
+
+/// A model file checked and its values in header order, `resolved[i]` for the scene's
+/// `model_files[i]`; None where no good version was ever read.
+pub type Resolved = Vec<Option<(ModelFile, Vec<f64>)>>;
+
+/// One loaded model file.
+struct Entry {
+    /// The path as the scene names it.
+    path: PathBuf,
+    /// The absolute path, which change events name.
+    absolute: PathBuf,
+    /// Whether the scene carries its source (a dropped PNG): used as carried, not watched.
+    carried: bool,
+    /// The last version that checked.
+    good: Option<ModelFile>,
+    /// Why the file on disk cannot be used now, if it cannot.
+    error: Option<String>,
+}
+
+/// The model files' section: checked files, the watcher, the typed path.
+pub struct ModelFiles {
+    entries: Vec<Entry>,
+    resolved: Resolved,
+    /// The typed path of "Load".
+    pub path_text: String,
+    /// What the last load, reload or refusal said.
+    pub message: Option<String>,
+    watcher: Option<notify::RecommendedWatcher>,
+    watched: BTreeSet<PathBuf>,
+    events: Option<mpsc::Receiver<notify::Result<notify::Event>>>,
+    reloads: u64,
+}
+
+impl Default for ModelFiles {
+    fn default() -> Self {
+        Self {
+            entries: Vec::new(),
+            resolved: Vec::new(),
+            path_text: String::new(),
+            message: None,
+            watcher: None,
+            watched: BTreeSet::new(),
+            events: None,
+            reloads: 0,
+        }
+    }
+}
+
+fn absolute(path: &Path) -> PathBuf {
+    let path = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    // The folder as the file system names it (events carry the real path).
+    match (path.parent(), path.file_name()) {
+        (Some(folder), Some(name)) => folder
+            .canonicalize()
+            .map_or_else(|_| path.clone(), |f| f.join(name)),
+        _ => path,
+    }
+}
+
+impl ModelFiles {
+    /// The scene's model files checked, `[i]` for `scene.model_files[i]` (see [`Resolved`]).
+    #[must_use]
+    pub fn resolved(&self) -> &Resolved {
+        &self.resolved
+    }
+
+    /// How many times a watched file was read again after a change on disk.
+    #[must_use]
+    pub fn reloads(&self) -> u64 {
+        self.reloads
+    }
+
+    /// The error of `scene.model_files[index]` on disk now, if any (a good version may still
+    /// be shown).
+    #[must_use]
+    pub fn error(&self, index: usize) -> Option<&str> {
+        self.entries.get(index).and_then(|e| e.error.as_deref())
+    }
+
+    /// Loads the model file at `path` into `scene` (checked first: a bad file is refused with
+    /// its `file:line:col` message) and shows it: in single view, and on the right of side by
+    /// side and wipe.
+    ///
+    /// # Errors
+    /// The fifth file, a file loaded already, or the file's own error.
+    pub fn add(&mut self, path: &Path, scene: &mut Scene) -> Result<String, String> {
+        if scene.model_files.len() >= MAX_MODEL_FILES {
+            return Err(format!(
+                "{} not loaded: at most {MAX_MODEL_FILES} model files at once; remove one first",
+                path.display()
+            ));
+        }
+        let wanted = absolute(path);
+        if let Some(index) = self.entries.iter().position(|e| e.absolute == wanted) {
+            return Err(format!(
+                "{} is loaded already (model file {})",
+                path.display(),
+                index + 1
+            ));
+        }
+        let file = model_file::load_model_file(path).map_err(|e| e.to_string())?;
+        let index = scene.model_files.len();
+        let name = file.header.name.clone();
+        scene.model_files.push(ModelFileRef {
+            path: path.to_path_buf(),
+            params: file
+                .header
+                .params
+                .iter()
+                .map(|p| (p.name.clone(), p.default))
+                .collect(),
+            source: None,
+        });
+        scene.shown_model_file = Some(index);
+        if matches!(scene.view.mode, ViewMode::SideBySide | ViewMode::Wipe) {
+            scene.view.right = ModelChoice::File(index);
+        }
+        self.entries.push(Entry {
+            path: path.to_path_buf(),
+            absolute: wanted,
+            carried: false,
+            good: Some(file),
+            error: None,
+        });
+        Ok(format!("loaded model file {}: {name}", path.display()))
+    }
+
+    /// Brings the checked files in line with `scene` (a file opened, undone or restored is read
+    /// here), takes the watcher's news (a changed file is read again, a broken one keeps its
+    /// last good version) and resolves the values for the renderer. `ctx` is woken by changes.
+    pub fn sync(&mut self, ctx: &egui::Context, scene: &Scene) {
+        let mut entries = Vec::with_capacity(scene.model_files.len());
+        for reference in &scene.model_files {
+            let carried = reference.source.is_some();
+            let kept = self
+                .entries
+                .iter()
+                .position(|e| e.path == reference.path && e.carried == carried);
+            let entry = match kept {
+                Some(i) => self.entries.swap_remove(i),
+                None => load_entry(reference),
+            };
+            entries.push(entry);
+        }
+        self.entries = entries;
+        self.watch(ctx);
+        self.take_changes();
+        self.resolved = self
+            .entries
+            .iter()
+            .zip(&scene.model_files)
+            .map(|(entry, reference)| {
+                entry
+                    .good
+                    .as_ref()
+                    .map(|file| (file.clone(), values(file, reference)))
+            })
+            .collect();
+    }
+
+    /// Watches the folder of every loaded file that is read from disk.
+    fn watch(&mut self, ctx: &egui::Context) {
+        let folders: BTreeSet<PathBuf> = self
+            .entries
+            .iter()
+            .filter(|e| !e.carried)
+            .filter_map(|e| e.absolute.parent().map(Path::to_path_buf))
+            .collect();
+        if folders == self.watched {
+            return;
+        }
+        if self.watcher.is_none() {
+            let (sender, receiver) = mpsc::channel();
+            let ctx = ctx.clone();
+            let handler = move |event: notify::Result<notify::Event>| {
+                let _ = sender.send(event);
+                ctx.request_repaint();
+            };
+            match notify::recommended_watcher(handler) {
+                Ok(watcher) => {
+                    self.watcher = Some(watcher);
+                    self.events = Some(receiver);
+                }
+                Err(e) => {
+                    self.message = Some(format!("model files are not reloaded on save: {e}"));
+                    self.watched = folders;
+                    return;
+                }
+            }
+        }
+        let Some(watcher) = &mut self.watcher else {
+            return;
+        };
+        for gone in self.watched.difference(&folders) {
+            let _ = watcher.unwatch(gone);
+        }
+        for new in folders.difference(&self.watched) {
+            if let Err(e) = watcher.watch(new, notify::RecursiveMode::NonRecursive) {
+                self.message = Some(format!(
+                    "{} is not watched, its model files are not reloaded on save: {e}",
+                    new.display()
+                ));
+            }
+        }
+        self.watched = folders;
+    }
+
+    /// Reads again each loaded file a change event names.
+    fn take_changes(&mut self) {
+        let Some(events) = &self.events else {
+            return;
+        };
+        let mut changed = BTreeSet::new();
+        while let Ok(event) = events.try_recv() {
+            let Ok(event) = event else {
+                continue;
+            };
+            if event.kind.is_access() {
+                continue;
+            }
+            changed.extend(event.paths);
+        }
+        for entry in &mut self.entries {
+            if entry.carried || !changed.contains(&entry.absolute) {
+                continue;
+            }
+            self.reloads += 1;
+            match model_file::load_model_file(&entry.path) {
+                Ok(file) => {
+                    if entry.good.as_ref().map(|g| g.content_hash) != Some(file.content_hash) {
+                        self.message = Some(format!("reloaded {}", entry.path.display()));
+                    }
+                    entry.good = Some(file);
+                    entry.error = None;
+                }
+                Err(e) => {
+                    let text = e.to_string();
+                    let kept = if entry.good.is_some() {
+                        " (the last good version stays)"
+                    } else {
+                        ""
+                    };
+                    self.message = Some(format!("{text}{kept}"));
+                    entry.error = Some(text);
+                }
+            }
+        }
+    }
+
+    /// The section: the loaded files (each removable, with its error), Load by typed path or
+    /// dialog, and the sliders of the shown models' parameters. Returns a message for the
+    /// status line.
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        scene: &mut Scene,
+        dialogs: &mut FileDialogs,
+    ) -> Option<String> {
+        let mut said = None;
+        ui.label(format!("Model files (WGSL, up to {MAX_MODEL_FILES})"));
+        let mut remove = None;
+        for (index, reference) in scene.model_files.iter().enumerate() {
+            let entry = self.entries.get(index);
+            let name = entry
+                .and_then(|e| e.good.as_ref())
+                .map_or_else(|| "(not loaded)".to_owned(), |f| f.header.name.clone());
+            ui.horizontal(|ui| {
+                ui.label(egui::RichText::new(format!("{}. {name}", index + 1)).color(file_color(index)))
+                    .on_hover_text(reference.path.display().to_string());
+                if ui.small_button("Remove").clicked() {
+                    remove = Some(index);
+                }
+            });
+            if let Some(error) = entry.and_then(|e| e.error.as_deref()) {
+                ui.colored_label(egui::Color32::LIGHT_RED, error);
+            }
+        }
+        if let Some(index) = remove {
+            let path = scene.model_files[index].path.display().to_string();
+            scene.remove_model_file(index);
+            said = Some(format!("removed model file {path}"));
+        }
+        ui.horizontal(|ui| {
+            let label = ui.label("Path");
+            ui.add(
+                egui::TextEdit::singleline(&mut self.path_text)
+                    .hint_text("mylobe.wgsl")
+                    .desired_width(110.0),
+            )
+            .labelled_by(label.id);
+            if ui.button("Load").clicked() {
+                let text = self.path_text.trim().to_owned();
+                said = Some(if text.is_empty() {
+                    "type a model file's path first".to_owned()
+                } else {
+                    self.add(Path::new(&text), scene).unwrap_or_else(|e| e)
+                });
+                self.message.clone_from(&said);
+            }
+            dialogs.button(ui, "Choose…", || DialogRequest {
+                purpose: DialogPurpose::ModelFile,
+                folder: None,
+                file_name: None,
+            });
+        });
+        dialogs.show_status(ui, |p| p == DialogPurpose::ModelFile);
+        if let Some(message) = &self.message {
+            let failed = message.contains(": ") && !message.starts_with("loaded")
+                && !message.starts_with("reloaded")
+                && !message.starts_with("removed");
+            let color = if failed {
+                egui::Color32::LIGHT_RED
+            } else {
+                ui.visuals().weak_text_color()
+            };
+            ui.colored_label(color, message);
+        }
+        if scene.view.mode == ViewMode::Difference && !scene.model_files.is_empty() {
+            ui.label(
+                "The difference view shows built-in Phong − Blinn-Phong; model files are not in \
+                 it yet.",
+            );
+        }
+        self.param_sliders(ui, scene);
+        said
+    }
+
+    /// One slider per parameter of each model file the view shows (log rails for `log`).
+    fn param_sliders(&self, ui: &mut egui::Ui, scene: &mut Scene) {
+        for choice in scene.choices_shown() {
+            let ModelChoice::File(index) = choice else {
+                continue;
+            };
+            let Some(file) = self.entries.get(index).and_then(|e| e.good.as_ref()) else {
+                continue;
+            };
+            let Some(reference) = scene.model_files.get_mut(index) else {
+                continue;
+            };
+            for decl in &file.header.params {
+                let value = reference.params.entry(decl.name.clone()).or_insert(decl.default);
+                *value = value.clamp(decl.min, decl.max);
+                let text = egui::RichText::new(format!("{}: {}", file.header.name, decl.name))
+                    .color(file_color(index));
+                ui.add(
+                    egui::Slider::new(value, decl.min..=decl.max)
+                        .logarithmic(decl.scale == ParamScale::Log)
+                        .text(text)
+                        .clamping(egui::SliderClamping::Always),
+                );
+            }
+        }
+    }
+}
+
+/// Reads `reference` (its carried source, or its file) into an entry.
+fn load_entry(reference: &ModelFileRef) -> Entry {
+    let origin = reference.path.display().to_string();
+    let loaded = match &reference.source {
+        Some(source) => model_file::parse_model(source, &origin),
+        None => model_file::load_model_file(&reference.path),
+    };
+    let (good, error) = match loaded {
+        Ok(file) => (Some(file), None),
+        Err(e) => (None, Some(e.to_string())),
+    };
+    Entry {
+        path: reference.path.clone(),
+        absolute: absolute(&reference.path),
+        carried: reference.source.is_some(),
+        good,
+        error,
+    }
+}
+
+/// The values of `file`'s parameters in header order: the scene's, held to the declared range,
+/// else the default.
+fn values(file: &ModelFile, reference: &ModelFileRef) -> Vec<f64> {
+    file.header
+        .params
+        .iter()
+        .map(|decl| {
+            reference
+                .params
+                .get(&decl.name)
+                .filter(|v| v.is_finite())
+                .map_or(decl.default, |v| v.clamp(decl.min, decl.max))
+        })
+        .collect()
+}
+
+/// The name and colour of what shades a side: a built-in model, or a model file by its
+/// `@model` name (its index while none was read).
+#[must_use]
+pub fn choice_label(choice: ModelChoice, resolved: &Resolved) -> (String, egui::Color32) {
+    match choice {
+        ModelChoice::Builtin(model) => (model.name().to_owned(), model_color(model)),
+        ModelChoice::File(index) => {
+            let name = resolved
+                .get(index)
+                .and_then(Option::as_ref)
+                .map_or_else(|| format!("model file {}", index + 1), |(f, _)| f.header.name.clone());
+            (name, file_color(index))
+        }
+    }
+}
+
+/// Every choice a side can show: the built-in models, then each model file loaded.
+#[must_use]
+pub fn all_choices(scene: &Scene) -> Vec<ModelChoice> {
+    crate::shading::Model::ALL
+        .into_iter()
+        .map(ModelChoice::Builtin)
+        .chain((0..scene.model_files.len()).map(ModelChoice::File))
+        .collect()
+}
+
+/// The scene as a PNG carries it: each model file with its source, so that the PNG restores
+/// the exact lobes without the files.
+#[must_use]
+pub fn scene_with_sources(scene: &Scene, resolved: &Resolved) -> Scene {
+    let mut scene = scene.clone();
+    for (reference, loaded) in scene.model_files.iter_mut().zip(resolved) {
+        if let Some((file, _)) = loaded {
+            reference.source = Some(file.source.clone());
+        }
+    }
+    scene
+}
+
+/// Loads every model file dropped on the window this frame (the other files open as scenes,
+/// in `files`); returns what it says for the status line.
+pub fn handle_drop(ui: &egui::Ui, models: &mut ModelFiles, scene: &mut Scene) -> Option<String> {
+    let dropped = ui.input(|i| i.raw.dropped_files.clone());
+    let mut said = None;
+    for path in dropped.iter().map(|d| d.path().to_path_buf()) {
+        if is_model_file(&path) {
+            let message = models.add(&path, scene).unwrap_or_else(|e| e);
+            models.message = Some(message.clone());
+            said = Some(message);
+        }
+    }
+    said
+}
