@@ -161,7 +161,7 @@ fn side_by_side_and_wipe_exports_carry_labels_and_the_divider_unless_turned_off(
             .viewport
             .as_mut()
             .expect("viewport")
-            .render_offscreen(&scene, w, h)
+            .render_offscreen(&scene, &Vec::new(), w, h)
             .expect("render");
         let labelled = image::open(&labelled).expect("png").into_rgba8();
         let plain = image::open(&plain_path).expect("png").into_rgba8();

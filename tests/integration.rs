@@ -11,6 +11,7 @@ mod app_camera;
 mod app_files;
 mod app_keys;
 mod app_match;
+mod app_models;
 mod app_undo;
 mod architecture;
 mod cli;

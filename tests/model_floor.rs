@@ -501,5 +501,8 @@ fn render_restores_the_lobe_from_a_png_without_the_file() {
     let missing = run(&["--scene", scene_arg, "--out", "c.png"]);
     let stderr = String::from_utf8_lossy(&missing.stderr);
     assert_eq!(missing.status.code(), Some(2), "{stderr}");
-    assert!(stderr.contains("--scene: model_files[0].path: "), "{stderr}");
+    assert!(
+        stderr.contains("--scene: model_files[0].path: "),
+        "{stderr}"
+    );
 }

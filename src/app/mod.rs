@@ -619,12 +619,8 @@ impl eframe::App for SpecularApp {
         // The link applies before the viewport renders, so the frame shows the linked exponent.
         self.scene.apply_link();
         if let Some(FileAction::LoadModelFile(path)) = &file_action {
-            let message = self
-                .models
-                .add(path, &mut self.scene)
-                .unwrap_or_else(|e| e);
-            self.models.message = Some(message.clone());
-            self.message = Some(message);
+            let result = self.models.add(path, &mut self.scene);
+            self.message = Some(self.models.say(result));
         }
         // What the panel loaded, removed or changed shows in this frame.
         self.models.sync(ui.ctx(), &self.scene);

@@ -22,8 +22,12 @@ use crate::scene::{MAX_MODEL_FILES, ModelChoice, ModelFileRef, Scene, ViewMode};
 
 /// The colours of model files' labels, by their index in the scene (after Phong orange and
 /// Blinn-Phong blue: green, purple, teal, pink).
-const FILE_COLORS: [[u8; 3]; MAX_MODEL_FILES] =
-    [[60, 180, 75], [170, 110, 220], [0, 175, 175], [230, 100, 160]];
+const FILE_COLORS: [[u8; 3]; MAX_MODEL_FILES] = [
+    [60, 180, 75],
+    [170, 110, 220],
+    [0, 175, 175],
+    [230, 100, 160],
+];
 
 /// Whether `path` names a model file (`.wgsl`), which a drop loads as a model, not a scene.
 #[must_use]
@@ -63,8 +67,8 @@ pub struct ModelFiles {
     resolved: Resolved,
     /// The typed path of "Load".
     pub path_text: String,
-    /// What the last load, reload or refusal said.
-    pub message: Option<String>,
+    /// What the last load, reload or refusal said, and whether it was a failure.
+    message: Option<(String, bool)>,
     watcher: Option<notify::RecommendedWatcher>,
     watched: BTreeSet<PathBuf>,
     events: Option<mpsc::Receiver<notify::Result<notify::Event>>>,
@@ -102,6 +106,22 @@ impl ModelFiles {
     #[must_use]
     pub fn resolved(&self) -> &Resolved {
         &self.resolved
+    }
+
+    /// What the section said last (a load, reload, refusal or error), for the status line.
+    #[must_use]
+    pub fn message(&self) -> Option<&str> {
+        self.message.as_ref().map(|(text, _)| text.as_str())
+    }
+
+    /// Says `result` in the section (an error in red) and returns its text.
+    pub fn say(&mut self, result: Result<String, String>) -> String {
+        let (text, failed) = match result {
+            Ok(text) => (text, false),
+            Err(text) => (text, true),
+        };
+        self.message = Some((text.clone(), failed));
+        text
     }
 
     /// How many times a watched file was read again after a change on disk.
@@ -222,7 +242,7 @@ impl ModelFiles {
                     self.events = Some(receiver);
                 }
                 Err(e) => {
-                    self.message = Some(format!("model files are not reloaded on save: {e}"));
+                    self.say(Err(format!("model files are not reloaded on save: {e}")));
                     self.watched = folders;
                     return;
                 }
@@ -236,9 +256,12 @@ impl ModelFiles {
         }
         for new in folders.difference(&self.watched) {
             if let Err(e) = watcher.watch(new, notify::RecursiveMode::NonRecursive) {
-                self.message = Some(format!(
-                    "{} is not watched, its model files are not reloaded on save: {e}",
-                    new.display()
+                self.message = Some((
+                    format!(
+                        "{} is not watched, its model files are not reloaded on save: {e}",
+                        new.display()
+                    ),
+                    true,
                 ));
             }
         }
@@ -268,7 +291,7 @@ impl ModelFiles {
             match model_file::load_model_file(&entry.path) {
                 Ok(file) => {
                     if entry.good.as_ref().map(|g| g.content_hash) != Some(file.content_hash) {
-                        self.message = Some(format!("reloaded {}", entry.path.display()));
+                        self.message = Some((format!("reloaded {}", entry.path.display()), false));
                     }
                     entry.good = Some(file);
                     entry.error = None;
@@ -280,7 +303,7 @@ impl ModelFiles {
                     } else {
                         ""
                     };
-                    self.message = Some(format!("{text}{kept}"));
+                    self.message = Some((format!("{text}{kept}"), true));
                     entry.error = Some(text);
                 }
             }
@@ -305,8 +328,10 @@ impl ModelFiles {
                 .and_then(|e| e.good.as_ref())
                 .map_or_else(|| "(not loaded)".to_owned(), |f| f.header.name.clone());
             ui.horizontal(|ui| {
-                ui.label(egui::RichText::new(format!("{}. {name}", index + 1)).color(file_color(index)))
-                    .on_hover_text(reference.path.display().to_string());
+                ui.label(
+                    egui::RichText::new(format!("{}. {name}", index + 1)).color(file_color(index)),
+                )
+                .on_hover_text(reference.path.display().to_string());
                 if ui.small_button("Remove").clicked() {
                     remove = Some(index);
                 }
@@ -318,7 +343,7 @@ impl ModelFiles {
         if let Some(index) = remove {
             let path = scene.model_files[index].path.display().to_string();
             scene.remove_model_file(index);
-            said = Some(format!("removed model file {path}"));
+            said = Some(self.say(Ok(format!("removed model file {path}"))));
         }
         ui.horizontal(|ui| {
             let label = ui.label("Path");
@@ -330,12 +355,12 @@ impl ModelFiles {
             .labelled_by(label.id);
             if ui.button("Load").clicked() {
                 let text = self.path_text.trim().to_owned();
-                said = Some(if text.is_empty() {
-                    "type a model file's path first".to_owned()
+                let result = if text.is_empty() {
+                    Err("type a model file's path first".to_owned())
                 } else {
-                    self.add(Path::new(&text), scene).unwrap_or_else(|e| e)
-                });
-                self.message.clone_from(&said);
+                    self.add(Path::new(&text), scene)
+                };
+                said = Some(self.say(result));
             }
             dialogs.button(ui, "Choose…", || DialogRequest {
                 purpose: DialogPurpose::ModelFile,
@@ -344,11 +369,8 @@ impl ModelFiles {
             });
         });
         dialogs.show_status(ui, |p| p == DialogPurpose::ModelFile);
-        if let Some(message) = &self.message {
-            let failed = message.contains(": ") && !message.starts_with("loaded")
-                && !message.starts_with("reloaded")
-                && !message.starts_with("removed");
-            let color = if failed {
+        if let Some((message, failed)) = &self.message {
+            let color = if *failed {
                 egui::Color32::LIGHT_RED
             } else {
                 ui.visuals().weak_text_color()
@@ -378,7 +400,10 @@ impl ModelFiles {
                 continue;
             };
             for decl in &file.header.params {
-                let value = reference.params.entry(decl.name.clone()).or_insert(decl.default);
+                let value = reference
+                    .params
+                    .entry(decl.name.clone())
+                    .or_insert(decl.default);
                 *value = value.clamp(decl.min, decl.max);
                 let text = egui::RichText::new(format!("{}: {}", file.header.name, decl.name))
                     .color(file_color(index));
@@ -436,10 +461,10 @@ pub fn choice_label(choice: ModelChoice, resolved: &Resolved) -> (String, egui::
     match choice {
         ModelChoice::Builtin(model) => (model.name().to_owned(), model_color(model)),
         ModelChoice::File(index) => {
-            let name = resolved
-                .get(index)
-                .and_then(Option::as_ref)
-                .map_or_else(|| format!("model file {}", index + 1), |(f, _)| f.header.name.clone());
+            let name = resolved.get(index).and_then(Option::as_ref).map_or_else(
+                || format!("model file {}", index + 1),
+                |(f, _)| f.header.name.clone(),
+            );
             (name, file_color(index))
         }
     }
@@ -475,9 +500,8 @@ pub fn handle_drop(ui: &egui::Ui, models: &mut ModelFiles, scene: &mut Scene) ->
     let mut said = None;
     for path in dropped.iter().map(|d| d.path().to_path_buf()) {
         if is_model_file(&path) {
-            let message = models.add(&path, scene).unwrap_or_else(|e| e);
-            models.message = Some(message.clone());
-            said = Some(message);
+            let result = models.add(&path, scene);
+            said = Some(models.say(result));
         }
     }
     said

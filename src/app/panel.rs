@@ -136,14 +136,21 @@ fn model_controls(ui: &mut egui::Ui, scene: &mut Scene, models: &Resolved) {
     });
     if matches!(scene.view.mode, ViewMode::SideBySide | ViewMode::Wipe) {
         let choices = all_choices(scene);
-        for (side, choice) in [("Left", &mut scene.view.left), ("Right", &mut scene.view.right)] {
+        for (side, choice) in [
+            ("Left", &mut scene.view.left),
+            ("Right", &mut scene.view.right),
+        ] {
             let (name, color) = choice_label(*choice, models);
             egui::ComboBox::from_label(side)
                 .selected_text(egui::RichText::new(name).color(color))
                 .show_ui(ui, |ui| {
                     for option in &choices {
                         let (name, color) = choice_label(*option, models);
-                        ui.selectable_value(choice, *option, egui::RichText::new(name).color(color));
+                        ui.selectable_value(
+                            choice,
+                            *option,
+                            egui::RichText::new(name).color(color),
+                        );
                     }
                 });
         }

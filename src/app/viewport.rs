@@ -260,13 +260,7 @@ impl Viewport {
                     let sides = scene_sides(scene, models);
                     result = self
                         .renderer
-                        .render_timed_sides(
-                            &self.gpu,
-                            scene,
-                            sides,
-                            target,
-                            Some(&mut self.timer),
-                        )
+                        .render_timed_sides(&self.gpu, scene, sides, target, Some(&mut self.timer))
                         .map(|_| ());
                     if result.is_ok() {
                         self.readbacks.push_back(target.start_readback(&self.gpu));

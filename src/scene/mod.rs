@@ -532,7 +532,11 @@ impl Scene {
     #[must_use]
     pub fn choices_shown(&self) -> Vec<ModelChoice> {
         let [left, right] = self.side_choices();
-        if left == right { vec![left] } else { vec![left, right] }
+        if left == right {
+            vec![left]
+        } else {
+            vec![left, right]
+        }
     }
 
     /// The model files a removal of `model_files[index]` leaves, every choice renumbered: a
@@ -654,7 +658,10 @@ impl Scene {
         {
             return Err(SceneError::new("shown_model_file", missing(index)));
         }
-        for (field, choice) in [("view.left", self.view.left), ("view.right", self.view.right)] {
+        for (field, choice) in [
+            ("view.left", self.view.left),
+            ("view.right", self.view.right),
+        ] {
             if let ModelChoice::File(index) = choice
                 && index >= files
             {

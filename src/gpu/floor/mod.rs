@@ -386,7 +386,13 @@ impl FloorRenderer {
         target: &RenderTarget,
         timer: Option<&mut PassTimer>,
     ) -> Result<wgpu::SubmissionIndex, RenderError> {
-        self.render_timed_sides(gpu, scene, replacing_scene_model(scene, custom), target, timer)
+        self.render_timed_sides(
+            gpu,
+            scene,
+            replacing_scene_model(scene, custom),
+            target,
+            timer,
+        )
     }
 
     /// As [`Self::render_timed`], with each side shaded by `sides` (see

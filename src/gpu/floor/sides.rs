@@ -20,7 +20,10 @@ pub enum SideModel<'a> {
 /// is not given (not loaded, or broken) shows the built-in model of its place instead: `model` in
 /// single view, Phong on the left, Blinn-Phong on the right.
 #[must_use]
-pub fn scene_sides<'a>(scene: &Scene, files: &'a [Option<(ModelFile, Vec<f64>)>]) -> [SideModel<'a>; 2] {
+pub fn scene_sides<'a>(
+    scene: &Scene,
+    files: &'a [Option<(ModelFile, Vec<f64>)>],
+) -> [SideModel<'a>; 2] {
     let fallback = match scene.view.mode {
         ViewMode::Single => [scene.model; 2],
         _ => Model::ALL,
@@ -38,7 +41,10 @@ pub fn scene_sides<'a>(scene: &Scene, files: &'a [Option<(ModelFile, Vec<f64>)>]
 /// The sides of the older single-model call: `custom` (when given) in place of the scene's
 /// built-in model, in single view or on that model's side of side by side and wipe.
 #[must_use]
-pub fn replacing_scene_model<'a>(scene: &Scene, custom: Option<CustomModel<'a>>) -> [SideModel<'a>; 2] {
+pub fn replacing_scene_model<'a>(
+    scene: &Scene,
+    custom: Option<CustomModel<'a>>,
+) -> [SideModel<'a>; 2] {
     let models = match scene.view.mode {
         ViewMode::Single => [scene.model; 2],
         _ => Model::ALL,

@@ -359,15 +359,11 @@ impl Schema {
         // Every field written out, the optional texture path included.
         let mut full = Scene::default();
         full.floor.texture_path = Some(PathBuf::from("texture.png"));
-        // Every model file a scene may hold, so that each index has its shape.
-        full.model_files = vec![
-            crate::scene::ModelFileRef {
-                path: PathBuf::from("model.wgsl"),
-                params: std::collections::BTreeMap::new(),
-                source: None,
-            };
-            crate::scene::MAX_MODEL_FILES
-        ];
+        full.model_files = vec![crate::scene::ModelFileRef {
+            path: PathBuf::from("model.wgsl"),
+            params: std::collections::BTreeMap::new(),
+            source: None,
+        }];
         full.shown_model_file = Some(0);
         full.view.left = crate::scene::ModelChoice::File(0);
         full.view.right = crate::scene::ModelChoice::File(1);

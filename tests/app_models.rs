@@ -1,0 +1,280 @@
+//! Model files in the app: loading by typed path and by drop, the picker, the parameters'
+//! sliders, four at most, errors naming file:line:col, scenes that keep them, pairs in side by
+//! side, and hot reload of a file changed on disk.
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use eframe::egui;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use specular_lab::app::SpecularApp;
+use specular_lab::scene::{ModelChoice, ViewMode};
+use specular_lab::shading::Model;
+
+use crate::common;
+
+/// A lobe with one parameter, its value scaled by `gain`.
+fn lobe(gain: f32) -> String {
+    format!(
+        "// @model Test lobe\n\
+         // @param shininess 1..512 = 16 log\n\
+         fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>, shininess: f32) -> f32 {{\n    \
+             return {gain:.1} * pow(max(dot(n, h), 0.0), shininess);\n\
+         }}\n"
+    )
+}
+
+fn write_lobe(dir: &Path, name: &str, gain: f32) -> PathBuf {
+    let path = dir.join(name);
+    std::fs::write(&path, lobe(gain)).expect("write the model file");
+    path
+}
+
+/// The app tall enough that the whole controls panel is in sight.
+fn harness() -> Harness<'static, SpecularApp> {
+    common::app_harness(egui::vec2(1100.0, 1500.0))
+}
+
+fn load_typed(harness: &mut Harness<'_, SpecularApp>, path: &Path) {
+    harness.state_mut().models.path_text = path.display().to_string();
+    harness.get_by_label("Load").click();
+    harness.run();
+}
+
+fn frame(harness: &mut Harness<'_, SpecularApp>) -> image::RgbaImage {
+    for _ in 0..3 {
+        harness.step();
+    }
+    harness
+        .state_mut()
+        .viewport
+        .as_mut()
+        .expect("a viewport")
+        .read_image()
+        .expect("a frame")
+}
+
+#[test]
+fn a_typed_model_file_joins_the_picker_and_its_slider_changes_the_view() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = write_lobe(dir.path(), "lobe.wgsl", 1.0);
+    let mut harness = harness();
+    let before = frame(&mut harness);
+    load_typed(&mut harness, &path);
+    let scene = &harness.state().scene;
+    assert_eq!(scene.model_files.len(), 1);
+    assert_eq!(scene.shown_model_file, Some(0));
+    // The picker names it by its @model line, and its parameter is a slider.
+    harness.get_by_label("Test lobe");
+    assert!(
+        harness
+            .query_all_by_label_contains("Test lobe: shininess")
+            .next()
+            .is_some()
+    );
+    let custom = frame(&mut harness);
+    assert_ne!(before, custom, "the model file shades the floor");
+    // The slider's value lives in the scene; a new value shows in the viewport.
+    harness
+        .state_mut()
+        .scene
+        .model_files
+        .first_mut()
+        .expect("loaded")
+        .params
+        .insert("shininess".to_owned(), 200.0);
+    let sharper = frame(&mut harness);
+    assert_ne!(custom, sharper, "the parameter changes the view");
+    // Back to a built-in model: the slider goes (no shown model uses it).
+    harness.get_by_label("Phong").click();
+    harness.run();
+    assert!(
+        harness
+            .query_by_label_contains("Test lobe: shininess")
+            .is_none()
+    );
+}
+
+#[test]
+fn a_dropped_model_file_loads_and_a_fifth_is_refused() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut harness = harness();
+    let first = write_lobe(dir.path(), "a.wgsl", 1.0);
+    common::drop_file(&mut harness, &first);
+    assert_eq!(
+        harness.state().scene.model_files.len(),
+        1,
+        "a drop loads it"
+    );
+    assert!(
+        harness.state().files.current.is_none(),
+        "not opened as a scene"
+    );
+    for name in ["b.wgsl", "c.wgsl", "d.wgsl"] {
+        load_typed(&mut harness, &write_lobe(dir.path(), name, 1.0));
+    }
+    assert_eq!(harness.state().scene.model_files.len(), 4);
+    load_typed(&mut harness, &write_lobe(dir.path(), "e.wgsl", 1.0));
+    assert_eq!(
+        harness.state().scene.model_files.len(),
+        4,
+        "a fifth is refused"
+    );
+    let message = harness.state().message.clone().unwrap_or_default();
+    assert!(message.contains("at most 4"), "{message}");
+    // Each can be removed.
+    harness
+        .query_all_by_label("Remove")
+        .next()
+        .expect("a Remove button")
+        .click();
+    harness.run();
+    assert_eq!(harness.state().scene.model_files.len(), 3);
+}
+
+#[test]
+fn a_bad_model_file_is_refused_with_its_place() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("bad.wgsl");
+    std::fs::write(
+        &path,
+        "// @model Bad\nfn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 {\n    return nh;\n}\n",
+    )
+    .expect("write");
+    let mut harness = harness();
+    load_typed(&mut harness, &path);
+    assert!(harness.state().scene.model_files.is_empty());
+    let message = harness.state().message.clone().unwrap_or_default();
+    let place = format!("{}:3:12:", path.display());
+    assert!(message.contains(&place), "{message}");
+    assert!(harness.query_all_by_label_contains(&place).next().is_some());
+}
+
+#[test]
+fn a_saved_scene_reopens_with_its_model_files_and_values() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = write_lobe(dir.path(), "lobe.wgsl", 1.0);
+    let mut harness = harness();
+    load_typed(&mut harness, &path);
+    {
+        let scene = &mut harness.state_mut().scene;
+        scene.model_files[0]
+            .params
+            .insert("shininess".to_owned(), 77.0);
+    }
+    let saved = harness.state().scene.clone();
+    let file = dir.path().join("s.toml");
+    let app = harness.state_mut();
+    app.files.save(&file, &saved, false).expect("saves");
+    let text = std::fs::read_to_string(&file).expect("reads");
+    assert!(text.contains("path = \"lobe.wgsl\""), "{text}");
+    let mut fresh = self::harness();
+    let app = fresh.state_mut();
+    app.files
+        .open(&file.display().to_string(), &mut app.scene)
+        .expect("opens");
+    fresh.run();
+    let reopened = &fresh.state().scene;
+    assert_eq!(reopened.model_files.len(), 1);
+    assert_eq!(reopened.model_files[0].params.get("shininess"), Some(&77.0));
+    assert_eq!(reopened.shown_model_file, Some(0));
+    fresh.get_by_label("Test lobe");
+}
+
+#[test]
+fn side_by_side_shows_the_chosen_pair() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = write_lobe(dir.path(), "lobe.wgsl", 3.0);
+    let mut harness = harness();
+    harness.state_mut().scene.view.mode = ViewMode::SideBySide;
+    let default_pair = frame(&mut harness);
+    load_typed(&mut harness, &path);
+    // Loaded in side by side, it shows on the right.
+    assert_eq!(harness.state().scene.view.right, ModelChoice::File(0));
+    // The left: picked in its list.
+    harness.get_by_label("Left").click();
+    harness.run();
+    harness.get_by_label("Test lobe").click();
+    harness.run();
+    let view = harness.state().scene.view.clone();
+    assert_eq!(view.left, ModelChoice::File(0));
+    // Right back to Blinn-Phong, then the left half differs from Phong's, the right is the same.
+    harness.state_mut().scene.view.right = ModelChoice::Builtin(Model::BlinnPhong);
+    let pair = frame(&mut harness);
+    let half = pair.width() / 2;
+    let differs = |x0: u32, x1: u32| {
+        (x0..x1).any(|x| {
+            (0..pair.height()).any(|y| pair.get_pixel(x, y) != default_pair.get_pixel(x, y))
+        })
+    };
+    assert!(differs(0, half), "the left shows the model file");
+    assert!(
+        !differs(half + 2, pair.width()),
+        "the right is still Blinn-Phong"
+    );
+}
+
+#[test]
+fn a_saved_change_reloads_within_half_a_second_and_a_broken_save_keeps_the_last_good() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = write_lobe(dir.path(), "lobe.wgsl", 1.0);
+    // A small window: each step's UI render is part of the figure.
+    let mut harness = common::app_harness(egui::vec2(900.0, 600.0));
+    let app = harness.state_mut();
+    app.models.add(&path, &mut app.scene).expect("loads");
+    let before = frame(&mut harness);
+    // An editor's save: the new text written beside it and renamed over it.
+    let saved = Instant::now();
+    let temporary = dir.path().join(".lobe.wgsl.swp");
+    std::fs::write(&temporary, lobe(4.0)).expect("write");
+    std::fs::rename(&temporary, &path).expect("rename");
+    let mut steps = 0;
+    let latency = loop {
+        harness.step();
+        steps += 1;
+        let now = harness
+            .state_mut()
+            .viewport
+            .as_mut()
+            .expect("a viewport")
+            .read_image()
+            .expect("a frame");
+        if now != before {
+            break saved.elapsed();
+        }
+        assert!(
+            saved.elapsed() < Duration::from_secs(5),
+            "the viewport never showed the change"
+        );
+    };
+    println!(
+        "model file reload: viewport changed {:.0} ms after the save ({steps} frames)",
+        latency.as_secs_f64() * 1000.0
+    );
+    assert!(latency < Duration::from_millis(500), "{latency:?}");
+    let good = frame(&mut harness);
+    // A broken save: the message names the place, the last good version stays on screen.
+    std::fs::write(&path, "// @model Test lobe\nfn specular( -> f32 {}\n").expect("write");
+    let start = Instant::now();
+    while harness.state().models.error(0).is_none() {
+        harness.step();
+        assert!(start.elapsed() < Duration::from_secs(5), "no error shown");
+    }
+    let error = harness
+        .state()
+        .models
+        .error(0)
+        .unwrap_or_default()
+        .to_owned();
+    assert!(error.contains("lobe.wgsl:2:"), "{error}");
+    assert_eq!(
+        harness
+            .state()
+            .models
+            .error(0)
+            .map(|e| e.contains("lobe.wgsl:2:")),
+        Some(true)
+    );
+    assert_eq!(frame(&mut harness), good, "the last good version stays");
+}
