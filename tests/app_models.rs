@@ -37,6 +37,10 @@ fn harness() -> Harness<'static, SpecularApp> {
 }
 
 fn load_typed(harness: &mut Harness<'_, SpecularApp>, path: &Path) {
+    if harness.query_by_label("Load").is_none() {
+        harness.get_by_label_contains("Model files (").click();
+        harness.run();
+    }
     harness.state_mut().models.path_text = path.display().to_string();
     harness.get_by_label("Load").click();
     harness.run();
@@ -87,7 +91,11 @@ fn a_typed_model_file_joins_the_picker_and_its_slider_changes_the_view() {
     let sharper = frame(&mut harness);
     assert_ne!(custom, sharper, "the parameter changes the view");
     // Back to a built-in model: the slider goes (no shown model uses it).
-    harness.get_by_label("Phong").click();
+    harness
+        .query_all_by_label("Phong")
+        .next()
+        .expect("the picker's Phong")
+        .click();
     harness.run();
     assert!(
         harness

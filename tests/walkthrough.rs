@@ -17,7 +17,7 @@ use specular_lab::scene::{Scene, ViewMode};
 use specular_lab::shading::Model;
 
 // Tall enough that the open file section, the match section and its plot fit on screen.
-const SIZE: egui::Vec2 = egui::vec2(1400.0, 1400.0);
+const SIZE: egui::Vec2 = egui::vec2(1400.0, 1500.0);
 
 /// The app under the trial's hands, counting its steps.
 struct Trial {

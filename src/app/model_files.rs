@@ -320,55 +320,63 @@ impl ModelFiles {
         dialogs: &mut FileDialogs,
     ) -> Option<String> {
         let mut said = None;
-        ui.label(format!("Model files (WGSL, up to {MAX_MODEL_FILES})"));
         let mut remove = None;
-        for (index, reference) in scene.model_files.iter().enumerate() {
-            let entry = self.entries.get(index);
-            let name = entry
-                .and_then(|e| e.good.as_ref())
-                .map_or_else(|| "(not loaded)".to_owned(), |f| f.header.name.clone());
-            ui.horizontal(|ui| {
-                ui.label(
-                    egui::RichText::new(format!("{}. {name}", index + 1)).color(file_color(index)),
-                )
-                .on_hover_text(reference.path.display().to_string());
-                if ui.small_button("Remove").clicked() {
-                    remove = Some(index);
+        // Closed until used: the list and Load take no room from the controls below.
+        let header = egui::CollapsingHeader::new(format!(
+            "Model files ({} of {MAX_MODEL_FILES})",
+            scene.model_files.len()
+        ))
+        .default_open(false);
+        header.show(ui, |ui| {
+            for (index, reference) in scene.model_files.iter().enumerate() {
+                let entry = self.entries.get(index);
+                let name = entry
+                    .and_then(|e| e.good.as_ref())
+                    .map_or_else(|| "(not loaded)".to_owned(), |f| f.header.name.clone());
+                ui.horizontal(|ui| {
+                    ui.label(
+                        egui::RichText::new(format!("{}. {name}", index + 1))
+                            .color(file_color(index)),
+                    )
+                    .on_hover_text(reference.path.display().to_string());
+                    if ui.small_button("Remove").clicked() {
+                        remove = Some(index);
+                    }
+                });
+                if let Some(error) = entry.and_then(|e| e.error.as_deref()) {
+                    ui.colored_label(egui::Color32::LIGHT_RED, error);
                 }
-            });
-            if let Some(error) = entry.and_then(|e| e.error.as_deref()) {
-                ui.colored_label(egui::Color32::LIGHT_RED, error);
             }
-        }
-        if let Some(index) = remove {
-            let path = scene.model_files[index].path.display().to_string();
-            scene.remove_model_file(index);
-            said = Some(self.say(Ok(format!("removed model file {path}"))));
-        }
-        ui.horizontal(|ui| {
-            let label = ui.label("Path");
-            ui.add(
-                egui::TextEdit::singleline(&mut self.path_text)
-                    .hint_text("mylobe.wgsl")
-                    .desired_width(110.0),
-            )
-            .labelled_by(label.id);
-            if ui.button("Load").clicked() {
-                let text = self.path_text.trim().to_owned();
-                let result = if text.is_empty() {
-                    Err("type a model file's path first".to_owned())
-                } else {
-                    self.add(Path::new(&text), scene)
-                };
-                said = Some(self.say(result));
+            if let Some(index) = remove {
+                let path = scene.model_files[index].path.display().to_string();
+                scene.remove_model_file(index);
+                said = Some(self.say(Ok(format!("removed model file {path}"))));
             }
-            dialogs.button(ui, "Choose…", || DialogRequest {
-                purpose: DialogPurpose::ModelFile,
-                folder: None,
-                file_name: None,
+            ui.horizontal(|ui| {
+                let label = ui.label("WGSL file");
+                ui.add(
+                    egui::TextEdit::singleline(&mut self.path_text)
+                        .hint_text("mylobe.wgsl")
+                        .desired_width(110.0),
+                )
+                .labelled_by(label.id);
+                if ui.button("Load").clicked() {
+                    let text = self.path_text.trim().to_owned();
+                    let result = if text.is_empty() {
+                        Err("type a model file's path first".to_owned())
+                    } else {
+                        self.add(Path::new(&text), scene)
+                    };
+                    said = Some(self.say(result));
+                }
+                dialogs.button(ui, "Browse…", || DialogRequest {
+                    purpose: DialogPurpose::ModelFile,
+                    folder: None,
+                    file_name: None,
+                });
             });
+            dialogs.show_status(ui, |p| p == DialogPurpose::ModelFile);
         });
-        dialogs.show_status(ui, |p| p == DialogPurpose::ModelFile);
         if let Some((message, failed)) = &self.message {
             let color = if *failed {
                 egui::Color32::LIGHT_RED
