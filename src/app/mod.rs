@@ -465,6 +465,27 @@ impl SpecularApp {
         self.report.show(ui, &env);
     }
 
+    /// Files dropped on the window: model files join the model files, a scene or PNG opens.
+    fn take_drops(&mut self, ui: &egui::Ui) {
+        if let Some(message) = files::handle_drop(ui, &mut self.files, &mut self.scene) {
+            self.message = Some(message);
+        }
+        if let Some(message) = model_files::handle_drop(ui, &mut self.models, &mut self.scene) {
+            self.message = Some(message);
+        }
+        self.models.sync(ui.ctx(), &self.scene);
+    }
+
+    /// Loads the model file a dialog chose, if one did, and brings the model files in line with
+    /// what the panel loaded, removed or changed, so that the viewport shows it in this frame.
+    fn load_chosen_model_file(&mut self, ctx: &egui::Context, action: Option<&FileAction>) {
+        if let Some(FileAction::LoadModelFile(path)) = action {
+            let result = self.models.add(path, &mut self.scene);
+            self.message = Some(self.models.say(result));
+        }
+        self.models.sync(ctx, &self.scene);
+    }
+
     /// Says in the status line what a panel button did; true when a screenshot was asked for.
     fn panel_action(&mut self, action: Option<panel::PanelAction>) -> bool {
         match action {
@@ -559,13 +580,7 @@ impl eframe::App for SpecularApp {
         egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
         let mut screenshot = false;
         let mut file_action = None;
-        if let Some(message) = files::handle_drop(ui, &mut self.files, &mut self.scene) {
-            self.message = Some(message);
-        }
-        if let Some(message) = model_files::handle_drop(ui, &mut self.models, &mut self.scene) {
-            self.message = Some(message);
-        }
-        self.models.sync(ui.ctx(), &self.scene);
+        self.take_drops(ui);
         egui::Panel::left("controls")
             // A fixed width: a section that opens with wider content must not take the room
             // from the viewport (its rows wrap or scroll instead).
@@ -618,12 +633,7 @@ impl eframe::App for SpecularApp {
         }
         // The link applies before the viewport renders, so the frame shows the linked exponent.
         self.scene.apply_link();
-        if let Some(FileAction::LoadModelFile(path)) = &file_action {
-            let result = self.models.add(path, &mut self.scene);
-            self.message = Some(self.models.say(result));
-        }
-        // What the panel loaded, removed or changed shows in this frame.
-        self.models.sync(ui.ctx(), &self.scene);
+        self.load_chosen_model_file(ui.ctx(), file_action.as_ref());
         let before_viewport = self.scene.clone();
         egui::CentralPanel::default().show(ui, |ui| {
             match (&mut self.viewport, &self.gpu_problem) {

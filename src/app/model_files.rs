@@ -62,6 +62,7 @@ struct Entry {
 }
 
 /// The model files' section: checked files, the watcher, the typed path.
+#[derive(Default)]
 pub struct ModelFiles {
     entries: Vec<Entry>,
     resolved: Resolved,
@@ -73,21 +74,6 @@ pub struct ModelFiles {
     watched: BTreeSet<PathBuf>,
     events: Option<mpsc::Receiver<notify::Result<notify::Event>>>,
     reloads: u64,
-}
-
-impl Default for ModelFiles {
-    fn default() -> Self {
-        Self {
-            entries: Vec::new(),
-            resolved: Vec::new(),
-            path_text: String::new(),
-            message: None,
-            watcher: None,
-            watched: BTreeSet::new(),
-            events: None,
-            reloads: 0,
-        }
-    }
 }
 
 fn absolute(path: &Path) -> PathBuf {

@@ -242,7 +242,7 @@ pub struct Job {
     pub model: Option<ModelChoice>,
     /// The scene's model files read and checked, `models[i]` for `scene.model_files[i]`, with
     /// their values in header order.
-    pub models: Vec<Option<(ModelFile, Vec<f64>)>>,
+    pub models: SceneModels,
 }
 
 /// Resolves the scenes and outputs, checking everything before the GPU starts: nothing is
@@ -320,47 +320,8 @@ pub fn plan(args: &RenderArgs) -> Result<Vec<Job>, Failure> {
             };
             Failure::Usage(format!("{flag}: {e}"))
         })?;
-        // The scene's model files, each read and checked; `--model-file` joins them in the
-        // place of the scene's model. The scene the PNG carries names each with its source, so
-        // the PNG restores the exact lobes.
-        let mut models = Vec::with_capacity(scene.model_files.len() + 1);
-        for (index, reference) in scene.model_files.iter().enumerate() {
-            let resolved = model_file::resolve_scene_model(reference, index)
-                .map_err(|e| Failure::Usage(format!("--scene: {e}")))?;
-            models.push((reference.path.clone(), resolved));
-        }
+        let models = scene_models(&mut scene, flag_model.as_ref())?;
         let model = flag_model.clone();
-        if let Some(choice) = &model {
-            if models.len() >= MAX_MODEL_FILES {
-                return Err(Failure::Usage(format!(
-                    "--model-file: the scene holds {MAX_MODEL_FILES} model files already, the \
-                     most a scene shows"
-                )));
-            }
-            let index = models.len();
-            models.push((
-                choice.path.clone(),
-                (choice.file.clone(), choice.params.clone()),
-            ));
-            match scene.view.mode {
-                ViewMode::Single => scene.shown_model_file = Some(index),
-                ViewMode::SideBySide | ViewMode::Wipe if scene.model == Model::Phong => {
-                    scene.view.left = SceneChoice::File(index);
-                }
-                ViewMode::SideBySide | ViewMode::Wipe => {
-                    scene.view.right = SceneChoice::File(index);
-                }
-                ViewMode::Difference => {}
-            }
-        }
-        scene.model_files = models
-            .iter()
-            .map(|(path, (file, params))| model_file::scene_model_ref(file, path, params))
-            .collect();
-        let models = models
-            .into_iter()
-            .map(|(_, resolved)| Some(resolved))
-            .collect();
         jobs.push(Job {
             scene,
             out,
@@ -369,6 +330,61 @@ pub fn plan(args: &RenderArgs) -> Result<Vec<Job>, Failure> {
         });
     }
     Ok(jobs)
+}
+
+/// Each of a scene's model files checked, with its values in header order.
+pub type SceneModels = Vec<Option<(ModelFile, Vec<f64>)>>;
+
+/// The scene's model files read and checked, `[i]` for `scene.model_files[i]`, with
+/// `--model-file` (when given) joined to them and shown in the place of the scene's model; the
+/// scene's references get their sources, so the PNG restores the exact lobes.
+///
+/// # Errors
+/// [`Failure::Usage`] naming `--scene` (and the field) or `--model-file`.
+fn scene_models(
+    scene: &mut Scene,
+    flag_model: Option<&ModelChoice>,
+) -> Result<SceneModels, Failure> {
+    // The scene's model files, each read and checked; `--model-file` joins them in the
+    // place of the scene's model. The scene the PNG carries names each with its source, so
+    // the PNG restores the exact lobes.
+    let mut models = Vec::with_capacity(scene.model_files.len() + 1);
+    for (index, reference) in scene.model_files.iter().enumerate() {
+        let resolved = model_file::resolve_scene_model(reference, index)
+            .map_err(|e| Failure::Usage(format!("--scene: {e}")))?;
+        models.push((reference.path.clone(), resolved));
+    }
+    if let Some(choice) = flag_model {
+        if models.len() >= MAX_MODEL_FILES {
+            return Err(Failure::Usage(format!(
+                "--model-file: the scene holds {MAX_MODEL_FILES} model files already, the \
+                 most a scene shows"
+            )));
+        }
+        let index = models.len();
+        models.push((
+            choice.path.clone(),
+            (choice.file.clone(), choice.params.clone()),
+        ));
+        match scene.view.mode {
+            ViewMode::Single => scene.shown_model_file = Some(index),
+            ViewMode::SideBySide | ViewMode::Wipe if scene.model == Model::Phong => {
+                scene.view.left = SceneChoice::File(index);
+            }
+            ViewMode::SideBySide | ViewMode::Wipe => {
+                scene.view.right = SceneChoice::File(index);
+            }
+            ViewMode::Difference => {}
+        }
+    }
+    scene.model_files = models
+        .iter()
+        .map(|(path, (file, params))| model_file::scene_model_ref(file, path, params))
+        .collect();
+    Ok(models
+        .into_iter()
+        .map(|(_, resolved)| Some(resolved))
+        .collect())
 }
 
 /// Runs `render`.
@@ -437,12 +453,11 @@ fn describe_shown(job: &Job) -> String {
             _ => format!("model_files[{index}]"),
         },
     };
-    match scene.view.mode {
-        ViewMode::Single => describe(scene.single_choice()),
-        _ => {
-            let [left, right] = scene.side_choices();
-            format!("{} | {}", describe(left), describe(right))
-        }
+    if scene.view.mode == ViewMode::Single {
+        describe(scene.single_choice())
+    } else {
+        let [left, right] = scene.side_choices();
+        format!("{} | {}", describe(left), describe(right))
     }
 }
 
