@@ -245,7 +245,9 @@ impl<'a> Document<'a> {
     }
 
     pub(crate) fn value_error(&self, root: &DeTable<'_>, e: &SceneError) -> SceneFileError {
-        let wanted: Vec<&str> = e.field.split('.').collect();
+        // `model_files[0].path` steps through the array as `model_files.0.path` does.
+        let dotted = e.field.replace('[', ".").replace(']', "");
+        let wanted: Vec<&str> = dotted.split('.').collect();
         let mut table = Some(root);
         let mut found: Vec<&Spanned<DeValue<'_>>> = Vec::new();
         for segment in &wanted {
@@ -357,11 +359,14 @@ impl Schema {
         // Every field written out, the optional texture path included.
         let mut full = Scene::default();
         full.floor.texture_path = Some(PathBuf::from("texture.png"));
-        full.model_file = Some(crate::scene::ModelFileRef {
+        full.model_files = vec![crate::scene::ModelFileRef {
             path: PathBuf::from("model.wgsl"),
             params: std::collections::BTreeMap::new(),
             source: None,
-        });
+        }];
+        full.shown_model_file = Some(0);
+        full.view.left = crate::scene::ModelChoice::File(0);
+        full.view.right = crate::scene::ModelChoice::File(1);
         Self {
             root: toml::Value::try_from(&full).ok(),
         }
