@@ -1,5 +1,5 @@
 //! Model files in the app: loading by typed path and by drop, the picker, the parameters'
-//! sliders, four at most, errors naming file:line:col, scenes that keep them, pairs in side by
+//! sliders, four at most, errors naming `file:line:col`, scenes that keep them, pairs in side by
 //! side, and hot reload of a file changed on disk.
 
 use std::path::{Path, PathBuf};
