@@ -153,3 +153,71 @@ fn the_link_keeps_blinn_phong_at_k_times_phong_while_phongs_rail_moves() {
     );
     assert!(f64::from(material.phong_shininess) < phong);
 }
+
+#[test]
+fn a_model_files_parameter_is_fitted_in_the_background_as_fit_param_fits_it_and_use_sets_it() {
+    use specular_lab::experiments::model_fit;
+    use specular_lab::shading::Model;
+    use std::time::{Duration, Instant};
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models/ggx.wgsl");
+    let mut harness = common::app_harness(SIZE);
+    harness.run();
+    harness.get_by_label_contains("Model files (").click();
+    harness.run();
+    harness.state_mut().models.path_text = path.display().to_string();
+    harness.get_by_label("Load").click();
+    harness.run();
+    harness.get_by_label("Match Blinn-Phong to Phong").click();
+    harness.run();
+    // The defaults: Blinn-Phong 32 over the plane of incidence.
+    let state = &harness.state().matching.model;
+    assert_eq!((state.target, state.exponent), (Model::BlinnPhong, 32.0));
+    harness
+        .get_by_label("Fit roughness of GGX (Trowbridge-Reitz) to Blinn-Phong 32")
+        .click();
+    harness.step();
+    let start = Instant::now();
+    while harness.state().matching.model.is_running() {
+        assert!(
+            start.elapsed() < Duration::from_mins(5),
+            "the fit did not finish"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+        harness.step();
+    }
+    harness.run();
+    let result = harness
+        .state()
+        .matching
+        .model
+        .result()
+        .expect("a result")
+        .expect("the fit ran");
+    eprintln!(
+        "app fit: roughness {:.6} rms {:.3e} max {:.3e} in {:.2} s",
+        result.fit.value,
+        result.fit.rms,
+        result.fit.max,
+        result.took.as_secs_f64()
+    );
+    // The same as fit_param called directly on the same device.
+    let app = harness.state();
+    let gpu = app.viewport.as_ref().expect("a viewport").gpu();
+    let (file, _) = app.models.resolved()[0].clone().expect("ggx read");
+    let incidence = specular_lab::analysis::matching::incidence_deg(&app.scene);
+    let direct =
+        model_fit::fit_param(gpu, &file, 0, Model::BlinnPhong, 32.0, incidence).expect("fit");
+    assert!(
+        (direct.value - result.fit.value).abs() <= 1e-9,
+        "{direct:?} vs {:?}",
+        result.fit
+    );
+    harness.get_by_label_contains("roughness of GGX (Trowbridge-Reitz) = ");
+    harness.get_by_label_contains("residual (peak-normalized): RMS ");
+    harness.get_by_label("Use").click();
+    harness.run();
+    assert_eq!(
+        harness.state().scene.model_files[0].params["roughness"],
+        result.fit.value
+    );
+}

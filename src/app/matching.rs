@@ -2,16 +2,27 @@
 //! the plane-of-incidence falloff or over the floor pixels in view. Each fit says what it
 //! measures, a result whose inputs changed is marked stale, and the fitted lobe is drawn against
 //! Phong's so that the residual is seen, not only read.
+//!
+//! With a model file that has a parameter loaded, the section also fits that parameter to
+//! Blinn-Phong (or Phong) at an exponent, over the plane of incidence or the floor pixels
+//! ([`crate::experiments::model_fit`]), on a background thread on the viewport's device, and
+//! "Use" sets the fitted value in the scene.
+
+use std::time::{Duration, Instant};
 
 use eframe::egui;
 use egui_plot::{Legend, Line, Plot, PlotPoints};
 
 use crate::analysis::falloff;
 use crate::analysis::matching::{self, Fit};
+use crate::experiments::model_fit::{self, ParamFit};
+use crate::gpu::GpuContext;
 use crate::scene::{Camera, Floor, Light, Scene};
 use crate::shading::Model;
 
+use super::job::{Job, is_running};
 use super::model_color;
+use super::model_files::{Resolved, file_color};
 
 /// What the plane-of-incidence fit measures, in one line.
 const ANGULAR_MEANING: &str =
@@ -26,10 +37,311 @@ const CURVE_POINTS: usize = 400;
 const PIXEL_FIT_SIZE: [u32; 2] = [160, 120];
 
 /// The last fit and what it was computed for.
-#[derive(Clone, Debug, Default)]
+#[derive(Default)]
 pub struct MatchState {
     /// The fit, with the fixed-ratio residuals (k = 2, 3, 4) for comparison.
     pub result: Option<MatchResult>,
+    /// The fit of a model file's parameter.
+    pub model: ModelFitState,
+}
+
+/// Where a model file's parameter is fitted.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum FitOver {
+    /// The plane of incidence at the scene's incidence angle ([`model_fit::fit_param`]).
+    #[default]
+    Plane,
+    /// The floor pixels the camera sees ([`model_fit::fit_param_floor`]).
+    FloorPixels,
+}
+
+impl FitOver {
+    /// The words the section uses.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Plane => "plane of incidence",
+            Self::FloorPixels => "floor pixels",
+        }
+    }
+}
+
+/// A model file parameter's fit and what it was computed for.
+#[derive(Clone, Debug)]
+pub struct ModelFitResult {
+    /// The model file's index in the scene.
+    pub file: usize,
+    /// The model's `@model` name.
+    pub model_name: String,
+    /// The fitted parameter, its value and residual.
+    pub fit: ParamFit,
+    /// The lobe matched and its exponent.
+    pub target: (Model, f64),
+    /// Where it was fitted.
+    pub over: FitOver,
+    /// The light's incidence angle (degrees), which the plane fit used.
+    pub incidence_deg: f64,
+    /// How long the fit took.
+    pub took: Duration,
+}
+
+/// The choices of the model-file fit and its job.
+pub struct ModelFitState {
+    /// The model file fitted, by its index in the scene.
+    pub file: usize,
+    /// The parameter fitted, by its index in the file's header.
+    pub param: usize,
+    /// The built-in lobe matched.
+    pub target: Model,
+    /// Its exponent.
+    pub exponent: f64,
+    /// Where the lobes are compared.
+    pub over: FitOver,
+    job: Option<Job<Result<ModelFitResult, String>>>,
+}
+
+impl Default for ModelFitState {
+    fn default() -> Self {
+        Self {
+            file: 0,
+            param: 0,
+            target: Model::BlinnPhong,
+            exponent: 32.0,
+            over: FitOver::Plane,
+            job: None,
+        }
+    }
+}
+
+impl ModelFitState {
+    /// Whether a fit is running.
+    #[must_use]
+    pub fn is_running(&self) -> bool {
+        is_running(self.job.as_ref())
+    }
+
+    /// The last finished fit (or why it failed), if any.
+    #[must_use]
+    pub fn result(&self) -> Option<Result<ModelFitResult, String>> {
+        self.job
+            .as_ref()
+            .and_then(|job| job.with_result(Clone::clone))
+    }
+
+    /// Starts the fit of the chosen parameter of `resolved[self.file]` on a background thread
+    /// (nothing while one runs or the file is not read).
+    pub fn start(
+        &mut self,
+        ctx: &egui::Context,
+        gpu: &GpuContext,
+        scene: &Scene,
+        resolved: &Resolved,
+    ) {
+        if self.is_running() {
+            return;
+        }
+        let Some((file, _)) = resolved.get(self.file).and_then(Option::as_ref) else {
+            return;
+        };
+        let (gpu, model, scene) = (gpu.clone(), file.clone(), scene.clone());
+        let (index, param, target, exponent, over) =
+            (self.file, self.param, self.target, self.exponent, self.over);
+        let incidence_deg = matching::incidence_deg(&scene);
+        self.job = Some(Job::spawn(ctx, move |_| {
+            let start = Instant::now();
+            let [w, h] = PIXEL_FIT_SIZE;
+            let fit = match over {
+                FitOver::Plane => {
+                    model_fit::fit_param(&gpu, &model, param, target, exponent, incidence_deg)
+                }
+                FitOver::FloorPixels => model_fit::fit_param_floor(
+                    &gpu,
+                    &model,
+                    param,
+                    target,
+                    exponent,
+                    &scene,
+                    (w, h),
+                ),
+            };
+            fit.map(|fit| ModelFitResult {
+                file: index,
+                model_name: model.header.name.clone(),
+                fit,
+                target: (target, exponent),
+                over,
+                incidence_deg,
+                took: start.elapsed(),
+            })
+            .map_err(|e| e.to_string())
+        }));
+    }
+}
+
+/// The button's words: "Fit roughness of GGX to Blinn-Phong 32".
+fn fit_label(state: &ModelFitState, resolved: &Resolved) -> Option<String> {
+    let (file, _) = resolved.get(state.file).and_then(Option::as_ref)?;
+    let param = file.header.params.get(state.param)?;
+    Some(format!(
+        "Fit {} of {} to {} {}",
+        param.name,
+        file.header.name,
+        state.target.name(),
+        state.exponent
+    ))
+}
+
+/// The model-file fit: the choices, the button, and the last result with its "Use".
+fn model_fit_section(
+    ui: &mut egui::Ui,
+    scene: &mut Scene,
+    state: &mut ModelFitState,
+    gpu: Option<&GpuContext>,
+    resolved: &Resolved,
+) {
+    let with_params: Vec<usize> = resolved
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| r.as_ref().is_some_and(|(f, _)| !f.header.params.is_empty()))
+        .map(|(i, _)| i)
+        .collect();
+    let Some(&first) = with_params.first() else {
+        return;
+    };
+    if !with_params.contains(&state.file) {
+        state.file = first;
+        state.param = 0;
+    }
+    ui.separator();
+    ui.strong("Model files: fit a parameter to a built-in lobe");
+    let name_of = |i: usize| {
+        resolved
+            .get(i)
+            .and_then(Option::as_ref)
+            .map_or_else(String::new, |(f, _)| f.header.name.clone())
+    };
+    egui::ComboBox::from_label("model file")
+        .selected_text(egui::RichText::new(name_of(state.file)).color(file_color(state.file)))
+        .show_ui(ui, |ui| {
+            for &i in &with_params {
+                if ui
+                    .selectable_label(
+                        state.file == i,
+                        egui::RichText::new(name_of(i)).color(file_color(i)),
+                    )
+                    .clicked()
+                {
+                    state.file = i;
+                    state.param = 0;
+                }
+            }
+        });
+    let params: Vec<String> = resolved
+        .get(state.file)
+        .and_then(Option::as_ref)
+        .map(|(f, _)| f.header.params.iter().map(|p| p.name.clone()).collect())
+        .unwrap_or_default();
+    if state.param >= params.len() {
+        state.param = 0;
+    }
+    ui.horizontal_wrapped(|ui| {
+        if params.len() > 1 {
+            egui::ComboBox::from_label("parameter")
+                .selected_text(params[state.param].clone())
+                .show_ui(ui, |ui| {
+                    for (i, name) in params.iter().enumerate() {
+                        ui.selectable_value(&mut state.param, i, name);
+                    }
+                });
+        }
+        egui::ComboBox::from_label("fitted to")
+            .selected_text(state.target.name())
+            .show_ui(ui, |ui| {
+                for model in Model::ALL {
+                    ui.selectable_value(&mut state.target, model, model.name());
+                }
+            });
+        ui.add(
+            egui::DragValue::new(&mut state.exponent)
+                .range(1.0..=100_000.0)
+                .speed(0.5)
+                .prefix("n "),
+        );
+    });
+    ui.horizontal(|ui| {
+        ui.radio_value(&mut state.over, FitOver::Plane, "plane of incidence");
+        ui.radio_value(&mut state.over, FitOver::FloorPixels, "floor pixels");
+    });
+    let running = state.is_running();
+    if let Some(label) = fit_label(state, resolved) {
+        let clicked = ui
+            .add_enabled(gpu.is_some() && !running, egui::Button::new(label))
+            .on_hover_text(match state.over {
+                FitOver::Plane => ANGULAR_MEANING,
+                FitOver::FloorPixels => PIXELS_MEANING,
+            })
+            .clicked();
+        if clicked && let Some(gpu) = gpu {
+            state.start(ui.ctx(), gpu, scene, resolved);
+        }
+    }
+    if running {
+        ui.horizontal(|ui| {
+            ui.spinner();
+            ui.label("fitting on the GPU…");
+        });
+        return;
+    }
+    match state.result() {
+        None => {}
+        Some(Err(e)) => {
+            ui.colored_label(egui::Color32::LIGHT_RED, e);
+        }
+        Some(Ok(result)) => show_model_fit(ui, scene, &result),
+    }
+}
+
+/// A model-file fit's value and residual, and "Use".
+fn show_model_fit(ui: &mut egui::Ui, scene: &mut Scene, result: &ModelFitResult) {
+    let fit = &result.fit;
+    let (target, n) = result.target;
+    let incidence = if result.over == FitOver::Plane {
+        format!(", incidence {:.1}°", result.incidence_deg)
+    } else {
+        String::new()
+    };
+    ui.label(
+        egui::RichText::new(format!(
+            "{} of {} = {:.4} matches {} {n} over {}{incidence}",
+            fit.name,
+            result.model_name,
+            fit.value,
+            target.name(),
+            result.over.name(),
+        ))
+        .color(file_color(result.file)),
+    );
+    ui.label(format!(
+        "residual (peak-normalized): RMS {:.3e}, max {:.3e}; fitted in {:.2} s",
+        fit.rms,
+        fit.max,
+        result.took.as_secs_f64()
+    ));
+    if fit.at_range_end {
+        ui.colored_label(
+            egui::Color32::YELLOW,
+            "At an end of the declared range: the model gets no closer within it.",
+        );
+    }
+    let loaded = scene.model_files.get_mut(result.file);
+    if ui
+        .add_enabled(loaded.is_some(), egui::Button::new("Use"))
+        .on_hover_text(format!("Set {} to {:.4} in the scene", fit.name, fit.value))
+        .clicked()
+        && let Some(reference) = loaded
+    {
+        reference.params.insert(fit.name.clone(), fit.value);
+    }
 }
 
 /// The parts of the scene a fit depends on. The Blinn-Phong exponent is not one of them: it is
@@ -172,67 +484,78 @@ fn residual_plot(ui: &mut egui::Ui, result: &MatchResult) {
         });
 }
 
-/// Shows the match controls and the last result; may set the Blinn-Phong exponent.
-pub fn show(ui: &mut egui::Ui, scene: &mut Scene, state: &mut MatchState) {
+/// Shows the match controls and the last results; may set the Blinn-Phong exponent or a model
+/// file's parameter. `gpu` runs the model-file fits, `resolved` names the model files.
+pub fn show(
+    ui: &mut egui::Ui,
+    scene: &mut Scene,
+    state: &mut MatchState,
+    gpu: Option<&GpuContext>,
+    resolved: &Resolved,
+) {
     egui::CollapsingHeader::new("Match Blinn-Phong to Phong")
         .default_open(false)
         .show(ui, |ui| {
-            ui.horizontal(|ui| {
-                if ui
-                    .button("Match: plane of incidence")
-                    .on_hover_text("Least squares over the falloff in the plane of incidence")
-                    .clicked()
-                {
-                    state.result = Some(match_angular(scene));
-                }
-                if ui
-                    .button("Match: floor pixels")
-                    .on_hover_text("Least squares over the floor pixels in view")
-                    .clicked()
-                {
-                    state.result = Some(match_pixels(scene));
-                }
-            });
-            ui.label(ANGULAR_MEANING);
-            ui.label(PIXELS_MEANING);
-            let Some(result) = &state.result else {
-                return;
-            };
-            let stale = result.is_stale(scene);
-            if stale {
-                ui.colored_label(
-                    egui::Color32::YELLOW,
-                    "Stale: the light, camera, floor or Phong exponent changed since this fit. \
-                     Match again.",
-                );
-            }
-            let fit = &result.fit;
-            ui.label(format!(
-                "over {}: Blinn-Phong {:.3} = {:.3} × Phong {} (incidence {:.1}°)",
-                result.over,
-                fit.blinn_phong_shininess,
-                fit.blinn_phong_shininess / result.phong_shininess,
-                result.phong_shininess,
-                result.incidence_deg
-            ));
-            ui.label(format!(
-                "residual: RMS {:.3e}, max {:.3e} ({} samples)",
-                fit.rms, fit.max, fit.samples
-            ));
-            for (k, rms, max) in &result.fixed {
-                ui.label(format!("  k = {k}: RMS {rms:.3e}, max {max:.3e}"));
-            }
-            ui.label(
-                "In-plane lobes, Phong against the fitted Blinn-Phong (the gap is the residual):",
-            );
-            residual_plot(ui, result);
-            if fit.blinn_phong_shininess.is_finite()
-                && ui
-                    .add_enabled(!stale, egui::Button::new("Use the fitted exponent"))
-                    .clicked()
-            {
-                scene.material.link = false;
-                scene.material.blinn_phong_shininess = fit.blinn_phong_shininess as f32;
-            }
+            builtin_section(ui, scene, &mut state.result);
+            model_fit_section(ui, scene, &mut state.model, gpu, resolved);
         });
+}
+
+/// The built-in fit: its buttons, and the last result with "Use the fitted exponent".
+fn builtin_section(ui: &mut egui::Ui, scene: &mut Scene, state: &mut Option<MatchResult>) {
+    ui.horizontal(|ui| {
+        if ui
+            .button("Match: plane of incidence")
+            .on_hover_text("Least squares over the falloff in the plane of incidence")
+            .clicked()
+        {
+            *state = Some(match_angular(scene));
+        }
+        if ui
+            .button("Match: floor pixels")
+            .on_hover_text("Least squares over the floor pixels in view")
+            .clicked()
+        {
+            *state = Some(match_pixels(scene));
+        }
+    });
+    ui.label(ANGULAR_MEANING);
+    ui.label(PIXELS_MEANING);
+    let Some(result) = &*state else {
+        return;
+    };
+    let stale = result.is_stale(scene);
+    if stale {
+        ui.colored_label(
+            egui::Color32::YELLOW,
+            "Stale: the light, camera, floor or Phong exponent changed since this fit. \
+                     Match again.",
+        );
+    }
+    let fit = &result.fit;
+    ui.label(format!(
+        "over {}: Blinn-Phong {:.3} = {:.3} × Phong {} (incidence {:.1}°)",
+        result.over,
+        fit.blinn_phong_shininess,
+        fit.blinn_phong_shininess / result.phong_shininess,
+        result.phong_shininess,
+        result.incidence_deg
+    ));
+    ui.label(format!(
+        "residual: RMS {:.3e}, max {:.3e} ({} samples)",
+        fit.rms, fit.max, fit.samples
+    ));
+    for (k, rms, max) in &result.fixed {
+        ui.label(format!("  k = {k}: RMS {rms:.3e}, max {max:.3e}"));
+    }
+    ui.label("In-plane lobes, Phong against the fitted Blinn-Phong (the gap is the residual):");
+    residual_plot(ui, result);
+    if fit.blinn_phong_shininess.is_finite()
+        && ui
+            .add_enabled(!stale, egui::Button::new("Use the fitted exponent"))
+            .clicked()
+    {
+        scene.material.link = false;
+        scene.material.blinn_phong_shininess = fit.blinn_phong_shininess as f32;
+    }
 }

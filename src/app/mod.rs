@@ -40,6 +40,7 @@ pub use plots::{ANGULAR_PLOT, POLAR_PLOT, PROFILE_PLOT, PlotSettings};
 pub use sweep::SWEEP_VAR;
 pub use viewport::{Pick, Viewport, pick};
 pub use windows::inspector::{INSPECTOR_WINDOW, VIEWPORT_MARKER_RADIUS};
+pub use windows::model_check::verdict as model_check_verdict;
 pub use windows::report::REPORT_PLOT;
 
 const fn rgb([r, g, b]: [u8; 3]) -> egui::Color32 {
@@ -112,6 +113,8 @@ pub struct SpecularApp {
     pub stability: windows::stability::StabilityWindow,
     /// The error-against-run-time report window.
     pub report: windows::report::ReportWindow,
+    /// The model check window.
+    pub model_check: windows::model_check::ModelCheckWindow,
     /// The status line's on-demand error of the current view.
     pub error_readout: error_readout::ErrorReadout,
     /// Scene files, recent scenes and exports.
@@ -205,6 +208,7 @@ impl SpecularApp {
             matching: MatchState::default(),
             stability: windows::stability::StabilityWindow::default(),
             report: windows::report::ReportWindow::default(),
+            model_check: windows::model_check::ModelCheckWindow::default(),
             error_readout: error_readout::ErrorReadout::default(),
             files: FileState::default(),
             models: ModelFiles::default(),
@@ -448,6 +452,21 @@ impl SpecularApp {
         self.device_recoveries
     }
 
+    /// Opens the model check a Check… button asked for, then the Match section.
+    fn checks_and_match(&mut self, ui: &mut egui::Ui) {
+        if let Some((label, file)) = self.models.take_check_request() {
+            self.model_check.request(label, file);
+        }
+        ui.separator();
+        matching::show(
+            ui,
+            &mut self.scene,
+            &mut self.matching,
+            self.viewport.as_ref().map(Viewport::gpu),
+            self.models.resolved(),
+        );
+    }
+
     /// The floating windows, after the viewport took this frame's pick.
     fn show_windows(&mut self, ui: &egui::Ui) {
         match self.viewport.as_mut().and_then(Viewport::take_pick) {
@@ -463,6 +482,7 @@ impl SpecularApp {
         self.inspector.show(ui, &env);
         self.stability.show(ui, &env);
         self.report.show(ui, &env);
+        self.model_check.show(ui, &env);
     }
 
     /// Files dropped on the window: model files join the model files, a scene or PNG opens.
@@ -605,8 +625,7 @@ impl eframe::App for SpecularApp {
                         &mut self.message,
                     );
                     screenshot = self.panel_action(action);
-                    ui.separator();
-                    matching::show(ui, &mut self.scene, &mut self.matching);
+                    self.checks_and_match(ui);
                     ui.separator();
                     ui.horizontal(|ui| {
                         if ui.button("Stability…").clicked() {

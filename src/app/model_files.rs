@@ -74,6 +74,8 @@ pub struct ModelFiles {
     watched: BTreeSet<PathBuf>,
     events: Option<mpsc::Receiver<notify::Result<notify::Event>>>,
     reloads: u64,
+    /// The model file whose Check… button was pressed, by its index in the scene.
+    check_requested: Option<usize>,
 }
 
 fn absolute(path: &Path) -> PathBuf {
@@ -108,6 +110,14 @@ impl ModelFiles {
         };
         self.message = Some((text.clone(), failed));
         text
+    }
+
+    /// The model file whose Check… button was pressed since the last call, with its label
+    /// ("1. GGX"), taken once.
+    pub fn take_check_request(&mut self) -> Option<(String, ModelFile)> {
+        let index = self.check_requested.take()?;
+        let file = self.entries.get(index)?.good.clone()?;
+        Some((format!("{}. {}", index + 1, file.header.name), file))
     }
 
     /// How many times a watched file was read again after a change on disk.
@@ -312,6 +322,8 @@ impl ModelFiles {
             "Model files ({} of {MAX_MODEL_FILES})",
             scene.model_files.len()
         ))
+        // One id whatever the count, so that loading a file leaves it open.
+        .id_salt("model files section")
         .default_open(false);
         header.show(ui, |ui| {
             for (index, reference) in scene.model_files.iter().enumerate() {
@@ -320,14 +332,30 @@ impl ModelFiles {
                     .and_then(|e| e.good.as_ref())
                     .map_or_else(|| "(not loaded)".to_owned(), |f| f.header.name.clone());
                 ui.horizontal(|ui| {
-                    ui.label(
-                        egui::RichText::new(format!("{}. {name}", index + 1))
-                            .color(file_color(index)),
-                    )
-                    .on_hover_text(reference.path.display().to_string());
+                    if ui
+                        .add_enabled(
+                            entry.is_some_and(|e| e.good.is_some()),
+                            egui::Button::new("Check…").small(),
+                        )
+                        .on_hover_text(
+                            "NaN/Inf, negatives, bound, reciprocity, albedo, falloff, on the GPU",
+                        )
+                        .clicked()
+                    {
+                        self.check_requested = Some(index);
+                    }
                     if ui.small_button("Remove").clicked() {
                         remove = Some(index);
                     }
+                    // The buttons first: a long name is cut short, not the buttons pushed out.
+                    ui.add(
+                        egui::Label::new(
+                            egui::RichText::new(format!("{}. {name}", index + 1))
+                                .color(file_color(index)),
+                        )
+                        .truncate(),
+                    )
+                    .on_hover_text(reference.path.display().to_string());
                 });
                 if let Some(error) = entry.and_then(|e| e.error.as_deref()) {
                     ui.colored_label(egui::Color32::LIGHT_RED, error);

@@ -35,6 +35,8 @@ pub struct ParamFit {
     pub value: f64,
     /// Root mean square of the peak-normalized residual over the sweep.
     pub rms: f64,
+    /// The largest absolute peak-normalized residual at the fitted value.
+    pub max: f64,
     /// Whether the best value lies at an end of the parameter's range (the model cannot get
     /// closer within its declared range).
     pub at_range_end: bool,
@@ -137,21 +139,28 @@ fn fit_over(
         ParamScale::Log => (decl.min.ln() + t * (decl.max.ln() - decl.min.ln())).exp(),
     };
     let failure = std::cell::RefCell::new(None);
-    let rms_at = |t: f64| {
+    // (rms, max) of the residual at t.
+    let residual_at = |t: f64| {
         let mut params: Vec<f32> = defaults.iter().map(|p| *p as f32).collect();
         params[param] = value_at(t) as f32;
         match evaluator.evaluate(gpu, &cases, &params) {
             Ok(values) => {
                 let got = peak_normalized(values.iter().map(|v| f64::from(*v)).collect());
                 let sum: f64 = got.iter().zip(&wanted).map(|(a, b)| (a - b).powi(2)).sum();
-                (sum / got.len() as f64).sqrt()
+                let max = got
+                    .iter()
+                    .zip(&wanted)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f64::max);
+                ((sum / got.len() as f64).sqrt(), max)
             }
             Err(e) => {
                 failure.borrow_mut().get_or_insert(e);
-                f64::INFINITY
+                (f64::INFINITY, f64::INFINITY)
             }
         }
     };
+    let rms_at = |t: f64| residual_at(t).0;
     let step = 1.0 / (SCAN_POINTS - 1) as f64;
     let scan: Vec<f64> = (0..SCAN_POINTS).map(|i| rms_at(i as f64 * step)).collect();
     if let Some(e) = failure.borrow_mut().take() {
@@ -177,10 +186,15 @@ fn fit_over(
     } else {
         (t, rms)
     };
+    let (_, max) = residual_at(t);
+    if let Some(e) = failure.borrow_mut().take() {
+        return Err(e);
+    }
     Ok(ParamFit {
         name: decl.name.clone(),
         value: value_at(t),
         rms,
+        max,
         at_range_end: t <= 1e-9 || t >= 1.0 - 1e-9,
     })
 }

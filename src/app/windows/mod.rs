@@ -4,8 +4,10 @@
 //! - [`inspector::InspectorWindow`]: the picked floor point's vectors, angles and values.
 //! - [`stability::StabilityWindow`]: the stability probe, run in the background.
 //! - [`report::ReportWindow`]: the error-against-run-time report, run in the background.
+//! - [`model_check::ModelCheckWindow`]: the check of a loaded model file, run in the background.
 
 pub mod inspector;
+pub mod model_check;
 pub mod report;
 pub mod stability;
 
