@@ -154,11 +154,35 @@ fn the_link_keeps_blinn_phong_at_k_times_phong_while_phongs_rail_moves() {
     assert!(f64::from(material.phong_shininess) < phong);
 }
 
+/// Steps the app until the model-file fit it started has finished (bounded); its result.
+fn finished_fit(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+) -> specular_lab::app::ModelFitResult {
+    use std::time::{Duration, Instant};
+    harness.step();
+    let start = Instant::now();
+    while harness.state().matching.model.is_running() {
+        assert!(
+            start.elapsed() < Duration::from_mins(5),
+            "the fit did not finish"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+        harness.step();
+    }
+    harness.run();
+    harness
+        .state()
+        .matching
+        .model
+        .result()
+        .expect("a result")
+        .expect("the fit ran")
+}
+
 #[test]
 fn a_model_files_parameter_is_fitted_in_the_background_as_fit_param_fits_it_and_use_sets_it() {
     use specular_lab::experiments::model_fit;
     use specular_lab::shading::Model;
-    use std::time::{Duration, Instant};
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models/ggx.wgsl");
     let mut harness = common::app_harness(SIZE);
     harness.run();
@@ -175,24 +199,7 @@ fn a_model_files_parameter_is_fitted_in_the_background_as_fit_param_fits_it_and_
     harness
         .get_by_label("Fit roughness of GGX (Trowbridge-Reitz) to Blinn-Phong 32")
         .click();
-    harness.step();
-    let start = Instant::now();
-    while harness.state().matching.model.is_running() {
-        assert!(
-            start.elapsed() < Duration::from_mins(5),
-            "the fit did not finish"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-        harness.step();
-    }
-    harness.run();
-    let result = harness
-        .state()
-        .matching
-        .model
-        .result()
-        .expect("a result")
-        .expect("the fit ran");
+    let result = finished_fit(&mut harness);
     eprintln!(
         "app fit: roughness {:.6} rms {:.3e} max {:.3e} in {:.2} s",
         result.fit.value,
@@ -219,5 +226,36 @@ fn a_model_files_parameter_is_fitted_in_the_background_as_fit_param_fits_it_and_
     assert_eq!(
         harness.state().scene.model_files[0].params["roughness"],
         result.fit.value
+    );
+    // Over the floor pixels: the same as fit_param_floor at the section's 160×120.
+    harness.state_mut().matching.model.over = specular_lab::app::FitOver::FloorPixels;
+    harness.run();
+    harness
+        .get_by_label("Fit roughness of GGX (Trowbridge-Reitz) to Blinn-Phong 32")
+        .click();
+    let floor = finished_fit(&mut harness);
+    eprintln!(
+        "app floor fit: roughness {:.6} rms {:.3e} max {:.3e} in {:.2} s",
+        floor.fit.value,
+        floor.fit.rms,
+        floor.fit.max,
+        floor.took.as_secs_f64()
+    );
+    let app = harness.state();
+    let gpu = app.viewport.as_ref().expect("a viewport").gpu();
+    let direct = model_fit::fit_param_floor(
+        gpu,
+        &file,
+        0,
+        Model::BlinnPhong,
+        32.0,
+        &app.scene,
+        (160, 120),
+    )
+    .expect("floor fit");
+    assert!(
+        (direct.value - floor.fit.value).abs() <= 1e-9,
+        "{direct:?} vs {:?}",
+        floor.fit
     );
 }

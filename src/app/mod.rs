@@ -34,7 +34,7 @@ use crate::shading::Model;
 
 pub use dialogs::{DialogPurpose, DialogRequest, FileChooser, FileDialogs, native_chooser};
 pub use files::{FileAction, FileState, plot_csv};
-pub use matching::MatchState;
+pub use matching::{FitOver, MatchState, ModelFitResult, ModelFitState};
 pub use model_files::{ModelFiles, Resolved};
 pub use plots::{ANGULAR_PLOT, POLAR_PLOT, PROFILE_PLOT, PlotSettings};
 pub use sweep::SWEEP_VAR;
