@@ -1,6 +1,7 @@
 //! Model files in the app: loading by typed path and by drop, the picker, the parameters'
 //! sliders, four at most, errors naming `file:line:col`, scenes that keep them, pairs in side by
-//! side, and hot reload of a file changed on disk.
+//! side, hot reload of a file changed on disk, a shown file's GPU curves in the plots, and the
+//! difference view of a model file against a built-in model.
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -285,4 +286,104 @@ fn a_saved_change_reloads_within_half_a_second_and_a_broken_save_keeps_the_last_
         Some(true)
     );
     assert_eq!(frame(&mut harness), good, "the last good version stays");
+}
+
+fn shipped(file: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/models")
+        .join(file)
+}
+
+#[test]
+fn a_shown_model_file_is_plotted_from_the_gpu_on_the_built_in_curve() {
+    let mut harness = harness();
+    load_typed(&mut harness, &shipped("phong.wgsl"));
+    for _ in 0..3 {
+        harness.step();
+    }
+    let name = "Phong (model file) (GPU f32)";
+    // Its legend row in each of the three plots.
+    assert_eq!(harness.query_all_by_label(name).count(), 3);
+    let app = harness.state_mut();
+    assert_eq!(app.scene.shown_model_file, Some(0));
+    let scene = app.scene.clone();
+    let viewport = app.viewport.as_mut().expect("a viewport");
+    let evaluations = viewport.model_curve_evaluations();
+    let curves = viewport.model_curves(&scene, app.models.resolved());
+    // The plots' own curves, kept: asking again does no GPU work.
+    assert_eq!(viewport.model_curve_evaluations(), evaluations);
+    let [file] = curves.as_slice() else {
+        panic!("one shown model file's curves: {curves:?}");
+    };
+    assert_eq!(file.name, name);
+    assert!(file.error.is_none(), "{:?}", file.error);
+    let n = scene.model_files[0].params["shininess"];
+    assert!(file.falloff.points.len() > 1000);
+    let worst = file
+        .falloff
+        .points
+        .iter()
+        .map(|&[alpha, y]| {
+            let builtin = specular_lab::analysis::falloff::angular_value(
+                Model::Phong,
+                alpha,
+                n,
+                scene.material.normalized,
+            );
+            (y - builtin).abs()
+        })
+        .fold(0.0, f64::max);
+    println!("plotted phong.wgsl falloff vs built-in Phong (n {n}): max |Δ| = {worst:.3e}");
+    assert!(worst <= 1.0 / 1024.0, "max deviation {worst}");
+    assert!(!file.profile.points.is_empty() && !file.polar.is_empty());
+    // Frames with nothing changed evaluate nothing.
+    for _ in 0..3 {
+        harness.step();
+    }
+    let viewport = harness.state().viewport.as_ref().expect("a viewport");
+    assert_eq!(viewport.model_curve_evaluations(), evaluations);
+}
+
+#[test]
+fn the_difference_of_phong_wgsl_and_built_in_phong_is_black_on_the_floor() {
+    let mut harness = harness();
+    load_typed(&mut harness, &shipped("phong.wgsl"));
+    {
+        let scene = &mut harness.state_mut().scene;
+        scene.view.mode = ViewMode::Difference;
+        scene.view.left = ModelChoice::File(0);
+        scene.view.right = ModelChoice::Builtin(Model::Phong);
+        scene.show_light_marker = false;
+        scene.material.phong_shininess = 8.0;
+        scene.model_files[0].params.insert("shininess".into(), 8.0);
+    }
+    let image = frame(&mut harness);
+    let grey = (specular_lab::scene::CLEAR_GREY * 255.0).round() as u8;
+    let floor: Vec<u8> = image
+        .pixels()
+        .filter(|p| p.0[..3] != [grey, grey, grey])
+        .map(|p| p[0].max(p[1]).max(p[2]))
+        .collect();
+    let brightest = floor.iter().copied().max().unwrap_or(0);
+    println!(
+        "difference phong.wgsl − built-in Phong: {} floor pixels, brightest {brightest}",
+        floor.len()
+    );
+    assert!(
+        floor.len() > image.pixels().len() / 4,
+        "{} floor pixels",
+        floor.len()
+    );
+    assert!(brightest <= 1, "brightest floor pixel {brightest}");
+    // The built-in pair stays on its own path: Phong against Blinn-Phong is not black.
+    harness.state_mut().scene.view.right = ModelChoice::Builtin(Model::BlinnPhong);
+    harness.state_mut().scene.view.left = ModelChoice::Builtin(Model::Phong);
+    let image = frame(&mut harness);
+    let brightest = image
+        .pixels()
+        .filter(|p| p.0[..3] != [grey, grey, grey])
+        .map(|p| p[0].max(p[1]).max(p[2]))
+        .max()
+        .unwrap_or(0);
+    assert!(brightest > 1, "built-in pair's brightest {brightest}");
 }

@@ -12,6 +12,7 @@ mod job;
 mod log_axis;
 mod matching;
 mod model_files;
+mod model_plots;
 mod panel;
 pub mod persistence;
 mod plot_legend;
@@ -36,6 +37,7 @@ pub use dialogs::{DialogPurpose, DialogRequest, FileChooser, FileDialogs, native
 pub use files::{FileAction, FileState, plot_csv};
 pub use matching::MatchState;
 pub use model_files::{ModelFiles, Resolved};
+pub use model_plots::FileCurves;
 pub use plots::{ANGULAR_PLOT, POLAR_PLOT, PROFILE_PLOT, PlotSettings};
 pub use sweep::SWEEP_VAR;
 pub use viewport::{Pick, Viewport, pick};
@@ -625,7 +627,19 @@ impl eframe::App for SpecularApp {
             .exact_size(PLOTS_WIDTH)
             .show(ui, |ui| {
                 let inspection = self.inspector.inspection(&self.scene);
-                plots::show(ui, &self.scene, &mut self.plots, inspection.as_ref());
+                // The shown model files' curves come from the viewport's GPU (none without one).
+                let file_curves = self
+                    .viewport
+                    .as_mut()
+                    .map(|v| v.model_curves(&self.scene, self.models.resolved()))
+                    .unwrap_or_default();
+                plots::show(
+                    ui,
+                    &self.scene,
+                    &mut self.plots,
+                    inspection.as_ref(),
+                    &file_curves,
+                );
             });
         self.check_gpu_fault();
         if let Some(viewport) = &mut self.viewport {

@@ -158,7 +158,7 @@ impl ModelFiles {
             source: None,
         });
         scene.shown_model_file = Some(index);
-        if matches!(scene.view.mode, ViewMode::SideBySide | ViewMode::Wipe) {
+        if scene.view.mode != ViewMode::Single {
             scene.view.right = ModelChoice::File(index);
         }
         self.entries.push(Entry {
@@ -370,12 +370,6 @@ impl ModelFiles {
                 ui.visuals().weak_text_color()
             };
             ui.colored_label(color, message);
-        }
-        if scene.view.mode == ViewMode::Difference && !scene.model_files.is_empty() {
-            ui.label(
-                "The difference view shows built-in Phong − Blinn-Phong; model files are not in \
-                 it yet.",
-            );
         }
         self.param_sliders(ui, scene);
         said

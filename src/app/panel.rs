@@ -134,7 +134,14 @@ fn model_controls(ui: &mut egui::Ui, scene: &mut Scene, models: &Resolved) {
             }
         }
     });
-    if matches!(scene.view.mode, ViewMode::SideBySide | ViewMode::Wipe) {
+    // The difference view's pair (left − right) is chosen once there are model files to
+    // choose from.
+    let pair = match scene.view.mode {
+        ViewMode::SideBySide | ViewMode::Wipe => true,
+        ViewMode::Difference => !scene.model_files.is_empty(),
+        ViewMode::Single => false,
+    };
+    if pair {
         let choices = all_choices(scene);
         for (side, choice) in [
             ("Left", &mut scene.view.left),

@@ -1,5 +1,7 @@
-//! The falloff plots beside the viewport, both models overlaid in their fixed colours. Curves
-//! come from the f64 mirror through [`crate::analysis`], never from the GPU.
+//! The falloff plots beside the viewport, both models overlaid in their fixed colours, with the
+//! curves of each model file the view shows in its own colour. The built-in models' curves come
+//! from the f64 mirror through [`crate::analysis`], never from the GPU; a model file's have no
+//! mirror and come from the viewport's GPU in f32 ([`super::model_plots`]), named so.
 
 use eframe::egui;
 use egui_plot::{Line, Plot, PlotPoints, Points, VLine};
@@ -14,6 +16,7 @@ use crate::scene::Scene;
 use crate::shading::Model;
 
 use super::model_color;
+use super::model_plots::{FileCurves, value_at};
 use super::plot_legend::{LegendEntry, legend_row};
 
 /// The id of the angular falloff plot (its memory holds the plot's frame, for tests).
@@ -28,12 +31,14 @@ const INSPECTED: [(Model, &str); 2] = [
     (Model::BlinnPhong, "inspected (Blinn-Phong)"),
 ];
 
-/// Both models' curves, then `extra`, then the inspected point's markers if there is one: the
-/// legend of each falloff plot, drawn above it so that it never covers the data.
-fn legend(ui: &mut egui::Ui, extra: &[LegendEntry], inspected: bool) {
+/// Both models' curves, the shown model files' curves, then `extra`, then the inspected point's
+/// markers if there is one: the legend of each falloff plot, drawn above it so that it never
+/// covers the data.
+fn legend(ui: &mut egui::Ui, files: &[FileCurves], extra: &[LegendEntry], inspected: bool) {
     let mut entries: Vec<LegendEntry> = Model::ALL
         .iter()
         .map(|&m| LegendEntry::line(m.name(), model_color(m)))
+        .chain(files.iter().map(|f| LegendEntry::line(&f.name, f.color)))
         .collect();
     entries.extend_from_slice(extra);
     if inspected {
@@ -109,6 +114,15 @@ fn to_line(model: Model, curve: &Curve, log_y: bool) -> Line<'static> {
         .allow_band(false)
 }
 
+/// A model file's curve (its points as drawn, y mapped for a log-y plot when `log_y`).
+fn file_line(file: &FileCurves, points: Vec<[f64; 2]>) -> Line<'static> {
+    Line::new(file.name.clone(), PlotPoints::from(points))
+        .color(file.color)
+        .width(2.0)
+        // As the built-in curves: a cut-off is drawn as a step, not a filled wedge.
+        .allow_band(false)
+}
+
 fn marker(name: &str, model: Model, x: f64, y: f64) -> Points<'static> {
     Points::new(name.to_owned(), vec![[x, y]])
         .color(model_color(model))
@@ -139,6 +153,7 @@ pub fn show(
     scene: &Scene,
     settings: &mut PlotSettings,
     inspection: Option<&Inspection>,
+    files: &[FileCurves],
 ) {
     ui.horizontal(|ui| {
         ui.heading("Specular falloff");
@@ -152,9 +167,14 @@ pub fn show(
     egui::ScrollArea::vertical()
         .auto_shrink(false)
         .show(ui, |ui| {
-            angular_plot(ui, scene, log_y, height, inspection);
-            profile_plot(ui, scene, log_y, height, inspection);
-            polar_plot(ui, scene, height);
+            for file in files {
+                if let Some(error) = &file.error {
+                    ui.colored_label(egui::Color32::YELLOW, error);
+                }
+            }
+            angular_plot(ui, scene, log_y, height, inspection, files);
+            profile_plot(ui, scene, log_y, height, inspection, files);
+            polar_plot(ui, scene, height, files);
         });
 }
 
@@ -164,14 +184,20 @@ fn angular_plot(
     log_y: bool,
     height: f32,
     inspection: Option<&Inspection>,
+    files: &[FileCurves],
 ) {
     let normalized = scene.material.normalized;
     let shininess = |model: Model| f64::from(scene.material.shininess(model));
     ui.label("Angle α between V and the mirror direction R (plane of incidence)");
     let hover_scene = scene.clone();
+    let hover_files: Vec<(String, Curve)> = files
+        .iter()
+        .map(|f| (f.name.clone(), f.falloff.clone()))
+        .collect();
     let cutoff_color = model_color(Model::Phong).gamma_multiply(0.6);
     legend(
         ui,
+        files,
         &[LegendEntry::line("Phong cut-off (90°)", cutoff_color)],
         inspection.is_some(),
     );
@@ -194,11 +220,17 @@ fn angular_plot(
                     hover_scene.material.normalized,
                 )
             };
-            Some(format!(
+            let mut text = format!(
                 "α = {alpha:.3}°\nPhong {:.5}\nBlinn-Phong {:.5}",
                 value(Model::Phong),
                 value(Model::BlinnPhong)
-            ))
+            );
+            for (name, curve) in &hover_files {
+                if let Some(y) = value_at(curve, alpha) {
+                    text.push_str(&format!("\n{name} {y:.5}"));
+                }
+            }
+            Some(text)
         })
         .include_x(0.0)
         .include_x(180.0)
@@ -212,6 +244,9 @@ fn angular_plot(
                     .ctx()
                     .memory_mut(|m| m.caches.cache::<AngularCache>().get(key).clone());
                 plot.line(to_line(model, &curve, log_y));
+            }
+            for file in files {
+                plot.line(file_line(file, drawn_points(&file.falloff, log_y)));
             }
             if let Some(cutoff) = falloff::cutoff_angle_deg(Model::Phong) {
                 plot.vline(
@@ -257,12 +292,14 @@ fn profile_plot(
     log_y: bool,
     height: f32,
     inspection: Option<&Inspection>,
+    files: &[FileCurves],
 ) {
     ui.label("Along the floor's centre line through the light's foot point");
     let curves = Model::ALL.map(|model| profile::floor_profile(scene, model, MAX_POINTS));
     // An empty or dark profile says why, where the user looks for the curve.
     let setup = LightSetup::of(scene);
-    let empty = curves.iter().all(|c| c.points.is_empty());
+    let empty = curves.iter().all(|c| c.points.is_empty())
+        && files.iter().all(|f| f.profile.points.is_empty());
     if let Some(setup) = setup
         && (empty || setup == LightSetup::BelowFloor)
     {
@@ -270,6 +307,7 @@ fn profile_plot(
     }
     legend(
         ui,
+        files,
         &[LegendEntry::line("light's foot point", egui::Color32::GRAY)],
         inspection.is_some(),
     );
@@ -288,6 +326,9 @@ fn profile_plot(
         .show(ui, |plot| {
             for (model, curve) in Model::ALL.into_iter().zip(&curves) {
                 plot.line(to_line(model, curve, log_y));
+            }
+            for file in files {
+                plot.line(file_line(file, drawn_points(&file.profile, log_y)));
             }
             plot.vline(VLine::new("light's foot point", 0.0).color(egui::Color32::GRAY));
             if let Some(i) = inspection {
@@ -308,7 +349,7 @@ fn profile_plot(
         });
 }
 
-fn polar_plot(ui: &mut egui::Ui, scene: &Scene, height: f32) {
+fn polar_plot(ui: &mut egui::Ui, scene: &Scene, height: f32, files: &[FileCurves]) {
     let normalized = scene.material.normalized;
     let shininess = |model: Model| f64::from(scene.material.shininess(model));
     let incidence = incidence_deg(scene);
@@ -323,6 +364,7 @@ fn polar_plot(ui: &mut egui::Ui, scene: &Scene, height: f32) {
     }
     legend(
         ui,
+        files,
         &[LegendEntry::line("mirror direction", egui::Color32::GRAY)],
         false,
     );
@@ -348,6 +390,9 @@ fn polar_plot(ui: &mut egui::Ui, scene: &Scene, height: f32) {
                         .color(model_color(model))
                         .width(2.0),
                 );
+            }
+            for file in files {
+                plot.line(file_line(file, file.polar.clone()));
             }
             let [mx, my] = polar::mirror_direction(incidence);
             plot.line(

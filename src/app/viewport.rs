@@ -16,16 +16,18 @@ use glam::DVec3;
 
 use super::camera_control;
 use super::model_files::{Resolved, choice_label};
+use super::model_plots::{FileCurves, ModelCurves};
 use super::windows::inspector;
 use crate::analysis::inspector::{Inspection, pick_floor, project_to_pixel};
 use crate::analysis::setup::LightSetup;
 use crate::cpu::reference::{self, DifferenceStats};
-use crate::gpu::floor::{RenderVariant, scene_sides};
+use crate::gpu::floor::{RenderVariant, ShadeSource, SideModel, scene_sides};
 use crate::gpu::timing::{PassTimer, TimingMethod};
 use crate::gpu::{FloorRenderer, GpuContext, Readback, RenderError, RenderTarget};
 use crate::scene::model_colors::difference_color;
 use crate::scene::wipe_divider;
-use crate::scene::{Scene, ViewMode};
+use crate::scene::{ModelChoice, Scene, ViewMode};
+use crate::shading::Model;
 
 /// Degrees of orbit per point of mouse drag.
 const ORBIT_DEG_PER_POINT: f32 = 0.3;
@@ -75,6 +77,8 @@ pub struct Viewport {
     inspected: Option<Inspection>,
     rect: egui::Rect,
     difference: Option<((Scene, [u32; 2]), DifferenceStats)>,
+    // The plotted curves of the shown model files, evaluated on this device.
+    curves: ModelCurves,
 }
 
 impl Viewport {
@@ -100,7 +104,20 @@ impl Viewport {
             inspected: None,
             rect: egui::Rect::NOTHING,
             difference: None,
+            curves: ModelCurves::default(),
         }
+    }
+
+    /// The plots' curves of the model files `scene` shows (from `models`), evaluated on this
+    /// viewport's device where not kept from an earlier frame (see [`ModelCurves`]).
+    pub fn model_curves(&mut self, scene: &Scene, models: &Resolved) -> Vec<FileCurves> {
+        self.curves.shown(&self.gpu, scene, models)
+    }
+
+    /// How many model-file curves were evaluated on the GPU so far.
+    #[must_use]
+    pub fn model_curve_evaluations(&self) -> u64 {
+        self.curves.evaluations()
     }
 
     /// How many times the floor has been rendered (it renders only when something changed).
@@ -258,10 +275,24 @@ impl Viewport {
                     let submitted = Instant::now();
                     // A timer without timestamps records nothing: handing it over is free.
                     let sides = scene_sides(scene, models);
-                    result = self
-                        .renderer
-                        .render_timed_sides(&self.gpu, scene, sides, target, Some(&mut self.timer))
-                        .map(|_| ());
+                    result = if custom_difference(scene) {
+                        // Any other pair than the built-in one: each side drawn on its own,
+                        // left − right composed (no timestamps on this path).
+                        let [a, b] = sides.map(shade_source);
+                        self.renderer
+                            .render_difference_with(&self.gpu, scene, a, b, target)
+                            .map(|_| ())
+                    } else {
+                        self.renderer
+                            .render_timed_sides(
+                                &self.gpu,
+                                scene,
+                                sides,
+                                target,
+                                Some(&mut self.timer),
+                            )
+                            .map(|_| ())
+                    };
                     if result.is_ok() {
                         self.readbacks.push_back(target.start_readback(&self.gpu));
                     }
@@ -415,8 +446,16 @@ impl Viewport {
                 painter.circle_filled(egui::pos2(x, rect.center().y), 6.0, egui::Color32::WHITE);
             }
             ViewMode::Difference => {
-                let stats = self.difference_stats(scene);
-                paint_difference_legend(&painter, rect, scene.view.difference_scale, &stats);
+                // The f64 reference has the built-in models only: a model file's pair has no
+                // figures.
+                let stats = (!custom_difference(scene)).then(|| self.difference_stats(scene));
+                paint_difference_legend(
+                    &painter,
+                    rect,
+                    scene.view.difference_scale,
+                    [&left.0, &right.0],
+                    stats.as_ref(),
+                );
             }
         }
         if let Some(inspection) = &self.inspected {
@@ -510,12 +549,28 @@ impl Viewport {
     }
 }
 
-/// The difference view's colour legend, its scale and the max |difference| in numbers.
+/// Whether `scene` is a difference view of another pair than the built-in Phong | Blinn-Phong.
+fn custom_difference(scene: &Scene) -> bool {
+    scene.view.mode == ViewMode::Difference
+        && scene.side_choices() != Model::ALL.map(ModelChoice::Builtin)
+}
+
+/// What a side of the difference view is shaded with.
+fn shade_source(side: SideModel<'_>) -> ShadeSource<'_> {
+    match side {
+        SideModel::Builtin(model) => ShadeSource::Builtin(model),
+        SideModel::Custom(custom) => ShadeSource::Custom(custom),
+    }
+}
+
+/// The difference view's colour legend, its scale, the pair (`names`, left − right) and, for
+/// the built-in pair, the max |difference| in numbers.
 fn paint_difference_legend(
     painter: &egui::Painter,
     rect: egui::Rect,
     scale: f32,
-    stats: &DifferenceStats,
+    names: [&str; 2],
+    stats: Option<&DifferenceStats>,
 ) {
     let bar = egui::Rect::from_min_size(
         egui::pos2(rect.left() + 12.0, rect.bottom() - 44.0),
@@ -538,23 +593,28 @@ fn paint_difference_legend(
     painter.text(
         bar.left_bottom(),
         egui::Align2::LEFT_TOP,
-        format!("−{scale} (Blinn-Phong brighter)"),
+        format!("−{scale} ({} brighter)", names[1]),
         font.clone(),
         white,
     );
     painter.text(
         bar.right_bottom(),
         egui::Align2::RIGHT_TOP,
-        format!("+{scale} (Phong)"),
+        format!("+{scale} ({})", names[0]),
         font.clone(),
         white,
     );
     painter.text(
         bar.left_top() - egui::vec2(0.0, 4.0),
         egui::Align2::LEFT_BOTTOM,
-        format!(
-            "Phong − Blinn-Phong (specular): max |Δ| = {:.4} at pixel ({}, {}), RMS {:.4}",
-            stats.max_abs, stats.at[0], stats.at[1], stats.rms
+        stats.map_or_else(
+            || format!("{} − {} (specular, GPU f32)", names[0], names[1]),
+            |stats| {
+                format!(
+                    "{} − {} (specular): max |Δ| = {:.4} at pixel ({}, {}), RMS {:.4}",
+                    names[0], names[1], stats.max_abs, stats.at[0], stats.at[1], stats.rms
+                )
+            },
         ),
         font,
         white,

@@ -517,14 +517,15 @@ impl Scene {
     }
 
     /// What shades each side of the view, left then right: the single view's model twice, the
-    /// chosen pair in side by side and wipe, and Phong and Blinn-Phong in the difference view
-    /// (its heat map is of the built-in models).
+    /// chosen pair in side by side, wipe and difference (left − right; Phong | Blinn-Phong
+    /// unless chosen).
     #[must_use]
     pub fn side_choices(&self) -> [ModelChoice; 2] {
         match self.view.mode {
             ViewMode::Single => [self.single_choice(); 2],
-            ViewMode::SideBySide | ViewMode::Wipe => [self.view.left, self.view.right],
-            ViewMode::Difference => Model::ALL.map(ModelChoice::Builtin),
+            ViewMode::SideBySide | ViewMode::Wipe | ViewMode::Difference => {
+                [self.view.left, self.view.right]
+            }
         }
     }
 
