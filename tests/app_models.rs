@@ -375,6 +375,22 @@ fn the_difference_of_phong_wgsl_and_built_in_phong_is_black_on_the_floor() {
         floor.len()
     );
     assert!(brightest <= 1, "brightest floor pixel {brightest}");
+    // An export of the view (the same renderer, offscreen) is the same heat map.
+    let app = harness.state_mut();
+    let scene = app.scene.clone();
+    let export = app
+        .viewport
+        .as_mut()
+        .expect("a viewport")
+        .render_offscreen(&scene, app.models.resolved(), 200, 150)
+        .expect("an export");
+    let exported = export
+        .pixels()
+        .filter(|p| p.0[..3] != [grey, grey, grey])
+        .map(|p| p[0].max(p[1]).max(p[2]))
+        .max()
+        .unwrap_or(0);
+    assert!(exported <= 1, "brightest exported floor pixel {exported}");
     // The built-in pair stays on its own path: Phong against Blinn-Phong is not black.
     harness.state_mut().scene.view.right = ModelChoice::Builtin(Model::BlinnPhong);
     harness.state_mut().scene.view.left = ModelChoice::Builtin(Model::Phong);

@@ -444,6 +444,31 @@ impl SpecularApp {
         }
     }
 
+    /// The plots beside the viewport, with the shown model files' curves.
+    fn plots_panel(&mut self, ui: &mut egui::Ui) {
+        egui::Panel::right("plots")
+            // Fixed as the controls are: the inspected point's legend entries, or any wider
+            // row, must not move the viewport under the point it marks.
+            .resizable(false)
+            .exact_size(PLOTS_WIDTH)
+            .show(ui, |ui| {
+                let inspection = self.inspector.inspection(&self.scene);
+                // The shown model files' curves come from the viewport's GPU (none without one).
+                let file_curves = self
+                    .viewport
+                    .as_mut()
+                    .map(|v| v.model_curves(&self.scene, self.models.resolved()))
+                    .unwrap_or_default();
+                plots::show(
+                    ui,
+                    &self.scene,
+                    &mut self.plots,
+                    inspection.as_ref(),
+                    &file_curves,
+                );
+            });
+    }
+
     /// How many times the viewport's device has been replaced after a fault.
     #[must_use]
     pub fn device_recoveries(&self) -> u32 {
@@ -620,27 +645,7 @@ impl eframe::App for SpecularApp {
                     });
                 });
             });
-        egui::Panel::right("plots")
-            // Fixed as the controls are: the inspected point's legend entries, or any wider
-            // row, must not move the viewport under the point it marks.
-            .resizable(false)
-            .exact_size(PLOTS_WIDTH)
-            .show(ui, |ui| {
-                let inspection = self.inspector.inspection(&self.scene);
-                // The shown model files' curves come from the viewport's GPU (none without one).
-                let file_curves = self
-                    .viewport
-                    .as_mut()
-                    .map(|v| v.model_curves(&self.scene, self.models.resolved()))
-                    .unwrap_or_default();
-                plots::show(
-                    ui,
-                    &self.scene,
-                    &mut self.plots,
-                    inspection.as_ref(),
-                    &file_curves,
-                );
-            });
+        self.plots_panel(ui);
         self.check_gpu_fault();
         if let Some(viewport) = &mut self.viewport {
             viewport.set_inspected(self.inspector.inspection(&self.scene));

@@ -55,13 +55,16 @@ pub fn curve_name(file: &ModelFile) -> String {
 /// A model file's content and values, as the curves' keys hold them.
 type LobeKey = (u64, Vec<u64>);
 
+/// A polar lobe's points.
+type Polar = Vec<[f64; 2]>;
+
 /// The model files' evaluators and curves, kept between frames.
 #[derive(Default)]
 pub struct ModelCurves {
     evaluators: HashMap<u64, Result<LobeEvaluator, String>>,
     falloff: HashMap<LobeKey, Result<Curve, String>>,
     profile: HashMap<(LobeKey, String), Result<Curve, String>>,
-    polar: HashMap<(LobeKey, u64), Result<Vec<[f64; 2]>, String>>,
+    polar: HashMap<(LobeKey, u64), Result<Polar, String>>,
     evaluations: u64,
 }
 
@@ -182,13 +185,15 @@ impl ModelCurves {
 #[must_use]
 pub fn value_at(curve: &Curve, x: f64) -> Option<f64> {
     let points = &curve.points;
-    let i = points.partition_point(|p| p[0] < x);
+    // The first point past x, and the one before it (at or before x).
+    let i = points.partition_point(|p| p[0] <= x);
     match (i.checked_sub(1).and_then(|j| points.get(j)), points.get(i)) {
-        (_, Some(b)) if b[0] == x => Some(b[1]),
         (Some(a), Some(b)) => {
             let t = (x - a[0]) / (b[0] - a[0]);
             Some(a[1] + t * (b[1] - a[1]))
         }
+        // At the last point itself.
+        (Some(a), None) if a[0] >= x => Some(a[1]),
         _ => None,
     }
 }

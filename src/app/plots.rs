@@ -3,6 +3,8 @@
 //! from the f64 mirror through [`crate::analysis`], never from the GPU; a model file's have no
 //! mirror and come from the viewport's GPU in f32 ([`super::model_plots`]), named so.
 
+use std::fmt::Write as _;
+
 use eframe::egui;
 use egui_plot::{Line, Plot, PlotPoints, Points, VLine};
 
@@ -227,7 +229,7 @@ fn angular_plot(
             );
             for (name, curve) in &hover_files {
                 if let Some(y) = value_at(curve, alpha) {
-                    text.push_str(&format!("\n{name} {y:.5}"));
+                    let _ = write!(text, "\n{name} {y:.5}");
                 }
             }
             Some(text)

@@ -21,7 +21,7 @@ use super::windows::inspector;
 use crate::analysis::inspector::{Inspection, pick_floor, project_to_pixel};
 use crate::analysis::setup::LightSetup;
 use crate::cpu::reference::{self, DifferenceStats};
-use crate::gpu::floor::{RenderVariant, ShadeSource, SideModel, scene_sides};
+use crate::gpu::floor::{RenderVariant, scene_sides};
 use crate::gpu::timing::{PassTimer, TimingMethod};
 use crate::gpu::{FloorRenderer, GpuContext, Readback, RenderError, RenderTarget};
 use crate::scene::model_colors::difference_color;
@@ -275,24 +275,12 @@ impl Viewport {
                     let submitted = Instant::now();
                     // A timer without timestamps records nothing: handing it over is free.
                     let sides = scene_sides(scene, models);
-                    result = if custom_difference(scene) {
-                        // Any other pair than the built-in one: each side drawn on its own,
-                        // left − right composed (no timestamps on this path).
-                        let [a, b] = sides.map(shade_source);
-                        self.renderer
-                            .render_difference_with(&self.gpu, scene, a, b, target)
-                            .map(|_| ())
-                    } else {
-                        self.renderer
-                            .render_timed_sides(
-                                &self.gpu,
-                                scene,
-                                sides,
-                                target,
-                                Some(&mut self.timer),
-                            )
-                            .map(|_| ())
-                    };
+                    // The difference view of another pair than Phong | Blinn-Phong is drawn
+                    // by render_difference_with (untimed).
+                    result = self
+                        .renderer
+                        .render_timed_sides(&self.gpu, scene, sides, target, Some(&mut self.timer))
+                        .map(|_| ());
                     if result.is_ok() {
                         self.readbacks.push_back(target.start_readback(&self.gpu));
                     }
@@ -553,14 +541,6 @@ impl Viewport {
 fn custom_difference(scene: &Scene) -> bool {
     scene.view.mode == ViewMode::Difference
         && scene.side_choices() != Model::ALL.map(ModelChoice::Builtin)
-}
-
-/// What a side of the difference view is shaded with.
-fn shade_source(side: SideModel<'_>) -> ShadeSource<'_> {
-    match side {
-        SideModel::Builtin(model) => ShadeSource::Builtin(model),
-        SideModel::Custom(custom) => ShadeSource::Custom(custom),
-    }
 }
 
 /// The difference view's colour legend, its scale, the pair (`names`, left − right) and, for

@@ -27,6 +27,28 @@ pub enum ShadeSource<'a> {
     Custom(CustomModel<'a>),
 }
 
+impl<'a> From<super::SideModel<'a>> for ShadeSource<'a> {
+    fn from(side: super::SideModel<'a>) -> Self {
+        match side {
+            super::SideModel::Builtin(model) => Self::Builtin(model),
+            super::SideModel::Custom(custom) => Self::Custom(custom),
+        }
+    }
+}
+
+/// Whether `sides` are the built-in Phong (left) and Blinn-Phong (right), which the difference
+/// view draws with floor.wgsl's own heat map.
+#[must_use]
+pub fn builtin_pair(sides: [super::SideModel<'_>; 2]) -> bool {
+    matches!(
+        sides,
+        [
+            super::SideModel::Builtin(Model::Phong),
+            super::SideModel::Builtin(Model::BlinnPhong)
+        ]
+    )
+}
+
 /// The format each side's specular factor is drawn in.
 const VALUE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg32Float;
 

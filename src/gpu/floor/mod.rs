@@ -20,7 +20,7 @@ pub mod uniforms;
 
 use albedo::FloorAlbedo;
 use difference::DifferencePass;
-pub use difference::ShadeSource;
+pub use difference::{ShadeSource, builtin_pair};
 pub use draws::{Draw, PipelineKey, RenderVariant, Shade, plan_draws};
 use pipelines::FloorPipelines;
 pub use pipelines::{ModelParams, ModelPipelineError};
@@ -410,10 +410,12 @@ impl FloorRenderer {
     }
 
     /// As [`Self::render_timed`], with each side shaded by `sides` (see
-    /// [`Self::prepare_sides`]).
+    /// [`Self::prepare_sides`]). The difference view of any other pair than Phong (left) |
+    /// Blinn-Phong (right) is the heat map of left − right by
+    /// [`Self::render_difference_with`], untimed.
     ///
     /// # Errors
-    /// As [`Self::prepare_sides`].
+    /// As [`Self::prepare_sides`], and as [`Self::render_difference_with`].
     pub fn render_timed_sides(
         &mut self,
         gpu: &GpuContext,
@@ -422,6 +424,12 @@ impl FloorRenderer {
         target: &RenderTarget,
         mut timer: Option<&mut PassTimer>,
     ) -> Result<wgpu::SubmissionIndex, RenderError> {
+        if scene.view.mode == ViewMode::Difference && !builtin_pair(sides) {
+            // Any other pair than the built-in one: each side drawn on its own and left −
+            // right composed (untimed).
+            let [a, b] = sides.map(ShadeSource::from);
+            return self.render_difference_with(gpu, scene, a, b, target);
+        }
         self.prepare_sides(gpu, scene, sides, target)?;
         let mut encoder = gpu
             .device
