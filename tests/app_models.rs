@@ -403,3 +403,54 @@ fn the_difference_of_phong_wgsl_and_built_in_phong_is_black_on_the_floor() {
         .unwrap_or(0);
     assert!(brightest > 1, "built-in pair's brightest {brightest}");
 }
+
+/// The plotted curves of the shown model files, as the last frame drew them (kept: reading
+/// them evaluates nothing).
+fn plotted(harness: &mut Harness<'_, SpecularApp>) -> Vec<specular_lab::app::FileCurves> {
+    let app = harness.state_mut();
+    let scene = app.scene.clone();
+    app.viewport
+        .as_mut()
+        .expect("a viewport")
+        .model_curves(&scene, app.models.resolved())
+}
+
+#[test]
+fn a_saved_change_replots_the_file_and_its_slider_replots_it() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = write_lobe(dir.path(), "lobe.wgsl", 1.0);
+    let mut harness = common::app_harness(egui::vec2(900.0, 600.0));
+    let app = harness.state_mut();
+    app.models.add(&path, &mut app.scene).expect("loads");
+    for _ in 0..3 {
+        harness.step();
+    }
+    let peak = |curves: &[specular_lab::app::FileCurves]| curves[0].falloff.points[0][1];
+    let before = plotted(&mut harness);
+    assert_eq!(before[0].name, "Test lobe (GPU f32)");
+    assert!((peak(&before) - 1.0).abs() < 1e-6, "{}", peak(&before));
+    let temporary = dir.path().join(".lobe.wgsl.swp");
+    std::fs::write(&temporary, lobe(4.0)).expect("write");
+    std::fs::rename(&temporary, &path).expect("rename");
+    let start = Instant::now();
+    while (peak(&plotted(&mut harness)) - 4.0).abs() > 1e-5 {
+        harness.step();
+        assert!(
+            start.elapsed() < Duration::from_secs(5),
+            "the plot never showed the change"
+        );
+    }
+    // A value changed by its slider: the curves follow; the falloff at α = 0 stays the gain,
+    // a point off the peak falls.
+    let off_peak = |curves: &[specular_lab::app::FileCurves]| {
+        let c = &curves[0].falloff.points;
+        c[c.len() / 4][1]
+    };
+    let wide = off_peak(&plotted(&mut harness));
+    harness.state_mut().scene.model_files[0]
+        .params
+        .insert("shininess".into(), 256.0);
+    harness.step();
+    let narrow = off_peak(&plotted(&mut harness));
+    assert!(narrow < wide, "n 16 {wide} vs n 256 {narrow}");
+}

@@ -573,14 +573,23 @@ fn paint_difference_legend(
     painter.text(
         bar.left_bottom(),
         egui::Align2::LEFT_TOP,
-        format!("−{scale} ({} brighter)", names[1]),
+        // A model file's names are long: the scale's ends name the sides, the title the pair.
+        if stats.is_some() {
+            format!("−{scale} ({} brighter)", names[1])
+        } else {
+            format!("−{scale} (right brighter)")
+        },
         font.clone(),
         white,
     );
     painter.text(
         bar.right_bottom(),
         egui::Align2::RIGHT_TOP,
-        format!("+{scale} ({})", names[0]),
+        if stats.is_some() {
+            format!("+{scale} ({})", names[0])
+        } else {
+            format!("+{scale} (left)")
+        },
         font.clone(),
         white,
     );
@@ -588,7 +597,12 @@ fn paint_difference_legend(
         bar.left_top() - egui::vec2(0.0, 4.0),
         egui::Align2::LEFT_BOTTOM,
         stats.map_or_else(
-            || format!("{} − {} (specular, GPU f32)", names[0], names[1]),
+            || {
+                format!(
+                    "left − right: {} − {} (specular, GPU f32)",
+                    names[0], names[1]
+                )
+            },
             |stats| {
                 format!(
                     "{} − {} (specular): max |Δ| = {:.4} at pixel ({}, {}), RMS {:.4}",
