@@ -23,8 +23,9 @@ use crate::gpu::lobe_eval::LobeEvaluator;
 use crate::model_file::ModelFile;
 use crate::scene::{ModelChoice, Scene};
 
-/// The most points one model file's curve may have (as the built-in curves).
-const POINTS: usize = super::plots::MAX_POINTS;
+/// The most points one model file's curve may have: as the built-in curves' (`plots.rs`'s
+/// `MAX_POINTS`, which this module cannot import: plots imports it).
+const POINTS: usize = 2000;
 
 /// The curves of one shown model file, as the plots draw them.
 #[derive(Clone, Debug, PartialEq)]

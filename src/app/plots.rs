@@ -51,7 +51,7 @@ fn legend(ui: &mut egui::Ui, files: &[FileCurves], extra: &[LegendEntry], inspec
     legend_row(ui, &entries);
 }
 
-/// The most points one curve may have.
+/// The most points one curve may have (`model_plots.rs` has its own copy).
 pub const MAX_POINTS: usize = 2000;
 /// Values below this are drawn at this height on the log axis.
 const LOG_FLOOR: f64 = 1e-12;
