@@ -93,12 +93,12 @@ pub struct View {
     pub wipe_position: f32,
     /// Full scale of the difference heat map (|Phong − Blinn-Phong| that maps to full colour).
     pub difference_scale: f32,
-    /// The model on the left of side by side and wipe (Phong unless chosen; not written when
-    /// it is, so files and PNGs of the two built-in models read as before).
+    /// The model on the left of side by side, wipe and difference (Phong unless chosen; not
+    /// written when it is, so files and PNGs of the two built-in models read as before).
     #[serde(skip_serializing_if = "ModelChoice::is_phong")]
     pub left: ModelChoice,
-    /// The model on the right of side by side and wipe (Blinn-Phong unless chosen, and then
-    /// not written).
+    /// The model on the right of side by side, wipe and difference (Blinn-Phong unless chosen,
+    /// and then not written).
     #[serde(skip_serializing_if = "ModelChoice::is_blinn_phong")]
     pub right: ModelChoice,
 }
