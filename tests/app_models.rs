@@ -1,6 +1,7 @@
 //! Model files in the app: loading by typed path and by drop, the picker, the parameters'
 //! sliders, four at most, errors naming `file:line:col`, scenes that keep them, pairs in side by
-//! side, and hot reload of a file changed on disk.
+//! side, hot reload of a file changed on disk, a shown file's GPU curves in the plots, and the
+//! difference view of a model file against a built-in model.
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -346,4 +347,170 @@ fn the_check_window_flags_unsafe_phong_with_nan_and_passes_phong() {
     assert!(verdict.starts_with("Verdict: clean"), "{verdict}");
     harness.get_by_label(&verdict);
     assert!(harness.query_by_label_contains("breaks at ").is_none());
+
+fn shipped(file: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/models")
+        .join(file)
+}
+
+#[test]
+fn a_shown_model_file_is_plotted_from_the_gpu_on_the_built_in_curve() {
+    let mut harness = harness();
+    load_typed(&mut harness, &shipped("phong.wgsl"));
+    for _ in 0..3 {
+        harness.step();
+    }
+    let name = "Phong (model file) (GPU f32)";
+    // Its legend row in each of the three plots.
+    assert_eq!(harness.query_all_by_label(name).count(), 3);
+    let app = harness.state_mut();
+    assert_eq!(app.scene.shown_model_file, Some(0));
+    let scene = app.scene.clone();
+    let viewport = app.viewport.as_mut().expect("a viewport");
+    let evaluations = viewport.model_curve_evaluations();
+    let curves = viewport.model_curves(&scene, app.models.resolved());
+    // The plots' own curves, kept: asking again does no GPU work.
+    assert_eq!(viewport.model_curve_evaluations(), evaluations);
+    let [file] = curves.as_slice() else {
+        panic!("one shown model file's curves: {curves:?}");
+    };
+    assert_eq!(file.name, name);
+    assert!(file.error.is_none(), "{:?}", file.error);
+    let n = scene.model_files[0].params["shininess"];
+    assert!(file.falloff.points.len() > 1000);
+    let worst = file
+        .falloff
+        .points
+        .iter()
+        .map(|&[alpha, y]| {
+            let builtin = specular_lab::analysis::falloff::angular_value(
+                Model::Phong,
+                alpha,
+                n,
+                scene.material.normalized,
+            );
+            (y - builtin).abs()
+        })
+        .fold(0.0, f64::max);
+    println!("plotted phong.wgsl falloff vs built-in Phong (n {n}): max |Δ| = {worst:.3e}");
+    assert!(worst <= 1.0 / 1024.0, "max deviation {worst}");
+    assert!(!file.profile.points.is_empty() && !file.polar.is_empty());
+    // Frames with nothing changed evaluate nothing.
+    for _ in 0..3 {
+        harness.step();
+    }
+    let viewport = harness.state().viewport.as_ref().expect("a viewport");
+    assert_eq!(viewport.model_curve_evaluations(), evaluations);
+}
+
+#[test]
+fn the_difference_of_phong_wgsl_and_built_in_phong_is_black_on_the_floor() {
+    let mut harness = harness();
+    load_typed(&mut harness, &shipped("phong.wgsl"));
+    {
+        let scene = &mut harness.state_mut().scene;
+        scene.view.mode = ViewMode::Difference;
+        scene.view.left = ModelChoice::File(0);
+        scene.view.right = ModelChoice::Builtin(Model::Phong);
+        scene.show_light_marker = false;
+        scene.material.phong_shininess = 8.0;
+        scene.model_files[0].params.insert("shininess".into(), 8.0);
+    }
+    let image = frame(&mut harness);
+    let grey = (specular_lab::scene::CLEAR_GREY * 255.0).round() as u8;
+    let floor: Vec<u8> = image
+        .pixels()
+        .filter(|p| p.0[..3] != [grey, grey, grey])
+        .map(|p| p[0].max(p[1]).max(p[2]))
+        .collect();
+    let brightest = floor.iter().copied().max().unwrap_or(0);
+    println!(
+        "difference phong.wgsl − built-in Phong: {} floor pixels, brightest {brightest}",
+        floor.len()
+    );
+    assert!(
+        floor.len() > image.pixels().len() / 4,
+        "{} floor pixels",
+        floor.len()
+    );
+    assert!(brightest <= 1, "brightest floor pixel {brightest}");
+    // An export of the view (the same renderer, offscreen) is the same heat map.
+    let app = harness.state_mut();
+    let scene = app.scene.clone();
+    let export = app
+        .viewport
+        .as_mut()
+        .expect("a viewport")
+        .render_offscreen(&scene, app.models.resolved(), 200, 150)
+        .expect("an export");
+    let exported = export
+        .pixels()
+        .filter(|p| p.0[..3] != [grey, grey, grey])
+        .map(|p| p[0].max(p[1]).max(p[2]))
+        .max()
+        .unwrap_or(0);
+    assert!(exported <= 1, "brightest exported floor pixel {exported}");
+    // The built-in pair stays on its own path: Phong against Blinn-Phong is not black.
+    harness.state_mut().scene.view.right = ModelChoice::Builtin(Model::BlinnPhong);
+    harness.state_mut().scene.view.left = ModelChoice::Builtin(Model::Phong);
+    let image = frame(&mut harness);
+    let brightest = image
+        .pixels()
+        .filter(|p| p.0[..3] != [grey, grey, grey])
+        .map(|p| p[0].max(p[1]).max(p[2]))
+        .max()
+        .unwrap_or(0);
+    assert!(brightest > 1, "built-in pair's brightest {brightest}");
+}
+
+/// The plotted curves of the shown model files, as the last frame drew them (kept: reading
+/// them evaluates nothing).
+fn plotted(harness: &mut Harness<'_, SpecularApp>) -> Vec<specular_lab::app::FileCurves> {
+    let app = harness.state_mut();
+    let scene = app.scene.clone();
+    app.viewport
+        .as_mut()
+        .expect("a viewport")
+        .model_curves(&scene, app.models.resolved())
+}
+
+#[test]
+fn a_saved_change_replots_the_file_and_its_slider_replots_it() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = write_lobe(dir.path(), "lobe.wgsl", 1.0);
+    let mut harness = common::app_harness(egui::vec2(900.0, 600.0));
+    let app = harness.state_mut();
+    app.models.add(&path, &mut app.scene).expect("loads");
+    for _ in 0..3 {
+        harness.step();
+    }
+    let peak = |curves: &[specular_lab::app::FileCurves]| curves[0].falloff.points[0][1];
+    let before = plotted(&mut harness);
+    assert_eq!(before[0].name, "Test lobe (GPU f32)");
+    assert!((peak(&before) - 1.0).abs() < 1e-6, "{}", peak(&before));
+    let temporary = dir.path().join(".lobe.wgsl.swp");
+    std::fs::write(&temporary, lobe(4.0)).expect("write");
+    std::fs::rename(&temporary, &path).expect("rename");
+    let start = Instant::now();
+    while (peak(&plotted(&mut harness)) - 4.0).abs() > 1e-5 {
+        harness.step();
+        assert!(
+            start.elapsed() < Duration::from_secs(5),
+            "the plot never showed the change"
+        );
+    }
+    // A value changed by its slider: the curves follow; the falloff at α = 0 stays the gain,
+    // a point off the peak falls.
+    let off_peak = |curves: &[specular_lab::app::FileCurves]| {
+        let c = &curves[0].falloff.points;
+        c[c.len() / 4][1]
+    };
+    let wide = off_peak(&plotted(&mut harness));
+    harness.state_mut().scene.model_files[0]
+        .params
+        .insert("shininess".into(), 256.0);
+    harness.step();
+    let narrow = off_peak(&plotted(&mut harness));
+    assert!(narrow < wide, "n 16 {wide} vs n 256 {narrow}");
 }

@@ -93,12 +93,12 @@ pub struct View {
     pub wipe_position: f32,
     /// Full scale of the difference heat map (|Phong − Blinn-Phong| that maps to full colour).
     pub difference_scale: f32,
-    /// The model on the left of side by side and wipe (Phong unless chosen; not written when
-    /// it is, so files and PNGs of the two built-in models read as before).
+    /// The model on the left of side by side, wipe and difference (Phong unless chosen; not
+    /// written when it is, so files and PNGs of the two built-in models read as before).
     #[serde(skip_serializing_if = "ModelChoice::is_phong")]
     pub left: ModelChoice,
-    /// The model on the right of side by side and wipe (Blinn-Phong unless chosen, and then
-    /// not written).
+    /// The model on the right of side by side, wipe and difference (Blinn-Phong unless chosen,
+    /// and then not written).
     #[serde(skip_serializing_if = "ModelChoice::is_blinn_phong")]
     pub right: ModelChoice,
 }
@@ -517,14 +517,15 @@ impl Scene {
     }
 
     /// What shades each side of the view, left then right: the single view's model twice, the
-    /// chosen pair in side by side and wipe, and Phong and Blinn-Phong in the difference view
-    /// (its heat map is of the built-in models).
+    /// chosen pair in side by side, wipe and difference (left − right; Phong | Blinn-Phong
+    /// unless chosen).
     #[must_use]
     pub fn side_choices(&self) -> [ModelChoice; 2] {
         match self.view.mode {
             ViewMode::Single => [self.single_choice(); 2],
-            ViewMode::SideBySide | ViewMode::Wipe => [self.view.left, self.view.right],
-            ViewMode::Difference => Model::ALL.map(ModelChoice::Builtin),
+            ViewMode::SideBySide | ViewMode::Wipe | ViewMode::Difference => {
+                [self.view.left, self.view.right]
+            }
         }
     }
 
