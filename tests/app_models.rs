@@ -288,66 +288,6 @@ fn a_saved_change_reloads_within_half_a_second_and_a_broken_save_keeps_the_last_
     assert_eq!(frame(&mut harness), good, "the last good version stays");
 }
 
-/// Presses the Check… button of the first model file and steps the app until the check window
-/// shows a verdict (bounded); returns the verdict's text and how long the check took.
-fn check_first(harness: &mut Harness<'_, SpecularApp>) -> (String, Duration) {
-    harness.get_by_label("Check…").click();
-    harness.step();
-    assert!(harness.state().model_check.open, "Check… opens the window");
-    let start = Instant::now();
-    // The press starts the job in the same frame; a verdict shown before is the last file's.
-    while harness.state().model_check.is_running()
-        || harness.query_by_label_contains("Verdict: ").is_none()
-    {
-        let window = &harness.state().model_check;
-        assert!(
-            start.elapsed() < Duration::from_mins(2),
-            "the check did not finish: running {}, open {}, outcome {}",
-            window.is_running(),
-            window.open,
-            window.outcome().is_some()
-        );
-        std::thread::sleep(Duration::from_millis(50));
-        harness.step();
-    }
-    harness.run();
-    let outcome = harness.state().model_check.outcome().expect("an outcome");
-    let (check, took) = outcome.expect("the check ran");
-    (specular_lab::app::model_check_verdict(&check), took)
-}
-
-#[test]
-fn the_check_window_flags_unsafe_phong_with_nan_and_passes_phong() {
-    let assets = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models");
-    let mut harness = harness();
-    harness.run();
-    load_typed(&mut harness, &assets.join("unsafe-phong.wgsl"));
-    let (verdict, took) = check_first(&mut harness);
-    eprintln!(
-        "unsafe-phong checked in {:.2} s: {verdict}",
-        took.as_secs_f64()
-    );
-    assert!(verdict.starts_with("Verdict: NaN/Inf in "), "{verdict}");
-    harness.get_by_label(&verdict);
-    // The breaking inputs are named, and the table has its header.
-    assert!(
-        harness
-            .query_all_by_label_contains("breaks at ")
-            .next()
-            .is_some()
-    );
-    harness.get_by_label("reciprocity");
-    // The second file is loaded with the window closed, as its close button leaves it.
-    harness.state_mut().model_check.open = false;
-    harness.state_mut().scene.remove_model_file(0);
-    harness.run();
-    load_typed(&mut harness, &assets.join("phong.wgsl"));
-    let (verdict, took) = check_first(&mut harness);
-    eprintln!("phong checked in {:.2} s: {verdict}", took.as_secs_f64());
-    assert!(verdict.starts_with("Verdict: clean"), "{verdict}");
-    harness.get_by_label(&verdict);
-    assert!(harness.query_by_label_contains("breaks at ").is_none());
-
 fn shipped(file: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("assets/models")
@@ -513,4 +453,65 @@ fn a_saved_change_replots_the_file_and_its_slider_replots_it() {
     harness.step();
     let narrow = off_peak(&plotted(&mut harness));
     assert!(narrow < wide, "n 16 {wide} vs n 256 {narrow}");
+}
+
+/// Presses the Check… button of the first model file and steps the app until the check window
+/// shows a verdict (bounded); returns the verdict's text and how long the check took.
+fn check_first(harness: &mut Harness<'_, SpecularApp>) -> (String, Duration) {
+    harness.get_by_label("Check…").click();
+    harness.step();
+    assert!(harness.state().model_check.open, "Check… opens the window");
+    let start = Instant::now();
+    // The press starts the job in the same frame; a verdict shown before is the last file's.
+    while harness.state().model_check.is_running()
+        || harness.query_by_label_contains("Verdict: ").is_none()
+    {
+        let window = &harness.state().model_check;
+        assert!(
+            start.elapsed() < Duration::from_mins(2),
+            "the check did not finish: running {}, open {}, outcome {}",
+            window.is_running(),
+            window.open,
+            window.outcome().is_some()
+        );
+        std::thread::sleep(Duration::from_millis(50));
+        harness.step();
+    }
+    harness.run();
+    let outcome = harness.state().model_check.outcome().expect("an outcome");
+    let (check, took) = outcome.expect("the check ran");
+    (specular_lab::app::model_check_verdict(&check), took)
+}
+
+#[test]
+fn the_check_window_flags_unsafe_phong_with_nan_and_passes_phong() {
+    let assets = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models");
+    let mut harness = harness();
+    harness.run();
+    load_typed(&mut harness, &assets.join("unsafe-phong.wgsl"));
+    let (verdict, took) = check_first(&mut harness);
+    eprintln!(
+        "unsafe-phong checked in {:.2} s: {verdict}",
+        took.as_secs_f64()
+    );
+    assert!(verdict.starts_with("Verdict: NaN/Inf in "), "{verdict}");
+    harness.get_by_label(&verdict);
+    // The breaking inputs are named, and the table has its header.
+    assert!(
+        harness
+            .query_all_by_label_contains("breaks at ")
+            .next()
+            .is_some()
+    );
+    harness.get_by_label("reciprocity");
+    // The second file is loaded with the window closed, as its close button leaves it.
+    harness.state_mut().model_check.open = false;
+    harness.state_mut().scene.remove_model_file(0);
+    harness.run();
+    load_typed(&mut harness, &assets.join("phong.wgsl"));
+    let (verdict, took) = check_first(&mut harness);
+    eprintln!("phong checked in {:.2} s: {verdict}", took.as_secs_f64());
+    assert!(verdict.starts_with("Verdict: clean"), "{verdict}");
+    harness.get_by_label(&verdict);
+    assert!(harness.query_by_label_contains("breaks at ").is_none());
 }

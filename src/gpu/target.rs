@@ -6,6 +6,10 @@
 
 use super::{COLOR_FORMAT, DEPTH_FORMAT, GpuContext};
 
+/// How long a readback waits for its map callback after the device's work is done (see
+/// `Readback::take_after_wait`): far beyond the moment another thread's poll takes to run it.
+const READBACK_CALLBACK_WAIT: std::time::Duration = std::time::Duration::from_secs(10);
+
 /// A colour texture (`Rgba8Unorm`, shown by egui as a native texture), with a depth buffer only
 /// where asked for.
 pub struct RenderTarget {
@@ -184,11 +188,7 @@ impl RenderTarget {
     pub fn read_rgba(&self, gpu: &GpuContext) -> Result<image::RgbaImage, ReadbackError> {
         let readback = self.start_readback(gpu);
         gpu.wait().map_err(|e| ReadbackError(e.to_string()))?;
-        readback.try_take().unwrap_or_else(|| {
-            Err(ReadbackError(
-                "the GPU finished without the copy".to_owned(),
-            ))
-        })
+        readback.take_after_wait()
     }
 
     /// Starts copying the colour texture to the CPU and returns at once: the image is there once
@@ -262,6 +262,22 @@ impl Readback {
                 .to_owned()),
         };
         Some(mapped.map_err(ReadbackError).and_then(|()| self.pixels()))
+    }
+
+    /// The image, once the GPU has done the copy and the device has been waited on. The map's
+    /// callback runs in whichever thread's poll handles it: with the device shared (the tests'
+    /// threads), another thread's poll may still be running it when this thread's wait returns,
+    /// so this waits for it, for at most [`READBACK_CALLBACK_WAIT`].
+    fn take_after_wait(&self) -> Result<image::RgbaImage, ReadbackError> {
+        match self.mapped.recv_timeout(READBACK_CALLBACK_WAIT) {
+            Ok(mapped) => mapped.map_err(ReadbackError).and_then(|()| self.pixels()),
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => Err(ReadbackError(
+                "the GPU finished without the copy".to_owned(),
+            )),
+            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => Err(ReadbackError(
+                "the copy was dropped by the device".to_owned(),
+            )),
+        }
     }
 
     fn pixels(&self) -> Result<image::RgbaImage, ReadbackError> {
