@@ -11,7 +11,7 @@ use specular_lab::model_file::{self, ModelFile};
 use specular_lab::scene::{CLEAR_GREY, Scene, ViewMode};
 use specular_lab::shading::Model;
 
-use crate::common::{chapter_scene, gpu};
+use crate::common::{self, chapter_scene, gpu};
 
 const W: u32 = 200;
 const H: u32 = 150;
@@ -21,15 +21,6 @@ fn load(file: &str) -> ModelFile {
         .join("assets/models")
         .join(file);
     model_file::load_model_file(&path).expect("loads")
-}
-
-fn max_difference(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
-    assert_eq!(a.dimensions(), b.dimensions());
-    a.pixels()
-        .zip(b.pixels())
-        .flat_map(|(pa, pb)| (0..3).map(move |k| pa[k].abs_diff(pb[k])))
-        .max()
-        .unwrap_or(0)
 }
 
 fn grey() -> u8 {
@@ -111,7 +102,7 @@ fn built_in_phong_against_blinn_phong_matches_the_difference_view() {
             ShadeSource::Builtin(Model::Phong),
             ShadeSource::Builtin(Model::BlinnPhong),
         );
-        let worst = max_difference(&built_in, &composed);
+        let worst = common::max_channel_difference(&built_in, &composed);
         figures.push(format!(
             "marker {marker}, normalized {normalized}, n {n}: {worst}"
         ));

@@ -11,7 +11,7 @@ use specular_lab::model_file::{self, ModelFile};
 use specular_lab::scene::{ColorMode, Scene, ViewMode};
 use specular_lab::shading::Model;
 
-use crate::common::{chapter_scene, gpu};
+use crate::common::{self, chapter_scene, gpu};
 
 const W: u32 = 200;
 const H: u32 = 150;
@@ -22,15 +22,6 @@ fn models_dir() -> PathBuf {
 
 fn load(file: &str) -> ModelFile {
     model_file::load_model_file(&models_dir().join(file)).expect("loads")
-}
-
-fn max_difference(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
-    assert_eq!(a.dimensions(), b.dimensions());
-    a.pixels()
-        .zip(b.pixels())
-        .flat_map(|(pa, pb)| (0..3).map(move |k| pa[k].abs_diff(pb[k])))
-        .max()
-        .unwrap_or(0)
 }
 
 fn render_custom(
@@ -63,7 +54,7 @@ fn the_chapters_models_as_files_render_within_one_lsb_of_the_built_in_ones() {
             let built_in = renderer.render_image(gpu(), &scene, W, H).expect("renders");
             let params = [f64::from(scene.shininess())];
             let custom = render_custom(&mut renderer, &scene, &model_file, &params);
-            let worst = max_difference(&built_in, &custom);
+            let worst = common::max_channel_difference(&built_in, &custom);
             figures.push(format!("{file} {}: {worst}", color_mode.name()));
             assert!(worst <= 1, "{file} in {}: {worst} LSB", color_mode.name());
         }
@@ -97,7 +88,11 @@ fn a_model_with_the_floor_shaders_names_renders() {
     let mut renderer = FloorRenderer::new(gpu());
     let a = render_custom(&mut renderer, &scene, &clash, &[8.0]);
     let b = render_custom(&mut renderer, &scene, &plain, &[8.0]);
-    assert_eq!(max_difference(&a, &b), 0, "the same lobe, the same image");
+    assert_eq!(
+        common::max_channel_difference(&a, &b),
+        0,
+        "the same lobe, the same image"
+    );
     assert_eq!(renderer.resources().model_modules, 2);
 }
 
@@ -116,7 +111,7 @@ fn model_pipelines_are_built_once_per_content_not_per_value() {
     assert_eq!(after_first.model_modules, 1);
     let high = render_custom(&mut renderer, &scene, &file, &[512.0]);
     assert!(
-        max_difference(&low, &high) > 10,
+        common::max_channel_difference(&low, &high) > 10,
         "the parameter reaches the GPU"
     );
     let copy = model_file::parse_model(&file.source, "elsewhere/copy.wgsl").expect("parses");
@@ -170,7 +165,7 @@ fn every_shipped_model_renders_with_its_highlight() {
         let path = entry.expect("entry").path();
         let file = model_file::load_model_file(&path).expect("loads");
         let image = render_custom(&mut renderer, &scene, &file, &file.default_params());
-        let worst = max_difference(&unlit, &image);
+        let worst = common::max_channel_difference(&unlit, &image);
         eprintln!("{}: highlight up to {worst} of 255", path.display());
         assert!(worst >= 20, "{}: no highlight ({worst})", path.display());
         count += 1;
@@ -192,9 +187,9 @@ fn side_by_side_puts_the_model_file_on_the_scenes_models_side() {
     let half = |image: &image::RgbaImage, x: u32| {
         image::imageops::crop_imm(image, x, 0, W / 2, H).to_image()
     };
-    assert!(max_difference(&half(&built_in, 0), &half(&custom, 0)) > 10);
+    assert!(common::max_channel_difference(&half(&built_in, 0), &half(&custom, 0)) > 10);
     assert_eq!(
-        max_difference(&half(&built_in, W / 2), &half(&custom, W / 2)),
+        common::max_channel_difference(&half(&built_in, W / 2), &half(&custom, W / 2)),
         0
     );
 }

@@ -50,6 +50,16 @@ pub fn channel_differences(a: &image::RgbaImage, b: &image::RgbaImage, mask: &[b
     out
 }
 
+/// The largest absolute difference of any RGB channel of any pixel of two images.
+pub fn max_channel_difference(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
+    assert_eq!(a.dimensions(), b.dimensions());
+    a.pixels()
+        .zip(b.pixels())
+        .flat_map(|(pa, pb)| (0..3).map(move |k| pa[k].abs_diff(pb[k])))
+        .max()
+        .unwrap_or(0)
+}
+
 /// Share of values at most `limit`.
 pub fn share_within(values: &[u8], limit: u8) -> f64 {
     values.iter().filter(|&&v| v <= limit).count() as f64 / values.len().max(1) as f64

@@ -338,13 +338,10 @@ impl FloorRenderer {
         width: u32,
         height: u32,
     ) -> Result<image::RgbaImage, RenderError> {
-        let max = gpu.max_texture_size();
-        if width > max || height > max {
-            return Err(RenderError::TooLarge { width, height, max });
-        }
-        let target = RenderTarget::new(&gpu.device, width, height);
-        self.render_difference_with(gpu, scene, a, b, &target)?;
-        Ok(target.read_rgba(gpu)?)
+        super::offscreen_image(gpu, width, height, |target| {
+            self.render_difference_with(gpu, scene, a, b, target)
+                .map(|_| ())
+        })
     }
 
     fn ensure_value_pipeline(

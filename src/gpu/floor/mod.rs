@@ -517,13 +517,10 @@ impl FloorRenderer {
         width: u32,
         height: u32,
     ) -> Result<image::RgbaImage, RenderError> {
-        let max = gpu.max_texture_size();
-        if width > max || height > max {
-            return Err(RenderError::TooLarge { width, height, max });
-        }
-        let target = RenderTarget::new(&gpu.device, width, height);
-        self.render_timed_sides(gpu, scene, sides, &target, None)?;
-        Ok(target.read_rgba(gpu)?)
+        offscreen_image(gpu, width, height, |target| {
+            self.render_timed_sides(gpu, scene, sides, target, None)
+                .map(|_| ())
+        })
     }
 
     fn ensure_params_slot(&mut self, device: &wgpu::Device, index: usize) {
@@ -598,4 +595,21 @@ impl FloorRenderer {
             self.slots.push(slot);
         }
     }
+}
+
+/// A `width` × `height` target within the adapter's limit, drawn by `draw` and read back: the
+/// one way every `render_*_image` call makes an image.
+pub(super) fn offscreen_image(
+    gpu: &GpuContext,
+    width: u32,
+    height: u32,
+    draw: impl FnOnce(&RenderTarget) -> Result<(), RenderError>,
+) -> Result<image::RgbaImage, RenderError> {
+    let max = gpu.max_texture_size();
+    if width > max || height > max {
+        return Err(RenderError::TooLarge { width, height, max });
+    }
+    let target = RenderTarget::new(&gpu.device, width, height);
+    draw(&target)?;
+    Ok(target.read_rgba(gpu)?)
 }
