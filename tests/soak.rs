@@ -1,5 +1,7 @@
-//! A randomized soak of the app: 10 000 kittest steps of random edits, in a test binary of its
-//! own so that its memory figures are its own.
+//! A randomized soak of the app: kittest steps of random edits, in a test binary of its own so
+//! that its memory figures are its own. `cargo test` runs 3000 steps (about a minute on a 2-core
+//! machine without a GPU); `SPECULAR_LAB_SOAK_STEPS=10000 cargo test --test soak` runs a long
+//! soak. Every check scales with the run: warm-up and stretches are fractions of it.
 
 mod common;
 
@@ -32,6 +34,27 @@ fn harness(size: egui::Vec2) -> (Harness<'static, SpecularApp>, wgpu::Queue) {
     (harness, queue)
 }
 
+/// Steps `cargo test` runs: enough for every kind of edit hundreds of times over and ten
+/// stretches of 300 steps to measure growth in, short enough for CI.
+const DEFAULT_STEPS: usize = 3000;
+
+/// The run's length: `SPECULAR_LAB_SOAK_STEPS`, or [`DEFAULT_STEPS`].
+fn soak_steps() -> usize {
+    match std::env::var("SPECULAR_LAB_SOAK_STEPS") {
+        Ok(value) => {
+            let steps: usize = value
+                .parse()
+                .unwrap_or_else(|_| panic!("SPECULAR_LAB_SOAK_STEPS={value:?}: not a step count"));
+            assert!(
+                steps >= 1000,
+                "SPECULAR_LAB_SOAK_STEPS={steps}: at least 1000 steps, so that each of the ten stretches holds 100"
+            );
+            steps
+        }
+        Err(_) => DEFAULT_STEPS,
+    }
+}
+
 /// Current resident memory of this process, MiB.
 fn rss_mib() -> f64 {
     let status = std::fs::read_to_string("/proc/self/status").expect("proc");
@@ -61,7 +84,7 @@ fn measure_live_memory() {
 
 #[test]
 #[allow(clippy::too_many_lines)] // One scripted run: setup, the random steps, the verdict.
-fn soak_ten_thousand_random_steps() {
+fn soak_of_random_steps() {
     measure_live_memory();
     let dir = tempfile::tempdir().expect("tempdir");
     // Random clicks may press "Save as" with a preset's name in the path field: relative paths
@@ -99,11 +122,15 @@ fn soak_ten_thousand_random_steps() {
         egui::Key::W,
         egui::Key::A,
     ];
+    let steps = soak_steps();
+    // Memory is read after the early part (a fifth of the run), after warm-up (seven tenths) and
+    // after each tenth (a stretch).
+    let early_step = steps / 5;
+    let warm_step = steps * 7 / 10;
+    let stretch = steps / 10;
     let mut warm_rss = 0.0;
-    // RSS after every 1000 steps.
-    let mut per_thousand: Vec<f64> = Vec::new();
+    let mut per_stretch: Vec<f64> = Vec::new();
     let mut early_rss = 0.0;
-    let steps = 10_000;
     for step in 0..steps {
         let r = next();
         match r % 10 {
@@ -168,16 +195,16 @@ fn soak_ten_thousand_random_steps() {
         );
         // Warm-up: every kind of edit, load and resize has been seen many times over, and
         // one-time growth (egui's glyph atlas doubling, a new target size class) is behind us.
-        if step == 7000 {
+        if step == warm_step {
             warm_rss = rss_mib();
         }
-        if step == 2000 {
+        if step == early_step {
             early_rss = rss_mib();
         }
-        if step % 1000 == 999 {
+        if step % stretch == stretch - 1 {
             let rss = rss_mib();
             eprintln!("soak: step {}: RSS {rss:.1} MiB", step + 1);
-            per_thousand.push(rss);
+            per_stretch.push(rss);
         }
     }
     let end_rss = rss_mib();
@@ -196,26 +223,28 @@ fn soak_ten_thousand_random_steps() {
     // (measured: up to 83 MiB in all, each step at a random point of the run).
     assert!(
         end_rss - early_rss < 128.0,
-        "memory grew {:.1} MiB after step 2000",
+        "memory grew {:.1} MiB after step {early_step}",
         end_rss - early_rss
     );
     // A leak grows in every stretch of the run; a one-off step (a new high-water mark, the
-    // glyph atlas doubling) in one. So most 1000-step stretches after the first 2000 must be
-    // flat: the median growth per stretch under 1 MiB, which a leak of even 1 KiB a step
+    // glyph atlas doubling) in one. So most stretches after the first fifth must be flat: the
+    // median growth per stretch under 1000 bytes a step, which a leak of even 1 KiB a step
     // exceeds in all of them.
-    let mut growth: Vec<f64> = per_thousand[2..]
+    let flat = stretch as f64 * 1000.0 / (1024.0 * 1024.0);
+    let mut growth: Vec<f64> = per_stretch[2..]
         .windows(2)
         .map(|pair| pair[1] - pair[0])
         .collect();
     growth.sort_by(f64::total_cmp);
     let median = growth[growth.len() / 2];
     assert!(
-        median < 1.0,
-        "memory grows {median:.2} MiB per 1000 steps (median of {growth:?})"
+        median < flat,
+        "memory grows {median:.2} MiB per {stretch} steps, over {flat:.2} (median of {growth:?})"
     );
     assert!(
         end_rss - warm_rss < 48.0,
-        "memory grew {:.1} MiB over the last 3000 steps",
-        end_rss - warm_rss
+        "memory grew {:.1} MiB over the last {} steps",
+        end_rss - warm_rss,
+        steps - warm_step
     );
 }
