@@ -7,6 +7,7 @@ use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use specular_lab::app::SpecularApp;
+use specular_lab::gpu::floor::builtin_sides;
 use specular_lab::gpu::timing::TimingMethod;
 use specular_lab::gpu::{FloorRenderer, GpuContext};
 use specular_lab::scene::{Scene, ViewMode};
@@ -127,7 +128,13 @@ fn screenshot_button_writes_the_same_image_as_a_headless_render() {
     let gpu = GpuContext::headless(None).expect("adapter");
     let mut renderer = FloorRenderer::new(&gpu);
     let headless = renderer
-        .render_image(&gpu, &scene, saved.width(), saved.height())
+        .render_image(
+            &gpu,
+            &scene,
+            builtin_sides(&scene),
+            saved.width(),
+            saved.height(),
+        )
         .expect("render");
     // The same renderer and scene on the same kind of adapter: pixel-exact.
     assert_eq!(saved.dimensions(), headless.dimensions());
@@ -159,7 +166,13 @@ fn ctrl_s_saves_a_screenshot() {
     );
     let gpu = GpuContext::headless(None).expect("adapter");
     let headless = FloorRenderer::new(&gpu)
-        .render_image(&gpu, &scene, saved.width(), saved.height())
+        .render_image(
+            &gpu,
+            &scene,
+            builtin_sides(&scene),
+            saved.width(),
+            saved.height(),
+        )
         .expect("render");
     // The same renderer and scene on the same kind of adapter: pixel-exact.
     assert!(
@@ -354,7 +367,7 @@ fn a_lost_viewport_device_is_replaced_and_the_scene_is_kept() {
     let shown = harness.render().expect("render");
     let (x0, y0) = ((rect.min.x * ppp) as u32, (rect.min.y * ppp) as u32);
     let expected = FloorRenderer::new(common::gpu())
-        .render_image(common::gpu(), &scene, w, h)
+        .render_image(common::gpu(), &scene, builtin_sides(&scene), w, h)
         .expect("headless render");
     let mut worst = 0_u8;
     for y in 32..h {
@@ -477,7 +490,13 @@ fn dragging_the_shininess_rail_renders_without_one_blocking_wait() {
     let scene = harness.state().scene.clone();
     let mut renderer = FloorRenderer::new(common::gpu());
     let expected = renderer
-        .render_image(common::gpu(), &scene, shown.width(), shown.height())
+        .render_image(
+            common::gpu(),
+            &scene,
+            builtin_sides(&scene),
+            shown.width(),
+            shown.height(),
+        )
         .expect("render");
     assert!(
         shown == expected,

@@ -3,6 +3,7 @@
 use crate::common::{albedo_chain, channel_differences, chapter_scene, gpu, share_within};
 use specular_lab::cpu::reference::render_reference;
 use specular_lab::gpu::FloorRenderer;
+use specular_lab::gpu::floor::builtin_sides;
 use specular_lab::scene::{ColorMode, Scene};
 use specular_lab::shading::Model;
 
@@ -13,7 +14,7 @@ fn render_gpu(scene: &Scene) -> image::RgbaImage {
     let gpu = gpu();
     let mut renderer = FloorRenderer::new(gpu);
     renderer
-        .render_image(gpu, scene, WIDTH, HEIGHT)
+        .render_image(gpu, scene, builtin_sides(scene), WIDTH, HEIGHT)
         .expect("render works")
 }
 

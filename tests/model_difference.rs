@@ -1,4 +1,4 @@
-//! The difference of any two shading sources (`FloorRenderer::render_difference_with`): a model
+//! The difference of any two sides (`SideModel`s in the difference view): a model
 //! file against the built-in model it copies is black, built-in Phong against Blinn-Phong
 //! matches the difference view's image, two model files render, and nothing of it is built
 //! until a difference is drawn.
@@ -6,7 +6,7 @@
 use std::path::Path;
 
 use specular_lab::gpu::FloorRenderer;
-use specular_lab::gpu::floor::{CustomModel, ShadeSource};
+use specular_lab::gpu::floor::{CustomModel, SideModel, builtin_sides};
 use specular_lab::model_file::{self, ModelFile};
 use specular_lab::scene::{CLEAR_GREY, Scene, ViewMode};
 use specular_lab::shading::Model;
@@ -36,15 +36,29 @@ fn floor_pixels(image: &image::RgbaImage) -> (usize, u8) {
         .fold((0, 0), |(n, m), p| (n + 1, m.max(p[0]).max(p[1]).max(p[2])))
 }
 
+/// The difference view of `a` (left) − `b` (right), always through the side images and the
+/// compose pass (the built-in pair too, so that it can be held against floor.wgsl's own).
+fn difference_result(
+    renderer: &mut FloorRenderer,
+    scene: &Scene,
+    a: SideModel<'_>,
+    b: SideModel<'_>,
+) -> Result<image::RgbaImage, specular_lab::gpu::RenderError> {
+    let mut scene = scene.clone();
+    scene.view.mode = ViewMode::Difference;
+    renderer.compose_every_difference = true;
+    let image = renderer.render_image(gpu(), &scene, [a, b], W, H);
+    renderer.compose_every_difference = false;
+    image
+}
+
 fn difference(
     renderer: &mut FloorRenderer,
     scene: &Scene,
-    a: ShadeSource<'_>,
-    b: ShadeSource<'_>,
+    a: SideModel<'_>,
+    b: SideModel<'_>,
 ) -> image::RgbaImage {
-    renderer
-        .render_difference_image(gpu(), scene, a, b, W, H)
-        .unwrap_or_else(|e| panic!("{e}"))
+    difference_result(renderer, scene, a, b).unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]
@@ -60,11 +74,11 @@ fn a_model_file_against_the_built_in_model_it_copies_is_black() {
             scene.material.phong_shininess = n;
             scene.material.blinn_phong_shininess = n;
             let params = [f64::from(n)];
-            let custom = ShadeSource::Custom(CustomModel {
+            let custom = SideModel::Custom(CustomModel {
                 file: &model_file,
                 params: &params,
             });
-            let image = difference(&mut renderer, &scene, custom, ShadeSource::Builtin(model));
+            let image = difference(&mut renderer, &scene, custom, SideModel::Builtin(model));
             let (count, brightest) = floor_pixels(&image);
             // The floor covers most of the chapter's view; every one of its pixels is black
             // within 1 LSB (off the floor, the grey background).
@@ -95,12 +109,14 @@ fn built_in_phong_against_blinn_phong_matches_the_difference_view() {
         scene.material.phong_shininess = n;
         scene.material.blinn_phong_shininess = n;
         scene.view.mode = ViewMode::Difference;
-        let built_in = renderer.render_image(gpu(), &scene, W, H).expect("renders");
+        let built_in = renderer
+            .render_image(gpu(), &scene, builtin_sides(&scene), W, H)
+            .expect("renders");
         let composed = difference(
             &mut renderer,
             &scene,
-            ShadeSource::Builtin(Model::Phong),
-            ShadeSource::Builtin(Model::BlinnPhong),
+            SideModel::Builtin(Model::Phong),
+            SideModel::Builtin(Model::BlinnPhong),
         );
         let worst = common::max_channel_difference(&built_in, &composed);
         figures.push(format!(
@@ -123,11 +139,11 @@ fn two_model_files_and_one_file_at_two_values_render() {
     let ggx = load("ggx.wgsl");
     let beckmann = load("beckmann.wgsl");
     let (rough_a, rough_b) = ([0.3], [0.3]);
-    let a = ShadeSource::Custom(CustomModel {
+    let a = SideModel::Custom(CustomModel {
         file: &ggx,
         params: &rough_a,
     });
-    let b = ShadeSource::Custom(CustomModel {
+    let b = SideModel::Custom(CustomModel {
         file: &beckmann,
         params: &rough_b,
     });
@@ -142,11 +158,11 @@ fn two_model_files_and_one_file_at_two_values_render() {
     let image = difference(
         &mut renderer,
         &scene,
-        ShadeSource::Custom(CustomModel {
+        SideModel::Custom(CustomModel {
             file: &blinn,
             params: &eight,
         }),
-        ShadeSource::Custom(CustomModel {
+        SideModel::Custom(CustomModel {
             file: &blinn,
             params: &big,
         }),
@@ -158,35 +174,35 @@ fn two_model_files_and_one_file_at_two_values_render() {
         .count();
     assert!(orange > 100, "{orange} orange pixels");
     // Custom against built-in, built-in against custom.
-    let image = difference(&mut renderer, &scene, a, ShadeSource::Builtin(Model::Phong));
+    let image = difference(&mut renderer, &scene, a, SideModel::Builtin(Model::Phong));
     assert!(floor_pixels(&image).1 > 0);
     let image = difference(
         &mut renderer,
         &scene,
-        ShadeSource::Builtin(Model::BlinnPhong),
+        SideModel::Builtin(Model::BlinnPhong),
         a,
     );
     assert!(floor_pixels(&image).1 > 0);
     // A wrong number of values is an error, not a frame.
     let none: [f64; 0] = [];
-    let wrong = ShadeSource::Custom(CustomModel {
+    let wrong = SideModel::Custom(CustomModel {
         file: &ggx,
         params: &none,
     });
-    assert!(
-        renderer
-            .render_difference_image(gpu(), &scene, wrong, a, W, H)
-            .is_err()
-    );
+    assert!(difference_result(&mut renderer, &scene, wrong, a).is_err());
 }
 
 #[test]
 fn difference_pipelines_are_built_only_when_drawn() {
     let mut renderer = FloorRenderer::new(gpu());
     let mut scene = chapter_scene();
-    renderer.render_image(gpu(), &scene, W, H).expect("renders");
+    renderer
+        .render_image(gpu(), &scene, builtin_sides(&scene), W, H)
+        .expect("renders");
     scene.view.mode = ViewMode::Difference;
-    renderer.render_image(gpu(), &scene, W, H).expect("renders");
+    renderer
+        .render_image(gpu(), &scene, builtin_sides(&scene), W, H)
+        .expect("renders");
     let before = renderer.resources();
     assert_eq!(before.difference_pipelines, 0);
     assert_eq!(before.model_modules, 0);
@@ -196,8 +212,8 @@ fn difference_pipelines_are_built_only_when_drawn() {
         difference(
             &mut renderer,
             &scene,
-            ShadeSource::Custom(CustomModel { file: &ggx, params }),
-            ShadeSource::Builtin(Model::Phong),
+            SideModel::Custom(CustomModel { file: &ggx, params }),
+            SideModel::Builtin(Model::Phong),
         );
     }
     let after = renderer.resources();

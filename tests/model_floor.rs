@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use specular_lab::gpu::FloorRenderer;
-use specular_lab::gpu::floor::CustomModel;
+use specular_lab::gpu::floor::{CustomModel, SideModel, builtin_sides, replacing_scene_model};
 use specular_lab::model_file::{self, ModelFile};
 use specular_lab::scene::{ColorMode, Scene, ViewMode};
 use specular_lab::shading::Model;
@@ -31,7 +31,13 @@ fn render_custom(
     params: &[f64],
 ) -> image::RgbaImage {
     renderer
-        .render_image_with(gpu(), scene, Some(CustomModel { file, params }), W, H)
+        .render_image(
+            gpu(),
+            scene,
+            replacing_scene_model(scene, Some(CustomModel { file, params })),
+            W,
+            H,
+        )
         .unwrap_or_else(|e| panic!("{}: {e}", file.origin))
 }
 
@@ -51,7 +57,9 @@ fn the_chapters_models_as_files_render_within_one_lsb_of_the_built_in_ones() {
             scene.model = model;
             scene.color_mode = color_mode;
             assert!(scene.floor.textured);
-            let built_in = renderer.render_image(gpu(), &scene, W, H).expect("renders");
+            let built_in = renderer
+                .render_image(gpu(), &scene, builtin_sides(&scene), W, H)
+                .expect("renders");
             let params = [f64::from(scene.shininess())];
             let custom = render_custom(&mut renderer, &scene, &model_file, &params);
             let worst = common::max_channel_difference(&built_in, &custom);
@@ -102,7 +110,9 @@ fn a_model_with_the_floor_shaders_names_renders() {
 fn model_pipelines_are_built_once_per_content_not_per_value() {
     let scene = chapter_scene();
     let mut renderer = FloorRenderer::new(gpu());
-    renderer.render_image(gpu(), &scene, W, H).expect("renders");
+    renderer
+        .render_image(gpu(), &scene, builtin_sides(&scene), W, H)
+        .expect("renders");
     assert_eq!(renderer.resources().pipelines_built, 1);
     let file = load("blinn-phong.wgsl");
     let low = render_custom(&mut renderer, &scene, &file, &[4.0]);
@@ -137,13 +147,16 @@ fn model_pipelines_are_built_once_per_content_not_per_value() {
     );
     // Wrong number of values: an error naming the file, not a panic.
     let e = renderer
-        .render_image_with(
+        .render_image(
             gpu(),
             &scene,
-            Some(CustomModel {
-                file: &file,
-                params: &[],
-            }),
+            replacing_scene_model(
+                &scene,
+                Some(CustomModel {
+                    file: &file,
+                    params: &[],
+                }),
+            ),
             W,
             H,
         )
@@ -158,7 +171,9 @@ fn every_shipped_model_renders_with_its_highlight() {
     let mut renderer = FloorRenderer::new(gpu());
     let mut scene = chapter_scene();
     scene.material.specular_strength = 0.0;
-    let unlit = renderer.render_image(gpu(), &scene, W, H).expect("renders");
+    let unlit = renderer
+        .render_image(gpu(), &scene, builtin_sides(&scene), W, H)
+        .expect("renders");
     scene.material.specular_strength = 0.3;
     let mut count = 0;
     for entry in std::fs::read_dir(models_dir()).expect("assets/models") {
@@ -180,7 +195,9 @@ fn side_by_side_puts_the_model_file_on_the_scenes_models_side() {
     let mut scene = chapter_scene();
     scene.view.mode = ViewMode::SideBySide;
     let mut renderer = FloorRenderer::new(gpu());
-    let built_in = renderer.render_image(gpu(), &scene, W, H).expect("renders");
+    let built_in = renderer
+        .render_image(gpu(), &scene, builtin_sides(&scene), W, H)
+        .expect("renders");
     let file = load("blinn-phong.wgsl");
     // Blinn-Phong at Phong's exponent on Phong's (left) side: the left changes, the right not.
     let custom = render_custom(&mut renderer, &scene, &file, &[8.0]);
@@ -500,4 +517,55 @@ fn render_restores_the_lobe_from_a_png_without_the_file() {
         stderr.contains("--scene: model_files[0].path: "),
         "{stderr}"
     );
+}
+
+/// Each hot-reload save of a model file is a new content hash, so a new shader: with
+/// `retain_models` after each frame (as the viewport calls it with the loaded files), 200 saves
+/// keep one model shader and its pipelines, in the single view and the difference view alike.
+#[test]
+fn two_hundred_saves_keep_the_caches_at_the_shown_model() {
+    const SIZE: u32 = 32;
+    let scene = chapter_scene();
+    let difference = Scene {
+        view: specular_lab::scene::View {
+            mode: ViewMode::Difference,
+            ..scene.view.clone()
+        },
+        ..scene.clone()
+    };
+    let mut renderer = FloorRenderer::new(gpu());
+    let file = load("blinn-phong.wgsl");
+    let params = [32.0];
+    let mut hashes = std::collections::BTreeSet::new();
+    for save in 0..200 {
+        let source = format!("{}\n// save {save}\n", file.source);
+        let saved = model_file::parse_model(&source, "mylobe.wgsl").expect("parses");
+        hashes.insert(saved.content_hash);
+        let custom = CustomModel {
+            file: &saved,
+            params: &params,
+        };
+        let sides = replacing_scene_model(&scene, Some(custom));
+        renderer
+            .render_image(gpu(), &scene, sides, SIZE, SIZE)
+            .expect("renders");
+        if save % 10 == 0 {
+            let sides = [SideModel::Custom(custom), SideModel::Builtin(Model::Phong)];
+            renderer
+                .render_image(gpu(), &difference, sides, SIZE, SIZE)
+                .expect("renders the difference");
+        }
+        renderer.retain_models(&[saved.content_hash]);
+        let kept = renderer.resources();
+        let model_pipelines = kept
+            .pipeline_keys
+            .iter()
+            .filter(|key| key.model.is_some())
+            .count();
+        assert_eq!(kept.model_modules, 1, "save {save}: {kept:?}");
+        assert_eq!(model_pipelines, 1, "save {save}: {kept:?}");
+        // The difference: the model's side, Phong's side, the compose pass.
+        assert!(kept.difference_pipelines <= 3, "save {save}: {kept:?}");
+    }
+    assert_eq!(hashes.len(), 200, "every save is a new content hash");
 }

@@ -5,6 +5,7 @@
 
 use crate::common::gpu;
 use specular_lab::gpu::FloorRenderer;
+use specular_lab::gpu::floor::builtin_sides;
 use specular_lab::gpu::floor::{PipelineKey, RenderVariant, ResourceReport, Shade};
 use specular_lab::scene::{ColorMode, Scene, ViewMode};
 use specular_lab::shading::Model;
@@ -12,7 +13,9 @@ use specular_lab::shading::Model;
 fn resources_of(scenes: &[Scene]) -> ResourceReport {
     let mut renderer = FloorRenderer::new(gpu());
     for scene in scenes {
-        renderer.render_image(gpu(), scene, 64, 48).expect("render");
+        renderer
+            .render_image(gpu(), scene, builtin_sides(scene), 64, 48)
+            .expect("render");
     }
     renderer.resources()
 }

@@ -6,6 +6,7 @@ use glam::Vec3;
 use specular_lab::cpu::reference::render_reference;
 use specular_lab::experiments::stability::MIN_CASES;
 use specular_lab::experiments::stability::run_stability;
+use specular_lab::gpu::floor::builtin_sides;
 use specular_lab::gpu::{FloorRenderer, GpuContext};
 use specular_lab::scene::Scene;
 use specular_lab::shading::Model;
@@ -48,7 +49,9 @@ fn assert_extreme_scene(name: &str, scene: &Scene) {
             ..scene.clone()
         };
         scene.validate().expect("a valid extreme scene");
-        let image = renderer.render_image(gpu(), &scene, w, h).expect("render");
+        let image = renderer
+            .render_image(gpu(), &scene, builtin_sides(&scene), w, h)
+            .expect("render");
         let reference = render_reference(&scene, chain.as_ref(), w, h, 1);
         let diffs = channel_differences(&image, &reference.to_rgba8(), &reference.floor);
         // Texture filtering alone may differ by up to 2 LSB (see gpu_reference.rs); to isolate
@@ -146,7 +149,9 @@ fn the_1e7_highlight_is_the_centre_pixel_with_its_hand_computed_value() {
             ..scene.clone()
         };
         scene.validate().expect("a valid scene");
-        let image = renderer.render_image(gpu(), &scene, w, h).expect("render");
+        let image = renderer
+            .render_image(gpu(), &scene, builtin_sides(&scene), w, h)
+            .expect("render");
         let (cx, cy) = (w / 2, h / 2);
         let value = |x: u32, y: u32| f64::from(image.get_pixel(x, y)[0]);
         eprintln!(
@@ -170,7 +175,9 @@ fn the_1e7_highlight_is_the_centre_pixel_with_its_hand_computed_value() {
             },
             ..scene.clone()
         };
-        let unlit = renderer.render_image(gpu(), &dark, w, h).expect("render");
+        let unlit = renderer
+            .render_image(gpu(), &dark, builtin_sides(&dark), w, h)
+            .expect("render");
         let lit: Vec<(u32, u32)> = image
             .enumerate_pixels()
             .filter(|&(x, y, p)| p[0].abs_diff(unlit.get_pixel(x, y)[0]) > 1)

@@ -2,6 +2,7 @@
 
 use crate::common::gpu;
 use specular_lab::gpu::fill::FillPass;
+use specular_lab::gpu::floor::builtin_sides;
 use specular_lab::gpu::timing::{TimingMethod, time_passes, time_passes_batched};
 use specular_lab::gpu::{FloorRenderer, RenderTarget};
 use specular_lab::scene::Scene;
@@ -18,7 +19,9 @@ fn a_floor_frame_is_timed_by_timestamps_within_its_wall_clock() {
     };
     let target = RenderTarget::new(&gpu.device, 320, 240);
     let mut renderer = FloorRenderer::new(gpu);
-    renderer.render(gpu, &scene, &target).expect("render");
+    renderer
+        .render(gpu, &scene, builtin_sides(&scene), &target, None)
+        .expect("render");
     let times = time_passes(gpu, 2, 12, |encoder, timestamps| {
         renderer.record(encoder, &scene, &target, timestamps);
     });

@@ -4,6 +4,7 @@ use crate::common::{chapter_scene, gpu};
 use glam::DVec3;
 use specular_lab::cpu::reference::specular_difference;
 use specular_lab::gpu::FloorRenderer;
+use specular_lab::gpu::floor::builtin_sides;
 use specular_lab::scene::{Scene, ViewMode};
 use specular_lab::shading::Model;
 
@@ -26,7 +27,9 @@ fn single(scene: &Scene, model: Model) -> Scene {
 }
 
 fn render(renderer: &mut FloorRenderer, scene: &Scene, w: u32, h: u32) -> image::RgbaImage {
-    renderer.render_image(gpu(), scene, w, h).expect("render")
+    renderer
+        .render_image(gpu(), scene, builtin_sides(scene), w, h)
+        .expect("render")
 }
 
 /// Pixels of `b` that differ from `a`'s columns starting at `ax`, and the largest channel

@@ -181,7 +181,7 @@ impl Viewport {
     ) -> Result<image::RgbaImage, RenderError> {
         let sides = scene_sides(scene, models);
         self.renderer
-            .render_image_sides(&self.gpu, scene, sides, width, height)
+            .render_image(&self.gpu, scene, sides, width, height)
     }
 
     /// Shows a report variant instead of the shipped rendering (MSAA variants render into a
@@ -256,10 +256,13 @@ impl Viewport {
             self.picked = Some(point.map_or(Pick::Missed, Pick::Floor));
         }
         self.ensure_target(pixels);
-        let hashes = models
+        let hashes: Vec<Option<u64>> = models
             .iter()
             .map(|m| m.as_ref().map(|(file, _)| file.content_hash))
             .collect();
+        // A model file saved again is a new shader: the earlier versions' go.
+        self.renderer
+            .retain_models(&hashes.iter().flatten().copied().collect::<Vec<_>>());
         let key = (scene.clone(), pixels, hashes);
         let mut result = Ok(());
         if self.rendered.as_ref() != Some(&key) {
@@ -275,11 +278,9 @@ impl Viewport {
                     let submitted = Instant::now();
                     // A timer without timestamps records nothing: handing it over is free.
                     let sides = scene_sides(scene, models);
-                    // The difference view of another pair than Phong | Blinn-Phong is drawn
-                    // by render_difference_with (untimed).
                     result = self
                         .renderer
-                        .render_timed_sides(&self.gpu, scene, sides, target, Some(&mut self.timer))
+                        .render(&self.gpu, scene, sides, target, Some(&mut self.timer))
                         .map(|_| ());
                     if result.is_ok() {
                         self.readbacks.push_back(target.start_readback(&self.gpu));

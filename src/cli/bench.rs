@@ -5,6 +5,7 @@ use std::process::Command;
 use std::time::Instant;
 
 use crate::gpu::fill::FillPass;
+use crate::gpu::floor::builtin_sides;
 use crate::gpu::timing::{FrameStats, FrameTimes, TimingMethod, time_passes};
 use crate::gpu::{FloorRenderer, GpuContext, RenderTarget};
 use crate::scene::Scene;
@@ -63,7 +64,7 @@ fn time_scene(
 ) -> anyhow::Result<FrameTimes> {
     // Prepare once outside the timing (pipelines, texture, uniforms), as the app does before
     // its frames; each timed frame records the same pass.
-    renderer.render(gpu, scene, target)?;
+    renderer.render(gpu, scene, builtin_sides(scene), target, None)?;
     Ok(time_passes(gpu, 5, frames, |encoder, timestamps| {
         renderer.record(encoder, scene, target, timestamps);
     }))

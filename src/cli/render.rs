@@ -413,7 +413,7 @@ pub fn run(
     for job in &jobs {
         super::check_gpu_faults(&gpu)?;
         let sides = scene_sides(&job.scene, &job.models);
-        let rendered = renderer.render_image_sides(&gpu, &job.scene, sides, width, height);
+        let rendered = renderer.render_image(&gpu, &job.scene, sides, width, height);
         // A lost device or a validation error is the cause of whatever failed after it, and
         // makes even an image that came back untrustworthy: report it and write nothing.
         super::check_gpu_faults(&gpu)?;

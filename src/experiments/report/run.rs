@@ -3,7 +3,7 @@
 
 use super::{Report, ReportError, Timing, VariantResult, full_image_error, specular_error};
 use crate::cpu::reference::{ReferenceImage, render_reference};
-use crate::gpu::floor::RenderVariant;
+use crate::gpu::floor::{RenderVariant, builtin_sides};
 use crate::gpu::timing::time_passes;
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
 use crate::scene::{Scene, ViewMode};
@@ -195,7 +195,7 @@ fn render_variant(
     };
     let target = RenderTarget::with_samples(&gpu.device, w, h, spec.render.msaa);
     // The first frame builds the pipeline: outside the timing.
-    renderer.render(gpu, scene, &target)?;
+    renderer.render(gpu, scene, builtin_sides(scene), &target, None)?;
     let frames = if specular_only { 0 } else { options.frames };
     let times = time_passes(
         gpu,

@@ -1,53 +1,24 @@
-//! The signed difference heat map of any two shading sources ([`ShadeSource`]: built-in Phong,
-//! built-in Blinn-Phong, a model file with its values): custom vs Phong, custom vs custom.
+//! The signed difference heat map of any two sides ([`SideModel`]: built-in Phong, built-in
+//! Blinn-Phong, a model file with its values): custom vs Phong, custom vs custom.
 //!
 //! Two model files both define `fn specular`, so they cannot share one shader as floor.wgsl's
 //! built-in difference (SHADE = 2) does. Each side draws the floor into an `Rg32Float` image of
 //! its own (the specular factor, and 1 on the floor), and `shaders/difference_compose.wgsl`
 //! maps strength · (a − b) / `difference_scale` into the target with the heat map's colours
-//! (its header says why this design). Everything here is created on the first difference
-//! drawn, for the sources drawn: a renderer that never draws one builds none of it.
+//! (its header says why this design). [`FloorRenderer::prepare`] comes here when the plan has
+//! [`DrawKind::DifferenceSide`](super::DrawKind) draws, [`FloorRenderer::record`] records the
+//! three passes. Everything here is created on the first such difference, for the sides drawn:
+//! a renderer that never draws one builds none of it.
 
 use std::collections::HashMap;
 
 use super::uniforms::FloorUniforms;
-use super::{CustomModel, FloorRenderer, ModelParams, ModelPipelineError, RenderError};
+use super::{FloorRenderer, ModelParams, ModelPipelineError, RenderError, SideModel};
 use crate::gpu::GpuContext;
 use crate::gpu::pipeline::{PipelineSpec, render_pipeline, uniform_entry};
 use crate::gpu::target::RenderTarget;
 use crate::scene::{CLEAR_GREY, Scene};
 use crate::shading::Model;
-
-/// One side of a difference: what shades it.
-#[derive(Clone, Copy, Debug)]
-pub enum ShadeSource<'a> {
-    /// A built-in model, at the scene's exponent for it and its normalization flag.
-    Builtin(Model),
-    /// A model file with its values.
-    Custom(CustomModel<'a>),
-}
-
-impl<'a> From<super::SideModel<'a>> for ShadeSource<'a> {
-    fn from(side: super::SideModel<'a>) -> Self {
-        match side {
-            super::SideModel::Builtin(model) => Self::Builtin(model),
-            super::SideModel::Custom(custom) => Self::Custom(custom),
-        }
-    }
-}
-
-/// Whether `sides` are the built-in Phong (left) and Blinn-Phong (right), which the difference
-/// view draws with floor.wgsl's own heat map.
-#[must_use]
-pub fn builtin_pair(sides: [super::SideModel<'_>; 2]) -> bool {
-    matches!(
-        sides,
-        [
-            super::SideModel::Builtin(Model::Phong),
-            super::SideModel::Builtin(Model::BlinnPhong)
-        ]
-    )
-}
 
 /// The format each side's specular factor is drawn in.
 const VALUE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg32Float;
@@ -93,6 +64,8 @@ pub(super) struct DifferencePass {
     floor_uniforms: [wgpu::Buffer; 2],
     floor_bind_groups: [wgpu::BindGroup; 2],
     images: Option<Images>,
+    // The sides of the frame prepared last, and whether each binds model parameters.
+    prepared: Option<[(ValueKey, bool); 2]>,
 }
 
 impl DifferencePass {
@@ -157,12 +130,28 @@ impl DifferencePass {
             floor_uniforms,
             floor_bind_groups,
             images: None,
+            prepared: None,
         }
     }
 
     /// The pipelines built: the sides' and the compose pass's.
     pub(super) fn pipelines(&self) -> usize {
         self.value_pipelines.len() + self.compose_pipelines.len()
+    }
+
+    /// Forgets the side pipelines of every model file but those of `content_hashes`.
+    pub(super) fn retain_models(&mut self, content_hashes: &[u64]) {
+        self.value_pipelines.retain(|key, _| match key {
+            ValueKey::Builtin(..) => true,
+            ValueKey::Model(hash) => content_hashes.contains(hash),
+        });
+        if self.prepared.is_some_and(|sides| {
+            sides
+                .iter()
+                .any(|(key, _)| !self.value_pipelines.contains_key(key))
+        }) {
+            self.prepared = None;
+        }
     }
 
     fn ensure_images(&mut self, device: &wgpu::Device, width: u32, height: u32) {
@@ -284,83 +273,47 @@ fn value_pipeline(
 }
 
 impl FloorRenderer {
-    /// Draws the signed difference heat map of `a` − `b` (their specular parts, times the
-    /// material's strength, over the scene's `difference_scale`) over the whole of `target`,
-    /// whatever the scene's view mode: Phong's orange where `a` is brighter, Blinn-Phong's blue
-    /// where `b` is, black where they agree, the chapter's grey off the floor, the light
-    /// marker as the scene asks. Built-in Phong against Blinn-Phong gives the difference view's
-    /// image (within 1 LSB).
-    ///
-    /// # Errors
-    /// [`RenderError::Model`] when the device refuses a model's shader,
-    /// [`RenderError::ModelParams`] when a model has the wrong number of values.
-    pub fn render_difference_with(
+    /// Prepares the difference of `sides` (left − right; their specular parts, times the
+    /// material's strength, over the scene's `difference_scale`) over the whole of `target`:
+    /// Phong's orange where the left is brighter, Blinn-Phong's blue where the right is, black
+    /// where they agree, the chapter's grey off the floor, the light marker as the scene asks.
+    /// Built-in Phong against Blinn-Phong gives the difference view's image (within 1 LSB).
+    pub(super) fn prepare_difference(
         &mut self,
         gpu: &GpuContext,
         scene: &Scene,
-        a: ShadeSource<'_>,
-        b: ShadeSource<'_>,
+        sides: [SideModel<'_>; 2],
         target: &RenderTarget,
-    ) -> Result<wgpu::SubmissionIndex, RenderError> {
-        let device = &gpu.device;
-        for side in [a, b] {
-            if let ShadeSource::Custom(c) = side
-                && c.params.len() != c.file.header.params.len()
-            {
-                return Err(RenderError::ModelParams {
-                    origin: c.file.origin.clone(),
-                    given: c.params.len(),
-                    declared: c.file.header.params.len(),
-                });
-            }
-        }
-        let (plain, plain_layout) = self.pipelines.layout(device, false);
+    ) -> Result<(), RenderError> {
+        let (plain, plain_layout) = self.pipelines.layout(&gpu.device, false);
         let mut pass = self
             .difference
             .take()
-            .unwrap_or_else(|| DifferencePass::new(device, &plain));
-        let result = self.difference_frame(gpu, scene, [a, b], target, &mut pass, &plain_layout);
+            .unwrap_or_else(|| DifferencePass::new(&gpu.device, &plain));
+        pass.prepared = None;
+        let result =
+            self.prepare_difference_pass(gpu, scene, sides, target, &mut pass, &plain_layout);
         self.difference = Some(pass);
         result
-    }
-
-    /// As [`Self::render_difference_with`], offscreen at `width` × `height`, read back.
-    ///
-    /// # Errors
-    /// [`RenderError::TooLarge`] beyond the adapter's texture limit, and as
-    /// [`Self::render_difference_with`].
-    pub fn render_difference_image(
-        &mut self,
-        gpu: &GpuContext,
-        scene: &Scene,
-        a: ShadeSource<'_>,
-        b: ShadeSource<'_>,
-        width: u32,
-        height: u32,
-    ) -> Result<image::RgbaImage, RenderError> {
-        super::offscreen_image(gpu, width, height, |target| {
-            self.render_difference_with(gpu, scene, a, b, target)
-                .map(|_| ())
-        })
     }
 
     fn ensure_value_pipeline(
         &mut self,
         device: &wgpu::Device,
         pass: &mut DifferencePass,
-        side: ShadeSource<'_>,
+        side: SideModel<'_>,
         plain_layout: &wgpu::PipelineLayout,
         normalized: bool,
     ) -> Result<ValueKey, ModelPipelineError> {
         let key = match side {
-            ShadeSource::Builtin(model) => ValueKey::Builtin(model, normalized),
-            ShadeSource::Custom(c) => ValueKey::Model(c.file.content_hash),
+            SideModel::Builtin(model) => ValueKey::Builtin(model, normalized),
+            SideModel::Custom(c) => ValueKey::Model(c.file.content_hash),
         };
         if pass.value_pipelines.contains_key(&key) {
             return Ok(key);
         }
         let pipeline = match side {
-            ShadeSource::Builtin(model) => value_pipeline(
+            SideModel::Builtin(model) => value_pipeline(
                 device,
                 plain_layout,
                 self.pipelines.module(),
@@ -370,7 +323,7 @@ impl FloorRenderer {
                     ("NORMALIZED", f64::from(u8::from(normalized))),
                 ],
             ),
-            ShadeSource::Custom(c) => {
+            SideModel::Custom(c) => {
                 let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
                 let module = self.pipelines.model_module(device, c.file);
                 let layout = self.pipelines.model_layout(device, false);
@@ -395,32 +348,33 @@ impl FloorRenderer {
         Ok(key)
     }
 
-    fn difference_frame(
+    fn prepare_difference_pass(
         &mut self,
         gpu: &GpuContext,
         scene: &Scene,
-        sides: [ShadeSource<'_>; 2],
+        sides: [SideModel<'_>; 2],
         target: &RenderTarget,
         pass: &mut DifferencePass,
         plain_layout: &wgpu::PipelineLayout,
-    ) -> Result<wgpu::SubmissionIndex, RenderError> {
+    ) -> Result<(), RenderError> {
         let device = &gpu.device;
         let (width, height) = (target.width(), target.height());
         let aspect = f64::from(width.max(1)) / f64::from(height.max(1));
         let normalized = scene.material.normalized;
-        let mut keys = Vec::with_capacity(2);
+        let mut prepared = Vec::with_capacity(2);
         for (i, side) in sides.into_iter().enumerate() {
-            keys.push(self.ensure_value_pipeline(device, pass, side, plain_layout, normalized)?);
+            let key = self.ensure_value_pipeline(device, pass, side, plain_layout, normalized)?;
+            prepared.push((key, matches!(side, SideModel::Custom(_))));
             let model = match side {
-                ShadeSource::Builtin(model) => model,
-                ShadeSource::Custom(_) => Model::Phong,
+                SideModel::Builtin(model) => model,
+                SideModel::Custom(_) => Model::Phong,
             };
             gpu.queue.write_buffer(
                 &pass.floor_uniforms[i],
                 0,
                 bytemuck::bytes_of(&FloorUniforms::new(scene, aspect, model)),
             );
-            if let ShadeSource::Custom(c) = side {
+            if let SideModel::Custom(c) = side {
                 self.ensure_params_slot(device, i);
                 gpu.queue.write_buffer(
                     &self.params_slots[i].buffer,
@@ -444,17 +398,42 @@ impl FloorRenderer {
             self.marker
                 .prepare(device, &gpu.queue, 0, scene, aspect, target.has_depth());
         }
-        let (Some(images), Some(compose)) = (
+        pass.prepared = prepared.try_into().ok();
+        Ok(())
+    }
+
+    /// Records the prepared difference: each side's pass into its image, then the compose pass
+    /// into `target`, the first starting and the last ending the `timestamps`.
+    pub(super) fn record_difference(
+        &self,
+        pass: &DifferencePass,
+        encoder: &mut wgpu::CommandEncoder,
+        scene: &Scene,
+        target: &RenderTarget,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) {
+        let (Some(prepared), Some(images), Some(compose)) = (
+            pass.prepared,
             pass.images.as_ref(),
             pass.compose_pipelines
                 .get(&(target.samples(), target.has_depth())),
         ) else {
-            return Ok(gpu.queue.submit([]));
+            return;
         };
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("difference frame"),
+        let begin = timestamps
+            .as_ref()
+            .map(|t| wgpu::RenderPassTimestampWrites {
+                query_set: t.query_set,
+                beginning_of_pass_write_index: t.beginning_of_pass_write_index,
+                end_of_pass_write_index: None,
+            });
+        let end = timestamps.map(|t| wgpu::RenderPassTimestampWrites {
+            query_set: t.query_set,
+            beginning_of_pass_write_index: None,
+            end_of_pass_write_index: t.end_of_pass_write_index,
         });
-        for (i, (side, key)) in sides.iter().zip(&keys).enumerate() {
+        let mut begin = begin;
+        for (i, (key, with_params)) in prepared.iter().enumerate() {
             let Some(pipeline) = pass.value_pipelines.get(key) else {
                 continue;
             };
@@ -470,35 +449,30 @@ impl FloorRenderer {
                     },
                 })],
                 depth_stencil_attachment: None,
-                timestamp_writes: None,
+                timestamp_writes: begin.take(),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
             side_pass.set_pipeline(pipeline);
             side_pass.set_bind_group(0, &pass.floor_bind_groups[i], &[]);
-            if matches!(side, ShadeSource::Custom(_))
-                && let Some(params) = self.params_slots.get(i)
-            {
+            if *with_params && let Some(params) = self.params_slots.get(i) {
                 side_pass.set_bind_group(1, &params.bind_group, &[]);
             }
             side_pass.draw(0..6, 0..1);
         }
-        {
-            let clear = wgpu::Color {
-                r: CLEAR_GREY,
-                g: CLEAR_GREY,
-                b: CLEAR_GREY,
-                a: 1.0,
-            };
-            let mut out = target.begin_pass(&mut encoder, "difference compose", clear, None);
-            out.set_pipeline(compose);
-            out.set_bind_group(0, &images.bind_group, &[]);
-            out.draw(0..3, 0..1);
-            if scene.show_light_marker {
-                self.marker.draw(&mut out, 0, target.has_depth());
-            }
+        let clear = wgpu::Color {
+            r: CLEAR_GREY,
+            g: CLEAR_GREY,
+            b: CLEAR_GREY,
+            a: 1.0,
+        };
+        let mut out = target.begin_pass(encoder, "difference compose", clear, end);
+        out.set_pipeline(compose);
+        out.set_bind_group(0, &images.bind_group, &[]);
+        out.draw(0..3, 0..1);
+        if scene.show_light_marker {
+            self.marker.draw(&mut out, 0, target.has_depth());
         }
-        Ok(gpu.queue.submit([encoder.finish()]))
     }
 }
 

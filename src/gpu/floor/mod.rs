@@ -1,15 +1,17 @@
 //! `FloorRenderer`: the lit, textured floor. One renderer serves the app's viewport, headless
 //! renders, screenshots and the tests, so what the tests check is what the user sees.
 //!
-//! A frame is planned as draws ([`draws`]), each needing a specialized pipeline
-//! ([`pipelines`]), a uniform block ([`uniforms`]) and, when textured, the albedo
-//! ([`albedo`]); all of them are created on first use, for what the scenes rendered need.
+//! A frame is planned as draws ([`draws`]) from the scene and what shades each side of it
+//! ([`sides`]: a built-in model or a model file with its values), each draw needing a
+//! specialized pipeline ([`pipelines`]), a uniform block ([`uniforms`]) and, when textured, the
+//! albedo ([`albedo`]); all of them are created on first use, for what the scenes rendered need.
+//! Four entry points draw every frame the same way: [`FloorRenderer::prepare`] and
+//! [`FloorRenderer::record`] (for timing loops), [`FloorRenderer::render`] (both, submitted,
+//! optionally timed) and [`FloorRenderer::render_image`] (offscreen, read back).
 //!
-//! A [`CustomModel`] (a model file and its parameter values) shades the draws of the scene's
-//! model in its place ([`FloorRenderer::render_with`]); its pipelines are cached by the file's
-//! content hash, its parameters are a uniform block. The difference of any two shading sources
-//! (built-in models, model files) is drawn by [`FloorRenderer::render_difference_with`]
-//! ([`difference`]).
+//! A model file's pipelines are cached by the file's content hash, its parameters are a uniform
+//! block. The difference view of any pair but the built-in Phong | Blinn-Phong draws each side's
+//! specular factor into an image of its own and composes the two ([`difference`]).
 
 pub mod albedo;
 pub mod difference;
@@ -20,31 +22,20 @@ pub mod uniforms;
 
 use albedo::FloorAlbedo;
 use difference::DifferencePass;
-pub use difference::{ShadeSource, builtin_pair};
-pub use draws::{Draw, PipelineKey, RenderVariant, Shade, plan_draws};
+pub use draws::{Draw, DrawKind, PipelineKey, PlanOptions, RenderVariant, Shade, plan_draws};
 use pipelines::FloorPipelines;
 pub use pipelines::{ModelParams, ModelPipelineError};
-pub use sides::{SideModel, replacing_scene_model, scene_sides};
+pub use sides::{
+    CustomModel, SideModel, builtin_pair, builtin_sides, replacing_scene_model, scene_sides,
+};
 use uniforms::FloorUniforms;
 
 use super::GpuContext;
 use super::marker::LightMarker;
 use super::target::{ReadbackError, RenderTarget};
 use super::timing::{PassTimer, pass_writes};
-use crate::model_file::ModelFile;
 use crate::scene::{CLEAR_GREY, Scene, ViewMode};
-use crate::shading::{Model, SpecForm};
 use crate::texture::TextureError;
-
-/// A model file with its parameter values (in header order): what shades the floor in place of
-/// the scene's built-in model.
-#[derive(Clone, Copy, Debug)]
-pub struct CustomModel<'a> {
-    /// The checked model file.
-    pub file: &'a ModelFile,
-    /// One value per declared parameter, in header order.
-    pub params: &'a [f64],
-}
 
 /// A render that could not be made. Each variant names what failed.
 #[derive(Debug, thiserror::Error)]
@@ -84,9 +75,10 @@ pub enum RenderError {
 /// what it needs.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct ResourceReport {
-    /// Keys of the pipelines built, sorted.
+    /// Keys of the pipelines kept, sorted.
     pub pipeline_keys: Vec<PipelineKey>,
-    /// How many pipelines were built in all (equals the number of keys: each is built once).
+    /// How many pipelines were built in all (the number of keys, and those of model files
+    /// forgotten by [`FloorRenderer::retain_models`]: each key is built once while kept).
     pub pipelines_built: usize,
     /// The albedo texture: width, height and mip levels.
     pub albedo_texture: Option<(u32, u32, u32)>,
@@ -98,7 +90,7 @@ pub struct ResourceReport {
     pub marker: bool,
     /// Model files' floor shaders compiled (one per content hash).
     pub model_modules: usize,
-    /// Pipelines of the difference of any two sources ([`ShadeSource`]): one per source drawn
+    /// Pipelines of the difference of any two sides ([`SideModel`]): one per side drawn
     /// and one compose pipeline per target kind; none until one is drawn.
     pub difference_pipelines: usize,
 }
@@ -131,6 +123,9 @@ pub struct FloorRenderer {
     pub all_features: bool,
     /// How to render (the report's variants); the default is what the app shows.
     pub variant: RenderVariant,
+    /// Draw the difference of the built-in pair through the side images and the compose pass
+    /// too (for tests holding it against floor.wgsl's own heat map).
+    pub compose_every_difference: bool,
 }
 
 impl FloorRenderer {
@@ -149,6 +144,7 @@ impl FloorRenderer {
             draws: Vec::new(),
             all_features: false,
             variant: RenderVariant::default(),
+            compose_every_difference: false,
         }
     }
 
@@ -175,43 +171,26 @@ impl FloorRenderer {
         }
     }
 
-    /// Uploads the scene's uniforms and creates what its draws need (pipelines, texture).
+    /// Forgets the shaders and pipelines of every model file but those with `content_hashes`
+    /// (the files a user has loaded now): each hot-reload save of a file compiles a shader
+    /// under a new content hash, and the earlier ones would otherwise stay for good.
+    pub fn retain_models(&mut self, content_hashes: &[u64]) {
+        self.pipelines.retain_models(content_hashes);
+        if let Some(pass) = &mut self.difference {
+            pass.retain_models(content_hashes);
+        }
+    }
+
+    /// Uploads the scene's uniforms and creates what its draws need (pipelines, texture), with
+    /// each side of the view shaded by `sides` (left, right; the single view draws `sides[0]`):
+    /// any pair of built-in models and model files, in every view mode. The difference view is
+    /// the heat map of left − right; the report's per-vertex variants shade the built-in models.
     ///
     /// # Errors
-    /// [`RenderError::Texture`] when the floor's texture file cannot be used.
+    /// [`RenderError::Texture`] when the floor's texture file cannot be used,
+    /// [`RenderError::Model`] when the device refuses a model file's shader,
+    /// [`RenderError::ModelParams`] when a model file has the wrong number of values.
     pub fn prepare(
-        &mut self,
-        gpu: &GpuContext,
-        scene: &Scene,
-        target: &RenderTarget,
-    ) -> Result<(), RenderError> {
-        self.prepare_with(gpu, scene, None, target)
-    }
-
-    /// As [`Self::prepare`], with `custom` (when given) shading the draws of the scene's model
-    /// in its place: the single view, or that model's side of side by side and wipe. The
-    /// difference view and the report's Gouraud variants stay built-in.
-    ///
-    /// # Errors
-    /// As [`Self::prepare`]; [`RenderError::Model`] when the device refuses the model's shader,
-    /// [`RenderError::ModelParams`] when `custom` has the wrong number of values.
-    pub fn prepare_with(
-        &mut self,
-        gpu: &GpuContext,
-        scene: &Scene,
-        custom: Option<CustomModel<'_>>,
-        target: &RenderTarget,
-    ) -> Result<(), RenderError> {
-        self.prepare_sides(gpu, scene, replacing_scene_model(scene, custom), target)
-    }
-
-    /// As [`Self::prepare`], with each side of the view shaded by `sides` (left, right; the
-    /// single view draws `sides[0]`): any pair of built-in models and model files in side by
-    /// side and wipe. The difference view and the report's Gouraud variants stay built-in.
-    ///
-    /// # Errors
-    /// As [`Self::prepare_with`].
-    pub fn prepare_sides(
         &mut self,
         gpu: &GpuContext,
         scene: &Scene,
@@ -229,65 +208,42 @@ impl FloorRenderer {
                 });
             }
         }
-        let variant = RenderVariant {
-            msaa: target.samples(),
-            depth_buffer: target.has_depth(),
-            ..self.variant
+        let options = PlanOptions {
+            all_features: self.all_features,
+            compose_every_difference: self.compose_every_difference,
+            variant: RenderVariant {
+                msaa: target.samples(),
+                depth_buffer: target.has_depth(),
+                ..self.variant
+            },
         };
-        let mut draws = plan_draws(
-            scene,
-            target.width(),
-            target.height(),
-            self.all_features,
-            variant,
-        );
+        let draws = plan_draws(scene, sides, target.width(), target.height(), options);
         if draws.iter().any(|d| d.key.textured) {
             self.albedo.ensure(gpu, scene, &mut self.warnings)?;
         }
-        let chosen = scene.view.mode != ViewMode::Difference && variant.gouraud_quads.is_none();
-        // The model of each draw: its side's, where sides apply; else the plan's.
-        let mut models = Vec::with_capacity(draws.len());
-        for draw in &mut draws {
-            let planned = match draw.key.shade {
-                Shade::BlinnPhong => Model::BlinnPhong,
-                Shade::Runtime if draw.slot == 1 => Model::BlinnPhong,
-                Shade::Runtime if scene.view.mode == ViewMode::Single => scene.model,
-                _ => Model::Phong,
-            };
-            let side = sides[draw.slot.min(1)];
-            let (model, file) = match side {
-                _ if !chosen => (planned, None),
-                SideModel::Builtin(model) => {
-                    if draw.key.shade != Shade::Runtime {
-                        draw.key.shade = Shade::of_model(model);
-                    }
-                    (model, None)
-                }
-                SideModel::Custom(c) => {
-                    // What the model pipeline is specialized on: the built-in forms of c^n and
-                    // normalization are not its business.
-                    draw.key.shade = Shade::of_model(planned);
-                    draw.key.normalized = false;
-                    draw.key.variant.form = SpecForm::Stable;
-                    draw.key.variant.specular_only = false;
-                    draw.key.model = Some(c.file.content_hash);
+        if draws.iter().any(|d| d.kind == DrawKind::DifferenceSide) {
+            self.prepare_difference(gpu, scene, sides, target)?;
+            self.draws = draws;
+            return Ok(());
+        }
+        for draw in &draws {
+            let file = match sides[draw.slot] {
+                SideModel::Custom(c) if draw.key.model.is_some() => {
                     self.ensure_params_slot(&gpu.device, draw.slot);
                     gpu.queue.write_buffer(
                         &self.params_slots[draw.slot].buffer,
                         0,
                         bytemuck::bytes_of(&ModelParams::new(c.params)),
                     );
-                    (planned, Some(c.file))
+                    Some(c.file)
                 }
+                _ => None,
             };
-            models.push((model, file));
-        }
-        for (draw, &(model, file)) in draws.iter().zip(&models) {
             self.pipelines.ensure(&gpu.device, draw.key, file)?;
             self.ensure_slot(&gpu.device, draw.slot, draw.key.textured);
             let [_, _, w, h] = draw.viewport;
             let aspect = f64::from(w.max(1)) / f64::from(h.max(1));
-            let uniforms = FloorUniforms::new(scene, aspect, model);
+            let uniforms = FloorUniforms::new(scene, aspect, draw.model);
             gpu.queue.write_buffer(
                 &self.slots[draw.slot].uniforms,
                 0,
@@ -300,7 +256,7 @@ impl FloorRenderer {
                     draw.slot,
                     scene,
                     aspect,
-                    variant.depth_buffer,
+                    options.variant.depth_buffer,
                 );
             }
         }
@@ -308,8 +264,9 @@ impl FloorRenderer {
         Ok(())
     }
 
-    /// Records the frame (clear, the draws of [`Self::prepare`], markers) into `encoder` as one
-    /// render pass, with `timestamps` (see [`super::timing`]) written around it.
+    /// Records the frame of the last [`Self::prepare`] into `encoder` (clear, its draws,
+    /// markers), with `timestamps` (see [`super::timing`]) written around it: one render pass,
+    /// or for a composed difference the two side passes and the compose pass, timed as one.
     pub fn record(
         &self,
         encoder: &mut wgpu::CommandEncoder,
@@ -317,6 +274,16 @@ impl FloorRenderer {
         target: &RenderTarget,
         timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
     ) {
+        if self
+            .draws
+            .iter()
+            .any(|d| d.kind == DrawKind::DifferenceSide)
+        {
+            if let Some(pass) = &self.difference {
+                self.record_difference(pass, encoder, scene, target, timestamps);
+            }
+            return;
+        }
         let grey = if scene.view.mode == ViewMode::Difference {
             // The heat map's zero is black; the background is the chapter's grey, unencoded.
             CLEAR_GREY
@@ -359,7 +326,9 @@ impl FloorRenderer {
         }
     }
 
-    /// Prepares, records and submits one frame into `target`.
+    /// Prepares, records and submits one frame of `scene` with `sides` into `target` (see
+    /// [`Self::prepare`]), its passes timed by `timer` when given (the result comes back later,
+    /// through [`PassTimer::poll`]); nothing here waits for the GPU.
     ///
     /// # Errors
     /// As [`Self::prepare`].
@@ -367,70 +336,11 @@ impl FloorRenderer {
         &mut self,
         gpu: &GpuContext,
         scene: &Scene,
-        target: &RenderTarget,
-    ) -> Result<wgpu::SubmissionIndex, RenderError> {
-        self.render_timed(gpu, scene, target, None)
-    }
-
-    /// As [`Self::render`], with the pass timed by `timer` (its result comes back later,
-    /// through [`PassTimer::poll`]); nothing here waits for the GPU.
-    ///
-    /// # Errors
-    /// As [`Self::prepare`].
-    pub fn render_timed(
-        &mut self,
-        gpu: &GpuContext,
-        scene: &Scene,
-        target: &RenderTarget,
-        timer: Option<&mut PassTimer>,
-    ) -> Result<wgpu::SubmissionIndex, RenderError> {
-        self.render_timed_with(gpu, scene, None, target, timer)
-    }
-
-    /// As [`Self::render_timed`], with `custom` in place of the scene's model (see
-    /// [`Self::prepare_with`]).
-    ///
-    /// # Errors
-    /// As [`Self::prepare_with`].
-    pub fn render_timed_with(
-        &mut self,
-        gpu: &GpuContext,
-        scene: &Scene,
-        custom: Option<CustomModel<'_>>,
-        target: &RenderTarget,
-        timer: Option<&mut PassTimer>,
-    ) -> Result<wgpu::SubmissionIndex, RenderError> {
-        self.render_timed_sides(
-            gpu,
-            scene,
-            replacing_scene_model(scene, custom),
-            target,
-            timer,
-        )
-    }
-
-    /// As [`Self::render_timed`], with each side shaded by `sides` (see
-    /// [`Self::prepare_sides`]). The difference view of any other pair than Phong (left) |
-    /// Blinn-Phong (right) is the heat map of left − right by
-    /// [`Self::render_difference_with`], untimed.
-    ///
-    /// # Errors
-    /// As [`Self::prepare_sides`], and as [`Self::render_difference_with`].
-    pub fn render_timed_sides(
-        &mut self,
-        gpu: &GpuContext,
-        scene: &Scene,
         sides: [SideModel<'_>; 2],
         target: &RenderTarget,
         mut timer: Option<&mut PassTimer>,
     ) -> Result<wgpu::SubmissionIndex, RenderError> {
-        if scene.view.mode == ViewMode::Difference && !builtin_pair(sides) {
-            // Any other pair than the built-in one: each side drawn on its own and left −
-            // right composed (untimed).
-            let [a, b] = sides.map(ShadeSource::from);
-            return self.render_difference_with(gpu, scene, a, b, target);
-        }
-        self.prepare_sides(gpu, scene, sides, target)?;
+        self.prepare(gpu, scene, sides, target)?;
         let mut encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -453,63 +363,12 @@ impl FloorRenderer {
         Ok(submission)
     }
 
-    /// As [`Self::render`], with `custom` in place of the scene's model (see
-    /// [`Self::prepare_with`]).
+    /// Renders `scene` with `sides` (see [`Self::prepare`]) offscreen at `width` × `height` and
+    /// reads it back.
     ///
     /// # Errors
-    /// As [`Self::prepare_with`].
-    pub fn render_with(
-        &mut self,
-        gpu: &GpuContext,
-        scene: &Scene,
-        custom: Option<CustomModel<'_>>,
-        target: &RenderTarget,
-    ) -> Result<wgpu::SubmissionIndex, RenderError> {
-        self.render_timed_with(gpu, scene, custom, target, None)
-    }
-
-    /// Renders `scene` offscreen at `width` × `height` and reads it back.
-    ///
-    /// # Errors
-    /// [`RenderError::TooLarge`] beyond the adapter's texture limit, and as [`Self::render`].
+    /// [`RenderError::TooLarge`] beyond the adapter's texture limit, and as [`Self::prepare`].
     pub fn render_image(
-        &mut self,
-        gpu: &GpuContext,
-        scene: &Scene,
-        width: u32,
-        height: u32,
-    ) -> Result<image::RgbaImage, RenderError> {
-        self.render_image_with(gpu, scene, None, width, height)
-    }
-
-    /// As [`Self::render_image`], with `custom` in place of the scene's model (see
-    /// [`Self::prepare_with`]).
-    ///
-    /// # Errors
-    /// As [`Self::render_image`] and [`Self::prepare_with`].
-    pub fn render_image_with(
-        &mut self,
-        gpu: &GpuContext,
-        scene: &Scene,
-        custom: Option<CustomModel<'_>>,
-        width: u32,
-        height: u32,
-    ) -> Result<image::RgbaImage, RenderError> {
-        self.render_image_sides(
-            gpu,
-            scene,
-            replacing_scene_model(scene, custom),
-            width,
-            height,
-        )
-    }
-
-    /// As [`Self::render_image`], with each side shaded by `sides` (see
-    /// [`Self::prepare_sides`]).
-    ///
-    /// # Errors
-    /// As [`Self::render_image`] and [`Self::prepare_sides`].
-    pub fn render_image_sides(
         &mut self,
         gpu: &GpuContext,
         scene: &Scene,
@@ -517,10 +376,13 @@ impl FloorRenderer {
         width: u32,
         height: u32,
     ) -> Result<image::RgbaImage, RenderError> {
-        offscreen_image(gpu, width, height, |target| {
-            self.render_timed_sides(gpu, scene, sides, target, None)
-                .map(|_| ())
-        })
+        let max = gpu.max_texture_size();
+        if width > max || height > max {
+            return Err(RenderError::TooLarge { width, height, max });
+        }
+        let target = RenderTarget::new(&gpu.device, width, height);
+        self.render(gpu, scene, sides, &target, None)?;
+        Ok(target.read_rgba(gpu)?)
     }
 
     fn ensure_params_slot(&mut self, device: &wgpu::Device, index: usize) {
@@ -595,21 +457,4 @@ impl FloorRenderer {
             self.slots.push(slot);
         }
     }
-}
-
-/// A `width` × `height` target within the adapter's limit, drawn by `draw` and read back: the
-/// one way every `render_*_image` call makes an image.
-pub(super) fn offscreen_image(
-    gpu: &GpuContext,
-    width: u32,
-    height: u32,
-    draw: impl FnOnce(&RenderTarget) -> Result<(), RenderError>,
-) -> Result<image::RgbaImage, RenderError> {
-    let max = gpu.max_texture_size();
-    if width > max || height > max {
-        return Err(RenderError::TooLarge { width, height, max });
-    }
-    let target = RenderTarget::new(&gpu.device, width, height);
-    draw(&target)?;
-    Ok(target.read_rgba(gpu)?)
 }

@@ -318,6 +318,15 @@ impl FloorPipelines {
             .clone()
     }
 
+    /// Forgets every model file's shader and pipelines but those of `content_hashes`: what a
+    /// hot-reloaded file's earlier versions left behind.
+    pub(super) fn retain_models(&mut self, content_hashes: &[u64]) {
+        self.model_modules
+            .retain(|hash, _| content_hashes.contains(hash));
+        self.pipelines
+            .retain(|key, _| key.model.is_none_or(|hash| content_hashes.contains(&hash)));
+    }
+
     /// The pipeline for `key`, if built.
     #[must_use]
     pub fn get(&self, key: &PipelineKey) -> Option<&wgpu::RenderPipeline> {
@@ -338,7 +347,7 @@ impl FloorPipelines {
         self.model_modules.len()
     }
 
-    /// How many pipelines were built in all.
+    /// How many pipelines were built in all (forgotten ones included).
     #[must_use]
     pub fn built(&self) -> usize {
         self.built
