@@ -1,5 +1,6 @@
-// difference_compose.wgsl: the signed difference heat map of any two shading sources (built-in
-// Phong, built-in Blinn-Phong, a model file with its values), composed from two float images.
+// difference_compose.wgsl: the signed difference heat map of any two sides (built-in Phong,
+// built-in Blinn-Phong, a model file with its values), composed from two float images. Built
+// after shared/heat_map.wgsl (src/gpu/shader_source.rs), the map floor.wgsl's SHADE = 2 uses.
 //
 // Why two images and a third pass: floor.wgsl's difference (SHADE = 2) evaluates both built-in
 // lobes in one fragment, but two model files both define `fn specular` (and may share helper
@@ -32,15 +33,6 @@ fn vs_compose(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32>
     return vec4<f32>(x, y, 0.0, 1.0);
 }
 
-// floor.wgsl's difference_color, colour for colour: Phong's orange where side A is brighter,
-// Blinn-Phong's blue where side B is, black where they agree.
-fn difference_color(d: f32) -> vec3<f32> {
-    let t = clamp(d, -1.0, 1.0);
-    let phong = vec3<f32>(235.0, 140.0, 45.0) / 255.0;
-    let blinn = vec3<f32>(70.0, 150.0, 240.0) / 255.0;
-    return select(blinn * -t, phong * t, t >= 0.0);
-}
-
 @fragment
 fn fs_compose(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     let p = vec2<i32>(floor(frag.xy));
@@ -50,5 +42,5 @@ fn fs_compose(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
         discard;
     }
     let d = cu.specular_strength * (a.r - b.r) / cu.difference_scale;
-    return vec4<f32>(difference_color(d), 1.0);
+    return vec4<f32>(specular_lab_difference_color(d), 1.0);
 }

@@ -1,7 +1,8 @@
 // shading.wgsl: the one GPU source of the specular-lighting contract.
 //
-// Every pipeline that shades (floor.wgsl, stability.wgsl) is built with this file prepended, so the
-// floor the user sees and the numbers the stability report prints come from the same functions.
+// Every pipeline that shades (floor.wgsl, stability.wgsl) is built with this file and
+// shared/vectors.wgsl (its unit vectors, specular_lab_unit_or_zero) before it, so the floor the
+// user sees and the numbers the stability report prints come from the same functions.
 // `src/shading/mod.rs` is the f64 mirror of this file and `src/shading/twin.rs` its f32 twin;
 // the tests hold all three against each other. Keep the three in step.
 //
@@ -21,19 +22,6 @@ const SHADING_PI: f32 = 3.141592653589793;
 struct LightTerms {
     diffuse: f32,
     specular: f32,
-}
-
-// The unit vector along v, or zero when v is zero. Dividing by the largest component first keeps
-// dot(v, v) away from overflow and underflow for any finite length (1e-30 or 1e30 alike); a
-// rounding error in the length only rescales the vector, which the 1 - c = |a - b|^2 / 2 form
-// below turns into a harmless relative error.
-fn unit_or_zero(v: vec3<f32>) -> vec3<f32> {
-    let m = max(max(abs(v.x), abs(v.y)), abs(v.z));
-    if (!(m > 0.0)) {
-        return vec3<f32>(0.0);
-    }
-    let s = v / m;
-    return s / sqrt(dot(s, s));
 }
 
 // ln(1 - x) for x in [0, 1). GPU `log` only promises an absolute error of 2^-21 near 1, which is
@@ -85,9 +73,9 @@ struct LightFrame {
 }
 
 fn light_frame(normal: vec3<f32>, to_light: vec3<f32>, to_view: vec3<f32>) -> LightFrame {
-    let n = unit_or_zero(normal);
-    let l = unit_or_zero(to_light);
-    let v = unit_or_zero(to_view);
+    let n = specular_lab_unit_or_zero(normal);
+    let l = specular_lab_unit_or_zero(to_light);
+    let v = specular_lab_unit_or_zero(to_view);
     let n_dot_l = dot(n, l);
     return LightFrame(n, l, v, n_dot_l, n_dot_l > 0.0, dot(n, v) > 0.0);
 }
@@ -121,7 +109,7 @@ fn light_terms(
         // V - R with R = 2 (N.L) N - L, the mirror direction of L.
         d = v + l - 2.0 * n_dot_l * n;
     } else {
-        d = n - unit_or_zero(l + v);
+        d = n - specular_lab_unit_or_zero(l + v);
     }
     let x = 0.5 * dot(d, d);
     var spec = pow_one_minus(x, shininess);
@@ -175,7 +163,7 @@ fn schlick_light_terms(
     if (model == MODEL_PHONG) {
         c = dot(f.v, 2.0 * f.n_dot_l * f.n - f.l);
     } else {
-        c = dot(f.n, unit_or_zero(f.l + f.v));
+        c = dot(f.n, specular_lab_unit_or_zero(f.l + f.v));
     }
     c = clamp(c, 0.0, 1.0);
     terms.specular = c / max(shininess - shininess * c + c, 1e-30);

@@ -1,5 +1,6 @@
-// stability.wgsl: the stability probe. Evaluates shading.wgsl's functions (prepended) on a
-// buffer of inputs, so the stability report measures the very code the floor runs.
+// stability.wgsl: the stability probe. Evaluates shading.wgsl's functions (placed before it, with
+// shared/vectors.wgsl and shared/compute.wgsl) on a buffer of inputs, so the stability report
+// measures the very code the floor runs.
 
 struct StabilityCase {
     normal: vec4<f32>,
@@ -19,7 +20,7 @@ struct StabilityOutput {
 @group(0) @binding(0) var<storage, read> cases: array<StabilityCase>;
 @group(0) @binding(1) var<storage, read_write> outputs: array<StabilityOutput>;
 
-@compute @workgroup_size(64)
+@compute @workgroup_size(specular_lab_COMPUTE_WORKGROUP)
 fn probe(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = id.x;
     if (i >= arrayLength(&cases)) {

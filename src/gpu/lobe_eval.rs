@@ -2,7 +2,6 @@
 //! after it, run over a buffer of (N, L, V) cases. There is no f64 mirror of a user's code, so
 //! its plots and its check are these f32 GPU values (the plots say so).
 
-use std::fmt::Write as _;
 
 use wgpu::util::DeviceExt as _;
 
@@ -57,18 +56,6 @@ pub struct LobeEvaluator {
     pub content_hash: u64,
 }
 
-/// The shader a model is evaluated with: its source, then the wrapper calling it with its
-/// parameters.
-#[must_use]
-pub fn eval_source(model: &ModelFile) -> String {
-    let mut params = String::new();
-    for i in 0..model.header.params.len() {
-        let _ = write!(params, ", specular_lab_param({i}u)");
-    }
-    let wrapper = include_str!("../../shaders/lobe_eval.wgsl").replace("/*PARAMS*/", &params);
-    format!("{}\n{wrapper}", model.source)
-}
-
 impl LobeEvaluator {
     /// Builds the pipeline of `model` (checked already, so its source compiles).
     ///
@@ -83,7 +70,7 @@ impl LobeEvaluator {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some(&model.origin),
-            source: wgpu::ShaderSource::Wgsl(eval_source(model).into()),
+            source: wgpu::ShaderSource::Wgsl(super::shader_source::lobe_eval(model).into()),
         });
         let buffer = |binding, ty| wgpu::BindGroupLayoutEntry {
             binding,
@@ -113,7 +100,10 @@ impl LobeEvaluator {
             layout: Some(&pipeline_layout),
             module: &module,
             entry_point: Some("specular_lab_eval"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: &super::compute_constants(),
+                zero_initialize_workgroup_memory: true,
+            },
             cache: None,
         });
         if let Some(error) = pollster::block_on(scope.pop()) {
@@ -230,10 +220,10 @@ mod tests {
     #[test]
     fn cases_match_the_wgsl_declaration() {
         // The wrapper calls the model's function: a stand-in one makes it a whole module.
-        let source = format!(
+        let source = crate::gpu::shader_source::lobe_eval_of(
             "fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 \
-             {{ return 0.0; }}\n{}",
-            include_str!("../../shaders/lobe_eval.wgsl").replace("/*PARAMS*/", "")
+             { return 0.0; }",
+            0,
         );
         crate::gpu::wgsl_layout::assert_matches_wgsl(
             &source,

@@ -9,6 +9,7 @@ pub mod floor;
 pub mod lobe_eval;
 pub mod marker;
 pub mod pipeline;
+pub mod shader_source;
 pub mod stability;
 pub mod target;
 pub mod timing;
@@ -26,20 +27,26 @@ pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 /// The depth format of every offscreen target.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
-/// `shaders/shading.wgsl`, prepended to every shader that shades.
-pub const SHADING_WGSL: &str = include_str!("../../shaders/shading.wgsl");
-
-/// Builds a shader module from `shading.wgsl` followed by `source`: one source for the math.
+/// Builds a shader module from a composed WGSL `source` ([`shader_source`]).
 #[must_use]
-pub fn shading_module(device: &wgpu::Device, label: &str, source: &str) -> wgpu::ShaderModule {
+pub fn shader_module(device: &wgpu::Device, label: &str, source: String) -> wgpu::ShaderModule {
     device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(label),
-        source: wgpu::ShaderSource::Wgsl(format!("{SHADING_WGSL}\n{source}").into()),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
     })
 }
 
-/// The `@workgroup_size` of every compute shader (`stability.wgsl`, `lobe_eval.wgsl`).
+/// The workgroup size of every compute shader (`stability.wgsl`, `lobe_eval.wgsl`), set as
+/// their `specular_lab_COMPUTE_WORKGROUP` override.
 const COMPUTE_WORKGROUP: usize = 64;
+
+/// The pipeline constants of every compute pipeline: its workgroup size.
+pub(crate) fn compute_constants() -> [(&'static str, f64); 1] {
+    [(
+        shader_source::COMPUTE_WORKGROUP_OVERRIDE,
+        COMPUTE_WORKGROUP as f64,
+    )]
+}
 
 /// Runs `pipeline` with `bind_group` once per invocation (`invocations`, in workgroups of
 /// [`COMPUTE_WORKGROUP`]),

@@ -6,7 +6,7 @@
 use glam::Vec3;
 use wgpu::util::DeviceExt as _;
 
-use super::{GpuContext, shading_module};
+use super::{GpuContext, shader_module, shader_source};
 use crate::shading::Model;
 
 /// One probe input, laid out as the GPU reads it (std430-compatible, 16-byte aligned vec4s):
@@ -120,15 +120,11 @@ pub struct StabilityPass {
 }
 
 impl StabilityPass {
-    /// Builds the probe pipeline: `shading.wgsl` followed by `stability.wgsl`.
+    /// Builds the probe pipeline: `shading.wgsl` and `stability.wgsl` ([`shader_source::stability`]).
     #[must_use]
     pub fn new(gpu: &GpuContext) -> Self {
         let device = &gpu.device;
-        let module = shading_module(
-            device,
-            "stability.wgsl",
-            include_str!("../../shaders/stability.wgsl"),
-        );
+        let module = shader_module(device, "stability.wgsl", shader_source::stability());
         let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
             binding,
             visibility: wgpu::ShaderStages::COMPUTE,
@@ -153,7 +149,10 @@ impl StabilityPass {
             layout: Some(&pipeline_layout),
             module: &module,
             entry_point: Some("probe"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: &super::compute_constants(),
+                zero_initialize_workgroup_memory: true,
+            },
             cache: None,
         });
         Self { pipeline, layout }
@@ -229,11 +228,7 @@ mod tests {
     use super::{StabilityCase, StabilityOutput};
 
     fn source() -> String {
-        format!(
-            "{}\n{}",
-            crate::gpu::SHADING_WGSL,
-            include_str!("../../shaders/stability.wgsl")
-        )
+        crate::gpu::shader_source::stability()
     }
 
     #[test]

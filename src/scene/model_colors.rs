@@ -1,6 +1,6 @@
 //! The two models' colours, one definition for the plots, the legends, the panel and the
-//! difference heat map. `shaders/floor.wgsl`'s `difference_color` holds the same numbers; a test
-//! holds the two together.
+//! difference heat map: the shaders' heat map (`shaders/shared/heat_map.wgsl`) gets them as
+//! constants generated from these (`gpu::shader_source::heat_map_colors`).
 
 use crate::shading::Model;
 
@@ -19,8 +19,8 @@ pub fn model_rgb(model: Model) -> [u8; 3] {
     }
 }
 
-/// The heat-map colour of a normalized difference d (clamped to [−1, 1]), as `floor.wgsl`'s
-/// `difference_color`: Phong's orange where Phong is brighter, Blinn-Phong's blue otherwise.
+/// The heat-map colour of a normalized difference d (clamped to [−1, 1]), as
+/// `shared/heat_map.wgsl`'s `specular_lab_difference_color`: Phong's orange where Phong is brighter, Blinn-Phong's blue otherwise.
 #[must_use]
 pub fn difference_color(d: f64) -> [f64; 3] {
     let t = d.clamp(-1.0, 1.0);
@@ -36,16 +36,6 @@ pub fn difference_color(d: f64) -> [f64; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn floor_wgsl_holds_the_same_colours() {
-        // The heat map of the difference view is drawn by floor.wgsl: its colours must be these.
-        let wgsl = include_str!("../../shaders/floor.wgsl");
-        for (name, [r, g, b]) in [("phong", PHONG_RGB), ("blinn", BLINN_PHONG_RGB)] {
-            let line = format!("let {name} = vec3<f32>({r}.0, {g}.0, {b}.0) / 255.0;");
-            assert!(wgsl.contains(&line), "floor.wgsl lacks `{line}`");
-        }
-    }
 
     #[test]
     fn difference_colour_is_each_models_colour_at_full_scale() {

@@ -88,12 +88,11 @@ impl DifferencePass {
                 uniform_entry(2, wgpu::ShaderStages::FRAGMENT),
             ],
         });
-        let compose_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("difference_compose.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(
-                include_str!("../../../shaders/difference_compose.wgsl").into(),
-            ),
-        });
+        let compose_module = crate::gpu::shader_module(
+            device,
+            "difference_compose.wgsl",
+            crate::gpu::shader_source::difference_compose(),
+        );
         let buffer = |label, size| {
             device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some(label),
@@ -317,7 +316,7 @@ impl FloorRenderer {
                 device,
                 plain_layout,
                 self.pipelines.module(),
-                ("vs_floor", "fs_specular_value"),
+                ("specular_lab_vs_floor", "fs_specular_value"),
                 &[
                     ("SHADE", f64::from(model.gpu_id())),
                     ("NORMALIZED", f64::from(u8::from(normalized))),
@@ -483,30 +482,9 @@ mod tests {
     use super::ComposeUniforms;
 
     #[test]
-    fn compose_holds_the_heat_maps_colours() {
-        use crate::scene::model_colors::{BLINN_PHONG_RGB, PHONG_RGB};
-        let wgsl = include_str!("../../../shaders/difference_compose.wgsl");
-        for (name, [r, g, b]) in [("phong", PHONG_RGB), ("blinn", BLINN_PHONG_RGB)] {
-            let line = format!("let {name} = vec3<f32>({r}.0, {g}.0, {b}.0) / 255.0;");
-            assert!(
-                wgsl.contains(&line),
-                "difference_compose.wgsl lacks `{line}`"
-            );
-        }
-        // The same map and arithmetic as floor.wgsl's built-in difference.
-        assert!(wgsl.contains("return select(blinn * -t, phong * t, t >= 0.0);"));
-        assert!(wgsl.contains("cu.specular_strength * (a.r - b.r) / cu.difference_scale"));
-        let floor = include_str!("../../../shaders/floor.wgsl");
-        assert!(floor.contains("return select(blinn * -t, phong * t, t >= 0.0);"));
-        assert!(floor.contains(
-            "u.specular_strength * (phong.specular - blinn.specular) / u.difference_scale"
-        ));
-    }
-
-    #[test]
     fn compose_uniforms_match_the_wgsl_declaration() {
         crate::gpu::wgsl_layout::assert_matches_wgsl(
-            include_str!("../../../shaders/difference_compose.wgsl"),
+            &crate::gpu::shader_source::difference_compose(),
             "ComposeUniforms",
             size_of::<ComposeUniforms>(),
             &[

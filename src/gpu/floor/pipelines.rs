@@ -7,15 +7,14 @@
 //! write, never a new pipeline.
 
 use std::collections::HashMap;
-use std::fmt::Write as _;
 
 use super::draws::PipelineKey;
 use crate::gpu::pipeline::{PipelineSpec, pipeline_layout, render_pipeline, uniform_entry};
-use crate::gpu::shading_module;
+use crate::gpu::{shader_module, shader_source};
 use crate::model_file::{MAX_PARAMS, ModelFile};
 use crate::shading::SpecForm;
 
-/// A model file's parameter values as `floor_model.wgsl`'s `specular_lab_Params` holds them:
+/// A model file's parameter values as `shared/model_params.wgsl`'s `specular_lab_Params` holds them:
 /// eight f32s in two `vec4`s, in header order, unused ones zero.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
@@ -38,18 +37,6 @@ impl ModelParams {
         }
         block
     }
-}
-
-/// The shader a model file shades the floor with: its source, then `floor_model.wgsl` calling
-/// it with its parameters.
-#[must_use]
-pub fn floor_model_source(model: &ModelFile) -> String {
-    let mut params = String::new();
-    for i in 0..model.header.params.len() {
-        let _ = write!(params, ", specular_lab_param({i}u)");
-    }
-    let wrapper = include_str!("../../../shaders/floor_model.wgsl").replace("/*PARAMS*/", &params);
-    format!("{}\n{wrapper}", model.source)
 }
 
 /// A model file's shader could not be built (the device refused it, though naga had checked it).
@@ -119,14 +106,10 @@ fn make_layout(device: &wgpu::Device, textured: bool) -> Layout {
 }
 
 impl FloorPipelines {
-    /// Compiles `floor.wgsl` (after `shading.wgsl`); layouts and pipelines come on first use.
+    /// Compiles `floor.wgsl` ([`shader_source::floor`]); layouts and pipelines come on first use.
     #[must_use]
     pub fn new(device: &wgpu::Device) -> Self {
-        let module = shading_module(
-            device,
-            "floor.wgsl",
-            include_str!("../../../shaders/floor.wgsl"),
-        );
+        let module = shader_module(device, "floor.wgsl", shader_source::floor());
         Self {
             module,
             textured_layout: None,
@@ -202,8 +185,8 @@ impl FloorPipelines {
             constants.push(("GOURAUD_QUADS", f64::from(quads)));
         }
         let (vertex_entry, fragment_entry) = match (variant.gouraud_quads, key.textured) {
-            (None, true) => ("vs_floor", "fs_textured"),
-            (None, false) => ("vs_floor", "fs_plain"),
+            (None, true) => ("specular_lab_vs_floor", "fs_textured"),
+            (None, false) => ("specular_lab_vs_floor", "fs_plain"),
             (Some(_), true) => ("vs_gouraud", "fs_gouraud_textured"),
             (Some(_), false) => ("vs_gouraud", "fs_gouraud_plain"),
         };
@@ -270,12 +253,12 @@ impl FloorPipelines {
         Ok(())
     }
 
-    /// The compiled `floor.wgsl` (after `shading.wgsl`).
+    /// The compiled `floor.wgsl` ([`shader_source::floor`]).
     pub(super) fn module(&self) -> &wgpu::ShaderModule {
         &self.module
     }
 
-    /// The floor shader of `model` (its source, then `floor_model.wgsl`), compiled on first
+    /// The floor shader of `model` ([`shader_source::floor_model`]), compiled on first
     /// use, one per content hash. Call it inside an error scope: the device may refuse it.
     pub(super) fn model_module(
         &mut self,
@@ -287,7 +270,7 @@ impl FloorPipelines {
             .or_insert_with(|| {
                 device.create_shader_module(wgpu::ShaderModuleDescriptor {
                     label: Some(&model.origin),
-                    source: wgpu::ShaderSource::Wgsl(floor_model_source(model).into()),
+                    source: wgpu::ShaderSource::Wgsl(shader_source::floor_model(model).into()),
                 })
             })
             .clone()

@@ -1,11 +1,11 @@
-//! The floor's uniform block, laid out as `shaders/floor.wgsl`'s `FloorUniforms` and
-//! `shaders/floor_model.wgsl`'s `specular_lab_FloorUniforms` (a test holds the size and every
-//! offset against naga's layout of both WGSL structs).
+//! The floor's uniform block, laid out as `shaders/shared/floor_stage.wgsl`'s
+//! `specular_lab_FloorUniforms`, the one declaration both floors use (a test holds the size and
+//! every offset against naga's layout of it).
 
 use crate::scene::{ColorMode, Scene};
 use crate::shading::Model;
 
-/// The floor's uniforms, as `floor.wgsl` declares them: 16-byte aligned vectors first, then
+/// The floor's uniforms, as `shared/floor_stage.wgsl` declares them: 16-byte aligned vectors first, then
 /// scalars, 144 bytes in all.
 #[repr(C)]
 #[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
@@ -97,32 +97,22 @@ mod tests {
 
     #[test]
     fn matches_the_wgsl_declaration() {
-        let source = format!(
-            "{}\n{}",
-            crate::gpu::SHADING_WGSL,
-            include_str!("../../../shaders/floor.wgsl")
-        );
+        // The one declaration both floors use (shared/floor_stage.wgsl), in a composed module.
         crate::gpu::wgsl_layout::assert_matches_wgsl(
-            &source,
-            "FloorUniforms",
+            &crate::gpu::shader_source::floor(),
+            "specular_lab_FloorUniforms",
             size_of::<FloorUniforms>(),
             &fields(),
         );
     }
 
     #[test]
-    fn matches_the_model_floors_declarations() {
+    fn model_params_match_the_wgsl_declaration() {
         // The wrapper calls the model's function: a stand-in one makes it a whole module.
-        let source = format!(
+        let source = crate::gpu::shader_source::floor_model_of(
             "fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 \
-             {{ return 0.0; }}\n{}",
-            include_str!("../../../shaders/floor_model.wgsl").replace("/*PARAMS*/", "")
-        );
-        crate::gpu::wgsl_layout::assert_matches_wgsl(
-            &source,
-            "specular_lab_FloorUniforms",
-            size_of::<FloorUniforms>(),
-            &fields(),
+             { return 0.0; }",
+            0,
         );
         crate::gpu::wgsl_layout::assert_matches_wgsl(
             &source,
