@@ -5,6 +5,8 @@
 //! - [`profile`]: the specular term along the floor's centre line (the profile plot).
 //! - [`polar`]: both lobes in the plane of incidence (the polar plot).
 //! - [`matching`]: the exponent of one model that best matches the other (the Match fit).
+//! - [`scene_fit`]: that fit for a scene, over the plane of incidence or its floor pixels, with
+//!   what it was computed from (the Match section's result).
 //! - [`model_curves`]: a model file's falloff, profile and polar curves, GPU f32 (no f64
 //!   mirror of a user's code), one compute dispatch per curve.
 //! - [`inspector`]: every quantity of the shading at one floor point.
@@ -18,4 +20,8 @@ pub mod model_curves;
 pub mod numeric;
 pub mod polar;
 pub mod profile;
+pub mod scene_fit;
 pub mod setup;
+
+/// The most points one plotted curve has: the plots' built-in curves and a model file's alike.
+pub const PLOT_POINTS: usize = 2000;

@@ -9,6 +9,7 @@ use std::sync::{Arc, Mutex};
 
 use eframe::egui;
 
+use crate::analysis::PLOT_POINTS;
 use crate::analysis::{falloff, profile};
 use crate::bounded_read::read_head;
 use crate::export;
@@ -20,7 +21,6 @@ use crate::scene_io::scene_source;
 use crate::shading::Model;
 
 use super::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
-use super::plots::MAX_POINTS;
 
 /// How many recent scenes the list keeps.
 const RECENT: usize = 8;
@@ -507,14 +507,14 @@ pub fn plot_csv(scene: &Scene) -> (String, String) {
         xs.dedup();
         xs
     };
-    let angles = xs(Model::ALL.map(|m| falloff::angular_falloff(m, n(m), normalized, MAX_POINTS)));
+    let angles = xs(Model::ALL.map(|m| falloff::angular_falloff(m, n(m), normalized, PLOT_POINTS)));
     let mut angular = String::from("angle_deg,phong,blinn_phong\n");
     for a in angles {
         let p = falloff::angular_value(Model::Phong, a, n(Model::Phong), normalized);
         let b = falloff::angular_value(Model::BlinnPhong, a, n(Model::BlinnPhong), normalized);
         let _ = writeln!(angular, "{a},{p},{b}");
     }
-    let positions = xs(Model::ALL.map(|m| profile::floor_profile(scene, m, MAX_POINTS)));
+    let positions = xs(Model::ALL.map(|m| profile::floor_profile(scene, m, PLOT_POINTS)));
     let mut profile = String::from("position,phong,blinn_phong\n");
     for s in positions {
         let p = profile::profile_value(scene, Model::Phong, s);

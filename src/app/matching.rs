@@ -13,11 +13,12 @@ use std::time::{Duration, Instant};
 use eframe::egui;
 use egui_plot::{Legend, Line, Plot, PlotPoints};
 
-use crate::analysis::falloff;
-use crate::analysis::matching::{self, Fit};
+pub use crate::analysis::scene_fit::FitOver;
+use crate::analysis::scene_fit::{MatchResult, PIXEL_FIT_SIZE, match_angular, match_pixels};
+use crate::analysis::{falloff, matching};
 use crate::experiments::model_fit::{self, ParamFit};
 use crate::gpu::GpuContext;
-use crate::scene::{Camera, Floor, Light, Scene};
+use crate::scene::Scene;
 use crate::shading::Model;
 
 use super::job::{Job, is_running};
@@ -33,9 +34,6 @@ const PIXELS_MEANING: &str =
 /// Points per curve of the residual plot.
 const CURVE_POINTS: usize = 400;
 
-/// Pixel grid the floor-pixel fit samples (the camera's view at this size).
-const PIXEL_FIT_SIZE: [u32; 2] = [160, 120];
-
 /// The last fit and what it was computed for.
 #[derive(Default)]
 pub struct MatchState {
@@ -43,27 +41,6 @@ pub struct MatchState {
     pub result: Option<MatchResult>,
     /// The fit of a model file's parameter.
     pub model: ModelFitState,
-}
-
-/// Where a model file's parameter is fitted.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum FitOver {
-    /// The plane of incidence at the scene's incidence angle ([`model_fit::fit_param`]).
-    #[default]
-    Plane,
-    /// The floor pixels the camera sees ([`model_fit::fit_param_floor`]).
-    FloorPixels,
-}
-
-impl FitOver {
-    /// The words the section uses.
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Plane => "plane of incidence",
-            Self::FloorPixels => "floor pixels",
-        }
-    }
 }
 
 /// A model file parameter's fit and what it was computed for.
@@ -344,113 +321,6 @@ fn show_model_fit(ui: &mut egui::Ui, scene: &mut Scene, result: &ModelFitResult)
     }
 }
 
-/// The parts of the scene a fit depends on. The Blinn-Phong exponent is not one of them: it is
-/// what the fit proposes, so applying the result leaves it current.
-#[derive(Clone, Debug, PartialEq)]
-pub struct FitInputs {
-    /// The light, which sets the incidence and the highlight.
-    pub light: Light,
-    /// The camera, whose pixels the floor-pixel fit samples and which sets the mirror point.
-    pub camera: Camera,
-    /// The floor, whose plane and square the pixels lie on.
-    pub floor: Floor,
-    /// The Phong exponent matched.
-    pub phong_shininess: f32,
-}
-
-impl FitInputs {
-    /// The inputs as `scene` has them now.
-    #[must_use]
-    pub fn of(scene: &Scene) -> Self {
-        Self {
-            light: scene.light.clone(),
-            camera: scene.camera.clone(),
-            floor: scene.floor.clone(),
-            phong_shininess: scene.material.phong_shininess,
-        }
-    }
-}
-
-/// A fit and its comparison with the rule-of-thumb ratios.
-#[derive(Clone, Debug)]
-pub struct MatchResult {
-    /// What the fit was computed from.
-    pub inputs: FitInputs,
-    /// "plane of incidence" or "floor pixels".
-    pub over: &'static str,
-    /// The fit.
-    pub fit: Fit,
-    /// The Phong exponent it matched.
-    pub phong_shininess: f64,
-    /// The light's incidence angle used (degrees).
-    pub incidence_deg: f64,
-    /// (k, rms, max) at the fixed ratios 2, 3, 4.
-    pub fixed: Vec<(f64, f64, f64)>,
-}
-
-/// Fits over the plane-of-incidence falloff at the scene's incidence angle.
-#[must_use]
-pub fn match_angular(scene: &Scene) -> MatchResult {
-    let n = f64::from(scene.material.phong_shininess);
-    let incidence = matching::incidence_deg(scene);
-    let fit = matching::fit_angular(n, incidence);
-    let fixed = [2.0, 3.0, 4.0]
-        .into_iter()
-        .map(|k| {
-            let (rms, max) = matching::residual_at_ratio(n, incidence, k);
-            (k, rms, max)
-        })
-        .collect();
-    MatchResult {
-        inputs: FitInputs::of(scene),
-        over: "plane of incidence",
-        fit,
-        phong_shininess: n,
-        incidence_deg: incidence,
-        fixed,
-    }
-}
-
-/// Fits over the floor pixels the camera sees.
-#[must_use]
-pub fn match_pixels(scene: &Scene) -> MatchResult {
-    let n = f64::from(scene.material.phong_shininess);
-    let [w, h] = PIXEL_FIT_SIZE;
-    let fit = matching::fit_scene_pixels(scene, w, h);
-    let configs = matching::floor_configs(scene, w, h, 1);
-    let phong: Vec<f64> = configs
-        .iter()
-        .map(|&(normal, l, v)| {
-            crate::shading::light_terms(normal, l, v, crate::shading::Model::Phong, n, false)
-                .specular
-        })
-        .collect();
-    let fixed = [2.0, 3.0, 4.0]
-        .into_iter()
-        .map(|k| {
-            let (rms, max) = matching::pixel_residual(&phong, &configs, k * n);
-            (k, rms, max)
-        })
-        .collect();
-    MatchResult {
-        inputs: FitInputs::of(scene),
-        over: "floor pixels",
-        fit,
-        phong_shininess: n,
-        incidence_deg: matching::incidence_deg(scene),
-        fixed,
-    }
-}
-
-impl MatchResult {
-    /// Whether `scene` differs from what the fit was computed from (light, camera, floor, Phong
-    /// exponent; a scene reset changes them too).
-    #[must_use]
-    pub fn is_stale(&self, scene: &Scene) -> bool {
-        self.inputs != FitInputs::of(scene)
-    }
-}
-
 /// Phong's lobe and the fitted Blinn-Phong lobe against α, as the falloff plot draws them: the
 /// gap between the two is the residual.
 fn residual_plot(ui: &mut egui::Ui, result: &MatchResult) {
@@ -535,7 +405,7 @@ fn builtin_section(ui: &mut egui::Ui, scene: &mut Scene, state: &mut Option<Matc
     let fit = &result.fit;
     ui.label(format!(
         "over {}: Blinn-Phong {:.3} = {:.3} × Phong {} (incidence {:.1}°)",
-        result.over,
+        result.over.name(),
         fit.blinn_phong_shininess,
         fit.blinn_phong_shininess / result.phong_shininess,
         result.phong_shininess,

@@ -13,6 +13,7 @@ use std::collections::HashMap;
 use eframe::egui;
 
 use super::model_files::{Resolved, file_color};
+use crate::analysis::PLOT_POINTS;
 use crate::analysis::falloff::Curve;
 use crate::analysis::matching::incidence_deg;
 use crate::analysis::model_curves::{
@@ -22,10 +23,6 @@ use crate::gpu::GpuContext;
 use crate::gpu::lobe_eval::LobeEvaluator;
 use crate::model_file::ModelFile;
 use crate::scene::{ModelChoice, Scene};
-
-/// The most points one model file's curve may have: as the built-in curves' (`plots.rs`'s
-/// `MAX_POINTS`, which this module cannot import: plots imports it).
-const POINTS: usize = 2000;
 
 /// The curves of one shown model file, as the plots draw them.
 #[derive(Clone, Debug, PartialEq)]
@@ -56,6 +53,39 @@ pub fn curve_name(file: &ModelFile) -> String {
 /// A model file's content and values, as the curves' keys hold them.
 type LobeKey = (u64, Vec<u64>);
 
+/// What a model file's floor profile depends on besides the lobe: the light, the camera (its
+/// line's direction), the floor and the strength, each float by its bits (so that every change
+/// is a new key, and equal inputs one key).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+struct ProfileInputs {
+    light: [u32; 3],
+    camera: [u32; 8],
+    floor: [u32; 2],
+    specular_strength: u32,
+}
+
+impl ProfileInputs {
+    fn of(scene: &Scene) -> Self {
+        let c = &scene.camera;
+        Self {
+            light: scene.light.position.to_array().map(f32::to_bits),
+            camera: [
+                c.position.x,
+                c.position.y,
+                c.position.z,
+                c.yaw_deg,
+                c.pitch_deg,
+                c.fov_y_deg,
+                c.near,
+                c.far,
+            ]
+            .map(f32::to_bits),
+            floor: [scene.floor.height, scene.floor.size].map(f32::to_bits),
+            specular_strength: scene.material.specular_strength.to_bits(),
+        }
+    }
+}
+
 /// A polar lobe's points.
 type Polar = Vec<[f64; 2]>;
 
@@ -64,7 +94,7 @@ type Polar = Vec<[f64; 2]>;
 pub struct ModelCurves {
     evaluators: HashMap<u64, Result<LobeEvaluator, String>>,
     falloff: HashMap<LobeKey, Result<Curve, String>>,
-    profile: HashMap<(LobeKey, String), Result<Curve, String>>,
+    profile: HashMap<(LobeKey, ProfileInputs), Result<Curve, String>>,
     polar: HashMap<(LobeKey, u64), Result<Polar, String>>,
     evaluations: u64,
 }
@@ -98,16 +128,7 @@ impl ModelCurves {
         self.profile
             .retain(|((hash, _), _), _| hashes.contains(hash));
         self.polar.retain(|((hash, _), _), _| hashes.contains(hash));
-        // The profile's inputs: the light, the camera (its line's direction), the floor, the
-        // strength. Debug prints floats exactly.
-        let profile_inputs = format!(
-            "{:?} {:?} {} {} {}",
-            scene.light.position,
-            scene.camera,
-            scene.floor.height,
-            scene.floor.size,
-            scene.material.specular_strength
-        );
+        let profile_inputs = ProfileInputs::of(scene);
         let incidence = incidence_deg(scene);
         let mut curves = Vec::new();
         for (index, file, params) in shown {
@@ -137,7 +158,7 @@ impl ModelCurves {
                 .entry(key.clone())
                 .or_insert_with(|| {
                     self.evaluations += 1;
-                    model_angular_falloff(gpu, lobe, POINTS).map_err(|e| e.to_string())
+                    model_angular_falloff(gpu, lobe, PLOT_POINTS).map_err(|e| e.to_string())
                 })
                 .clone();
             let profile = self
@@ -145,7 +166,7 @@ impl ModelCurves {
                 .entry((key.clone(), profile_inputs.clone()))
                 .or_insert_with(|| {
                     self.evaluations += 1;
-                    model_floor_profile(gpu, lobe, scene, POINTS).map_err(|e| e.to_string())
+                    model_floor_profile(gpu, lobe, scene, PLOT_POINTS).map_err(|e| e.to_string())
                 })
                 .clone();
             let polar = if incidence.is_finite() && incidence < 90.0 {
@@ -153,7 +174,8 @@ impl ModelCurves {
                     .entry((key, incidence.to_bits()))
                     .or_insert_with(|| {
                         self.evaluations += 1;
-                        model_polar_lobe(gpu, lobe, incidence, POINTS).map_err(|e| e.to_string())
+                        model_polar_lobe(gpu, lobe, incidence, PLOT_POINTS)
+                            .map_err(|e| e.to_string())
                     })
                     .clone()
             } else {

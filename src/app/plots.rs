@@ -8,6 +8,7 @@ use std::fmt::Write as _;
 use eframe::egui;
 use egui_plot::{Line, Plot, PlotPoints, Points, VLine};
 
+use crate::analysis::PLOT_POINTS;
 use crate::analysis::falloff::{self, Curve};
 use crate::analysis::inspector::{Inspection, profile_coordinate};
 use crate::analysis::matching::incidence_deg;
@@ -51,8 +52,6 @@ fn legend(ui: &mut egui::Ui, files: &[FileCurves], extra: &[LegendEntry], inspec
     legend_row(ui, &entries);
 }
 
-/// The most points one curve may have (`model_plots.rs` has its own copy).
-pub const MAX_POINTS: usize = 2000;
 /// Values below this are drawn at this height on the log axis.
 const LOG_FLOOR: f64 = 1e-12;
 
@@ -66,7 +65,7 @@ impl egui::cache::ComputerMut<(Model, u64, bool), Curve> for AngularCurves {
             model,
             f64::from_bits(shininess_bits),
             normalized,
-            MAX_POINTS,
+            PLOT_POINTS,
         )
     }
 }
@@ -297,7 +296,7 @@ fn profile_plot(
     files: &[FileCurves],
 ) {
     ui.label("Along the floor's centre line through the light's foot point");
-    let curves = Model::ALL.map(|model| profile::floor_profile(scene, model, MAX_POINTS));
+    let curves = Model::ALL.map(|model| profile::floor_profile(scene, model, PLOT_POINTS));
     // An empty or dark profile says why, where the user looks for the curve.
     let setup = LightSetup::of(scene);
     let empty = curves.iter().all(|c| c.points.is_empty())
@@ -386,7 +385,7 @@ fn polar_plot(ui: &mut egui::Ui, scene: &Scene, height: f32, files: &[FileCurves
             }
             for model in Model::ALL {
                 let lobe =
-                    polar::polar_lobe(model, shininess(model), normalized, incidence, MAX_POINTS);
+                    polar::polar_lobe(model, shininess(model), normalized, incidence, PLOT_POINTS);
                 plot.line(
                     Line::new(model.name(), PlotPoints::from(lobe))
                         .color(model_color(model))
@@ -426,7 +425,7 @@ mod tests {
         #[test]
         fn every_drawn_point_is_the_mirror_at_its_angle(n in shininess(), normalized: bool) {
             for model in Model::ALL {
-                let curve = falloff::angular_falloff(model, n, normalized, MAX_POINTS);
+                let curve = falloff::angular_falloff(model, n, normalized, PLOT_POINTS);
                 for log_y in [false, true] {
                     let points = drawn_points(&curve, log_y);
                     prop_assert!(points.len() >= 2, "{model:?} n={n}: {} points", points.len());

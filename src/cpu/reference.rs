@@ -211,12 +211,23 @@ fn shade_sample(
 /// The f64 mirror's light terms at a floor point of `scene`, with its own shading model.
 #[must_use]
 pub fn light_terms_at(scene: &Scene, world: DVec3) -> shading::LightTerms {
+    model_light_terms_at(scene, scene.model, world)
+}
+
+/// As [`light_terms_at`], for `model` at the scene's exponent for it, whatever model the scene
+/// shows.
+#[must_use]
+pub fn model_light_terms_at(
+    scene: &Scene,
+    model: shading::Model,
+    world: DVec3,
+) -> shading::LightTerms {
     shading::light_terms(
         DVec3::Y,
         scene.light.position.as_dvec3() - world,
         scene.camera.position.as_dvec3() - world,
-        scene.model,
-        f64::from(scene.shininess()),
+        model,
+        f64::from(scene.material.shininess(model)),
         scene.material.normalized,
     )
 }
@@ -287,11 +298,7 @@ pub fn specular_difference_at(scene: &Scene, rays: &Rays, x: f64, y: f64) -> Opt
     let strength = f64::from(scene.material.specular_strength);
     let mut spec = [0.0; 2];
     for (value, model) in spec.iter_mut().zip(shading::Model::ALL) {
-        let s = Scene {
-            model,
-            ..scene.clone()
-        };
-        *value = strength * light_terms_at(&s, hit.world).specular;
+        *value = strength * model_light_terms_at(scene, model, hit.world).specular;
     }
     Some(spec[0] - spec[1])
 }

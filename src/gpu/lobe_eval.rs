@@ -2,7 +2,6 @@
 //! after it, run over a buffer of (N, L, V) cases. There is no f64 mirror of a user's code, so
 //! its plots and its check are these f32 GPU values (the plots say so).
 
-
 use wgpu::util::DeviceExt as _;
 
 use super::GpuContext;
