@@ -1,9 +1,16 @@
 //! The house rules of ARCHITECTURE.md, checked on the source itself: the library's top-level
 //! modules import only layers below their own, no two files import each other (directly or
-//! round a longer circle), and ARCHITECTURE.md names every file of `src/`.
+//! round a longer circle), and ARCHITECTURE.md names every file of `src/` by its path.
+//!
+//! Every file is parsed with `syn`, so that every path of every item counts: `use` groups
+//! (`use crate::{a, b::c}`), `super::super::` chains, paths in expressions, types, patterns and
+//! macro arguments, test modules included wherever they sit in the file.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
+
+use proc_macro2::{TokenStream, TokenTree};
+use syn::visit_mut::{self, VisitMut};
 
 /// The layers of ARCHITECTURE.md: a module may import only modules of a lower rank.
 const LAYERS: [(&str, u32); 14] = [
@@ -23,6 +30,9 @@ const LAYERS: [(&str, u32); 14] = [
     ("invariants", 8),
 ];
 
+/// A module path, `["gpu", "floor"]` for `crate::gpu::floor`.
+type ModulePath = Vec<String>;
+
 fn src_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("src")
 }
@@ -38,10 +48,9 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// The module path of a library file: `src/gpu/floor/mod.rs` is `gpu::floor`.
-fn module_of(file: &Path) -> Vec<String> {
-    let rel = file.strip_prefix(src_dir()).expect("under src");
-    let mut parts: Vec<String> = rel
+/// The module path of a file under `src/`: `gpu/floor/mod.rs` is `gpu::floor`.
+fn module_of(relative: &Path) -> ModulePath {
+    let mut parts: ModulePath = relative
         .with_extension("")
         .components()
         .map(|c| c.as_os_str().to_string_lossy().into_owned())
@@ -52,69 +61,165 @@ fn module_of(file: &Path) -> Vec<String> {
     parts
 }
 
-/// The code of a file without its test module and comments: what the library itself imports.
-fn library_code(file: &Path) -> String {
-    let text = std::fs::read_to_string(file).expect("readable");
-    let code = text.split("#[cfg(test)]").next().unwrap_or_default();
-    code.lines()
-        .filter(|l| !l.trim_start().starts_with("//"))
-        .collect::<Vec<_>>()
-        .join("\n")
+/// Collects every `crate::`, `super::` and `self::` path of a file, resolved to absolute module
+/// segments from the module the path is written in (inline modules included).
+struct PathCollector {
+    /// The module the visitor is in: the file's, then each inline `mod` entered.
+    module: ModulePath,
+    paths: Vec<ModulePath>,
 }
 
-/// Every `crate::a::b::…` and `super::…` path named in `code` by the file of `module`, as
-/// absolute segments.
-fn named_paths(code: &str, module: &[String]) -> Vec<Vec<String>> {
-    let parent = &module[..module.len().saturating_sub(1)];
-    let mut paths = Vec::new();
-    for (prefix, base) in [("crate::", &[][..]), ("super::", parent)] {
-        let mut rest = code;
-        while let Some(at) = rest.find(prefix) {
-            // `crate::` inside `…::crate::` or `super::` inside `super::super::` is not a start.
-            let before = rest[..at].chars().next_back();
-            rest = &rest[at + prefix.len()..];
-            if before.is_some_and(|c| c.is_ascii_alphanumeric() || c == '_' || c == ':') {
-                continue;
+impl PathCollector {
+    /// `segments` as absolute segments, if it starts at this crate.
+    fn resolve(&mut self, segments: &[String]) {
+        let Some(first) = segments.first() else {
+            return;
+        };
+        let mut base = match first.as_str() {
+            "crate" => Vec::new(),
+            "self" | "super" => self.module.clone(),
+            _ => return,
+        };
+        let mut rest = &segments[1..];
+        if first == "super" {
+            base.pop();
+            while rest.first().is_some_and(|s| s == "super") {
+                base.pop();
+                rest = &rest[1..];
             }
-            let tail: String = rest
-                .chars()
-                .take_while(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == ':')
-                .collect();
-            let mut path = base.to_vec();
-            path.extend(
-                tail.split("::")
-                    .filter(|s| !s.is_empty())
-                    .map(str::to_owned),
-            );
-            paths.push(path);
+        }
+        base.extend(rest.iter().filter(|s| *s != "self").cloned());
+        self.paths.push(base);
+    }
+
+    /// Every path a `use` tree names, with `prefix` before it.
+    fn use_tree(&mut self, prefix: &mut Vec<String>, tree: &syn::UseTree) {
+        match tree {
+            syn::UseTree::Path(p) => {
+                prefix.push(p.ident.to_string());
+                self.use_tree(prefix, &p.tree);
+                prefix.pop();
+            }
+            syn::UseTree::Name(n) => {
+                prefix.push(n.ident.to_string());
+                self.resolve(&prefix.clone());
+                prefix.pop();
+            }
+            syn::UseTree::Rename(r) => {
+                prefix.push(r.ident.to_string());
+                self.resolve(&prefix.clone());
+                prefix.pop();
+            }
+            syn::UseTree::Glob(_) => self.resolve(&prefix.clone()),
+            syn::UseTree::Group(g) => {
+                for item in &g.items {
+                    self.use_tree(prefix, item);
+                }
+            }
         }
     }
-    paths
+
+    /// The paths inside a macro's arguments, which syn keeps as tokens: every run of
+    /// `crate`/`super`/`self` followed by `::`-separated names.
+    fn tokens(&mut self, tokens: TokenStream) {
+        let flat: Vec<TokenTree> = tokens.into_iter().collect();
+        let mut i = 0;
+        while i < flat.len() {
+            match &flat[i] {
+                TokenTree::Group(g) => self.tokens(g.stream()),
+                TokenTree::Ident(id) if ["crate", "super", "self"].contains(&&*id.to_string()) => {
+                    let mut segments = vec![id.to_string()];
+                    let mut j = i + 1;
+                    while let (Some(TokenTree::Punct(a)), Some(TokenTree::Punct(b))) =
+                        (flat.get(j), flat.get(j + 1))
+                    {
+                        if a.as_char() != ':' || b.as_char() != ':' {
+                            break;
+                        }
+                        match flat.get(j + 2) {
+                            Some(TokenTree::Ident(next)) => segments.push(next.to_string()),
+                            _ => break,
+                        }
+                        j += 3;
+                    }
+                    if segments.len() > 1 {
+                        self.resolve(&segments);
+                    }
+                    i = j;
+                    continue;
+                }
+                _ => {}
+            }
+            i += 1;
+        }
+    }
 }
 
-/// The library's files (the binary's `main.rs` is not part of it) by module.
-fn library_modules() -> BTreeMap<Vec<String>, PathBuf> {
+impl VisitMut for PathCollector {
+    fn visit_item_use_mut(&mut self, item: &mut syn::ItemUse) {
+        self.use_tree(&mut Vec::new(), &item.tree);
+    }
+
+    fn visit_path_mut(&mut self, path: &mut syn::Path) {
+        let segments: Vec<String> = path.segments.iter().map(|s| s.ident.to_string()).collect();
+        self.resolve(&segments);
+        visit_mut::visit_path_mut(self, path);
+    }
+
+    fn visit_item_mod_mut(&mut self, item: &mut syn::ItemMod) {
+        // An inline module is a module of its own for `super::` and `self::`.
+        if item.content.is_some() {
+            self.module.push(item.ident.to_string());
+            visit_mut::visit_item_mod_mut(self, item);
+            self.module.pop();
+        }
+    }
+
+    fn visit_macro_mut(&mut self, mac: &mut syn::Macro) {
+        self.tokens(mac.tokens.clone());
+        visit_mut::visit_macro_mut(self, mac);
+    }
+}
+
+/// Every crate path named in `source`, the file of `module`, as absolute segments.
+fn named_paths(source: &str, module: &[String]) -> Vec<ModulePath> {
+    let mut file = syn::parse_file(source).unwrap_or_else(|e| panic!("{module:?}: {e}"));
+    let mut collector = PathCollector {
+        module: module.to_vec(),
+        paths: Vec::new(),
+    };
+    collector.visit_file_mut(&mut file);
+    collector.paths
+}
+
+/// The library's files (the binary's `main.rs` and the crate root are not modules of it), by
+/// module, with their source.
+fn library_modules() -> BTreeMap<ModulePath, String> {
     let mut files = Vec::new();
     rust_files(&src_dir(), &mut files);
     files
         .into_iter()
-        .filter(|f| {
-            let m = module_of(f);
-            !matches!(m.first().map(String::as_str), Some("main" | "lib"))
+        .filter_map(|f| {
+            let relative = f.strip_prefix(src_dir()).expect("under src").to_path_buf();
+            let m = module_of(&relative);
+            if matches!(m.first().map(String::as_str), Some("main" | "lib")) {
+                return None;
+            }
+            Some((m, std::fs::read_to_string(&f).expect("readable")))
         })
-        .map(|f| (module_of(&f), f))
         .collect()
 }
 
-/// For each library module, the other library modules (files) it imports through `crate::` or
-/// `super::`. A folder's `mod.rs` declaring and re-exporting its own children is the folder's
-/// face, not an import of them: edges to a module's descendants are left out.
-fn imports() -> BTreeMap<Vec<String>, BTreeSet<Vec<String>>> {
-    let modules = library_modules();
+/// For each module, the other modules (files) of `modules` it imports. A folder's `mod.rs`
+/// declaring and re-exporting its own children is the folder's face, not an import of them:
+/// edges to a module's descendants are left out.
+fn imports_of(
+    modules: &BTreeMap<ModulePath, String>,
+) -> BTreeMap<ModulePath, BTreeSet<ModulePath>> {
     modules
         .iter()
-        .map(|(module, file)| {
-            let targets = named_paths(&library_code(file), module)
+        .map(|(module, source)| {
+            let targets = named_paths(source, module)
                 .into_iter()
                 .filter_map(|path| {
                     // The longest prefix of the path that is a file of its own.
@@ -130,11 +235,11 @@ fn imports() -> BTreeMap<Vec<String>, BTreeSet<Vec<String>>> {
         .collect()
 }
 
-#[test]
-fn every_module_imports_only_lower_layers() {
+/// The imports against the layers, as "`a::b` imports `c::d`".
+fn layer_violations(graph: &BTreeMap<ModulePath, BTreeSet<ModulePath>>) -> Vec<String> {
     let rank = |name: &str| LAYERS.iter().find(|(n, _)| *n == name).map(|(_, r)| *r);
     let mut wrong = Vec::new();
-    for (module, targets) in imports() {
+    for (module, targets) in graph {
         let own = &module[0];
         let own_rank = rank(own).unwrap_or_else(|| {
             panic!("src/{own} is in no layer: add it to ARCHITECTURE.md and to LAYERS here")
@@ -154,6 +259,12 @@ fn every_module_imports_only_lower_layers() {
             }
         }
     }
+    wrong
+}
+
+#[test]
+fn every_module_imports_only_lower_layers() {
+    let wrong = layer_violations(&imports_of(&library_modules()));
     assert!(
         wrong.is_empty(),
         "imports against the layers:\n{}",
@@ -164,9 +275,9 @@ fn every_module_imports_only_lower_layers() {
 /// Depth-first search from `node` for a back edge: the circle it closes, if any.
 fn visit(
     node: &[String],
-    graph: &BTreeMap<Vec<String>, BTreeSet<Vec<String>>>,
-    state: &mut BTreeMap<Vec<String>, bool>,
-    stack: &mut Vec<Vec<String>>,
+    graph: &BTreeMap<ModulePath, BTreeSet<ModulePath>>,
+    state: &mut BTreeMap<ModulePath, bool>,
+    stack: &mut Vec<ModulePath>,
 ) -> Option<Vec<String>> {
     match state.get(node) {
         Some(true) => {
@@ -192,7 +303,7 @@ fn visit(
 
 #[test]
 fn no_import_circle_among_files() {
-    let graph = imports();
+    let graph = imports_of(&library_modules());
     let mut state = BTreeMap::new();
     for node in graph.keys() {
         let circle = visit(node, &graph, &mut state, &mut Vec::new());
@@ -204,6 +315,32 @@ fn no_import_circle_among_files() {
     }
 }
 
+/// The paths under `src/` that `doc` names, each as `` `src/a/b.rs` `` (or a folder's
+/// `` `src/a/` `` for its `mod.rs`).
+fn named_in(doc: &str) -> BTreeSet<String> {
+    doc.split('`')
+        .skip(1)
+        .step_by(2)
+        .filter_map(|quoted| quoted.strip_prefix("src/"))
+        .map(str::to_owned)
+        .collect()
+}
+
+/// The files of `relative` (paths under `src/`) that `doc` does not name by path.
+fn unnamed(doc: &str, relative: &[String]) -> Vec<String> {
+    let named = named_in(doc);
+    relative
+        .iter()
+        .filter(|file| {
+            let folder_face = file
+                .strip_suffix("mod.rs")
+                .is_some_and(|folder| named.contains(folder));
+            !(named.contains(*file) || folder_face || *file == "lib.rs")
+        })
+        .cloned()
+        .collect()
+}
+
 #[test]
 fn architecture_md_names_every_source_file() {
     let doc =
@@ -211,38 +348,101 @@ fn architecture_md_names_every_source_file() {
             .expect("ARCHITECTURE.md");
     let mut files = Vec::new();
     rust_files(&src_dir(), &mut files);
-    let mut missing = Vec::new();
-    for file in files {
-        let name = file
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        // A folder's mod.rs is named by its folder ("floor/"), every other file by its name.
-        let named = match name.as_str() {
-            "mod.rs" => file
-                .parent()
-                .and_then(Path::file_name)
-                .is_some_and(|d| doc.contains(&format!("{}/", d.to_string_lossy()))),
-            "lib.rs" => true,
-            _ => doc.contains(&name),
-        };
-        if !named {
-            missing.push(file.display().to_string());
-        }
-    }
+    let relative: Vec<String> = files
+        .iter()
+        .map(|f| {
+            let r = f.strip_prefix(src_dir()).expect("under src");
+            r.to_string_lossy().replace('\\', "/")
+        })
+        .collect();
+    let missing = unnamed(&doc, &relative);
     assert!(
         missing.is_empty(),
-        "ARCHITECTURE.md does not name: {missing:?}"
+        "ARCHITECTURE.md does not name by path: {missing:?}"
+    );
+    // And names no file that is not there.
+    let stale: Vec<String> = named_in(&doc)
+        .into_iter()
+        .filter(|p| !src_dir().join(p).exists())
+        .collect();
+    assert!(
+        stale.is_empty(),
+        "ARCHITECTURE.md names missing files: {stale:?}"
     );
 }
 
 #[test]
 fn the_checks_see_real_imports() {
     // The scanner must find what is there, or the checks above would pass on nothing.
-    let graph = imports();
+    let graph = imports_of(&library_modules());
     let floor = graph
         .get(&vec!["gpu".to_owned(), "floor".to_owned()])
         .expect("gpu::floor is a module");
     assert!(floor.contains(&vec!["scene".to_owned()]), "{floor:?}");
     assert!(graph.len() > 40, "only {} modules found", graph.len());
+}
+
+/// A small library of `files` (module path as `a::b`, source) with the real layers.
+fn planted(files: &[(&str, &str)]) -> Vec<String> {
+    let modules: BTreeMap<ModulePath, String> = files
+        .iter()
+        .map(|(m, s)| (m.split("::").map(str::to_owned).collect(), (*s).to_owned()))
+        .collect();
+    layer_violations(&imports_of(&modules))
+}
+
+#[test]
+fn a_use_group_against_the_layers_is_found() {
+    let wrong = planted(&[
+        ("scene", ""),
+        ("app", ""),
+        ("gpu::floor", "use crate::{scene, app::SpecularApp};\n"),
+    ]);
+    assert_eq!(wrong, ["gpu::floor imports app"]);
+}
+
+#[test]
+fn a_super_super_chain_against_the_layers_is_found() {
+    let wrong = planted(&[
+        (
+            "gpu::floor::draws",
+            "fn f() { super::super::super::app::run(); }\n",
+        ),
+        ("app", ""),
+    ]);
+    assert_eq!(wrong, ["gpu::floor::draws imports app"]);
+}
+
+#[test]
+fn an_import_after_a_test_module_is_found() {
+    // A `#[cfg(test)] mod tests;` near the top, an inline test module, then library code.
+    let source = "#[cfg(test)]\nmod tests;\n\n#[cfg(test)]\nmod more {\n    use super::*;\n}\n\n\
+                  use crate::cli::Failure;\n\nfn f() -> Option<crate::experiments::Report> {\n    \
+                  None\n}\n";
+    let wrong = planted(&[
+        ("analysis::profile", source),
+        ("cli", ""),
+        ("experiments", ""),
+    ]);
+    assert_eq!(
+        wrong,
+        [
+            "analysis::profile imports cli",
+            "analysis::profile imports experiments"
+        ]
+    );
+}
+
+#[test]
+fn a_base_name_named_for_another_folder_does_not_document_a_file() {
+    // `albedo.rs` is named under gpu/floor/, not under cpu/: the second file is undocumented,
+    // though its base name occurs.
+    let doc =
+        "| `src/gpu/floor/albedo.rs` | the albedo texture |\n| `src/cpu/` | the reference |\n";
+    let files = [
+        "gpu/floor/albedo.rs".to_owned(),
+        "cpu/albedo.rs".to_owned(),
+        "cpu/mod.rs".to_owned(),
+    ];
+    assert_eq!(unnamed(doc, &files), ["cpu/albedo.rs"]);
 }

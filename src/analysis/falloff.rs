@@ -268,8 +268,6 @@ mod tests {
 
     use super::*;
     use crate::analysis::numeric::linspace;
-    use crate::analysis::profile::floor_profile;
-    use crate::scene::Scene;
 
     use std::f64::consts::PI;
 
@@ -623,9 +621,6 @@ mod tests {
                 assert!(angular_falloff(model, n, false, 2000).points.is_empty());
             }
         }
-        let mut scene = Scene::default();
-        scene.material.phong_shininess = -1.0;
-        assert!(floor_profile(&scene, Model::Phong, 2000).points.is_empty());
     }
 
     // The point of the curve with the largest value.

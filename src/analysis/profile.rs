@@ -262,6 +262,13 @@ pub fn floor_profile(scene: &Scene, model: Model, samples: usize) -> Curve {
 mod tests {
     use super::*;
 
+    #[test]
+    fn refused_shininess_gives_an_empty_profile() {
+        let mut scene = Scene::default();
+        scene.material.phong_shininess = -1.0;
+        assert!(floor_profile(&scene, Model::Phong, 2000).points.is_empty());
+    }
+
     fn curve_peak(curve: &Curve) -> [f64; 2] {
         curve
             .points
