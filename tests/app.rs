@@ -20,6 +20,7 @@ fn harness() -> Harness<'static, SpecularApp> {
 fn viewport_image(harness: &mut Harness<'_, SpecularApp>) -> image::RgbaImage {
     harness
         .state_mut()
+        .gpu
         .viewport
         .as_mut()
         .expect("a viewport")
@@ -49,6 +50,7 @@ fn default_state_snapshot() {
     assert!(
         harness
             .state()
+            .gpu
             .viewport
             .as_ref()
             .is_some_and(|v| v.render_count() >= 1)
@@ -207,6 +209,7 @@ fn keys_1_to_4_switch_view_modes_with_a_snapshot_each() {
     // Each mode built its pipeline once; going back to single built nothing new.
     let resources = harness
         .state()
+        .gpu
         .viewport
         .as_ref()
         .expect("viewport")
@@ -223,7 +226,13 @@ fn dragging_the_wipe_divider_moves_it() {
     let mut harness = harness();
     harness.state_mut().scene.view.mode = ViewMode::Wipe;
     harness.run();
-    let rect = harness.state().viewport.as_ref().expect("viewport").rect();
+    let rect = harness
+        .state()
+        .gpu
+        .viewport
+        .as_ref()
+        .expect("viewport")
+        .rect();
     let start = egui::pos2(rect.center().x, rect.center().y);
     let end = start + egui::vec2(rect.width() * 0.25, 0.0);
     harness.drag_at(start);
@@ -247,6 +256,7 @@ fn an_idle_app_renders_nothing() {
     harness.run();
     let renders = harness
         .state()
+        .gpu
         .viewport
         .as_ref()
         .expect("viewport")
@@ -257,6 +267,7 @@ fn an_idle_app_renders_nothing() {
     }
     let after = harness
         .state()
+        .gpu
         .viewport
         .as_ref()
         .expect("viewport")
@@ -310,6 +321,7 @@ fn lose_the_viewport_device(harness: &mut Harness<'_, SpecularApp>) -> String {
     harness.state_mut().message = None;
     harness
         .state()
+        .gpu
         .viewport
         .as_ref()
         .expect("a viewport")
@@ -332,6 +344,7 @@ fn a_lost_viewport_device_is_replaced_and_the_scene_is_kept() {
     harness.run();
     let first_device = harness
         .state()
+        .gpu
         .viewport
         .as_ref()
         .expect("a viewport")
@@ -355,7 +368,12 @@ fn a_lost_viewport_device_is_replaced_and_the_scene_is_kept() {
         "in the status line"
     );
     assert_eq!(harness.state().scene, scene);
-    let viewport = harness.state().viewport.as_ref().expect("a new viewport");
+    let viewport = harness
+        .state()
+        .gpu
+        .viewport
+        .as_ref()
+        .expect("a new viewport");
     assert!(viewport.gpu().device != first_device, "a new device");
     assert_eq!(viewport.gpu().fault(), None);
     assert!(viewport.render_count() >= 1);
@@ -403,7 +421,7 @@ fn a_viewport_device_that_keeps_failing_is_given_up_after_three_replacements() {
             && message.contains("the scene is kept"),
         "{message}"
     );
-    assert!(harness.state().viewport.is_none());
+    assert!(harness.state().gpu.viewport.is_none());
     assert_eq!(harness.state().device_recoveries(), 3);
     // The window itself still works.
     harness.run();
@@ -418,7 +436,7 @@ fn dragging_the_shininess_rail_renders_without_one_blocking_wait() {
     let mut harness = harness();
     harness.run();
     let viewport = |h: &Harness<'_, SpecularApp>| {
-        let v = h.state().viewport.as_ref().expect("a viewport");
+        let v = h.state().gpu.viewport.as_ref().expect("a viewport");
         (
             v.gpu().blocking_waits(),
             v.render_count(),
@@ -468,6 +486,7 @@ fn dragging_the_shininess_rail_renders_without_one_blocking_wait() {
         harness.step();
         time = harness
             .state()
+            .gpu
             .viewport
             .as_ref()
             .and_then(specular_lab::app::Viewport::last_render_ms);

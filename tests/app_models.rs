@@ -53,6 +53,7 @@ fn frame(harness: &mut Harness<'_, SpecularApp>) -> image::RgbaImage {
     }
     harness
         .state_mut()
+        .gpu
         .viewport
         .as_mut()
         .expect("a viewport")
@@ -244,6 +245,7 @@ fn a_saved_change_reloads_within_half_a_second_and_a_broken_save_keeps_the_last_
         steps += 1;
         let now = harness
             .state_mut()
+            .gpu
             .viewport
             .as_mut()
             .expect("a viewport")
@@ -307,7 +309,7 @@ fn a_shown_model_file_is_plotted_from_the_gpu_on_the_built_in_curve() {
     let app = harness.state_mut();
     assert_eq!(app.scene.shown_model_file, Some(0));
     let scene = app.scene.clone();
-    let viewport = app.viewport.as_mut().expect("a viewport");
+    let viewport = app.gpu.viewport.as_mut().expect("a viewport");
     let evaluations = viewport.model_curve_evaluations();
     let curves = viewport.model_curves(&scene, app.models.resolved());
     // The plots' own curves, kept: asking again does no GPU work.
@@ -340,7 +342,7 @@ fn a_shown_model_file_is_plotted_from_the_gpu_on_the_built_in_curve() {
     for _ in 0..3 {
         harness.step();
     }
-    let viewport = harness.state().viewport.as_ref().expect("a viewport");
+    let viewport = harness.state().gpu.viewport.as_ref().expect("a viewport");
     assert_eq!(viewport.model_curve_evaluations(), evaluations);
 }
 
@@ -379,6 +381,7 @@ fn the_difference_of_phong_wgsl_and_built_in_phong_is_black_on_the_floor() {
     let app = harness.state_mut();
     let scene = app.scene.clone();
     let export = app
+        .gpu
         .viewport
         .as_mut()
         .expect("a viewport")
@@ -409,7 +412,8 @@ fn the_difference_of_phong_wgsl_and_built_in_phong_is_black_on_the_floor() {
 fn plotted(harness: &mut Harness<'_, SpecularApp>) -> Vec<specular_lab::app::FileCurves> {
     let app = harness.state_mut();
     let scene = app.scene.clone();
-    app.viewport
+    app.gpu
+        .viewport
         .as_mut()
         .expect("a viewport")
         .model_curves(&scene, app.models.resolved())

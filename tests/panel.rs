@@ -17,6 +17,7 @@ fn the_shininess_slider_spans_the_panel_and_its_arrow_keys_step_a_tenth_of_a_dec
     let left = harness.get_by_label("specular-lab").rect().min.x;
     let right = harness
         .state()
+        .gpu
         .viewport
         .as_ref()
         .expect("a viewport")

@@ -50,7 +50,13 @@ fn save(image: &image::RgbaImage, name: &str) {
 fn screenshots_of_the_inspector_and_the_legends() {
     let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
     harness.run();
-    let rect = harness.state().viewport.as_ref().expect("viewport").rect();
+    let rect = harness
+        .state()
+        .gpu
+        .viewport
+        .as_ref()
+        .expect("viewport")
+        .rect();
     // A floor point in the lower half of the view, right of the middle, where the highlight is.
     let at = rect.center() + egui::vec2(0.12 * rect.width(), 0.3 * rect.height());
     harness.hover_at(at);

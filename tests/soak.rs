@@ -210,6 +210,7 @@ fn soak_of_random_steps() {
     let end_rss = rss_mib();
     let renders = harness
         .state()
+        .gpu
         .viewport
         .as_ref()
         .expect("viewport")

@@ -135,6 +135,7 @@ fn inspect_a_point(trial: &mut Trial) {
     let rect = trial
         .harness
         .state()
+        .gpu
         .viewport
         .as_ref()
         .expect("viewport")

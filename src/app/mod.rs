@@ -7,6 +7,7 @@ mod dialogs;
 mod error_readout;
 mod export_labels;
 mod files;
+mod gpu_slot;
 mod icon;
 mod job;
 mod log_axis;
@@ -29,12 +30,13 @@ use std::time::Instant;
 use eframe::egui;
 
 use crate::gpu::timing::TimingMethod;
-use crate::gpu::{GpuContext, GpuError, context};
+use crate::gpu::{GpuError, context};
 use crate::scene::{Scene, ViewMode, model_colors};
 use crate::shading::Model;
 
 pub use dialogs::{DialogPurpose, DialogRequest, FileChooser, FileDialogs, native_chooser};
 pub use files::{FileAction, FileState, plot_csv};
+pub use gpu_slot::GpuSlot;
 pub use matching::{FitOver, MatchState, ModelFitResult, ModelFitState};
 pub use model_files::{ModelFiles, Resolved};
 pub use model_plots::FileCurves;
@@ -54,10 +56,6 @@ const fn rgb([r, g, b]: [u8; 3]) -> egui::Color32 {
 pub fn model_color(model: Model) -> egui::Color32 {
     rgb(model_colors::model_rgb(model))
 }
-
-/// How many faulted viewport devices are replaced before the viewport stays off: a device that
-/// fails again and again (a driver that keeps resetting) is not retried forever.
-const MAX_DEVICE_RECOVERIES: u32 = 3;
 
 static PROCESS_START: std::sync::OnceLock<Instant> = std::sync::OnceLock::new();
 
@@ -101,8 +99,8 @@ pub struct SpecularApp {
     pub scene: Scene,
     /// Plot options (log axis).
     pub plots: PlotSettings,
-    /// The viewport, when a GPU is available.
-    pub viewport: Option<Viewport>,
+    /// The viewport on its GPU, the adapter and the recovery from device faults.
+    pub gpu: GpuSlot,
     /// Where screenshots go.
     pub screenshot_folder: PathBuf,
     /// What the last screenshot or render said (path or error).
@@ -125,14 +123,6 @@ pub struct SpecularApp {
     pub models: ModelFiles,
     /// Undo and redo of scene edits: one step per finished edit, not per frame.
     pub undoer: egui::util::undoer::Undoer<Scene>,
-    /// Why there is no viewport, if there is none.
-    gpu_problem: Option<String>,
-    adapter: String,
-    /// Where a new viewport device comes from after a fault: eframe's adapter, unless the
-    /// viewport had to share eframe's device (then a fault cannot be survived).
-    viewport_adapter: Option<wgpu::Adapter>,
-    /// How many times the viewport's device was replaced after a fault.
-    device_recoveries: u32,
     ui_ms: f64,
     first_frame_reported: bool,
     /// The scripted sweep of the frame-rate benchmark, when asked for.
@@ -179,31 +169,10 @@ impl SpecularApp {
     /// Creates the app on eframe's wgpu device with a given scene.
     #[must_use]
     pub fn with_scene(cc: &eframe::CreationContext<'_>, scene: Scene) -> Self {
-        let (viewport, adapter, gpu_problem, viewport_adapter) = match &cc.wgpu_render_state {
-            Some(state) => {
-                // A device of the viewport's own (see viewport.rs); an adapter that allows only
-                // one device leaves it eframe's, without recovery from faults.
-                let (gpu, own) = match GpuContext::new_device(&state.adapter) {
-                    Ok(gpu) => (gpu, Some(state.adapter.clone())),
-                    Err(e) => {
-                        log::warn!("the viewport shares egui's device ({e})");
-                        (GpuContext::from_render_state(state), None)
-                    }
-                };
-                let adapter = gpu.adapter_summary();
-                (Some(Viewport::new(gpu)), adapter, None, own)
-            }
-            None => (
-                None,
-                "none".to_owned(),
-                Some("this app needs eframe's wgpu renderer".to_owned()),
-                None,
-            ),
-        };
         Self {
             scene,
             plots: PlotSettings::default(),
-            viewport,
+            gpu: GpuSlot::new(cc.wgpu_render_state.as_ref()),
             screenshot_folder: std::env::current_dir().unwrap_or_else(|_| PathBuf::from(".")),
             message: None,
             inspector: windows::inspector::InspectorWindow::default(),
@@ -215,10 +184,6 @@ impl SpecularApp {
             files: FileState::default(),
             models: ModelFiles::default(),
             undoer: new_undoer(),
-            gpu_problem,
-            adapter,
-            viewport_adapter,
-            device_recoveries: 0,
             ui_ms: 0.0,
             first_frame_reported: false,
             sweep: sweep::ShininessSweep::from_env(),
@@ -235,6 +200,7 @@ impl SpecularApp {
     /// When nothing was rendered yet, or the readback or write failed.
     pub fn save_screenshot(&mut self) -> anyhow::Result<PathBuf> {
         let viewport = self
+            .gpu
             .viewport
             .as_mut()
             .ok_or_else(|| anyhow::anyhow!("no viewport to save"))?;
@@ -259,6 +225,7 @@ impl SpecularApp {
         to: Option<&Path>,
     ) -> anyhow::Result<PathBuf> {
         let viewport = self
+            .gpu
             .viewport
             .as_mut()
             .ok_or_else(|| anyhow::anyhow!("no GPU to render on"))?;
@@ -291,7 +258,7 @@ impl SpecularApp {
     /// The frame-rate benchmark's scripted sweep, when it runs.
     fn step_sweep(&mut self, ctx: &egui::Context) {
         if let Some(sweep) = &mut self.sweep {
-            sweep.step(ctx, &mut self.scene, self.viewport.as_ref(), self.ui_ms);
+            sweep.step(ctx, &mut self.scene, self.gpu.viewport.as_ref(), self.ui_ms);
         }
     }
 
@@ -390,61 +357,11 @@ impl SpecularApp {
         self.scene.view.mode = mode;
     }
 
-    /// After the viewport's device reported a fault (lost, or a validation error), the viewport
-    /// is let go (nothing drawn on that device can be trusted, and every further call only adds
-    /// errors) and a new one starts on a new device: the scene and everything else stay, and
-    /// the message says what happened. A device that keeps failing is not replaced forever.
+    /// A fault of the viewport's device replaces the viewport ([`GpuSlot::check_fault`]); the
+    /// status line says so.
     fn check_gpu_fault(&mut self) {
-        if let Some(viewport) = &self.viewport {
-            // A lost device's callback runs on a poll; this one never waits.
-            let _ = viewport.gpu().device.poll(wgpu::PollType::Poll);
-        }
-        let Some(viewport) = &self.viewport else {
-            return;
-        };
-        if viewport.gpu().fault().is_none() {
-            return;
-        }
-        // Every call on a destroyed device fails validation before wgpu reports the loss itself,
-        // once its queue has drained: wait for that (only now, with the device already broken)
-        // so the message names the cause, not its first symptom.
-        let _ = viewport.gpu().wait();
-        let Some(fault) = viewport.gpu().fault() else {
-            return;
-        };
-        self.viewport = None;
-        log::warn!("viewport device fault: {fault}");
-        let replacement = match &self.viewport_adapter {
-            Some(adapter) if self.device_recoveries < MAX_DEVICE_RECOVERIES => {
-                // After a real loss the adapter may refuse: then any adapter will do, since
-                // frames reach egui as copies.
-                GpuContext::new_device(adapter)
-                    .or_else(|_| GpuContext::headless(None))
-                    .map_err(|e| e.to_string())
-            }
-            Some(_) => Err(format!(
-                "the viewport's device failed {} times",
-                MAX_DEVICE_RECOVERIES + 1
-            )),
-            None => Err("the viewport shares the window's device".to_owned()),
-        };
-        match replacement {
-            Ok(gpu) => {
-                self.device_recoveries += 1;
-                self.adapter = gpu.adapter_summary();
-                self.viewport = Some(Viewport::new(gpu));
-                self.message = Some(format!(
-                    "{fault}: the viewport restarted on a new GPU device; the scene is kept"
-                ));
-            }
-            Err(why) => {
-                let problem = format!(
-                    "{fault}: the viewport is off ({why}); the scene is kept, restart the app \
-                     to render again"
-                );
-                self.message = Some(problem.clone());
-                self.gpu_problem = Some(problem);
-            }
+        if let Some(message) = self.gpu.check_fault() {
+            self.message = Some(message);
         }
     }
 
@@ -459,6 +376,7 @@ impl SpecularApp {
                 let inspection = self.inspector.inspection(&self.scene);
                 // The shown model files' curves come from the viewport's GPU (none without one).
                 let file_curves = self
+                    .gpu
                     .viewport
                     .as_mut()
                     .map(|v| v.model_curves(&self.scene, self.models.resolved()))
@@ -476,7 +394,7 @@ impl SpecularApp {
     /// How many times the viewport's device has been replaced after a fault.
     #[must_use]
     pub fn device_recoveries(&self) -> u32 {
-        self.device_recoveries
+        self.gpu.recoveries()
     }
 
     /// Opens the model check a Check… button asked for, then the Match section.
@@ -489,22 +407,22 @@ impl SpecularApp {
             ui,
             &mut self.scene,
             &mut self.matching,
-            self.viewport.as_ref().map(Viewport::gpu),
+            self.gpu.gpu(),
             self.models.resolved(),
         );
     }
 
     /// The floating windows, after the viewport took this frame's pick.
     fn show_windows(&mut self, ui: &egui::Ui) {
-        match self.viewport.as_mut().and_then(Viewport::take_pick) {
+        match self.gpu.viewport.as_mut().and_then(Viewport::take_pick) {
             Some(Pick::Floor(point)) => self.inspector.point = Some(point),
             Some(Pick::Missed) => self.inspector.point = None,
             None => {}
         }
         let env = windows::WindowEnv {
             scene: &self.scene,
-            gpu: self.viewport.as_ref().map(Viewport::gpu),
-            viewport_rect: self.viewport.as_ref().map(Viewport::rect),
+            gpu: self.gpu.gpu(),
+            viewport_rect: self.gpu.viewport.as_ref().map(Viewport::rect),
         };
         self.inspector.show(ui, &env);
         self.stability.show(ui, &env);
@@ -557,14 +475,18 @@ impl SpecularApp {
     /// With `SPECULAR_LAB_EXIT_AFTER_FIRST_FRAME` set (the benchmark does), prints the time from
     /// process start to the first rendered viewport frame and closes the window.
     fn report_first_frame(&mut self, ui: &egui::Ui) {
-        let rendered = self.viewport.as_ref().is_some_and(|v| v.render_count() > 0);
+        let rendered = self
+            .gpu
+            .viewport
+            .as_ref()
+            .is_some_and(|v| v.render_count() > 0);
         if self.first_frame_reported || !rendered {
             return;
         }
         self.first_frame_reported = true;
         if std::env::var_os("SPECULAR_LAB_EXIT_AFTER_FIRST_FRAME").is_some() {
             if let Some(start) = PROCESS_START.get() {
-                if let Some(v) = &self.viewport {
+                if let Some(v) = &self.gpu.viewport {
                     v.gpu().wait_idle();
                 }
                 println!(
@@ -578,13 +500,13 @@ impl SpecularApp {
 
     fn status_line(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
-            ui.label(format!("adapter: {}", self.adapter));
+            ui.label(format!("adapter: {}", self.gpu.adapter()));
             ui.separator();
             // The UI's own CPU time per frame; the app repaints only on change, so the time
             // between frames says nothing about speed.
             ui.label(format!("ui {:.2} ms (CPU)", self.ui_ms))
                 .on_hover_text("CPU time of the last UI frame: layout, plots and input");
-            if let Some(v) = &self.viewport {
+            if let Some(v) = &self.gpu.viewport {
                 ui.separator();
                 let method = v.timing_method();
                 let time = v
@@ -610,7 +532,7 @@ impl SpecularApp {
                 ));
             }
             self.error_readout
-                .show(ui, self.viewport.as_mut(), &self.scene);
+                .show(ui, self.gpu.viewport.as_mut(), &self.scene);
             if let Some(message) = &self.message {
                 ui.separator();
                 ui.label(message);
@@ -666,7 +588,7 @@ impl eframe::App for SpecularApp {
             });
         self.plots_panel(ui);
         self.check_gpu_fault();
-        if let Some(viewport) = &mut self.viewport {
+        if let Some(viewport) = &mut self.gpu.viewport {
             viewport.set_inspected(self.inspector.inspection(&self.scene));
         }
         // The link applies before the viewport renders, so the frame shows the linked exponent.
@@ -674,7 +596,8 @@ impl eframe::App for SpecularApp {
         self.load_chosen_model_file(ui.ctx(), file_action.as_ref());
         let before_viewport = self.scene.clone();
         egui::CentralPanel::default().show(ui, |ui| {
-            match (&mut self.viewport, &self.gpu_problem) {
+            let problem = self.gpu.problem().map(str::to_owned);
+            match (&mut self.gpu.viewport, problem) {
                 (Some(viewport), _) => {
                     let variant = self.report.shown_variant.as_ref().map(|v| v.render);
                     viewport.set_variant(variant.unwrap_or_default());

@@ -225,9 +225,11 @@ impl Viewport {
         Ok(target.read_rgba(&self.gpu)?)
     }
 
-    /// Shows the viewport in the rest of `ui`, applies camera input to `scene`, and re-renders
-    /// if the scene, the size or a shown model file (from `models`) changed. Only the model
-    /// files the view shows are built into pipelines.
+    /// Shows the viewport in the rest of `ui`: its input edits `scene` (camera, wipe divider)
+    /// and picks a floor point ([`Self::input`]), then the frame is rendered if the scene, the
+    /// size or a shown model file (from `models`) changed ([`Self::render`]), then the image and
+    /// what is drawn over it ([`Self::overlay`]). Only the model files the view shows are built
+    /// into pipelines.
     ///
     /// # Errors
     /// [`RenderError`] when the scene's texture or a model file's shader cannot be used.
@@ -237,6 +239,15 @@ impl Viewport {
         scene: &mut Scene,
         models: &Resolved,
     ) -> Result<(), RenderError> {
+        let area = self.input(ui, scene);
+        let result = self.render(ui.ctx(), scene, models, area.pixels);
+        self.overlay(ui, &area, scene, models);
+        result
+    }
+
+    /// Takes the rest of `ui` for the view and applies its input: camera moves and the wipe
+    /// divider edit `scene`, a click (or Shift-hover) picks the floor point under the pointer.
+    fn input(&mut self, ui: &mut egui::Ui, scene: &mut Scene) -> ViewArea {
         let size = ui.available_size().max(egui::vec2(1.0, 1.0));
         let ppp = ui.ctx().pixels_per_point();
         let pixels = [
@@ -255,6 +266,19 @@ impl Viewport {
             let point = pick(scene, pixels, [f64::from(pixel.x), f64::from(pixel.y)]);
             self.picked = Some(point.map_or(Pick::Missed, Pick::Floor));
         }
+        ViewArea { rect, pixels }
+    }
+
+    /// Renders `scene` at `pixels` if it, the size or a shown model file changed since the last
+    /// render, and takes what came back of earlier renders (times, frames). Nothing here waits
+    /// for the GPU.
+    fn render(
+        &mut self,
+        ctx: &egui::Context,
+        scene: &Scene,
+        models: &Resolved,
+        pixels: [u32; 2],
+    ) -> Result<(), RenderError> {
         self.ensure_target(pixels);
         let hashes: Vec<Option<u64>> = models
             .iter()
@@ -269,8 +293,7 @@ impl Viewport {
             if self.in_flight >= MAX_RENDERS_IN_FLIGHT {
                 // The GPU is behind: keep showing the last frame and render the newest scene
                 // once one is done, rather than queueing frames nobody will see.
-                ui.ctx()
-                    .request_repaint_after(std::time::Duration::from_millis(2));
+                ctx.request_repaint_after(std::time::Duration::from_millis(2));
             } else {
                 if let Some(target) = &self.target {
                     // Submit and return: the pass's time comes back through a buffer map and the
@@ -295,14 +318,21 @@ impl Viewport {
                 self.rendered = Some(key);
             }
         }
-        self.collect_times(ui.ctx());
-        self.collect_frames(ui.ctx());
+        self.collect_times(ctx);
+        self.collect_frames(ctx);
+        result
+    }
+
+    /// The newest frame in `area`, and over it: the models' names and dividers, the difference
+    /// legend, the inspected point, and why a dark view is dark.
+    fn overlay(&mut self, ui: &mut egui::Ui, area: &ViewArea, scene: &Scene, models: &Resolved) {
+        let rect = area.rect;
         if let Some(texture) = &self.texture {
             let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
             ui.painter()
                 .image(texture.id(), rect, uv, egui::Color32::WHITE);
         }
-        self.paint_overlay(ui, rect, scene, models, pixels);
+        self.paint_overlay(ui, rect, scene, models, area.pixels);
         if LightSetup::of(scene) == Some(LightSetup::BelowFloor) {
             // A dark view says why, over the view itself. Not selectable: a drag over the line
             // still orbits the camera.
@@ -319,7 +349,6 @@ impl Viewport {
                 .selectable(false),
             );
         }
-        result
     }
 
     /// Takes the times of finished renders, without waiting; asks for another frame while one
@@ -642,6 +671,12 @@ fn paint_inspected(
         };
         inspector::paint_in_viewport(painter, inspection, eye, to_screen);
     }
+}
+
+/// Where the view is this frame: its rectangle in points and its size in pixels.
+struct ViewArea {
+    rect: egui::Rect,
+    pixels: [u32; 2],
 }
 
 /// The floor point under pixel coordinate `pixel` of a viewport of `size` pixels, with the same
