@@ -41,7 +41,7 @@ fn harness() -> Harness<'static, SpecularApp> {
 fn until_answered(harness: &mut Harness<'_, SpecularApp>) -> usize {
     let start = Instant::now();
     let mut frames = 0;
-    while harness.state().files.dialogs.is_open() {
+    while harness.state().dialogs.is_open() {
         assert!(
             start.elapsed() < Duration::from_secs(20),
             "the dialog did not return"
@@ -188,7 +188,7 @@ fn the_real_dialog_without_a_portal_in_this_process() {
     harness.state_mut().screenshot_folder = dir.path().to_path_buf();
     // The real dialog, timed: the app's own chooser is rfd's.
     let (times, timed): (Sender<Duration>, Receiver<Duration>) = channel();
-    harness.state_mut().files.dialogs = FileDialogs::with_chooser(Arc::new(move |request| {
+    harness.state_mut().dialogs = FileDialogs::with_chooser(Arc::new(move |request| {
         let start = Instant::now();
         let answer = native_chooser(request);
         let _ = times.send(start.elapsed());
@@ -261,7 +261,7 @@ fn with_a_person(harness: &mut Harness<'_, SpecularApp>) -> Person {
     let (request_tx, requests) = channel();
     let (answers, answer_rx) = channel::<Option<PathBuf>>();
     let answer_rx = Mutex::new(answer_rx);
-    harness.state_mut().files.dialogs = FileDialogs::with_chooser(Arc::new(move |request| {
+    harness.state_mut().dialogs = FileDialogs::with_chooser(Arc::new(move |request| {
         request_tx.send(request.clone()).ok()?;
         answer_rx.lock().ok()?.recv().ok()?
     }));
@@ -302,7 +302,7 @@ fn an_open_dialog_leaves_the_ui_live() {
         .expect("a dialog");
     assert_eq!(request.purpose, DialogPurpose::OpenScene);
     // While the person looks for a file, the app draws and takes input.
-    assert!(harness.state().files.dialogs.is_open());
+    assert!(harness.state().dialogs.is_open());
     harness.get_by_label("Waiting for the file dialog…");
     let model = harness.state().scene.model;
     harness.key_press(egui::Key::B);
@@ -324,7 +324,7 @@ fn an_open_dialog_leaves_the_ui_live() {
     harness.get_by_label("Stop waiting").click();
     harness.run();
     assert!(!disabled(&harness));
-    assert!(!harness.state().files.dialogs.is_open());
+    assert!(!harness.state().dialogs.is_open());
     // That dialog's late answer is dropped.
     let scene = harness.state().scene.clone();
     person

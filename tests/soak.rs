@@ -26,7 +26,7 @@ fn harness(size: egui::Vec2) -> (Harness<'static, SpecularApp>, wgpu::Queue) {
             }
             let mut app = SpecularApp::with_scene(cc, specular_lab::scene::Scene::default());
             // Random clicks may press a dialog button: as in every test, it returns nothing.
-            app.files.dialogs =
+            app.dialogs =
                 specular_lab::app::FileDialogs::with_chooser(std::sync::Arc::new(|_| None));
             app
         });

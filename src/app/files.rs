@@ -21,6 +21,7 @@ use crate::scene_io::scene_source;
 use crate::shading::Model;
 
 use super::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
+use super::panel_env::{PanelEnv, PanelRequest, PanelSection};
 
 /// How many recent scenes the list keeps.
 const RECENT: usize = 8;
@@ -50,9 +51,6 @@ pub struct FileState {
     saved: SavedScene,
     #[serde(skip)]
     window_shot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
-    /// The file dialogs of Open, Save as, Export and the floor texture.
-    #[serde(skip)]
-    pub dialogs: FileDialogs,
 }
 
 impl Default for FileState {
@@ -66,7 +64,6 @@ impl Default for FileState {
             pending_overwrite: None,
             saved: SavedScene::Unknown,
             window_shot: Arc::default(),
-            dialogs: FileDialogs::default(),
         }
     }
 }
@@ -81,16 +78,6 @@ enum SavedScene {
     Unreadable,
     /// The scene the file holds, as last opened or saved.
     Known(Scene),
-}
-
-/// What the user asked the file section to do this frame (done by the app, which owns the GPU).
-#[derive(Clone, Debug, PartialEq)]
-pub enum FileAction {
-    /// Render the scene offscreen at this size and save it: to the path (chosen in the file
-    /// dialog, which asked before an existing file), or under a new name in the working folder.
-    ExportImage([u32; 2], Option<PathBuf>),
-    /// Load the model file the dialog chose (the model files' section does it).
-    LoadModelFile(PathBuf),
 }
 
 impl FileState {
@@ -204,32 +191,6 @@ impl FileState {
         self.save(&path, scene, false)
     }
 
-    /// Does what an answered file dialog asked for; the export is left to the app (it owns the
-    /// GPU). The dialog asked before it named an existing file: that is the confirmation.
-    fn dialog_answered(
-        &mut self,
-        purpose: DialogPurpose,
-        path: PathBuf,
-        scene: &mut Scene,
-    ) -> (Option<String>, Option<FileAction>) {
-        let message = match purpose {
-            DialogPurpose::OpenScene => self.open(&path.display().to_string(), scene),
-            DialogPurpose::SaveSceneAs => self.save(&path, scene, true),
-            DialogPurpose::ExportImage(size) => {
-                return (None, Some(FileAction::ExportImage(size, Some(path))));
-            }
-            DialogPurpose::ModelFile => {
-                return (None, Some(FileAction::LoadModelFile(path)));
-            }
-            DialogPurpose::FloorTexture => {
-                let message = format!("floor texture {}", path.display());
-                scene.floor.texture_path = Some(path);
-                Ok(message)
-            }
-        };
-        (Some(message.unwrap_or_else(|e| e)), None)
-    }
-
     /// The folder a dialog starts in: the open document's, else the working folder.
     fn dialog_folder(&self, folder: &Path) -> PathBuf {
         self.current
@@ -268,6 +229,7 @@ impl FileState {
         &mut self,
         ui: &mut egui::Ui,
         scene: &mut Scene,
+        dialogs: &mut FileDialogs,
         start: &Path,
     ) -> Option<String> {
         let mut message = None;
@@ -280,8 +242,7 @@ impl FileState {
                 folder: Some(start.to_path_buf()),
                 file_name,
             };
-            self.dialogs
-                .button(ui, "Open…", || request(DialogPurpose::OpenScene, None));
+            dialogs.button(ui, "Open…", || request(DialogPurpose::OpenScene, None));
             let save = ui
                 .add_enabled(self.current.is_some(), egui::Button::new("Save"))
                 .on_hover_text(format!("Writes {}", self.document_name()))
@@ -295,7 +256,7 @@ impl FileState {
                 || "scene.toml".to_owned(),
                 |n| n.to_string_lossy().into_owned(),
             );
-            self.dialogs.button(ui, "Save as…", || {
+            dialogs.button(ui, "Save as…", || {
                 request(DialogPurpose::SaveSceneAs, Some(name))
             });
         });
@@ -318,7 +279,7 @@ impl FileState {
                 message = Some(self.save_as(scene).unwrap_or_else(|e| e));
             }
         });
-        self.dialogs.show_status(ui, |p| {
+        dialogs.show_status(ui, |p| {
             matches!(p, DialogPurpose::OpenScene | DialogPurpose::SaveSceneAs)
         });
         message
@@ -329,9 +290,10 @@ impl FileState {
     fn export_rows(
         &mut self,
         ui: &mut egui::Ui,
+        dialogs: &mut FileDialogs,
         folder: &Path,
         mode: ViewMode,
-    ) -> Option<FileAction> {
+    ) -> Option<PanelRequest> {
         let mut action = None;
         if super::export_labels::has_labels(mode) {
             ui.checkbox(&mut self.export_labels, "Labels and divider")
@@ -347,7 +309,7 @@ impl FileState {
         });
         ui.horizontal(|ui| {
             let size = self.export_size;
-            self.dialogs.button(ui, "Export image…", || DialogRequest {
+            dialogs.button(ui, "Export image…", || DialogRequest {
                 purpose: DialogPurpose::ExportImage(size),
                 folder: Some(folder.to_path_buf()),
                 file_name: Some(format!("specular-lab-{}x{}.png", size[0], size[1])),
@@ -356,32 +318,28 @@ impl FileState {
                 .button("Export to folder")
                 .on_hover_text(format!("Writes a new PNG in {}", folder.display()));
             if to_folder.clicked() {
-                action = Some(FileAction::ExportImage(size, None));
+                action = Some(PanelRequest::ExportToFolder(size));
             }
         });
-        self.dialogs
-            .show_status(ui, |p| matches!(p, DialogPurpose::ExportImage(_)));
+        dialogs.show_status(ui, |p| matches!(p, DialogPurpose::ExportImage(_)));
         action
     }
+}
 
-    /// Shows the file section; returns a message for the status line and an action for the app.
-    pub fn show(
-        &mut self,
-        ui: &mut egui::Ui,
-        scene: &mut Scene,
-        folder: &Path,
-    ) -> (Option<String>, Option<FileAction>) {
-        // A dialog answered since the last frame (the texture's too: its button is in the
-        // panel, its answer lands here).
-        let (mut message, mut action) = match self.dialogs.poll() {
-            Some((purpose, path)) => self.dialog_answered(purpose, path, scene),
-            None => (None, None),
-        };
+impl PanelSection for FileState {
+    /// The file section: the document (Open…, Save, Save as…, the typed path), presets,
+    /// recent scenes, exports, the window screenshot and the plot CSV.
+    fn ui(&mut self, ui: &mut egui::Ui, env: &mut PanelEnv<'_>) {
+        let scene = &mut *env.scene;
+        let dialogs = &mut *env.dialogs;
+        let folder = env.folder;
+        let mut message = None;
+        let mut action = None;
         let start = self.dialog_folder(folder);
         egui::CollapsingHeader::new("Scene file and export")
             .default_open(false)
             .show(ui, |ui| {
-                if let Some(done) = self.document_rows(ui, scene, &start) {
+                if let Some(done) = self.document_rows(ui, scene, dialogs, &start) {
                     message = Some(done);
                 }
                 if let Some(confirmed) = self.overwrite_prompt(ui, scene) {
@@ -405,7 +363,7 @@ impl FileState {
                     }
                 }
                 ui.separator();
-                if let Some(asked) = self.export_rows(ui, folder, scene.view.mode) {
+                if let Some(asked) = self.export_rows(ui, dialogs, folder, scene.view.mode) {
                     action = Some(asked);
                 }
                 ui.horizontal(|ui| {
@@ -437,7 +395,10 @@ impl FileState {
                 Err(e) => format!("window screenshot failed: {e}"),
             });
         }
-        (message, action)
+        if let Some(message) = message {
+            env.say(message);
+        }
+        env.requests.extend(action);
     }
 }
 

@@ -21,9 +21,10 @@ use crate::gpu::GpuContext;
 use crate::scene::Scene;
 use crate::shading::Model;
 
+use super::choice_labels::{Resolved, file_color};
 use super::job::{Job, is_running};
 use super::model_color;
-use super::model_files::{Resolved, file_color};
+use super::panel_env::{PanelEnv, PanelSection};
 
 /// What the plane-of-incidence fit measures, in one line.
 const ANGULAR_MEANING: &str =
@@ -354,21 +355,17 @@ fn residual_plot(ui: &mut egui::Ui, result: &MatchResult) {
         });
 }
 
-/// Shows the match controls and the last results; may set the Blinn-Phong exponent or a model
-/// file's parameter. `gpu` runs the model-file fits, `resolved` names the model files.
-pub fn show(
-    ui: &mut egui::Ui,
-    scene: &mut Scene,
-    state: &mut MatchState,
-    gpu: Option<&GpuContext>,
-    resolved: &Resolved,
-) {
-    egui::CollapsingHeader::new("Match Blinn-Phong to Phong")
-        .default_open(false)
-        .show(ui, |ui| {
-            builtin_section(ui, scene, &mut state.result);
-            model_fit_section(ui, scene, &mut state.model, gpu, resolved);
-        });
+impl PanelSection for MatchState {
+    /// Shows the match controls and the last results; may set the Blinn-Phong exponent or a
+    /// model file's parameter. The model-file fits run on the viewport's GPU.
+    fn ui(&mut self, ui: &mut egui::Ui, env: &mut PanelEnv<'_>) {
+        egui::CollapsingHeader::new("Match Blinn-Phong to Phong")
+            .default_open(false)
+            .show(ui, |ui| {
+                builtin_section(ui, env.scene, &mut self.result);
+                model_fit_section(ui, env.scene, &mut self.model, env.gpu.gpu(), env.models);
+            });
+    }
 }
 
 /// The built-in fit: its buttons, and the last result with "Use the fitted exponent".

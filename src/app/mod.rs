@@ -2,6 +2,7 @@
 //! falloff plots beside it.
 
 mod camera_control;
+mod choice_labels;
 mod clamp_note;
 mod dialogs;
 mod error_readout;
@@ -15,6 +16,7 @@ mod matching;
 mod model_files;
 mod model_plots;
 mod panel;
+mod panel_env;
 pub mod persistence;
 mod plot_legend;
 mod plots;
@@ -34,12 +36,14 @@ use crate::gpu::{GpuError, context};
 use crate::scene::{Scene, ViewMode, model_colors};
 use crate::shading::Model;
 
+pub use choice_labels::Resolved;
 pub use dialogs::{DialogPurpose, DialogRequest, FileChooser, FileDialogs, native_chooser};
-pub use files::{FileAction, FileState, plot_csv};
+pub use files::{FileState, plot_csv};
 pub use gpu_slot::GpuSlot;
 pub use matching::{FitOver, MatchState, ModelFitResult, ModelFitState};
-pub use model_files::{ModelFiles, Resolved};
+pub use model_files::ModelFiles;
 pub use model_plots::FileCurves;
+pub use panel_env::{PanelEnv, PanelRequest, PanelSection};
 pub use plots::{ANGULAR_PLOT, POLAR_PLOT, PROFILE_PLOT, PlotSettings};
 pub use sweep::SWEEP_VAR;
 pub use viewport::{Pick, Viewport, pick};
@@ -121,6 +125,9 @@ pub struct SpecularApp {
     pub files: FileState,
     /// The model files loaded, checked and watched for changes.
     pub models: ModelFiles,
+    /// The file dialogs of every section (Open, Save as, Export, the floor texture, model
+    /// files): the app routes each answer by its purpose ([`SpecularApp::route_dialog_answer`]).
+    pub dialogs: FileDialogs,
     /// Undo and redo of scene edits: one step per finished edit, not per frame.
     pub undoer: egui::util::undoer::Undoer<Scene>,
     ui_ms: f64,
@@ -183,6 +190,7 @@ impl SpecularApp {
             error_readout: error_readout::ErrorReadout::default(),
             files: FileState::default(),
             models: ModelFiles::default(),
+            dialogs: FileDialogs::default(),
             undoer: new_undoer(),
             ui_ms: 0.0,
             first_frame_reported: false,
@@ -233,7 +241,7 @@ impl SpecularApp {
         let mut image = viewport.render_offscreen(&self.scene, resolved, width, height)?;
         if self.files.export_labels {
             let names = self.scene.side_choices().map(|c| {
-                let (name, color) = model_files::choice_label(c, resolved);
+                let (name, color) = choice_labels::choice_label(c, resolved);
                 (name, [color.r(), color.g(), color.b()])
             });
             export_labels::label_export(&mut image, &self.scene, names)
@@ -397,21 +405,6 @@ impl SpecularApp {
         self.gpu.recoveries()
     }
 
-    /// Opens the model check a Check… button asked for, then the Match section.
-    fn checks_and_match(&mut self, ui: &mut egui::Ui) {
-        if let Some((label, file)) = self.models.take_check_request() {
-            self.model_check.request(label, file);
-        }
-        ui.separator();
-        matching::show(
-            ui,
-            &mut self.scene,
-            &mut self.matching,
-            self.gpu.gpu(),
-            self.models.resolved(),
-        );
-    }
-
     /// The floating windows, after the viewport took this frame's pick.
     fn show_windows(&mut self, ui: &egui::Ui) {
         match self.gpu.viewport.as_mut().and_then(Viewport::take_pick) {
@@ -441,27 +434,93 @@ impl SpecularApp {
         self.models.sync(ui.ctx(), &self.scene);
     }
 
-    /// Loads the model file a dialog chose, if one did, and brings the model files in line with
-    /// what the panel loaded, removed or changed, so that the viewport shows it in this frame.
-    fn load_chosen_model_file(&mut self, ctx: &egui::Context, action: Option<&FileAction>) {
-        if let Some(FileAction::LoadModelFile(path)) = action {
-            let result = self.models.add(path, &mut self.scene);
-            self.message = Some(self.models.say(result));
-        }
-        self.models.sync(ctx, &self.scene);
+    /// Does what an answered file dialog asked for, whichever section opened it: the one
+    /// place a dialog's answer goes. A save dialog asked before it named an existing file:
+    /// that is the confirmation.
+    fn route_dialog_answer(&mut self) {
+        let Some((purpose, path)) = self.dialogs.poll() else {
+            return;
+        };
+        let said = match purpose {
+            DialogPurpose::OpenScene => self
+                .files
+                .open(&path.display().to_string(), &mut self.scene),
+            DialogPurpose::SaveSceneAs => self.files.save(&path, &self.scene, true),
+            DialogPurpose::ExportImage([w, h]) => Ok(self.export_message(w, h, Some(&path))),
+            DialogPurpose::FloorTexture => {
+                let message = format!("floor texture {}", path.display());
+                self.scene.floor.texture_path = Some(path);
+                Ok(message)
+            }
+            DialogPurpose::ModelFile => {
+                let result = self.models.add(&path, &mut self.scene);
+                Ok(self.models.say(result))
+            }
+        };
+        self.message = Some(said.unwrap_or_else(|e| e));
     }
 
-    /// Says in the status line what a panel button did; true when a screenshot was asked for.
-    fn panel_action(&mut self, action: Option<panel::PanelAction>) -> bool {
-        match action {
-            Some(panel::PanelAction::Screenshot) => true,
-            Some(panel::PanelAction::ResetScene) => {
-                // Reset asks nothing, because it can be undone: say so where the user looks.
-                self.message =
-                    Some("scene reset to the chapter's defaults; Ctrl+Z undoes it".to_owned());
-                false
+    /// The side panel: each section in turn, through one [`PanelEnv`]; returns what they asked
+    /// of the app.
+    fn controls_panel(&mut self, ui: &mut egui::Ui) -> Vec<PanelRequest> {
+        let models = self.models.shared();
+        let mut env = PanelEnv {
+            scene: &mut self.scene,
+            status: &mut self.message,
+            dialogs: &mut self.dialogs,
+            gpu: &self.gpu,
+            models: &models,
+            folder: &self.screenshot_folder,
+            requests: Vec::new(),
+        };
+        egui::Panel::left("controls")
+            // A fixed width: a section that opens with wider content must not take the room
+            // from the viewport (its rows wrap or scroll instead).
+            .resizable(false)
+            .exact_size(CONTROLS_WIDTH)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    ui.heading("specular-lab");
+                    self.files.ui(ui, &mut env);
+                    ui.separator();
+                    panel::ViewControls.ui(ui, &mut env);
+                    ui.separator();
+                    self.models.ui(ui, &mut env);
+                    ui.separator();
+                    panel::SceneControls.ui(ui, &mut env);
+                    ui.separator();
+                    self.matching.ui(ui, &mut env);
+                    ui.separator();
+                    panel::WindowButtons.ui(ui, &mut env);
+                });
+            });
+        env.requests
+    }
+
+    /// Does what the panel's sections asked, after the viewport rendered this frame.
+    fn handle_requests(&mut self, requests: Vec<PanelRequest>) {
+        for request in requests {
+            match request {
+                PanelRequest::Screenshot => self.screenshot_clicked(),
+                PanelRequest::ExportToFolder([w, h]) => {
+                    self.message = Some(self.export_message(w, h, None));
+                }
+                PanelRequest::CheckModel(index) => {
+                    if let Some((label, file)) = self.models.checked(index) {
+                        self.model_check.request(label, file);
+                    }
+                }
+                PanelRequest::OpenStability => self.stability.open = true,
+                PanelRequest::OpenReport => self.report.open = true,
             }
-            None => false,
+        }
+    }
+
+    /// Exports the image (see [`Self::export_image`]) and says how it went.
+    fn export_message(&mut self, width: u32, height: u32, to: Option<&Path>) -> String {
+        match self.export_image(width, height, to) {
+            Ok(path) => format!("saved {}", path.display()),
+            Err(e) => format!("export failed: {e:#}"),
         }
     }
 
@@ -547,45 +606,9 @@ impl eframe::App for SpecularApp {
         self.step_sweep(ui.ctx());
         self.handle_keys(ui);
         egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
-        let mut screenshot = false;
-        let mut file_action = None;
+        self.route_dialog_answer();
         self.take_drops(ui);
-        egui::Panel::left("controls")
-            // A fixed width: a section that opens with wider content must not take the room
-            // from the viewport (its rows wrap or scroll instead).
-            .resizable(false)
-            .exact_size(CONTROLS_WIDTH)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.heading("specular-lab");
-                    let (message, action) =
-                        self.files
-                            .show(ui, &mut self.scene, &self.screenshot_folder);
-                    if message.is_some() {
-                        self.message = message;
-                    }
-                    file_action = action;
-                    ui.separator();
-                    let action = panel::show(
-                        ui,
-                        &mut self.scene,
-                        &mut self.files.dialogs,
-                        &mut self.models,
-                        &mut self.message,
-                    );
-                    screenshot = self.panel_action(action);
-                    self.checks_and_match(ui);
-                    ui.separator();
-                    ui.horizontal(|ui| {
-                        if ui.button("Stability…").clicked() {
-                            self.stability.open = true;
-                        }
-                        if ui.button("Report…").clicked() {
-                            self.report.open = true;
-                        }
-                    });
-                });
-            });
+        let requests = self.controls_panel(ui);
         self.plots_panel(ui);
         self.check_gpu_fault();
         if let Some(viewport) = &mut self.gpu.viewport {
@@ -593,7 +616,9 @@ impl eframe::App for SpecularApp {
         }
         // The link applies before the viewport renders, so the frame shows the linked exponent.
         self.scene.apply_link();
-        self.load_chosen_model_file(ui.ctx(), file_action.as_ref());
+        // What the panel loaded, removed or changed, in the model files the viewport shows in
+        // this frame.
+        self.models.sync(ui.ctx(), &self.scene);
         let before_viewport = self.scene.clone();
         egui::CentralPanel::default().show(ui, |ui| {
             let problem = self.gpu.problem().map(str::to_owned);
@@ -618,15 +643,7 @@ impl eframe::App for SpecularApp {
                 .send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
             self.shown_title = title;
         }
-        if screenshot {
-            self.screenshot_clicked();
-        }
-        if let Some(FileAction::ExportImage([w, h], to)) = file_action {
-            self.message = Some(match self.export_image(w, h, to.as_deref()) {
-                Ok(path) => format!("saved {}", path.display()),
-                Err(e) => format!("export failed: {e:#}"),
-            });
-        }
+        self.handle_requests(requests);
         // Undo steps: only while no button is held, so a slider drag becomes one step.
         if !ui.input(|i| i.pointer.any_down()) {
             let time = ui.input(|i| i.time);

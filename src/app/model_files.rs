@@ -10,24 +10,16 @@
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
-use std::sync::mpsc;
+use std::sync::{Arc, mpsc};
 
 use eframe::egui;
 use notify::Watcher as _;
 
-use super::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
-use super::model_color;
+use super::choice_labels::{Resolved, file_color};
+use super::dialogs::{DialogPurpose, DialogRequest};
+use super::panel_env::{PanelEnv, PanelRequest, PanelSection};
 use crate::model_file::{self, ModelFile, ParamScale};
 use crate::scene::{MAX_MODEL_FILES, ModelChoice, ModelFileRef, Scene, ViewMode};
-
-/// The colours of model files' labels, by their index in the scene (after Phong orange and
-/// Blinn-Phong blue: green, purple, teal, pink).
-const FILE_COLORS: [[u8; 3]; MAX_MODEL_FILES] = [
-    [60, 180, 75],
-    [170, 110, 220],
-    [0, 175, 175],
-    [230, 100, 160],
-];
 
 /// Whether `path` names a model file (`.wgsl`), which a drop loads as a model, not a scene.
 #[must_use]
@@ -35,17 +27,6 @@ pub fn is_model_file(path: &Path) -> bool {
     path.extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("wgsl"))
 }
-
-/// The colour of a model file's labels and sliders.
-#[must_use]
-pub fn file_color(index: usize) -> egui::Color32 {
-    let [r, g, b] = FILE_COLORS[index % MAX_MODEL_FILES];
-    egui::Color32::from_rgb(r, g, b)
-}
-
-/// A model file checked and its values in header order, `resolved[i]` for the scene's
-/// `model_files[i]`; None where no good version was ever read.
-pub type Resolved = Vec<Option<(ModelFile, Vec<f64>)>>;
 
 /// One loaded model file.
 struct Entry {
@@ -65,7 +46,8 @@ struct Entry {
 #[derive(Default)]
 pub struct ModelFiles {
     entries: Vec<Entry>,
-    resolved: Resolved,
+    // Shared with the panel's sections for the frame (see `shared`).
+    resolved: Arc<Resolved>,
     /// The typed path of "Load".
     pub path_text: String,
     /// What the last load, reload or refusal said, and whether it was a failure.
@@ -74,8 +56,6 @@ pub struct ModelFiles {
     watched: BTreeSet<PathBuf>,
     events: Option<mpsc::Receiver<notify::Result<notify::Event>>>,
     reloads: u64,
-    /// The model file whose Check… button was pressed, by its index in the scene.
-    check_requested: Option<usize>,
 }
 
 fn absolute(path: &Path) -> PathBuf {
@@ -96,6 +76,13 @@ impl ModelFiles {
         &self.resolved
     }
 
+    /// The same as [`Self::resolved`], shared: what the panel's sections read while this
+    /// section is drawn.
+    #[must_use]
+    pub fn shared(&self) -> Arc<Resolved> {
+        Arc::clone(&self.resolved)
+    }
+
     /// What the section said last (a load, reload, refusal or error), for the status line.
     #[must_use]
     pub fn message(&self) -> Option<&str> {
@@ -112,10 +99,10 @@ impl ModelFiles {
         text
     }
 
-    /// The model file whose Check… button was pressed since the last call, with its label
-    /// ("1. GGX"), taken once.
-    pub fn take_check_request(&mut self) -> Option<(String, ModelFile)> {
-        let index = self.check_requested.take()?;
+    /// The checked version of `scene.model_files[index]` with its label ("1. GGX"), for its
+    /// model check.
+    #[must_use]
+    pub fn checked(&self, index: usize) -> Option<(String, ModelFile)> {
         let file = self.entries.get(index)?.good.clone()?;
         Some((format!("{}. {}", index + 1, file.header.name), file))
     }
@@ -201,17 +188,18 @@ impl ModelFiles {
         self.entries = entries;
         self.watch(ctx);
         self.take_changes();
-        self.resolved = self
-            .entries
-            .iter()
-            .zip(&scene.model_files)
-            .map(|(entry, reference)| {
-                entry
-                    .good
-                    .as_ref()
-                    .map(|file| (file.clone(), values(file, reference)))
-            })
-            .collect();
+        self.resolved = Arc::new(
+            self.entries
+                .iter()
+                .zip(&scene.model_files)
+                .map(|(entry, reference)| {
+                    entry
+                        .good
+                        .as_ref()
+                        .map(|file| (file.clone(), values(file, reference)))
+                })
+                .collect(),
+        );
     }
 
     /// Watches the folder of every loaded file that is read from disk.
@@ -306,15 +294,43 @@ impl ModelFiles {
         }
     }
 
-    /// The section: the loaded files (each removable, with its error), Load by typed path or
-    /// dialog, and the sliders of the shown models' parameters. Returns a message for the
-    /// status line.
-    pub fn show(
-        &mut self,
-        ui: &mut egui::Ui,
-        scene: &mut Scene,
-        dialogs: &mut FileDialogs,
-    ) -> Option<String> {
+    /// One slider per parameter of each model file the view shows (log rails for `log`).
+    fn param_sliders(&self, ui: &mut egui::Ui, scene: &mut Scene) {
+        for choice in scene.choices_shown() {
+            let ModelChoice::File(index) = choice else {
+                continue;
+            };
+            let Some(file) = self.entries.get(index).and_then(|e| e.good.as_ref()) else {
+                continue;
+            };
+            let Some(reference) = scene.model_files.get_mut(index) else {
+                continue;
+            };
+            for decl in &file.header.params {
+                let value = reference
+                    .params
+                    .entry(decl.name.clone())
+                    .or_insert(decl.default);
+                *value = value.clamp(decl.min, decl.max);
+                let text = egui::RichText::new(format!("{}: {}", file.header.name, decl.name))
+                    .color(file_color(index));
+                ui.add(
+                    egui::Slider::new(value, decl.min..=decl.max)
+                        .logarithmic(decl.scale == ParamScale::Log)
+                        .text(text)
+                        .clamping(egui::SliderClamping::Always),
+                );
+            }
+        }
+    }
+}
+
+impl PanelSection for ModelFiles {
+    /// The section: the loaded files (each removable, with its error, and Check…), Load by
+    /// typed path or dialog, and the sliders of the shown models' parameters.
+    fn ui(&mut self, ui: &mut egui::Ui, env: &mut PanelEnv<'_>) {
+        let scene = &mut *env.scene;
+        let dialogs = &mut *env.dialogs;
         let mut said = None;
         let mut remove = None;
         // Closed until used: the list and Load take no room from the controls below.
@@ -342,7 +358,7 @@ impl ModelFiles {
                         )
                         .clicked()
                     {
-                        self.check_requested = Some(index);
+                        env.requests.push(PanelRequest::CheckModel(index));
                     }
                     if ui.small_button("Remove").clicked() {
                         remove = Some(index);
@@ -400,36 +416,8 @@ impl ModelFiles {
             ui.colored_label(color, message);
         }
         self.param_sliders(ui, scene);
-        said
-    }
-
-    /// One slider per parameter of each model file the view shows (log rails for `log`).
-    fn param_sliders(&self, ui: &mut egui::Ui, scene: &mut Scene) {
-        for choice in scene.choices_shown() {
-            let ModelChoice::File(index) = choice else {
-                continue;
-            };
-            let Some(file) = self.entries.get(index).and_then(|e| e.good.as_ref()) else {
-                continue;
-            };
-            let Some(reference) = scene.model_files.get_mut(index) else {
-                continue;
-            };
-            for decl in &file.header.params {
-                let value = reference
-                    .params
-                    .entry(decl.name.clone())
-                    .or_insert(decl.default);
-                *value = value.clamp(decl.min, decl.max);
-                let text = egui::RichText::new(format!("{}: {}", file.header.name, decl.name))
-                    .color(file_color(index));
-                ui.add(
-                    egui::Slider::new(value, decl.min..=decl.max)
-                        .logarithmic(decl.scale == ParamScale::Log)
-                        .text(text)
-                        .clamping(egui::SliderClamping::Always),
-                );
-            }
+        if let Some(said) = said {
+            env.say(said);
         }
     }
 }
@@ -467,32 +455,6 @@ fn values(file: &ModelFile, reference: &ModelFileRef) -> Vec<f64> {
                 .filter(|v| v.is_finite())
                 .map_or(decl.default, |v| v.clamp(decl.min, decl.max))
         })
-        .collect()
-}
-
-/// The name and colour of what shades a side: a built-in model, or a model file by its
-/// `@model` name (its index while none was read).
-#[must_use]
-pub fn choice_label(choice: ModelChoice, resolved: &Resolved) -> (String, egui::Color32) {
-    match choice {
-        ModelChoice::Builtin(model) => (model.name().to_owned(), model_color(model)),
-        ModelChoice::File(index) => {
-            let name = resolved.get(index).and_then(Option::as_ref).map_or_else(
-                || format!("model file {}", index + 1),
-                |(f, _)| f.header.name.clone(),
-            );
-            (name, file_color(index))
-        }
-    }
-}
-
-/// Every choice a side can show: the built-in models, then each model file loaded.
-#[must_use]
-pub fn all_choices(scene: &Scene) -> Vec<ModelChoice> {
-    crate::shading::Model::ALL
-        .into_iter()
-        .map(ModelChoice::Builtin)
-        .chain((0..scene.model_files.len()).map(ModelChoice::File))
         .collect()
 }
 

@@ -12,7 +12,7 @@ use std::collections::HashMap;
 
 use eframe::egui;
 
-use super::model_files::{Resolved, file_color};
+use super::choice_labels::{Resolved, file_color};
 use crate::analysis::PLOT_POINTS;
 use crate::analysis::falloff::Curve;
 use crate::analysis::matching::incidence_deg;

@@ -6,80 +6,92 @@ use eframe::egui;
 use crate::scene::{Camera, ColorMode, Floor, Light, Material, ModelChoice, Scene, View, ViewMode};
 use crate::shading::Model;
 
+use super::choice_labels::{Resolved, all_choices, choice_label};
 use super::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
-use super::model_files::{ModelFiles, Resolved, all_choices, choice_label};
+use super::panel_env::{PanelEnv, PanelRequest, PanelSection};
 use super::{clamp_note, model_color, shininess_slider};
 
-/// A panel button whose work (or whose word in the status line) is the app's.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PanelAction {
-    /// "Save screenshot" was clicked.
-    Screenshot,
-    /// "Reset scene" was clicked: the scene is already the default one.
-    ResetScene,
+/// The panel's first controls: the view mode and what each side shows (the model picker with
+/// the loaded model files, the left and right of a pair, the exponents of the built-in models
+/// shown).
+#[derive(Default)]
+pub struct ViewControls;
+
+impl PanelSection for ViewControls {
+    fn ui(&mut self, ui: &mut egui::Ui, env: &mut PanelEnv<'_>) {
+        view_controls(ui, &mut env.scene.view);
+        ui.separator();
+        model_controls(ui, env.scene, env.models);
+    }
 }
 
-/// Shows the controls; returns the button clicked whose work is the app's. The texture's file
-/// dialog opens through `dialogs` (its answer is taken with the file section's); `models` are
-/// the model files' section (loaded files, Load, their sliders), which puts what it says for
-/// the status line into `status`.
-pub fn show(
-    ui: &mut egui::Ui,
-    scene: &mut Scene,
-    dialogs: &mut FileDialogs,
-    models: &mut ModelFiles,
-    status: &mut Option<String>,
-) -> Option<PanelAction> {
-    view_controls(ui, &mut scene.view);
-    ui.separator();
-    model_controls(ui, scene, models.resolved());
-    ui.separator();
-    if let Some(said) = models.show(ui, scene, dialogs) {
-        *status = Some(said);
-    }
-    ui.separator();
-    light_controls(ui, &mut scene.light);
-    ui.separator();
-    // The heat map is written unencoded: the colour mode does not apply to it.
-    if scene.view.mode != ViewMode::Difference {
-        ui.label("Colour");
+/// The scene's other controls: light, colour, floor, material, camera, and the screenshot and
+/// reset buttons.
+#[derive(Default)]
+pub struct SceneControls;
+
+impl PanelSection for SceneControls {
+    fn ui(&mut self, ui: &mut egui::Ui, env: &mut PanelEnv<'_>) {
+        let scene = &mut *env.scene;
+        light_controls(ui, &mut scene.light);
+        ui.separator();
+        // The heat map is written unencoded: the colour mode does not apply to it.
+        if scene.view.mode != ViewMode::Difference {
+            ui.label("Colour");
+            ui.horizontal(|ui| {
+                for mode in ColorMode::ALL {
+                    ui.selectable_value(&mut scene.color_mode, mode, mode.name());
+                }
+            });
+        }
+        ui.checkbox(&mut scene.show_light_marker, "Show light marker");
+        ui.separator();
+        floor_controls(ui, &mut scene.floor, env.dialogs);
+        ui.separator();
+        material_controls(ui, &mut scene.material);
+        ui.separator();
         ui.horizontal(|ui| {
-            for mode in ColorMode::ALL {
-                ui.selectable_value(&mut scene.color_mode, mode, mode.name());
+            ui.label("Camera");
+            if ui.button("Reset camera").clicked() {
+                scene.camera = Camera::default();
+            }
+        });
+        ui.label("Drag: orbit · wheel: zoom · W A S D: fly");
+        ui.separator();
+        if ui
+            .button("Save screenshot")
+            .on_hover_text("Writes the viewport as a new PNG in the working folder (Ctrl+S)")
+            .clicked()
+        {
+            env.requests.push(PanelRequest::Screenshot);
+        }
+        if ui
+            .button("Reset scene")
+            .on_hover_text("Back to the chapter's scene; Ctrl+Z undoes it")
+            .clicked()
+        {
+            *env.scene = Scene::default();
+            // Reset asks nothing, because it can be undone: say so where the user looks.
+            env.say("scene reset to the chapter's defaults; Ctrl+Z undoes it");
+        }
+    }
+}
+
+/// The buttons that open the Stability and Report windows.
+#[derive(Default)]
+pub struct WindowButtons;
+
+impl PanelSection for WindowButtons {
+    fn ui(&mut self, ui: &mut egui::Ui, env: &mut PanelEnv<'_>) {
+        ui.horizontal(|ui| {
+            if ui.button("Stability…").clicked() {
+                env.requests.push(PanelRequest::OpenStability);
+            }
+            if ui.button("Report…").clicked() {
+                env.requests.push(PanelRequest::OpenReport);
             }
         });
     }
-    ui.checkbox(&mut scene.show_light_marker, "Show light marker");
-    ui.separator();
-    floor_controls(ui, &mut scene.floor, dialogs);
-    ui.separator();
-    material_controls(ui, &mut scene.material);
-    ui.separator();
-    ui.horizontal(|ui| {
-        ui.label("Camera");
-        if ui.button("Reset camera").clicked() {
-            scene.camera = Camera::default();
-        }
-    });
-    ui.label("Drag: orbit · wheel: zoom · W A S D: fly");
-    ui.separator();
-    let mut action = None;
-    if ui
-        .button("Save screenshot")
-        .on_hover_text("Writes the viewport as a new PNG in the working folder (Ctrl+S)")
-        .clicked()
-    {
-        action = Some(PanelAction::Screenshot);
-    }
-    if ui
-        .button("Reset scene")
-        .on_hover_text("Back to the chapter's scene; Ctrl+Z undoes it")
-        .clicked()
-    {
-        *scene = Scene::default();
-        action = Some(PanelAction::ResetScene);
-    }
-    action
 }
 
 fn view_controls(ui: &mut egui::Ui, view: &mut View) {

@@ -15,7 +15,7 @@ use eframe::egui;
 use glam::DVec3;
 
 use super::camera_control;
-use super::model_files::{Resolved, choice_label};
+use super::choice_labels::{Resolved, choice_label};
 use super::model_plots::{FileCurves, ModelCurves};
 use super::windows::inspector;
 use crate::analysis::inspector::{Inspection, pick_floor, project_to_pixel};

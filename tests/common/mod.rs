@@ -77,7 +77,7 @@ pub fn app_harness(
             // A test never shows the desktop's file dialog (on a desktop it would wait for a
             // person): every dialog returns nothing, as it does where there is no portal.
             // tests/dialogs.rs runs the real one, in a process with no session bus.
-            app.files.dialogs =
+            app.dialogs =
                 specular_lab::app::FileDialogs::with_chooser(std::sync::Arc::new(|_| None));
             app
         })
