@@ -27,9 +27,7 @@ fn main() -> ExitCode {
     for _ in 0..200 {
         let timed = harness
             .state()
-            .gpu
-            .viewport
-            .as_ref()
+            .viewport()
             .is_some_and(|v| v.last_render_ms().is_some());
         if timed {
             break;

@@ -20,9 +20,7 @@ fn harness() -> Harness<'static, SpecularApp> {
 fn viewport_image(harness: &mut Harness<'_, SpecularApp>) -> image::RgbaImage {
     harness
         .state_mut()
-        .gpu
-        .viewport
-        .as_mut()
+        .viewport_mut()
         .expect("a viewport")
         .read_image()
         .expect("readback")
@@ -50,9 +48,7 @@ fn default_state_snapshot() {
     assert!(
         harness
             .state()
-            .gpu
-            .viewport
-            .as_ref()
+            .viewport()
             .is_some_and(|v| v.render_count() >= 1)
     );
     harness.snapshot("app_default");
@@ -207,13 +203,7 @@ fn keys_1_to_4_switch_view_modes_with_a_snapshot_each() {
         harness.snapshot(name);
     }
     // Each mode built its pipeline once; going back to single built nothing new.
-    let resources = harness
-        .state()
-        .gpu
-        .viewport
-        .as_ref()
-        .expect("viewport")
-        .resources();
+    let resources = harness.state().viewport().expect("viewport").resources();
     assert_eq!(
         resources.pipelines_built, 3,
         "{:?}",
@@ -226,13 +216,7 @@ fn dragging_the_wipe_divider_moves_it() {
     let mut harness = harness();
     harness.state_mut().scene.view.mode = ViewMode::Wipe;
     harness.run();
-    let rect = harness
-        .state()
-        .gpu
-        .viewport
-        .as_ref()
-        .expect("viewport")
-        .rect();
+    let rect = harness.state().viewport().expect("viewport").rect();
     let start = egui::pos2(rect.center().x, rect.center().y);
     let end = start + egui::vec2(rect.width() * 0.25, 0.0);
     harness.drag_at(start);
@@ -254,24 +238,12 @@ fn dragging_the_wipe_divider_moves_it() {
 fn an_idle_app_renders_nothing() {
     let mut harness = harness();
     harness.run();
-    let renders = harness
-        .state()
-        .gpu
-        .viewport
-        .as_ref()
-        .expect("viewport")
-        .render_count();
+    let renders = harness.state().viewport().expect("viewport").render_count();
     assert!(renders >= 1);
     for _ in 0..100 {
         harness.step();
     }
-    let after = harness
-        .state()
-        .gpu
-        .viewport
-        .as_ref()
-        .expect("viewport")
-        .render_count();
+    let after = harness.state().viewport().expect("viewport").render_count();
     assert_eq!(
         after,
         renders,
@@ -321,9 +293,7 @@ fn lose_the_viewport_device(harness: &mut Harness<'_, SpecularApp>) -> String {
     harness.state_mut().message = None;
     harness
         .state()
-        .gpu
-        .viewport
-        .as_ref()
+        .viewport()
         .expect("a viewport")
         .gpu()
         .device
@@ -344,9 +314,7 @@ fn a_lost_viewport_device_is_replaced_and_the_scene_is_kept() {
     harness.run();
     let first_device = harness
         .state()
-        .gpu
-        .viewport
-        .as_ref()
+        .viewport()
         .expect("a viewport")
         .gpu()
         .device
@@ -368,12 +336,7 @@ fn a_lost_viewport_device_is_replaced_and_the_scene_is_kept() {
         "in the status line"
     );
     assert_eq!(harness.state().scene, scene);
-    let viewport = harness
-        .state()
-        .gpu
-        .viewport
-        .as_ref()
-        .expect("a new viewport");
+    let viewport = harness.state().viewport().expect("a new viewport");
     assert!(viewport.gpu().device != first_device, "a new device");
     assert_eq!(viewport.gpu().fault(), None);
     assert!(viewport.render_count() >= 1);
@@ -421,7 +384,7 @@ fn a_viewport_device_that_keeps_failing_is_given_up_after_three_replacements() {
             && message.contains("the scene is kept"),
         "{message}"
     );
-    assert!(harness.state().gpu.viewport.is_none());
+    assert!(harness.state().viewport().is_none());
     assert_eq!(harness.state().device_recoveries(), 3);
     // The window itself still works.
     harness.run();
@@ -436,7 +399,7 @@ fn dragging_the_shininess_rail_renders_without_one_blocking_wait() {
     let mut harness = harness();
     harness.run();
     let viewport = |h: &Harness<'_, SpecularApp>| {
-        let v = h.state().gpu.viewport.as_ref().expect("a viewport");
+        let v = h.state().viewport().expect("a viewport");
         (
             v.gpu().blocking_waits(),
             v.render_count(),
@@ -486,9 +449,7 @@ fn dragging_the_shininess_rail_renders_without_one_blocking_wait() {
         harness.step();
         time = harness
             .state()
-            .gpu
-            .viewport
-            .as_ref()
+            .viewport()
             .and_then(specular_lab::app::Viewport::last_render_ms);
         if time.is_some() {
             break;

@@ -62,9 +62,7 @@ fn floor_point_in_view(camera: &Camera, floor: f64) -> DVec3 {
 fn viewport_centre(harness: &Harness<'_, SpecularApp>) -> egui::Pos2 {
     harness
         .state()
-        .gpu
-        .viewport
-        .as_ref()
+        .viewport()
         .expect("a viewport")
         .rect()
         .center()

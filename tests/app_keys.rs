@@ -112,13 +112,7 @@ fn a_view_mode_change_is_no_undo_step() {
 #[test]
 fn expanding_panel_sections_leaves_the_viewport_as_it_is() {
     let mut harness = harness();
-    let before = harness
-        .state()
-        .gpu
-        .viewport
-        .as_ref()
-        .expect("viewport")
-        .rect();
+    let before = harness.state().viewport().expect("viewport").rect();
     for section in [
         "Material",
         "Scene file and export",
@@ -126,13 +120,7 @@ fn expanding_panel_sections_leaves_the_viewport_as_it_is() {
     ] {
         harness.get_by_label(section).click();
         harness.run();
-        let after = harness
-            .state()
-            .gpu
-            .viewport
-            .as_ref()
-            .expect("viewport")
-            .rect();
+        let after = harness.state().viewport().expect("viewport").rect();
         assert_eq!(after, before, "opening {section} changed the viewport");
     }
 }
@@ -170,9 +158,7 @@ fn side_by_side_and_wipe_exports_carry_labels_and_the_divider_unless_turned_off(
         app.files.export_labels = true;
         let scene = app.scene.clone();
         let render = app
-            .gpu
-            .viewport
-            .as_mut()
+            .viewport_mut()
             .expect("viewport")
             .render_offscreen(&scene, &Vec::new(), w, h)
             .expect("render");

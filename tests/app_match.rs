@@ -209,7 +209,7 @@ fn a_model_files_parameter_is_fitted_in_the_background_as_fit_param_fits_it_and_
     );
     // The same as fit_param called directly on the same device.
     let app = harness.state();
-    let gpu = app.gpu.viewport.as_ref().expect("a viewport").gpu();
+    let gpu = app.viewport().expect("a viewport").gpu();
     let (file, _) = app.models.resolved()[0].clone().expect("ggx read");
     let incidence = specular_lab::analysis::matching::incidence_deg(&app.scene);
     let direct =
@@ -242,7 +242,7 @@ fn a_model_files_parameter_is_fitted_in_the_background_as_fit_param_fits_it_and_
         floor.took.as_secs_f64()
     );
     let app = harness.state();
-    let gpu = app.gpu.viewport.as_ref().expect("a viewport").gpu();
+    let gpu = app.viewport().expect("a viewport").gpu();
     let direct = model_fit::fit_param_floor(
         gpu,
         &file,

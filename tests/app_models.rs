@@ -53,9 +53,7 @@ fn frame(harness: &mut Harness<'_, SpecularApp>) -> image::RgbaImage {
     }
     harness
         .state_mut()
-        .gpu
-        .viewport
-        .as_mut()
+        .viewport_mut()
         .expect("a viewport")
         .read_image()
         .expect("a frame")
@@ -245,9 +243,7 @@ fn a_saved_change_reloads_within_half_a_second_and_a_broken_save_keeps_the_last_
         steps += 1;
         let now = harness
             .state_mut()
-            .gpu
-            .viewport
-            .as_mut()
+            .viewport_mut()
             .expect("a viewport")
             .read_image()
             .expect("a frame");
@@ -342,7 +338,7 @@ fn a_shown_model_file_is_plotted_from_the_gpu_on_the_built_in_curve() {
     for _ in 0..3 {
         harness.step();
     }
-    let viewport = harness.state().gpu.viewport.as_ref().expect("a viewport");
+    let viewport = harness.state().viewport().expect("a viewport");
     assert_eq!(viewport.model_curve_evaluations(), evaluations);
 }
 

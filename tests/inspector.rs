@@ -189,13 +189,7 @@ mod in_the_app {
             marker_centres(&harness).is_empty(),
             "nothing picked, nothing marked"
         );
-        let rect = harness
-            .state()
-            .gpu
-            .viewport
-            .as_ref()
-            .expect("viewport")
-            .rect();
+        let rect = harness.state().viewport().expect("viewport").rect();
         let at = rect.center() + egui::vec2(0.12 * rect.width(), 0.3 * rect.height());
         click_at(&mut harness, at);
         assert!(
@@ -216,7 +210,7 @@ mod in_the_app {
         // And the floor point under the marker's centre is the inspected one, to within what one
         // pixel spans there.
         let app = harness.state();
-        let v = app.gpu.viewport.as_ref().expect("viewport");
+        let v = app.viewport().expect("viewport");
         let (size, r, ppp) = (v.size(), v.rect(), harness.ctx.pixels_per_point());
         let floor_at = |pos: egui::Pos2| {
             let d = (pos - r.min) * ppp;
@@ -264,19 +258,13 @@ mod in_the_app {
             let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
             harness.state_mut().scene.view.mode = mode;
             harness.run();
-            let rect = harness
-                .state()
-                .gpu
-                .viewport
-                .as_ref()
-                .expect("viewport")
-                .rect();
+            let rect = harness.state().viewport().expect("viewport").rect();
             for (side, dx) in [("left", -0.25), ("right", 0.25)] {
                 let at = rect.center() + egui::vec2(dx * rect.width(), 0.3 * rect.height());
                 click_at(&mut harness, at);
                 let app = harness.state();
                 let picked = app.inspector.point.expect("the click picked a point");
-                let v = app.gpu.viewport.as_ref().expect("viewport");
+                let v = app.viewport().expect("viewport");
                 let (size, r, ppp) = (v.size(), v.rect(), harness.ctx.pixels_per_point());
                 let by_hand = |pos: egui::Pos2| {
                     let d = (pos - r.min) * ppp;
@@ -314,7 +302,7 @@ mod in_the_app {
         let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
         harness.run();
         let rect_now = |h: &egui_kittest::Harness<'_, specular_lab::app::SpecularApp>| {
-            h.state().gpu.viewport.as_ref().expect("viewport").rect()
+            h.state().viewport().expect("viewport").rect()
         };
         let first = rect_now(&harness);
         let at = first.center() + egui::vec2(0.12 * first.width(), 0.3 * first.height());
@@ -355,13 +343,7 @@ mod in_the_app {
         // each the floor point of its own pixel (by hand, as the click test above).
         let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
         harness.run();
-        let rect = harness
-            .state()
-            .gpu
-            .viewport
-            .as_ref()
-            .expect("viewport")
-            .rect();
+        let rect = harness.state().viewport().expect("viewport").rect();
         harness.hover_at(rect.center() + egui::vec2(0.0, 0.3 * rect.height()));
         harness.run();
         assert!(
@@ -376,7 +358,7 @@ mod in_the_app {
             harness.run();
             let app = harness.state();
             let picked = app.inspector.point.expect("Shift-hover picked a point");
-            let v = app.gpu.viewport.as_ref().expect("viewport");
+            let v = app.viewport().expect("viewport");
             let d = (at - v.rect().min) * harness.ctx.pixels_per_point();
             let by_hand =
                 super::hand_floor_point(&app.scene, v.size(), [f64::from(d.x), f64::from(d.y)])
@@ -397,13 +379,7 @@ mod in_the_app {
     fn the_inspector_window_opens_beside_the_viewport() {
         let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
         harness.run();
-        let viewport = harness
-            .state()
-            .gpu
-            .viewport
-            .as_ref()
-            .expect("viewport")
-            .rect();
+        let viewport = harness.state().viewport().expect("viewport").rect();
         click_at(
             &mut harness,
             viewport.center() + egui::vec2(0.0, 0.3 * viewport.height()),

@@ -17,6 +17,7 @@ mod architecture;
 mod cli;
 mod cli_report;
 mod dialogs;
+mod docs;
 mod fuzz_corpus;
 mod gpu_reference;
 mod hostile_inputs;

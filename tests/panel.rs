@@ -15,15 +15,7 @@ fn the_shininess_slider_spans_the_panel_and_its_arrow_keys_step_a_tenth_of_a_dec
     let rail = slider.rect();
     // The panel's content runs from its heading's left edge to the viewport beside it.
     let left = harness.get_by_label("specular-lab").rect().min.x;
-    let right = harness
-        .state()
-        .gpu
-        .viewport
-        .as_ref()
-        .expect("a viewport")
-        .rect()
-        .min
-        .x;
+    let right = harness.state().viewport().expect("a viewport").rect().min.x;
     assert!(
         rail.width() > 0.85 * (right - left),
         "the rail is {} points wide in a panel of {}",

@@ -97,13 +97,7 @@ fn label_rects(harness: &Harness<'_, SpecularApp>, label: &str) -> Vec<egui::Rec
 fn legends_lie_outside_the_plots_data_with_a_point_inspected() {
     let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
     harness.run();
-    let viewport = harness
-        .state()
-        .gpu
-        .viewport
-        .as_ref()
-        .expect("viewport")
-        .rect();
+    let viewport = harness.state().viewport().expect("viewport").rect();
     common::click_at(
         &mut harness,
         viewport.center() + egui::vec2(0.12 * viewport.width(), 0.3 * viewport.height()),

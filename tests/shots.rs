@@ -1,9 +1,10 @@
 //! Screenshots of the app made by the app itself (kittest's wgpu renderer), for the before and
-//! after notes of an issue: with `SPECULAR_LAB_SHOTS` naming a folder, the tests write
-//! `inspector.png` (a picked floor point), `legends.png` (the plots and the Report window on a
-//! fixed 800×600 report, tests/data/report-800x600.csv), `item1-falloff.png` (the plots at Phong
-//! 0.5), `item3-shininess.png` (the controls) and `item7-light-below.png` (the light below the
-//! floor) there: docs/shots/issue16-*.png. Without the variable they only check that all render.
+//! after notes of a change: with `SPECULAR_LAB_SHOTS` naming a folder, the tests write
+//! `inspector.png` (a picked floor point), `plot-and-report-legends.png` (the plots and the
+//! Report window on a fixed 800×600 report, tests/data/report-800x600.csv),
+//! `falloff-plot-at-phong-0.5.png` (the plots at Phong 0.5), `shininess-rail.png` (the controls)
+//! and `light-below-the-floor.png` (the light below the floor) there; docs/shots/ keeps them as
+//! `NAME-before.png` and `NAME-after.png`. Without the variable they only check that all render.
 
 use crate::common;
 use eframe::egui;
@@ -50,13 +51,7 @@ fn save(image: &image::RgbaImage, name: &str) {
 fn screenshots_of_the_inspector_and_the_legends() {
     let mut harness = common::app_harness(egui::vec2(1280.0, 800.0));
     harness.run();
-    let rect = harness
-        .state()
-        .gpu
-        .viewport
-        .as_ref()
-        .expect("viewport")
-        .rect();
+    let rect = harness.state().viewport().expect("viewport").rect();
     // A floor point in the lower half of the view, right of the middle, where the highlight is.
     let at = rect.center() + egui::vec2(0.12 * rect.width(), 0.3 * rect.height());
     harness.hover_at(at);
@@ -72,7 +67,7 @@ fn screenshots_of_the_inspector_and_the_legends() {
     harness.state_mut().report.show_report(fixed_report());
     harness.run();
     let image = harness.render().expect("renders");
-    save(&image, "legends.png");
+    save(&image, "plot-and-report-legends.png");
 }
 
 /// Steps frames for about a second: the viewport copies each frame back without waiting, and
@@ -102,15 +97,15 @@ fn screenshots_of_the_cut_off_the_shininess_rail_and_a_light_below_the_floor() {
     harness.state_mut().scene.material.phong_shininess = 0.5;
     settle(&mut harness);
     let image = harness.render().expect("renders");
-    save_columns(&image, 900, 1280, "item1-falloff.png");
+    save_columns(&image, 900, 1280, "falloff-plot-at-phong-0.5.png");
     // Item 3: the shininess control, in the controls panel.
     harness.state_mut().scene.material.phong_shininess = 16.0;
     settle(&mut harness);
     let image = harness.render().expect("renders");
-    save_columns(&image, 0, 300, "item3-shininess.png");
+    save_columns(&image, 0, 300, "shininess-rail.png");
     // Item 7: the light below the floor (the floor lies at y = -0.5).
     harness.state_mut().scene.light.position.y = -1.5;
     settle(&mut harness);
     let image = harness.render().expect("renders");
-    save(&image, "item7-light-below.png");
+    save(&image, "light-below-the-floor.png");
 }

@@ -208,13 +208,7 @@ fn soak_of_random_steps() {
         }
     }
     let end_rss = rss_mib();
-    let renders = harness
-        .state()
-        .gpu
-        .viewport
-        .as_ref()
-        .expect("viewport")
-        .render_count();
+    let renders = harness.state().viewport().expect("viewport").render_count();
     eprintln!(
         "soak: {steps} steps, {renders} viewport renders, RSS {warm_rss:.1} MiB after warm-up, {end_rss:.1} MiB at the end"
     );

@@ -132,14 +132,7 @@ fn light_below_the_floor(trial: &mut Trial) {
 
 /// 4. Inspect a point and see it marked (side by side: in both halves).
 fn inspect_a_point(trial: &mut Trial) {
-    let rect = trial
-        .harness
-        .state()
-        .gpu
-        .viewport
-        .as_ref()
-        .expect("viewport")
-        .rect();
+    let rect = trial.harness.state().viewport().expect("viewport").rect();
     let at = rect.center() + egui::vec2(-0.25 * rect.width(), 0.3 * rect.height());
     trial.drag(at, at);
     assert!(

@@ -399,6 +399,17 @@ impl SpecularApp {
             });
     }
 
+    /// The viewport, when a GPU is available (see [`GpuSlot`]).
+    #[must_use]
+    pub fn viewport(&self) -> Option<&Viewport> {
+        self.gpu.viewport.as_ref()
+    }
+
+    /// The viewport, to render or read with (see [`GpuSlot`]).
+    pub fn viewport_mut(&mut self) -> Option<&mut Viewport> {
+        self.gpu.viewport.as_mut()
+    }
+
     /// How many times the viewport's device has been replaced after a fault.
     #[must_use]
     pub fn device_recoveries(&self) -> u32 {

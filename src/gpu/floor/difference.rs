@@ -459,12 +459,7 @@ impl FloorRenderer {
             }
             side_pass.draw(0..6, 0..1);
         }
-        let clear = wgpu::Color {
-            r: CLEAR_GREY,
-            g: CLEAR_GREY,
-            b: CLEAR_GREY,
-            a: 1.0,
-        };
+        let clear = super::grey_clear(CLEAR_GREY);
         let mut out = target.begin_pass(encoder, "difference compose", clear, end);
         out.set_pipeline(compose);
         out.set_bind_group(0, &images.bind_group, &[]);

@@ -290,13 +290,7 @@ impl FloorRenderer {
         } else {
             scene.color_mode.clear_value()
         };
-        let clear = wgpu::Color {
-            r: grey,
-            g: grey,
-            b: grey,
-            a: 1.0,
-        };
-        let mut pass = target.begin_pass(encoder, "floor", clear, timestamps);
+        let mut pass = target.begin_pass(encoder, "floor", grey_clear(grey), timestamps);
         for draw in &self.draws {
             let (Some(pipeline), Some(slot)) =
                 (self.pipelines.get(&draw.key), self.slots.get(draw.slot))
@@ -456,5 +450,15 @@ impl FloorRenderer {
         } else {
             self.slots.push(slot);
         }
+    }
+}
+
+/// The clear colour of a grey level (the same in r, g and b, opaque).
+pub(super) fn grey_clear(grey: f64) -> wgpu::Color {
+    wgpu::Color {
+        r: grey,
+        g: grey,
+        b: grey,
+        a: 1.0,
     }
 }
