@@ -18,6 +18,7 @@ mod cli;
 mod cli_report;
 mod dialogs;
 mod docs;
+mod first_minutes;
 mod fuzz_corpus;
 mod gpu_reference;
 mod hostile_inputs;

@@ -1,7 +1,8 @@
 //! The shininess slider: a logarithmic rail over [0, 1e7] as wide as the panel, with fine
 //! control. Ten decades on one rail leave a few points per doubling, so the rail follows the
 //! pointer's movement rather than its position (Shift-drag moves a tenth as fast), the arrow
-//! keys step a tenth of a decade when it has focus, and the mouse wheel steps over it. A typed
+//! keys step a tenth of a decade when it has focus, and so does the mouse wheel over it (a rail
+//! without focus leaves the wheel to the panel's scrolling). A typed
 //! field beside its label takes exact values.
 
 use eframe::egui;
@@ -107,6 +108,10 @@ pub fn show(ui: &mut egui::Ui, value: &mut f32, label: egui::RichText, name: &st
     {
         current = value_at(f64::from((pos.x - rail.left()) / rail.width()));
     }
+    if response.clicked() || response.drag_started() {
+        // A rail once clicked or dragged takes the wheel and the arrow keys (see below).
+        response.request_focus();
+    }
     if response.has_focus() {
         // The arrows step the value instead of moving the focus on.
         ui.memory_mut(|m| {
@@ -126,8 +131,10 @@ pub fn show(ui: &mut egui::Ui, value: &mut f32, label: egui::RichText, name: &st
         });
         current = moved_by_decades(current, steps * STEP_DECADES);
     }
-    if response.hovered() {
-        // The wheel over the rail steps the value; the panel must not scroll at the same time.
+    if response.hovered() && response.has_focus() {
+        // The wheel steps the value only over a rail that has focus (clicked, dragged or
+        // tabbed to): scrolling the panel past a rail under the pointer must not change an
+        // exponent. Over a focused rail the panel must not scroll at the same time.
         let scroll = ui.input_mut(|i| {
             let delta = i.smooth_scroll_delta.y;
             i.smooth_scroll_delta.y = 0.0;
@@ -161,7 +168,8 @@ pub fn show(ui: &mut egui::Ui, value: &mut f32, label: egui::RichText, name: &st
         );
     }
     response.on_hover_text(
-        "Drag (Shift: finer), wheel, or the left and right arrow keys when focused: a tenth of a decade per step",
+        "Drag (Shift: finer). Once clicked (it has focus), the wheel over it and the arrow \
+         keys step a tenth of a decade; an unclicked rail lets the wheel scroll the panel",
     );
 }
 
