@@ -145,15 +145,14 @@ fn screenshot_button_writes_the_same_image_as_a_headless_render() {
 }
 
 #[test]
-fn ctrl_s_saves_a_screenshot() {
+fn f12_saves_a_screenshot() {
     let dir = tempfile::tempdir().expect("tempdir");
     let mut harness = harness();
     harness.state_mut().screenshot_folder = dir.path().to_path_buf();
     harness.run();
-    // The scene on screen when the keys are pressed (Ctrl+S leaves the camera alone:
-    // app_keys.rs checks that).
+    // The scene on screen when the key is pressed.
     let scene = harness.state().scene.clone();
-    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
+    harness.key_press(egui::Key::F12);
     harness.run();
     let path = dir.path().join("specular-lab-0001.png");
     let saved = image::open(&path).expect("screenshot written").into_rgba8();

@@ -31,8 +31,16 @@ fn key(key: egui::Key, pressed: bool, modifiers: egui::Modifiers) -> egui::Event
 #[test]
 fn ctrl_s_does_not_move_the_camera() {
     let dir = tempfile::tempdir().expect("tempdir");
+    let document = dir.path().join("scene.toml");
     let mut harness = harness();
     harness.state_mut().screenshot_folder = dir.path().to_path_buf();
+    let scene = harness.state().scene.clone();
+    harness
+        .state_mut()
+        .files
+        .save(&document, &scene, false)
+        .expect("saved");
+    harness.state_mut().scene.light.position.x = 0.5;
     let camera = harness.state().scene.camera.clone();
     // Ctrl held down, then S held with it for several frames, as a hand does.
     harness.event(egui::Event::ModifiersChanged(egui::Modifiers::COMMAND));
@@ -43,9 +51,10 @@ fn ctrl_s_does_not_move_the_camera() {
     harness.event(key(egui::Key::S, false, egui::Modifiers::COMMAND));
     harness.event(egui::Event::ModifiersChanged(egui::Modifiers::NONE));
     harness.run();
-    assert!(
-        dir.path().join("specular-lab-0001.png").exists(),
-        "Ctrl+S saved a screenshot"
+    assert_eq!(
+        specular_lab::scene_io::scene_file::load_scene(&document).expect("reads"),
+        harness.state().scene,
+        "Ctrl+S saved the open scene file"
     );
     assert_eq!(
         harness.state().scene.camera,

@@ -8,6 +8,7 @@ use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use specular_lab::app::SpecularApp;
+use specular_lab::scene::ModelChoice;
 
 const WINDOW: egui::Vec2 = egui::vec2(1400.0, 820.0);
 
@@ -85,4 +86,189 @@ fn the_wheel_over_an_unclicked_rail_scrolls_the_panel_and_leaves_the_exponent() 
         at,
         "the panel scrolled with a focused rail"
     );
+}
+
+fn shipped(file: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/models")
+        .join(file)
+}
+
+/// Types `path` into the model files' field and loads it with `Enter`, as a user does.
+fn load_with_enter(harness: &mut Harness<'_, SpecularApp>, path: &std::path::Path) {
+    if harness.query_by_label("Load").is_none() {
+        harness.get_by_label_contains("Model files (").click();
+        harness.run();
+    }
+    // The field keeps the last path typed: start from an empty one.
+    harness.state_mut().models.path_text.clear();
+    harness.run();
+    let field = harness.get_by_role_and_label(egui::accesskit::Role::TextInput, "WGSL file");
+    field.focus();
+    harness.run();
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::TextInput, "WGSL file")
+        .type_text(&path.display().to_string());
+    harness.run();
+    harness.key_press(egui::Key::Enter);
+    harness.run();
+}
+
+/// Item 8: Ctrl+S with a scene file open wrote a screenshot and left the scene unsaved. In a
+/// document app Ctrl+S saves the document; the screenshot has a key of its own, F12.
+#[test]
+fn ctrl_s_saves_the_open_scene_file_and_f12_saves_the_screenshot() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let document = dir.path().join("myscene.toml");
+    let mut harness = common::app_harness(WINDOW);
+    harness.state_mut().screenshot_folder = dir.path().to_path_buf();
+    harness.run();
+    let scene = harness.state().scene.clone();
+    harness
+        .state_mut()
+        .files
+        .save(&document, &scene, false)
+        .expect("saved");
+    harness.state_mut().scene.light.position.x = 0.75;
+    harness.run();
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
+    harness.run();
+    let on_disk = specular_lab::scene_io::scene_file::load_scene(&document).expect("reads");
+    assert_eq!(
+        on_disk,
+        harness.state().scene,
+        "Ctrl+S did not save the open document"
+    );
+    let shot = dir.path().join("specular-lab-0001.png");
+    assert!(!shot.exists(), "Ctrl+S wrote a screenshot");
+    harness.key_press(egui::Key::F12);
+    harness.run();
+    assert!(shot.exists(), "F12 wrote no screenshot");
+}
+
+/// Item 8: without a document, Ctrl+S (like Ctrl+Shift+S) opens Save as: it names one.
+#[test]
+fn ctrl_s_without_a_document_and_ctrl_shift_s_open_save_as() {
+    use specular_lab::app::{DialogPurpose, FileDialogs};
+    let asked = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+    let mut harness = common::app_harness(WINDOW);
+    let record = std::sync::Arc::clone(&asked);
+    harness.state_mut().dialogs = FileDialogs::with_chooser(std::sync::Arc::new(move |request| {
+        if let Ok(mut asked) = record.lock() {
+            asked.push(request.purpose);
+        }
+        None
+    }));
+    harness.run();
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
+    for _ in 0..50 {
+        harness.step();
+        if !harness.state().dialogs.is_open() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    harness.key_press_modifiers(
+        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+        egui::Key::S,
+    );
+    for _ in 0..50 {
+        harness.step();
+        if !harness.state().dialogs.is_open() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let asked = asked.lock().expect("the chooser's record").clone();
+    assert_eq!(
+        asked,
+        [DialogPurpose::SaveSceneAs, DialogPurpose::SaveSceneAs],
+        "Ctrl+S and Ctrl+Shift+S"
+    );
+}
+
+/// Item 8: the "Model (B)" buttons stayed in side by side, did nothing visible there and
+/// still changed the saved model; so did B. Both act in the single view only.
+#[test]
+fn the_model_buttons_and_b_act_only_in_the_single_view() {
+    let mut harness = common::app_harness(WINDOW);
+    harness.run();
+    assert!(harness.query_by_label("Model (B)").is_some());
+    harness.state_mut().scene.view.mode = specular_lab::scene::ViewMode::SideBySide;
+    harness.run();
+    assert!(
+        harness.query_by_label("Model (B)").is_none(),
+        "the model buttons show in side by side"
+    );
+    let model = harness.state().scene.model;
+    harness.key_press(egui::Key::B);
+    harness.run();
+    assert_eq!(
+        harness.state().scene.model,
+        model,
+        "B changed a hidden model"
+    );
+    harness.state_mut().scene.view.mode = specular_lab::scene::ViewMode::Single;
+    harness.run();
+    harness.key_press(egui::Key::B);
+    harness.run();
+    assert_ne!(harness.state().scene.model, model, "B in the single view");
+}
+
+/// Item 8: Enter in the model path field did nothing; it loads, as Load does.
+#[test]
+fn enter_in_the_model_path_field_loads_the_file() {
+    let mut harness = common::app_harness(WINDOW);
+    harness.run();
+    load_with_enter(&mut harness, &shipped("ggx.wgsl"));
+    assert_eq!(
+        harness.state().scene.model_files.len(),
+        1,
+        "Enter loaded nothing"
+    );
+    assert!(harness.state().models.resolved()[0].is_some());
+}
+
+/// Item 3: a long model name made the Left/Right picker tall ("Right" one letter a line), and
+/// two files of one `@model` name could not be told apart.
+#[test]
+fn pickers_keep_one_line_for_a_long_name_and_tell_two_files_of_one_name_apart() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mine = dir.path().join("myggx.wgsl");
+    std::fs::copy(shipped("ggx.wgsl"), &mine).expect("copied");
+    let mut harness = common::app_harness(WINDOW);
+    harness.run();
+    load_with_enter(&mut harness, &shipped("unsafe-phong.wgsl"));
+    load_with_enter(&mut harness, &shipped("ggx.wgsl"));
+    load_with_enter(&mut harness, &mine);
+    assert_eq!(harness.state().scene.model_files.len(), 3);
+    {
+        let scene = &mut harness.state_mut().scene;
+        scene.view.mode = specular_lab::scene::ViewMode::SideBySide;
+        scene.view.left = ModelChoice::File(0);
+        scene.view.right = ModelChoice::File(2);
+    }
+    harness.run();
+    let line = harness.get_by_label("Left").rect().height();
+    let right = harness.get_by_label("Right").rect();
+    assert!(
+        right.height() <= line + 1.0,
+        "the Right label is {} points tall, Left {line}",
+        right.height()
+    );
+    let picker = harness
+        .get_by_role_and_label(egui::accesskit::Role::ComboBox, "Left")
+        .rect();
+    assert!(
+        picker.height() <= 2.0 * line,
+        "the picker is {} points tall",
+        picker.height()
+    );
+    // The two GGX files are named apart wherever a choice is named (pickers, the viewport's
+    // labels, legends, exports), each by its file; a name used once stays as it is.
+    let resolved = harness.state().models.resolved();
+    let name = |index| specular_lab::app::choice_label(ModelChoice::File(index), resolved).0;
+    assert_eq!(name(1), "GGX (Trowbridge-Reitz) — ggx.wgsl");
+    assert_eq!(name(2), "GGX (Trowbridge-Reitz) — myggx.wgsl");
+    assert_eq!(name(0), "Phong, unsafe (for the check to find)");
 }

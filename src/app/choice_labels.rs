@@ -38,7 +38,24 @@ pub fn choice_label(choice: ModelChoice, resolved: &Resolved) -> (String, egui::
         ModelChoice::File(index) => {
             let name = resolved.get(index).and_then(Option::as_ref).map_or_else(
                 || format!("model file {}", index + 1),
-                |(f, _)| f.header.name.clone(),
+                |(file, _)| {
+                    // Two files with one `@model` name are told apart by their file names.
+                    let same_name = resolved.iter().enumerate().any(|(other, loaded)| {
+                        other != index
+                            && loaded
+                                .as_ref()
+                                .is_some_and(|(o, _)| o.header.name == file.header.name)
+                    });
+                    if same_name {
+                        let file_name = std::path::Path::new(&file.origin).file_name().map_or_else(
+                            || file.origin.clone(),
+                            |n| n.to_string_lossy().into_owned(),
+                        );
+                        format!("{} — {file_name}", file.header.name)
+                    } else {
+                        file.header.name.clone()
+                    }
+                },
             );
             (name, file_color(index))
         }

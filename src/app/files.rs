@@ -223,6 +223,27 @@ impl FileState {
         message
     }
 
+    /// The Save as… dialog, starting in `start` with the open document's name (or
+    /// `scene.toml`): the button's and Ctrl+Shift+S's.
+    pub(super) fn save_as_request(&self, start: &Path) -> DialogRequest {
+        let name = self.current.as_ref().and_then(|p| p.file_name());
+        let name = name.map_or_else(
+            || "scene.toml".to_owned(),
+            |n| n.to_string_lossy().into_owned(),
+        );
+        DialogRequest {
+            purpose: DialogPurpose::SaveSceneAs,
+            folder: Some(start.to_path_buf()),
+            file_name: Some(name),
+        }
+    }
+
+    /// The Save as… dialog as [`Self::save_as_request`], starting where the section's dialogs
+    /// start (the open document's folder, else `folder`).
+    pub(super) fn save_as_request_in(&self, folder: &Path) -> DialogRequest {
+        self.save_as_request(&self.dialog_folder(folder))
+    }
+
     /// The document's rows: Open…, Save and Save as… (dialogs starting in `start`), then the
     /// typed path with its Open and Save as; returns a message for the status line.
     fn document_rows(
@@ -245,20 +266,13 @@ impl FileState {
             dialogs.button(ui, "Open…", || request(DialogPurpose::OpenScene, None));
             let save = ui
                 .add_enabled(self.current.is_some(), egui::Button::new("Save"))
-                .on_hover_text(format!("Writes {}", self.document_name()))
+                .on_hover_text(format!("Writes {} (Ctrl+S)", self.document_name()))
                 .on_disabled_hover_text("No document yet: Save as names one");
             if save.clicked() {
                 // Save writes back to the file being edited: that is what it means.
                 message = Some(self.save_document(scene).unwrap_or_else(|e| e));
             }
-            let name = self.current.as_ref().and_then(|p| p.file_name());
-            let name = name.map_or_else(
-                || "scene.toml".to_owned(),
-                |n| n.to_string_lossy().into_owned(),
-            );
-            dialogs.button(ui, "Save as…", || {
-                request(DialogPurpose::SaveSceneAs, Some(name))
-            });
+            dialogs.button(ui, "Save as…", || self.save_as_request(start));
         });
         // The typed way, for presets and wherever there is no file dialog.
         ui.horizontal(|ui| {

@@ -36,7 +36,7 @@ use crate::gpu::{GpuError, context};
 use crate::scene::{Scene, ViewMode, model_colors};
 use crate::shading::Model;
 
-pub use choice_labels::Resolved;
+pub use choice_labels::{Resolved, choice_label};
 pub use dialogs::{DialogPurpose, DialogRequest, FileChooser, FileDialogs, native_chooser};
 pub use files::{FileState, plot_csv};
 pub use gpu_slot::GpuSlot;
@@ -320,16 +320,25 @@ impl SpecularApp {
         // quick chord whose Ctrl is already up when the frame runs still counts. Ctrl+Shift+Z
         // first: Ctrl+Z matches it too (extra Shift is ignored).
         let shortcut = egui::KeyboardShortcut::new;
-        let (redo, undo, save) = ui.input_mut(|i| {
+        let (redo, undo, save_as, save, screenshot) = ui.input_mut(|i| {
             let redo = i.consume_shortcut(&shortcut(
                 egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
                 egui::Key::Z,
             )) | i.consume_shortcut(&shortcut(egui::Modifiers::COMMAND, egui::Key::Y));
             let undo = i.consume_shortcut(&shortcut(egui::Modifiers::COMMAND, egui::Key::Z));
+            // As in a document app: Ctrl+S saves the open scene file, Ctrl+Shift+S saves it
+            // as; the viewport's screenshot has a key of its own.
+            let save_as = i.consume_shortcut(&shortcut(
+                egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+                egui::Key::S,
+            ));
             let save = i.consume_shortcut(&shortcut(egui::Modifiers::COMMAND, egui::Key::S));
-            (redo, undo, save)
+            let screenshot = i.consume_key(egui::Modifiers::NONE, egui::Key::F12);
+            (redo, undo, save_as, save, screenshot)
         });
-        let toggle = ui.input(|i| i.key_pressed(egui::Key::B) && !i.modifiers.command);
+        // B changes the model of the single view, the only view where a model is shown alone.
+        let toggle = ui.input(|i| i.key_pressed(egui::Key::B) && !i.modifiers.command)
+            && self.scene.view.mode == ViewMode::Single;
         if undo && let Some(previous) = self.undoer.undo(&undo_state(&self.scene)).cloned() {
             self.restore_undone(previous);
         }
@@ -352,7 +361,14 @@ impl SpecularApp {
                 self.scene.view.mode = mode;
             }
         }
-        if save {
+        if save_as || (save && self.files.current.is_none()) {
+            // No document yet: Save names one, as the Save button's tooltip says.
+            let request = self.files.save_as_request_in(&self.screenshot_folder);
+            self.dialogs.open(ui.ctx(), request);
+        } else if save {
+            self.message = Some(self.files.save_document(&self.scene).unwrap_or_else(|e| e));
+        }
+        if screenshot {
             self.screenshot_clicked();
         }
     }

@@ -384,13 +384,16 @@ impl PanelSection for ModelFiles {
             }
             ui.horizontal(|ui| {
                 let label = ui.label("WGSL file");
-                ui.add(
-                    egui::TextEdit::singleline(&mut self.path_text)
-                        .hint_text("mylobe.wgsl")
-                        .desired_width(110.0),
-                )
-                .labelled_by(label.id);
-                if ui.button("Load").clicked() {
+                let field = ui
+                    .add(
+                        egui::TextEdit::singleline(&mut self.path_text)
+                            .hint_text("mylobe.wgsl")
+                            .desired_width(110.0),
+                    )
+                    .labelled_by(label.id);
+                // Enter in the field loads, as the button does.
+                let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+                if ui.button("Load").clicked() || entered {
                     let text = self.path_text.trim().to_owned();
                     let result = if text.is_empty() {
                         Err("type a model file's path first".to_owned())

@@ -2,6 +2,7 @@
 //! and the plots in the same frame.
 
 use eframe::egui;
+use eframe::egui::AtomExt as _;
 
 use crate::scene::{Camera, ColorMode, Floor, Light, Material, ModelChoice, Scene, View, ViewMode};
 use crate::shading::Model;
@@ -10,6 +11,9 @@ use super::choice_labels::{Resolved, all_choices, choice_label};
 use super::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
 use super::panel_env::{PanelEnv, PanelRequest, PanelSection};
 use super::{clamp_note, model_color, shininess_slider};
+
+/// The room a picker leaves for its label ("Right"), its arrow, padding and spacing, in points.
+const PICKER_LABEL_ROOM: f32 = 100.0;
 
 /// The panel's first controls: the view mode and what each side shows (the model picker with
 /// the loaded model files, the left and right of a pair, the exponents of the built-in models
@@ -60,7 +64,7 @@ impl PanelSection for SceneControls {
         ui.separator();
         if ui
             .button("Save screenshot")
-            .on_hover_text("Writes the viewport as a new PNG in the working folder (Ctrl+S)")
+            .on_hover_text("Writes the viewport as a new PNG in the working folder (F12)")
             .clicked()
         {
             env.requests.push(PanelRequest::Screenshot);
@@ -122,6 +126,11 @@ fn view_controls(ui: &mut egui::Ui, view: &mut View) {
 }
 
 fn model_controls(ui: &mut egui::Ui, scene: &mut Scene, models: &Resolved) {
+    // The model buttons act on the single view only; the other views choose Left and Right.
+    if scene.view.mode != ViewMode::Single {
+        pair_and_exponents(ui, scene, models);
+        return;
+    }
     ui.horizontal_wrapped(|ui| {
         ui.label("Model (B)");
         for model in Model::ALL {
@@ -146,6 +155,12 @@ fn model_controls(ui: &mut egui::Ui, scene: &mut Scene, models: &Resolved) {
             }
         }
     });
+    pair_and_exponents(ui, scene, models);
+}
+
+/// The left and right of a pair (where the view shows one), then the exponents of the
+/// built-in models shown and their link.
+fn pair_and_exponents(ui: &mut egui::Ui, scene: &mut Scene, models: &Resolved) {
     // The difference view's pair (left − right) is chosen once there are model files to
     // choose from.
     let pair = match scene.view.mode {
@@ -160,8 +175,17 @@ fn model_controls(ui: &mut egui::Ui, scene: &mut Scene, models: &Resolved) {
             ("Right", &mut scene.view.right),
         ] {
             let (name, color) = choice_label(*choice, models);
+            // A long name is cut short with an ellipsis, whole on hover: the picker keeps one
+            // line and its label.
+            let text_width = (ui.available_width() - PICKER_LABEL_ROOM).max(60.0);
             egui::ComboBox::from_label(side)
-                .selected_text(egui::RichText::new(name).color(color))
+                .truncate()
+                .selected_text(
+                    egui::RichText::new(&name)
+                        .color(color)
+                        .atom_max_width(text_width)
+                        .atom_shrink(true),
+                )
                 .show_ui(ui, |ui| {
                     for option in &choices {
                         let (name, color) = choice_label(*option, models);
@@ -171,7 +195,9 @@ fn model_controls(ui: &mut egui::Ui, scene: &mut Scene, models: &Resolved) {
                             egui::RichText::new(name).color(color),
                         );
                     }
-                });
+                })
+                .response
+                .on_hover_text(name);
         }
     }
     // Only the exponents of the built-in models the view shows: a Blinn-Phong-only view has no

@@ -117,6 +117,12 @@ fn to_line(model: Model, curve: &Curve, log_y: bool) -> Line<'static> {
 
 /// A model file's curve (its points as drawn, y mapped for a log-y plot when `log_y`).
 fn file_line(file: &FileCurves, points: Vec<[f64; 2]>) -> Line<'static> {
+    // A user's model may return NaN or Inf (the shipped unsafe Phong does, for the check to
+    // find): such points are left out, not drawn (a NaN vertex breaks egui's tessellation).
+    let points: Vec<[f64; 2]> = points
+        .into_iter()
+        .filter(|[x, y]| x.is_finite() && y.is_finite())
+        .collect();
     Line::new(file.name.clone(), PlotPoints::from(points))
         .color(file.color)
         .width(2.0)
