@@ -63,6 +63,9 @@ fn save_as_then_open_restores_the_scene_and_never_overwrites_unasked() {
     harness.state_mut().files.path_text = path.display().to_string();
     harness.get_by_label("Open").click();
     harness.run();
+    // The scene differs from the open document (keep.toml): the Open asks first.
+    harness.get_by_label("Open without saving").click();
+    harness.run();
     assert_eq!(harness.state().scene, scene);
     assert!(harness.state().files.recent.contains(&path));
 }
@@ -458,6 +461,9 @@ fn hostile_dropped_or_typed_files_are_refused_in_the_status_line_at_once() {
     harness.run();
     let start = std::time::Instant::now();
     harness.get_by_label("Open").click();
+    harness.run();
+    // The scene differs from the open document (the dropped scene): the Open asks first.
+    harness.get_by_label("Open without saving").click();
     harness.run();
     let took = start.elapsed();
     let message = harness.state().message.clone().expect("a message");

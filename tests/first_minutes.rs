@@ -272,3 +272,47 @@ fn pickers_keep_one_line_for_a_long_name_and_tell_two_files_of_one_name_apart() 
     assert_eq!(name(2), "GGX (Trowbridge-Reitz) — myggx.wgsl");
     assert_eq!(name(0), "Phong, unsafe (for the check to find)");
 }
+
+/// Item 8: Open over unsaved changes did not ask (close does). It asks the same way: save and
+/// open, open without saving, or cancel.
+#[test]
+fn open_over_unsaved_changes_asks_first() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let document = dir.path().join("myscene.toml");
+    let mut harness = common::app_harness(WINDOW);
+    harness.run();
+    let scene = harness.state().scene.clone();
+    harness
+        .state_mut()
+        .files
+        .save(&document, &scene, false)
+        .expect("saved");
+    harness.state_mut().scene.light.position.x = 0.75;
+    let edited = harness.state().scene.clone();
+    harness.run();
+    harness.get_by_label("Scene file and export").click();
+    harness.run();
+    let preset = "Phong's hard cut-off at exponent 1";
+    harness.get_by_label(preset).click();
+    harness.run();
+    assert_eq!(harness.state().scene, edited, "the Open did not wait");
+    harness.get_by_label(&format!(
+        "{} has changes that are not saved.",
+        document.display()
+    ));
+    harness.get_by_label("Open cutoff?");
+    // Cancel keeps the edited scene and the document as it was.
+    harness.get_by_label("Cancel").click();
+    harness.run();
+    assert_eq!(harness.state().scene, edited);
+    assert!(harness.state().files.pending_open.is_none());
+    // Save and open: the document gets the edit, then the preset opens.
+    harness.get_by_label(preset).click();
+    harness.run();
+    harness.get_by_label("Save and open").click();
+    harness.run();
+    let on_disk = specular_lab::scene_io::scene_file::load_scene(&document).expect("reads");
+    assert_eq!(on_disk, edited, "Save and open did not save");
+    let cutoff = specular_lab::scene_io::scene_source::resolve_scene_arg("cutoff").expect("preset");
+    assert_eq!(harness.state().scene, cutoff, "Save and open did not open");
+}

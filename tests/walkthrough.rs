@@ -238,8 +238,10 @@ fn the_trials_task_list_works_in_the_steps_a_user_expects() {
     assert_eq!(trial.scene(), &Scene::default());
     report.push(("reset", trial.task_done(), 1));
     trial.click(&saved.display().to_string());
+    // The reset scene differs from the open document: the Open asks before it drops that.
+    trial.click("Open without saving");
     assert_eq!(trial.scene(), &before_reset, "reopened as saved");
-    report.push(("reopen", trial.task_done(), 1));
+    report.push(("reopen", trial.task_done(), 2));
     undo_a_slider_change(&mut trial);
     report.push(("undo a slider change", trial.task_done(), 2));
     for (task, steps, expected) in &report {

@@ -45,6 +45,10 @@ pub struct FileState {
     /// A Save as that waits for the user to confirm overwriting.
     #[serde(skip)]
     pub pending_overwrite: Option<PathBuf>,
+    /// An Open waiting for the user's word on the open document's unsaved changes (the app
+    /// asks, as on close): what to open.
+    #[serde(skip)]
+    pub pending_open: Option<String>,
     /// The scene as the open document holds it, once known: set by Open and Save, read from
     /// the file once after a restart (None when it cannot be read).
     #[serde(skip)]
@@ -62,6 +66,7 @@ impl Default for FileState {
             export_size: [3840, 2160],
             export_labels: true,
             pending_overwrite: None,
+            pending_open: None,
             saved: SavedScene::Unknown,
             window_shot: Arc::default(),
         }
@@ -162,6 +167,23 @@ impl FileState {
         }
         arg.clone_into(&mut self.path_text);
         Ok(format!("opened {arg}"))
+    }
+
+    /// Opens `arg` as [`Self::open`] does, unless the open document has changes that are not
+    /// saved: then the Open waits in [`Self::pending_open`] until the user says save, discard
+    /// or cancel (the app asks, as it does on close).
+    ///
+    /// # Errors
+    /// As [`Self::open`].
+    pub fn open_asking(&mut self, arg: &str, scene: &mut Scene) -> Result<String, String> {
+        if self.has_unsaved_changes(scene) {
+            self.pending_open = Some(arg.to_owned());
+            return Ok(format!(
+                "{} has changes that are not saved: asking before opening {arg}",
+                self.document_name()
+            ));
+        }
+        self.open(arg, scene)
     }
 
     /// Saves `scene` as TOML at `path`; `overwrite` only after the user confirmed.
@@ -287,7 +309,7 @@ impl FileState {
         ui.horizontal(|ui| {
             if ui.button("Open").clicked() {
                 let arg = self.path_text.trim().to_owned();
-                message = Some(self.open(&arg, scene).unwrap_or_else(|e| e));
+                message = Some(self.open_asking(&arg, scene).unwrap_or_else(|e| e));
             }
             if ui.button("Save as").clicked() {
                 message = Some(self.save_as(scene).unwrap_or_else(|e| e));
@@ -363,7 +385,7 @@ impl PanelSection for FileState {
                     ui.label("Presets:");
                     for p in presets::PRESETS {
                         if ui.button(p.title).on_hover_text(p.description).clicked() {
-                            message = Some(self.open(p.name, scene).unwrap_or_else(|e| e));
+                            message = Some(self.open_asking(p.name, scene).unwrap_or_else(|e| e));
                         }
                     }
                 });
@@ -372,7 +394,7 @@ impl PanelSection for FileState {
                     for path in self.recent.clone() {
                         let name = path.display().to_string();
                         if ui.small_button(&name).clicked() {
-                            message = Some(self.open(&name, scene).unwrap_or_else(|e| e));
+                            message = Some(self.open_asking(&name, scene).unwrap_or_else(|e| e));
                         }
                     }
                 }
@@ -425,7 +447,7 @@ pub fn handle_drop(ui: &egui::Ui, files: &mut FileState, scene: &mut Scene) -> O
         .map(|d| d.path().to_path_buf())
         .find(|p| !super::model_files::is_model_file(p))?;
     let arg = path.display().to_string();
-    Some(files.open(&arg, scene).unwrap_or_else(|e| e))
+    Some(files.open_asking(&arg, scene).unwrap_or_else(|e| e))
 }
 
 /// Writes a PNG with the scene in its text chunk at `path`, replacing a file there.

@@ -270,6 +270,43 @@ impl SpecularApp {
         }
     }
 
+    /// An Open over unsaved changes to the open document asks first, as a close does: save
+    /// and open, open without saving, or cancel.
+    fn confirm_open(&mut self, ctx: &egui::Context) {
+        let Some(arg) = self.files.pending_open.clone() else {
+            return;
+        };
+        let mut save_first = None;
+        egui::Modal::new(egui::Id::unique("open over unsaved changes")).show(ctx, |ui| {
+            ui.label(format!(
+                "{} has changes that are not saved.",
+                self.files.document_name()
+            ));
+            ui.label(format!("Open {arg}?"));
+            ui.horizontal(|ui| {
+                if ui.button("Save and open").clicked() {
+                    save_first = Some(true);
+                }
+                if ui.button("Open without saving").clicked() {
+                    save_first = Some(false);
+                }
+                if ui.button("Cancel").clicked() {
+                    self.files.pending_open = None;
+                    self.message = Some(format!("not opened: {arg}"));
+                }
+            });
+        });
+        let Some(save_first) = save_first else {
+            return;
+        };
+        self.files.pending_open = None;
+        if save_first && let Err(e) = self.files.save_document(&self.scene) {
+            self.message = Some(format!("not opened: {e}"));
+            return;
+        }
+        self.message = Some(self.files.open(&arg, &mut self.scene).unwrap_or_else(|e| e));
+    }
+
     /// A close with unsaved changes to the open document asks first: save, discard or stay.
     fn confirm_close(&mut self, ctx: &egui::Context) {
         if ctx.input(|i| i.viewport().close_requested())
@@ -471,7 +508,7 @@ impl SpecularApp {
         let said = match purpose {
             DialogPurpose::OpenScene => self
                 .files
-                .open(&path.display().to_string(), &mut self.scene),
+                .open_asking(&path.display().to_string(), &mut self.scene),
             DialogPurpose::SaveSceneAs => self.files.save(&path, &self.scene, true),
             DialogPurpose::ExportImage([w, h]) => Ok(self.export_message(w, h, Some(&path))),
             DialogPurpose::FloorTexture => {
@@ -662,6 +699,7 @@ impl eframe::App for SpecularApp {
                 }
             }
         });
+        self.confirm_open(ui.ctx());
         self.confirm_close(ui.ctx());
         let title = self.files.window_title(&self.scene);
         if title != self.shown_title {
