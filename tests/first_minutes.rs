@@ -316,3 +316,151 @@ fn open_over_unsaved_changes_asks_first() {
     let cutoff = specular_lab::scene_io::scene_source::resolve_scene_arg("cutoff").expect("preset");
     assert_eq!(harness.state().scene, cutoff, "Save and open did not open");
 }
+
+fn test_lobe(gain: f32) -> String {
+    format!(
+        "// @model Test lobe\n\
+         // @param shininess 1..512 = 16 log\n\
+         fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>, shininess: f32) -> f32 {{\n    \
+             return {gain:.1} * pow(max(dot(n, h), 0.0), shininess);\n\
+         }}\n"
+    )
+}
+
+/// Steps `harness` until `done` holds, for at most 5 s (a file watcher's news takes a moment).
+fn step_until(
+    harness: &mut Harness<'_, SpecularApp>,
+    what: &str,
+    done: impl Fn(&SpecularApp) -> bool,
+) {
+    let start = std::time::Instant::now();
+    while !done(harness.state()) {
+        harness.step();
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        assert!(
+            start.elapsed() < std::time::Duration::from_secs(5),
+            "never: {what}"
+        );
+    }
+}
+
+/// Item 6: a model file fixed back to its last good content kept its red error, and the
+/// status line kept "loaded model file …" while the file was broken.
+#[test]
+fn a_model_files_error_goes_when_the_file_is_fixed_back_and_the_status_line_follows() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("lobe.wgsl");
+    std::fs::write(&path, test_lobe(1.0)).expect("write");
+    let mut harness = common::app_harness(WINDOW);
+    harness.run();
+    load_with_enter(&mut harness, &path);
+    assert!(harness.state().models.resolved()[0].is_some());
+    std::fs::write(&path, "// @model Test lobe\nfn specular( -> f32 {}\n").expect("write");
+    step_until(&mut harness, "the broken save shows", |app| {
+        app.models.error(0).is_some()
+    });
+    harness.run();
+    let status = harness.state().message.clone().unwrap_or_default();
+    assert!(
+        status.contains("lobe.wgsl:2:"),
+        "the status line did not follow the broken save: {status}"
+    );
+    // Saved back exactly as it was (the last good version's content): the error goes, in the
+    // section and in the status line.
+    std::fs::write(&path, test_lobe(1.0)).expect("write");
+    step_until(&mut harness, "the fixed file shows", |app| {
+        app.models.error(0).is_none()
+    });
+    harness.run();
+    let section = harness
+        .state()
+        .models
+        .message()
+        .unwrap_or_default()
+        .to_owned();
+    assert!(
+        section.starts_with("reloaded") && !section.contains("lobe.wgsl:2:"),
+        "the section still says {section}"
+    );
+    let status = harness.state().message.clone().unwrap_or_default();
+    assert!(
+        status.starts_with("reloaded"),
+        "the status line still says {status}"
+    );
+}
+
+/// Item 6: "No file chosen…" (the hint of a dialog that returned nothing) stayed after the
+/// typed path loaded the file. (Item 2 on the way: Browse… was a sliver under the scroll bar,
+/// out of reach; its row wraps now.)
+#[test]
+fn the_no_dialog_hint_goes_once_the_typed_path_loads() {
+    use specular_lab::app::DialogPurpose;
+    let mut harness = common::app_harness(WINDOW);
+    harness.run();
+    harness.get_by_label_contains("Model files (").click();
+    harness.run();
+    harness.get_by_label("Browse…").click();
+    harness.step();
+    step_until(&mut harness, "the dialog returned", |app| {
+        !app.dialogs.is_open()
+    });
+    harness.run();
+    assert!(harness.state().dialogs.shows_hint(DialogPurpose::ModelFile));
+    load_with_enter(&mut harness, &shipped("ggx.wgsl"));
+    assert_eq!(harness.state().scene.model_files.len(), 1);
+    assert!(
+        !harness.state().dialogs.shows_hint(DialogPurpose::ModelFile),
+        "the hint outlived the load"
+    );
+}
+
+/// Item 6: "clamped to 10000000" stayed after undo and after loading a preset: the note goes
+/// once the value is another than the one it set.
+#[test]
+fn a_clamp_note_goes_when_the_value_changes_another_way() {
+    let mut harness = common::app_harness(WINDOW);
+    harness.run();
+    let field = harness.get_by_role_and_label(egui::accesskit::Role::SpinButton, "Phong shininess");
+    field.focus();
+    harness.run();
+    for _ in 0..8 {
+        harness.key_press(egui::Key::Backspace);
+    }
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::SpinButton, "Phong shininess")
+        .type_text("1e9");
+    harness.key_press(egui::Key::Enter);
+    harness.run();
+    harness.get_by_label_contains("clamped to 10000000");
+    // A preset (or an undo, or a reset) sets the exponent another way.
+    harness.state_mut().scene = specular_lab::scene::Scene::default();
+    harness.run();
+    harness.run();
+    assert!(
+        harness.query_by_label_contains("clamped to").is_none(),
+        "the clamp note outlived its value"
+    );
+}
+
+/// Item 6: the status line kept the RMSE of the previous scene.
+#[test]
+fn the_measured_error_goes_when_the_scene_changes() {
+    let mut harness = common::app_harness(WINDOW);
+    harness.run();
+    harness.get_by_label("measure error").click();
+    let start = std::time::Instant::now();
+    while harness.query_by_label_contains("RMSE ").is_none() {
+        harness.step();
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        assert!(
+            start.elapsed() < std::time::Duration::from_mins(1),
+            "no figure"
+        );
+    }
+    harness.state_mut().scene.light.position.x = 0.5;
+    harness.run();
+    assert!(
+        harness.query_by_label_contains("RMSE ").is_none(),
+        "the figure of the previous scene stayed"
+    );
+}

@@ -7,7 +7,7 @@ use std::ops::RangeInclusive;
 use eframe::egui;
 
 /// Enforces `range` on `value` after `response`'s control changed it from `previous`, and
-/// shows the note under the control while it stands (until the next in-range change).
+/// shows the note under the control while it stands: while the value is the one it set.
 pub fn enforce(
     ui: &mut egui::Ui,
     response: &egui::Response,
@@ -36,12 +36,18 @@ pub fn enforce(
         };
         match note {
             Some(note) => {
-                ui.data_mut(|d| d.insert_temp(id, note));
+                ui.data_mut(|d| d.insert_temp(id, (note, value.to_bits())));
             }
-            None => ui.data_mut(|d| d.remove::<String>(id)),
+            None => ui.data_mut(|d| d.remove::<(String, u32)>(id)),
         }
     }
-    if let Some(note) = ui.data(|d| d.get_temp::<String>(id)) {
-        ui.colored_label(egui::Color32::YELLOW, note);
+    // The note speaks of the value it set: once the value is another (an undo, a preset, a
+    // reset), it goes.
+    match ui.data(|d| d.get_temp::<(String, u32)>(id)) {
+        Some((note, noted)) if noted == value.to_bits() => {
+            ui.colored_label(egui::Color32::YELLOW, note);
+        }
+        Some(_) => ui.data_mut(|d| d.remove::<(String, u32)>(id)),
+        None => {}
     }
 }

@@ -141,6 +141,20 @@ impl FileDialogs {
         self.pending.is_some()
     }
 
+    /// Forgets the hint of `purpose`'s dialog once the user has done it another way (a typed
+    /// path that loaded): the hint belongs to the dialog that returned nothing, not after.
+    pub fn forget_hint(&mut self, purpose: DialogPurpose) {
+        if self.unanswered == Some(purpose) {
+            self.unanswered = None;
+        }
+    }
+
+    /// Whether the hint of `purpose`'s dialog (the typed way instead) is shown.
+    #[must_use]
+    pub fn shows_hint(&self, purpose: DialogPurpose) -> bool {
+        self.unanswered == Some(purpose)
+    }
+
     /// Shows `request`'s dialog on a background thread, unless one is open already.
     pub fn open(&mut self, ctx: &egui::Context, request: DialogRequest) {
         if self.is_open() {

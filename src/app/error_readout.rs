@@ -12,12 +12,18 @@ use crate::scene::{Scene, ViewMode};
 #[derive(Default)]
 pub struct ErrorReadout {
     job: Option<Job<String>>,
+    // The scene the figure is of: once the scene is another, the figure goes.
+    measured: Option<Scene>,
 }
 
 impl ErrorReadout {
     /// The button and the last figure, in the status line.
     pub fn show(&mut self, ui: &mut egui::Ui, viewport: Option<&mut Viewport>, scene: &Scene) {
         ui.separator();
+        if self.measured.as_ref().is_some_and(|m| m != scene) {
+            self.job = None;
+            self.measured = None;
+        }
         // The f64 reference has the built-in models only: a model file has no mirror.
         let single = scene.view.mode == ViewMode::Single && scene.shown_model_file.is_none();
         let running = is_running(self.job.as_ref());
@@ -30,6 +36,7 @@ impl ErrorReadout {
         if button.clicked()
             && let Some(viewport) = viewport
         {
+            self.measured = Some(scene.clone());
             // The reference draws no light marker: measure the same view without it.
             let mut measured = scene.clone();
             measured.show_light_marker = false;

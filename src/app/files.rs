@@ -309,10 +309,18 @@ impl FileState {
         ui.horizontal(|ui| {
             if ui.button("Open").clicked() {
                 let arg = self.path_text.trim().to_owned();
-                message = Some(self.open_asking(&arg, scene).unwrap_or_else(|e| e));
+                let opened = self.open_asking(&arg, scene);
+                if opened.is_ok() {
+                    dialogs.forget_hint(DialogPurpose::OpenScene);
+                }
+                message = Some(opened.unwrap_or_else(|e| e));
             }
             if ui.button("Save as").clicked() {
-                message = Some(self.save_as(scene).unwrap_or_else(|e| e));
+                let saved = self.save_as(scene);
+                if saved.is_ok() {
+                    dialogs.forget_hint(DialogPurpose::SaveSceneAs);
+                }
+                message = Some(saved.unwrap_or_else(|e| e));
             }
         });
         dialogs.show_status(ui, |p| {

@@ -683,6 +683,9 @@ impl eframe::App for SpecularApp {
         // What the panel loaded, removed or changed, in the model files the viewport shows in
         // this frame.
         self.models.sync(ui.ctx(), &self.scene);
+        if let Some(news) = self.models.take_news() {
+            self.message = Some(news);
+        }
         let before_viewport = self.scene.clone();
         egui::CentralPanel::default().show(ui, |ui| {
             let problem = self.gpu.problem().map(str::to_owned);

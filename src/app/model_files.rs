@@ -56,6 +56,9 @@ pub struct ModelFiles {
     watched: BTreeSet<PathBuf>,
     events: Option<mpsc::Receiver<notify::Result<notify::Event>>>,
     reloads: u64,
+    /// What a reload changed since the app last asked (a file broke, or was fixed or changed),
+    /// for the status line: a message there belongs to the file's state now.
+    news: Option<String>,
 }
 
 fn absolute(path: &Path) -> PathBuf {
@@ -105,6 +108,12 @@ impl ModelFiles {
     pub fn checked(&self, index: usize) -> Option<(String, ModelFile)> {
         let file = self.entries.get(index)?.good.clone()?;
         Some((format!("{}. {}", index + 1, file.header.name), file))
+    }
+
+    /// What reloads changed since the last call (a file broke, was fixed or changed), taken
+    /// once: for the status line, whose message must not outlive the state it describes.
+    pub fn take_news(&mut self) -> Option<String> {
+        self.news.take()
     }
 
     /// How many times a watched file was read again after a change on disk.
@@ -274,8 +283,14 @@ impl ModelFiles {
             self.reloads += 1;
             match model_file::load_model_file(&entry.path) {
                 Ok(file) => {
-                    if entry.good.as_ref().map(|g| g.content_hash) != Some(file.content_hash) {
-                        self.message = Some((format!("reloaded {}", entry.path.display()), false));
+                    // A new version, or the last good one saved back over a broken save: either
+                    // way the error shown is gone with its cause.
+                    let changed =
+                        entry.good.as_ref().map(|g| g.content_hash) != Some(file.content_hash);
+                    if changed || entry.error.is_some() {
+                        let text = format!("reloaded {}", entry.path.display());
+                        self.message = Some((text.clone(), false));
+                        self.news = Some(text);
                     }
                     entry.good = Some(file);
                     entry.error = None;
@@ -288,6 +303,7 @@ impl ModelFiles {
                         ""
                     };
                     self.message = Some((format!("{text}{kept}"), true));
+                    self.news = Some(format!("{text}{kept}"));
                     entry.error = Some(text);
                 }
             }
@@ -382,7 +398,9 @@ impl PanelSection for ModelFiles {
                 scene.remove_model_file(index);
                 said = Some(self.say(Ok(format!("removed model file {path}"))));
             }
-            ui.horizontal(|ui| {
+            // Wrapped: in the panel's width Browse… goes to the next row instead of under the
+            // scroll bar.
+            ui.horizontal_wrapped(|ui| {
                 let label = ui.label("WGSL file");
                 let field = ui
                     .add(
@@ -400,6 +418,9 @@ impl PanelSection for ModelFiles {
                     } else {
                         self.add(Path::new(&text), scene)
                     };
+                    if result.is_ok() {
+                        dialogs.forget_hint(DialogPurpose::ModelFile);
+                    }
                     said = Some(self.say(result));
                 }
                 dialogs.button(ui, "Browse…", || DialogRequest {
