@@ -34,7 +34,7 @@ fn write_lobe(dir: &Path, name: &str, gain: f32) -> PathBuf {
 
 /// The app tall enough that the whole controls panel is in sight.
 fn harness() -> Harness<'static, SpecularApp> {
-    common::app_harness(egui::vec2(1100.0, 1500.0))
+    common::app_harness(egui::vec2(1400.0, 1500.0))
 }
 
 fn load_typed(harness: &mut Harness<'_, SpecularApp>, path: &Path) {

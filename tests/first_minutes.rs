@@ -464,3 +464,32 @@ fn the_measured_error_goes_when_the_scene_changes() {
         "the figure of the previous scene stayed"
     );
 }
+
+/// Item 5: a small window lost the viewport (at 900×600 a 270-point strip between the two
+/// fixed panels). Below a width the plots become a tab beside the viewport, which keeps at
+/// least half the window.
+#[test]
+fn a_small_window_keeps_half_for_the_viewport_and_the_plots_as_a_tab() {
+    for size in [egui::vec2(900.0, 600.0), egui::vec2(640.0, 400.0)] {
+        let mut harness = common::app_harness(size);
+        harness.run();
+        let view = harness.state().viewport().expect("a viewport").rect();
+        assert!(
+            view.width() >= 0.5 * size.x,
+            "at {size:?} the viewport is {} points wide",
+            view.width()
+        );
+        assert!(harness.query_by_label("Specular falloff").is_none());
+        harness.get_by_label("Plots").click();
+        harness.run();
+        harness.get_by_label("Specular falloff");
+        harness.get_by_label("Viewport").click();
+        harness.run();
+        assert!(harness.query_by_label("Specular falloff").is_none());
+    }
+    // The app's own window keeps the plots beside the viewport, with no tabs.
+    let mut harness = common::app_harness(WINDOW);
+    harness.run();
+    harness.get_by_label("Specular falloff");
+    assert!(harness.query_by_label("Plots").is_none());
+}

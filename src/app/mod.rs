@@ -73,6 +73,24 @@ const CONTROLS_WIDTH: f32 = 270.0;
 /// The plots panel's width, in points.
 const PLOTS_WIDTH: f32 = 360.0;
 
+/// Whether a window `width` points wide is too narrow for the controls, the viewport and the
+/// plots side by side with the viewport at least half the window: then the plots are a tab
+/// beside the viewport.
+#[must_use]
+pub fn is_narrow(width: f32) -> bool {
+    width - CONTROLS_WIDTH - PLOTS_WIDTH < 0.5 * width
+}
+
+/// What the central room shows in a narrow window.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+enum CentralTab {
+    /// The floor.
+    #[default]
+    Viewport,
+    /// The three plots.
+    Plots,
+}
+
 /// The storage key of the file state (recent scenes, export size).
 const FILES_KEY: &str = "specular-lab.files";
 /// The storage key of the plot options.
@@ -140,6 +158,8 @@ pub struct SpecularApp {
     close_confirmed: bool,
     /// The title last sent to the window, so that it is sent only when it changes.
     shown_title: String,
+    /// What the central room shows in a narrow window.
+    central_tab: CentralTab,
 }
 
 impl SpecularApp {
@@ -198,6 +218,7 @@ impl SpecularApp {
             close_prompt: false,
             close_confirmed: false,
             shown_title: String::new(),
+            central_tab: CentralTab::Viewport,
         }
     }
 
@@ -433,23 +454,43 @@ impl SpecularApp {
             // row, must not move the viewport under the point it marks.
             .resizable(false)
             .exact_size(PLOTS_WIDTH)
-            .show(ui, |ui| {
-                let inspection = self.inspector.inspection(&self.scene);
-                // The shown model files' curves come from the viewport's GPU (none without one).
-                let file_curves = self
-                    .gpu
-                    .viewport
-                    .as_mut()
-                    .map(|v| v.model_curves(&self.scene, self.models.resolved()))
-                    .unwrap_or_default();
-                plots::show(
-                    ui,
-                    &self.scene,
-                    &mut self.plots,
-                    inspection.as_ref(),
-                    &file_curves,
-                );
-            });
+            .show(ui, |ui| self.plots_contents(ui));
+    }
+
+    /// The three plots, with the shown model files' curves, into `ui`.
+    fn plots_contents(&mut self, ui: &mut egui::Ui) {
+        let inspection = self.inspector.inspection(&self.scene);
+        // The shown model files' curves come from the viewport's GPU (none without one).
+        let file_curves = self
+            .gpu
+            .viewport
+            .as_mut()
+            .map(|v| v.model_curves(&self.scene, self.models.resolved()))
+            .unwrap_or_default();
+        plots::show(
+            ui,
+            &self.scene,
+            &mut self.plots,
+            inspection.as_ref(),
+            &file_curves,
+        );
+    }
+
+    /// The viewport (or why there is none) into `ui`.
+    fn viewport_contents(&mut self, ui: &mut egui::Ui) {
+        let problem = self.gpu.problem().map(str::to_owned);
+        match (&mut self.gpu.viewport, problem) {
+            (Some(viewport), _) => {
+                let variant = self.report.shown_variant.as_ref().map(|v| v.render);
+                viewport.set_variant(variant.unwrap_or_default());
+                if let Err(e) = viewport.show(ui, &mut self.scene, self.models.resolved()) {
+                    self.message = Some(format!("render failed: {e}"));
+                }
+            }
+            (None, problem) => {
+                ui.label(problem.as_deref().unwrap_or("no GPU"));
+            }
+        }
     }
 
     /// The viewport, when a GPU is available (see [`GpuSlot`]).
@@ -673,7 +714,10 @@ impl eframe::App for SpecularApp {
         self.route_dialog_answer();
         self.take_drops(ui);
         let requests = self.controls_panel(ui);
-        self.plots_panel(ui);
+        let narrow = is_narrow(ui.max_rect().width());
+        if !narrow {
+            self.plots_panel(ui);
+        }
         self.check_gpu_fault();
         if let Some(viewport) = &mut self.gpu.viewport {
             viewport.set_inspected(self.inspector.inspection(&self.scene));
@@ -688,17 +732,20 @@ impl eframe::App for SpecularApp {
         }
         let before_viewport = self.scene.clone();
         egui::CentralPanel::default().show(ui, |ui| {
-            let problem = self.gpu.problem().map(str::to_owned);
-            match (&mut self.gpu.viewport, problem) {
-                (Some(viewport), _) => {
-                    let variant = self.report.shown_variant.as_ref().map(|v| v.render);
-                    viewport.set_variant(variant.unwrap_or_default());
-                    if let Err(e) = viewport.show(ui, &mut self.scene, self.models.resolved()) {
-                        self.message = Some(format!("render failed: {e}"));
-                    }
-                }
-                (None, problem) => {
-                    ui.label(problem.as_deref().unwrap_or("no GPU"));
+            if !narrow {
+                self.viewport_contents(ui);
+                return;
+            }
+            // Too narrow for the plots beside the viewport: the two share the room as tabs.
+            ui.horizontal(|ui| {
+                ui.selectable_value(&mut self.central_tab, CentralTab::Viewport, "Viewport");
+                ui.selectable_value(&mut self.central_tab, CentralTab::Plots, "Plots")
+                    .on_hover_text("The plots sit beside the viewport in a wider window");
+            });
+            match self.central_tab {
+                CentralTab::Viewport => self.viewport_contents(ui),
+                CentralTab::Plots => {
+                    egui::ScrollArea::vertical().show(ui, |ui| self.plots_contents(ui));
                 }
             }
         });
