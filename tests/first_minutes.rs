@@ -493,3 +493,42 @@ fn a_small_window_keeps_half_for_the_viewport_and_the_plots_as_a_tab() {
     harness.get_by_label("Specular falloff");
     assert!(harness.query_by_label("Plots").is_none());
 }
+
+/// Item 4: Match fitted to its own "n" field, not the scene's Blinn-Phong exponent, its result
+/// did not say what it compared, and after the light moved no "Stale" showed.
+#[test]
+fn match_targets_the_scenes_exponent_says_what_it_compares_and_goes_stale() {
+    use std::time::{Duration, Instant};
+    // Tall enough that the Match section is in sight below the model files.
+    let mut harness = common::app_harness(egui::vec2(1400.0, 1500.0));
+    harness.run();
+    load_with_enter(&mut harness, &shipped("ggx.wgsl"));
+    harness.state_mut().scene.material.blinn_phong_shininess = 64.0;
+    harness.get_by_label("Match Blinn-Phong to Phong").click();
+    harness.run();
+    let exponent = harness.state().matching.model.exponent;
+    assert!(
+        (exponent - 64.0).abs() < 1e-9,
+        "the fit's target is {exponent}, not the scene's 64"
+    );
+    harness
+        .get_by_label("Fit roughness of GGX (Trowbridge-Reitz) to Blinn-Phong 64")
+        .click();
+    harness.step();
+    let start = Instant::now();
+    while harness.state().matching.model.is_running() {
+        assert!(
+            start.elapsed() < Duration::from_mins(5),
+            "the fit did not finish"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+        harness.step();
+    }
+    harness.run();
+    harness.get_by_label_contains("(shapes compared, peaks scaled to 1)");
+    harness.get_by_label_contains("incidence ");
+    assert!(harness.query_by_label_contains("Stale:").is_none());
+    harness.state_mut().scene.light.position.x = 1.0;
+    harness.run();
+    harness.get_by_label_contains("Stale: the light, camera or floor changed since this fit");
+}

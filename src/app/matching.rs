@@ -14,7 +14,9 @@ use eframe::egui;
 use egui_plot::{Legend, Line, Plot, PlotPoints};
 
 pub use crate::analysis::scene_fit::FitOver;
-use crate::analysis::scene_fit::{MatchResult, PIXEL_FIT_SIZE, match_angular, match_pixels};
+use crate::analysis::scene_fit::{
+    FitInputs, MatchResult, PIXEL_FIT_SIZE, match_angular, match_pixels,
+};
 use crate::analysis::{falloff, matching};
 use crate::experiments::model_fit::{self, ParamFit};
 use crate::gpu::GpuContext;
@@ -61,6 +63,9 @@ pub struct ModelFitResult {
     pub incidence_deg: f64,
     /// How long the fit took.
     pub took: Duration,
+    /// What the fit was computed from (the light, camera and floor): once the scene differs,
+    /// the result is stale.
+    pub inputs: FitInputs,
 }
 
 /// The choices of the model-file fit and its job.
@@ -71,8 +76,10 @@ pub struct ModelFitState {
     pub param: usize,
     /// The built-in lobe matched.
     pub target: Model,
-    /// Its exponent.
+    /// Its exponent: the scene's exponent of that model until edited here.
     pub exponent: f64,
+    /// Whether the exponent was edited here (else it follows the scene's).
+    pub exponent_edited: bool,
     /// Where the lobes are compared.
     pub over: FitOver,
     job: Option<Job<Result<ModelFitResult, String>>>,
@@ -85,6 +92,7 @@ impl Default for ModelFitState {
             param: 0,
             target: Model::BlinnPhong,
             exponent: 32.0,
+            exponent_edited: false,
             over: FitOver::Plane,
             job: None,
         }
@@ -125,6 +133,7 @@ impl ModelFitState {
         let (index, param, target, exponent, over) =
             (self.file, self.param, self.target, self.exponent, self.over);
         let incidence_deg = matching::incidence_deg(&scene);
+        let inputs = FitInputs::of(&scene);
         self.job = Some(Job::spawn(ctx, move |_| {
             let start = Instant::now();
             let [w, h] = PIXEL_FIT_SIZE;
@@ -150,6 +159,7 @@ impl ModelFitState {
                 over,
                 incidence_deg,
                 took: start.elapsed(),
+                inputs,
             })
             .map_err(|e| e.to_string())
         }));
@@ -239,12 +249,7 @@ fn model_fit_section(
                     ui.selectable_value(&mut state.target, model, model.name());
                 }
             });
-        ui.add(
-            egui::DragValue::new(&mut state.exponent)
-                .range(1.0..=100_000.0)
-                .speed(0.5)
-                .prefix("n "),
-        );
+        target_exponent(ui, scene, state);
     });
     ui.horizontal(|ui| {
         ui.radio_value(&mut state.over, FitOver::Plane, "plane of incidence");
@@ -270,12 +275,42 @@ fn model_fit_section(
         });
         return;
     }
+    show_model_fit_result(ui, scene, state);
+}
+
+/// The exponent of the lobe matched: the scene's exponent of that model until edited here.
+fn target_exponent(ui: &mut egui::Ui, scene: &Scene, state: &mut ModelFitState) {
+    if !state.exponent_edited {
+        state.exponent = f64::from(scene.material.shininess(state.target));
+    }
+    let edited = ui
+        .add(
+            egui::DragValue::new(&mut state.exponent)
+                .range(1.0..=100_000.0)
+                .speed(0.5)
+                .prefix("n "),
+        )
+        .on_hover_text("The scene's exponent of that model until you set one here")
+        .changed();
+    state.exponent_edited |= edited;
+}
+
+/// The last model-file fit (or why it failed), marked stale once the scene moved on.
+fn show_model_fit_result(ui: &mut egui::Ui, scene: &mut Scene, state: &ModelFitState) {
     match state.result() {
         None => {}
         Some(Err(e)) => {
             ui.colored_label(egui::Color32::LIGHT_RED, e);
         }
-        Some(Ok(result)) => show_model_fit(ui, scene, &result),
+        Some(Ok(result)) => {
+            if result.inputs != FitInputs::of(scene) {
+                ui.colored_label(
+                    egui::Color32::YELLOW,
+                    "Stale: the light, camera or floor changed since this fit. Fit again.",
+                );
+            }
+            show_model_fit(ui, scene, &result);
+        }
     }
 }
 
@@ -290,7 +325,8 @@ fn show_model_fit(ui: &mut egui::Ui, scene: &mut Scene, result: &ModelFitResult)
     };
     ui.label(
         egui::RichText::new(format!(
-            "{} of {} = {:.4} matches {} {n} over {}{incidence}",
+            "{} of {} = {:.4} matches {} {n} over {}{incidence} (shapes compared, peaks scaled \
+             to 1)",
             fit.name,
             result.model_name,
             fit.value,
