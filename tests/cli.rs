@@ -425,8 +425,13 @@ fn a_corrupt_texture_is_a_named_error() {
 #[test]
 fn the_chapter_texture_renders_through_texture() {
     // The chapter's own texture is not shipped (it is only for comparisons): `.ci/run` names it
-    // in SPECULAR_LAB_CHAPTER_TEXTURE, so a lone clone runs without it and CI never does.
+    // in SPECULAR_LAB_CHAPTER_TEXTURE, so a lone clone runs without it and CI never does: under
+    // CI=true (set by hosted CI services) its absence is a failure, not a skip.
     let Some(chapter) = std::env::var_os("SPECULAR_LAB_CHAPTER_TEXTURE") else {
+        assert!(
+            !std::env::var("CI").is_ok_and(|ci| ci.eq_ignore_ascii_case("true") || ci == "1"),
+            "CI is set but SPECULAR_LAB_CHAPTER_TEXTURE is not: the chapter's texture must be tried"
+        );
         eprintln!("SPECULAR_LAB_CHAPTER_TEXTURE is not set: the chapter's texture is not tried");
         return;
     };
