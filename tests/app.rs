@@ -7,7 +7,7 @@ use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use specular_lab::app::SpecularApp;
-use specular_lab::gpu::floor::builtin_sides;
+use specular_lab::gpu::floor::{RenderVariant, builtin_sides};
 use specular_lab::gpu::timing::TimingMethod;
 use specular_lab::gpu::{FloorRenderer, GpuContext};
 use specular_lab::scene::{Scene, ViewMode};
@@ -283,7 +283,40 @@ fn the_report_window_runs_in_the_background_and_the_viewport_shows_a_variant() {
         .click();
     harness.run();
     let after = viewport_image(&mut harness);
-    assert_ne!(before, after, "the viewport shows the Gouraud variant");
+    // The viewport shows that variant and nothing else: the shipped rendering before the pick
+    // and the Gouraud 4×4 rendering of the same scene after it, each pixel for pixel what a
+    // headless renderer of the same kind draws (the same renderer and scene on the same kind of
+    // adapter).
+    let scene = harness.state().scene.clone();
+    let headless = |gouraud_quads: Option<u32>| {
+        let mut renderer = FloorRenderer::new(common::gpu());
+        renderer.variant = RenderVariant {
+            gouraud_quads,
+            ..RenderVariant::default()
+        };
+        renderer
+            .render_image(
+                common::gpu(),
+                &scene,
+                builtin_sides(&scene),
+                after.width(),
+                after.height(),
+            )
+            .expect("headless render")
+    };
+    let (shipped, gouraud) = (headless(None), headless(Some(4)));
+    assert!(
+        shipped != gouraud,
+        "the variant differs from the shipped rendering"
+    );
+    assert!(
+        before == shipped,
+        "before the pick the viewport shows the shipped rendering"
+    );
+    assert!(
+        after == gouraud,
+        "the viewport does not show the Gouraud 4×4 rendering"
+    );
 }
 
 /// Destroys the viewport's device and steps the app until it has noticed (it never waits, so it

@@ -583,10 +583,62 @@ fn the_plot_csv_parses_back_to_the_chapters_formulas() {
         rows += 1;
     }
     assert!(rows > 100 && last >= 179.0, "{rows} rows up to {last}°");
-    let profile_rows = csv::Reader::from_reader(profile.as_bytes())
-        .records()
-        .count();
-    assert!(profile_rows > 100, "{profile_rows} profile rows");
+    // The profile: each row's two values at the floor point s along the centre line (through the
+    // light's foot point, along the camera's view flattened onto the floor), from the chapter's
+    // formulas: strength · max(R·V, 0)^8 and strength · max(N·H, 0)^32, N = +y.
+    let scene = Scene::default();
+    let light = scene.light.position.as_dvec3();
+    let eye = scene.camera.position.as_dvec3();
+    let height = f64::from(scene.floor.height);
+    let front = scene.camera.front_f64();
+    let dir = glam::DVec3::new(front.x, 0.0, front.z).normalize();
+    let foot = glam::DVec3::new(light.x, height, light.z);
+    let strength = f64::from(scene.material.specular_strength);
+    let half = 0.5 * f64::from(scene.floor.size);
+    let mut reader = csv::Reader::from_reader(profile.as_bytes());
+    let header: Vec<String> = reader
+        .headers()
+        .expect("header")
+        .iter()
+        .map(str::to_owned)
+        .collect();
+    assert_eq!(header, ["position", "phong", "blinn_phong"]);
+    let (mut last, mut rows, mut brightest) = (f64::NEG_INFINITY, 0, 0.0_f64);
+    for record in reader.records() {
+        let record = record.expect("a row");
+        let value = |i: usize| -> f64 { record[i].parse().expect("a number") };
+        let (s, phong, blinn) = (value(0), value(1), value(2));
+        assert!(s > last, "positions increase: {s} after {last}");
+        last = s;
+        let p = foot + s * dir;
+        // On the floor (a hair beyond its edge for the rounding of the clipped ends).
+        assert!(
+            p.x.abs() <= half + 1e-9 && p.z.abs() <= half + 1e-9,
+            "{p} off the floor"
+        );
+        let (l, v, n) = (
+            (light - p).normalize(),
+            (eye - p).normalize(),
+            glam::DVec3::Y,
+        );
+        let r = 2.0 * n.dot(l) * n - l;
+        let expected_phong = strength * r.dot(v).max(0.0).powi(8);
+        let expected_blinn = strength * n.dot((l + v).normalize()).max(0.0).powi(32);
+        // The app computes 1 − c by a stabler route (‖a − b‖²/2): the same value to rounding.
+        assert!(
+            (phong - expected_phong).abs() < 1e-9,
+            "s = {s}: Phong {phong}, by hand {expected_phong}"
+        );
+        assert!(
+            (blinn - expected_blinn).abs() < 1e-9,
+            "s = {s}: Blinn-Phong {blinn}, by hand {expected_blinn}"
+        );
+        brightest = brightest.max(phong);
+        rows += 1;
+    }
+    assert!(rows > 100, "{rows} profile rows");
+    // The highlight is on the line: the rows reach the lobe's top, not only its tail.
+    assert!(brightest > 0.5 * strength, "Phong peaks at {brightest}");
 }
 
 /// A saved session comes back whole: the scene with its view, the recent files and the plot

@@ -133,9 +133,21 @@ fn the_report_plots_legend_is_outside_its_data_and_its_log_axis_has_several_labe
     let harness = crate::shots::harness_on_the_fixed_report();
     let frame = common::plot_frame(&harness.ctx, specular_lab::app::REPORT_PLOT);
     let report = crate::shots::fixed_report();
+    assert!(!report.variants.is_empty(), "the fixed report has variants");
+    let picker = harness.get_by_label("Show in the viewport:").rect();
     for v in &report.variants {
         // The variant's name is in the picker and the table too: none of them over the data.
-        for rect in label_rects(&harness, &v.name) {
+        // The legend's entry is the one between the picker's row and the frame (the table lies
+        // below the plot): each variant has one.
+        let rects = label_rects(&harness, &v.name);
+        assert!(
+            rects
+                .iter()
+                .any(|r| r.top() >= picker.bottom() && r.bottom() <= frame.top()),
+            "no legend entry {} between the picker {picker:?} and the frame {frame:?}: {rects:?}",
+            v.name
+        );
+        for rect in rects {
             assert!(
                 !rect.intersects(frame),
                 "{} at {rect:?} over the data {frame:?}",

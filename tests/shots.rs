@@ -8,6 +8,7 @@
 
 use crate::common;
 use eframe::egui;
+use egui_kittest::kittest::Queryable as _;
 use specular_lab::experiments::report::Report;
 
 /// The Report window's report: a finished 800×600 report of this machine, read back from its
@@ -58,14 +59,38 @@ fn screenshots_of_the_inspector_and_the_legends() {
     harness.drag_at(at);
     harness.drop_at(at);
     harness.run();
-    assert!(
-        harness.state().inspector.point.is_some(),
-        "the click picked a point"
-    );
+    let p = harness
+        .state()
+        .inspector
+        .point
+        .expect("the click picked a point");
+    // What the shot is for: the inspector names the picked point and its angles, and the
+    // viewport marks it with one white disc.
+    harness.get_by_label(&format!("point ({:.3}, {:.3}, {:.3})", p.x, p.y, p.z));
+    harness.get_by_label_contains("α (V to R) =");
+    let discs = common::frame_shapes(harness.output())
+        .into_iter()
+        .filter(|s| {
+            matches!(s, egui::Shape::Circle(c)
+                if c.radius == specular_lab::app::VIEWPORT_MARKER_RADIUS
+                    && c.fill == egui::Color32::WHITE)
+        })
+        .count();
+    assert_eq!(discs, 1, "the picked point's marker");
     let image = harness.render().expect("renders");
     save(&image, "inspector.png");
-    harness.state_mut().report.show_report(fixed_report());
+    let report = fixed_report();
+    assert!(!report.variants.is_empty(), "the fixed report has variants");
+    harness.state_mut().report.show_report(report.clone());
     harness.run();
+    // The legends' shot: every variant of the report is named in the window.
+    for v in &report.variants {
+        assert!(
+            harness.get_all_by_label(&v.name).next().is_some(),
+            "{} is not shown",
+            v.name
+        );
+    }
     let image = harness.render().expect("renders");
     save(&image, "plot-and-report-legends.png");
 }
@@ -97,6 +122,20 @@ fn screenshots_of_the_cut_off_the_shininess_rail_and_a_light_below_the_floor() {
     harness.state_mut().scene.material.phong_shininess = 0.5;
     settle(&mut harness);
     let image = harness.render().expect("renders");
+    let (near, beyond) = phong_heights(&harness, &image);
+    let frame = common::plot_frame(&harness.ctx, specular_lab::app::ANGULAR_PLOT);
+    // What the shot is for: the step at 90°. Just before it cos^0.5 α is still 0.3 to 0.6 of the
+    // plot's 0–1 range (more than a fifth of the frame's height above the zero line); beyond it
+    // the curve is the zero line alone (at most 6 points: the line is 3.5 points wide).
+    assert!(
+        near > 0.2 * frame.height(),
+        "the curve reaches {near} points above the zero line before 90° in a {frame:?} frame"
+    );
+    assert!(
+        beyond <= 6.0,
+        "the curve is {beyond} points tall beyond 90°"
+    );
+    harness.get_by_label("Phong cut-off (90°)");
     save_columns(&image, 900, 1280, "falloff-plot-at-phong-0.5.png");
     // Item 3: the shininess control, in the controls panel.
     harness.state_mut().scene.material.phong_shininess = 16.0;
@@ -106,6 +145,45 @@ fn screenshots_of_the_cut_off_the_shininess_rail_and_a_light_below_the_floor() {
     // Item 7: the light below the floor (the floor lies at y = -0.5).
     harness.state_mut().scene.light.position.y = -1.5;
     settle(&mut harness);
+    // What the shot is for: the profile plot, the polar plot and the viewport each say why
+    // nothing is lit.
+    let explanations = harness
+        .get_all_by_label_contains("The light is at or below the floor")
+        .count();
+    assert_eq!(explanations, 3, "{explanations} explanations");
     let image = harness.render().expect("renders");
     save(&image, "light-below-the-floor.png");
+}
+
+/// The Phong curve's height in the angular plot, in points above its zero line: the tallest
+/// over α from 70° to 85° (before the cut-off) and over 100° to 170° (beyond it), read from the
+/// Phong orange pixels of `image` in the plot's frame. α maps to x across the frame from 0° to
+/// 180° (the plot includes both ends; its small margins move these columns by a few degrees).
+fn phong_heights(
+    harness: &egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    image: &image::RgbaImage,
+) -> (f32, f32) {
+    let frame = common::plot_frame(&harness.ctx, specular_lab::app::ANGULAR_PLOT);
+    let ppp = harness.ctx.pixels_per_point();
+    let [r, g, b] =
+        specular_lab::scene::model_colors::model_rgb(specular_lab::shading::Model::Phong);
+    let orange = |x: u32, y: u32| {
+        let p = image.get_pixel(x, y);
+        p[0].abs_diff(r) <= 40 && p[1].abs_diff(g) <= 40 && p[2].abs_diff(b) <= 40
+    };
+    let px = |v: f32| (v * ppp).round() as u32;
+    let column = |alpha: f32| px(frame.left() + alpha / 180.0 * frame.width());
+    // The frame alone: the legend lies above it.
+    let rows = || px(frame.top())..px(frame.bottom());
+    let orange_rows = |from: f32, to: f32| -> Vec<u32> {
+        (column(from)..column(to))
+            .flat_map(|x| rows().filter(move |&y| orange(x, y)))
+            .collect()
+    };
+    let before = orange_rows(70.0, 85.0);
+    let after = orange_rows(100.0, 170.0);
+    let zero = after.iter().copied().max().unwrap_or(0);
+    let top = |rows: &[u32]| rows.iter().copied().min().unwrap_or(zero);
+    let height = |rows: &[u32]| (zero - top(rows)) as f32 / ppp;
+    (height(&before), height(&after))
 }
