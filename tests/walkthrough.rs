@@ -1,10 +1,13 @@
 //! The trial of issue 16, walked through as a user does it, through the UI only (clicks, drags,
 //! keys, typing): every task of its list, each in at most the steps a user expects. A step is one
-//! user action: a click, a drag, a key press, or typing one value into one field.
+//! user action: a click, a drag, a key press, or typing one value into one field. Steps are
+//! counted in the input the app receives ([`StepCounter`]), not by the test's helpers.
 // Typed and fitted values are compared exactly where the UI must keep what was typed.
 #![allow(clippy::float_cmp)]
 
 use std::path::Path;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::common;
 use eframe::egui;
@@ -19,10 +22,44 @@ use specular_lab::shading::Model;
 // Tall enough that the open file section, the match section and its plot fit on screen.
 const SIZE: egui::Vec2 = egui::vec2(1400.0, 1500.0);
 
-/// The app under the trial's hands, counting its steps.
+/// Counts the user's steps in every input the app's context receives: a primary-button press (a
+/// click or the start of a drag), a key press while no text field has the keyboard (a shortcut),
+/// and a text entry (typing one value: its select-all, delete and Enter go to the focused field
+/// with it and are part of it).
+struct StepCounter {
+    steps: Arc<AtomicUsize>,
+}
+
+impl egui::Plugin for StepCounter {
+    fn debug_name(&self) -> &'static str {
+        "walkthrough step counter"
+    }
+
+    fn input_hook(&mut self, ctx: &egui::Context, input: &mut egui::RawInput) {
+        // The keyboard's owner as of the last frame: where these events go.
+        let typing = ctx.text_edit_focused();
+        let steps = input
+            .events
+            .iter()
+            .filter(|e| match e {
+                egui::Event::PointerButton {
+                    button: egui::PointerButton::Primary,
+                    pressed: true,
+                    ..
+                }
+                | egui::Event::Text(_) => true,
+                egui::Event::Key { pressed: true, .. } => !typing,
+                _ => false,
+            })
+            .count();
+        self.steps.fetch_add(steps, Ordering::Relaxed);
+    }
+}
+
+/// The app under the trial's hands, its steps counted by a [`StepCounter`].
 struct Trial {
     harness: Harness<'static, SpecularApp>,
-    steps: usize,
+    steps: Arc<AtomicUsize>,
 }
 
 impl Trial {
@@ -31,7 +68,11 @@ impl Trial {
         // Where "Export to folder" writes: set up as a user's working folder is, not a step.
         harness.state_mut().screenshot_folder = folder.to_path_buf();
         harness.run();
-        Self { harness, steps: 0 }
+        let steps = Arc::new(AtomicUsize::new(0));
+        harness.ctx.add_plugin(StepCounter {
+            steps: Arc::clone(&steps),
+        });
+        Self { harness, steps }
     }
 
     /// Steps frames for half a second: the undoer takes a scene that has rested 0.25 s as a
@@ -47,13 +88,11 @@ impl Trial {
     fn click(&mut self, label: &str) {
         self.harness.get_by_label(label).click();
         self.harness.run();
-        self.steps += 1;
     }
 
     fn key(&mut self, key: egui::Key) {
         self.harness.key_press(key);
         self.harness.run();
-        self.steps += 1;
     }
 
     /// Types `text` over the value of the field named `label` with `role`, then Enter.
@@ -68,7 +107,6 @@ impl Trial {
             .type_text(text);
         self.harness.key_press(egui::Key::Enter);
         self.harness.run();
-        self.steps += 1;
     }
 
     /// Presses at `from`, moves to `to` and releases: one drag.
@@ -77,12 +115,11 @@ impl Trial {
         self.harness.step();
         self.harness.drop_at(to);
         self.harness.run();
-        self.steps += 1;
     }
 
-    /// The steps taken since the last call.
+    /// The steps the app received since the last call.
     fn task_done(&mut self) -> usize {
-        std::mem::take(&mut self.steps)
+        self.steps.swap(0, Ordering::Relaxed)
     }
 
     fn scene(&self) -> &Scene {
@@ -196,7 +233,6 @@ fn undo_a_slider_change(trial: &mut Trial) {
         .harness
         .key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     trial.harness.run();
-    trial.steps += 1;
     assert_eq!(trial.scene().light.position.x, x, "undone");
 }
 
