@@ -188,3 +188,71 @@ fn a_ggx_lobe_peaks_at_the_mirror_direction_and_falls_off() {
         }
     }
 }
+
+/// A lobe that reads one of its directions alone: `max(N·L, 0)` or `max(N·V, 0)`.
+fn one_direction_model(direction: char) -> ModelFile {
+    let source = format!(
+        "// @model N dot {direction}\n\
+         fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 {{\n\
+             return max(dot(n, {direction}), 0.0);\n\
+         }}\n"
+    );
+    model_file::parse_model(&source, &format!("n-dot-{direction}.wgsl")).expect("a valid model")
+}
+
+/// The plots hand a lobe L as L and V as V: a lobe of L alone or of V alone plots its own
+/// direction's cosine, by hand. The floor profile is strength · N·L or N·V at each floor point
+/// of the centre line (through the light's foot point along the camera's view flattened onto
+/// the floor); the polar lobe at incidence θi is the circle of radius cos θi (N·L: L is fixed)
+/// or r = cos φ (N·V). The chapter's lobes are symmetric in L and V and cannot tell.
+#[test]
+fn a_lobe_of_l_alone_or_v_alone_plots_its_own_direction() {
+    let scene = chapter_scene();
+    let light = scene.light.position.as_dvec3();
+    let eye = scene.camera.position.as_dvec3();
+    let front = scene.camera.front_f64();
+    let dir = glam::DVec3::new(front.x, 0.0, front.z).normalize();
+    let foot = glam::DVec3::new(light.x, f64::from(scene.floor.height), light.z);
+    let strength = f64::from(scene.material.specular_strength);
+    for direction in ['l', 'v'] {
+        let file = one_direction_model(direction);
+        let evaluator = LobeEvaluator::new(gpu(), &file).expect("builds");
+        let lobe = ModelLobe {
+            evaluator: &evaluator,
+            params: &[],
+        };
+        let towards = if direction == 'l' { light } else { eye };
+        let profile = model_floor_profile(gpu(), lobe, &scene, 500).expect("profile");
+        assert!(profile.points.len() > 100, "{direction}: a profile");
+        let mut worst = 0.0_f64;
+        for [s, y] in &profile.points {
+            let p = foot + *s * dir;
+            let want = strength * glam::DVec3::Y.dot((towards - p).normalize()).max(0.0);
+            worst = worst.max((y - want).abs());
+        }
+        // f32 on the GPU against f64 here: the stability contract's 1/1024.
+        assert!(
+            worst <= TOLERANCE,
+            "N·{direction} profile: {worst:e} from the hand value"
+        );
+        for incidence in [30.0_f64, 60.0] {
+            let points = model_polar_lobe(gpu(), lobe, incidence, 500).expect("polar");
+            let mut worst = 0.0_f64;
+            for p in &points {
+                let r = p[0].hypot(p[1]);
+                let phi = p[0].atan2(p[1]);
+                // A point at the origin has no direction: N·V there is 0 at the horizon.
+                let want = match direction {
+                    'l' => incidence.to_radians().cos(),
+                    _ if r == 0.0 => 0.0,
+                    _ => phi.cos().max(0.0),
+                };
+                worst = worst.max((r - want).abs());
+            }
+            assert!(
+                worst <= TOLERANCE,
+                "N·{direction} polar at {incidence}°: {worst:e} from the hand value"
+            );
+        }
+    }
+}

@@ -312,3 +312,46 @@ fn every_shipped_model_checks_clean_but_the_unsafe_one() {
         );
     }
 }
+
+/// The evaluator hands a lobe L as L and V as V: a lobe of L alone gives cos 30° for every
+/// viewer, one of V alone the viewer's own cosine. The chapter's lobes are symmetric in L and V,
+/// so only such a lobe tells a swap.
+#[test]
+fn a_lobe_of_l_alone_or_v_alone_evaluates_its_own_direction_on_the_gpu() {
+    use specular_lab::gpu::lobe_eval::{LobeCase, LobeEvaluator};
+    let gpu = crate::common::gpu();
+    let n = glam::DVec3::Z;
+    let l = glam::DVec3::new(0.5, 0.0, 0.75_f64.sqrt());
+    let thetas: Vec<f64> = (0..=170).map(|i| f64::from(i) - 85.0).collect();
+    let views: Vec<glam::DVec3> = thetas
+        .iter()
+        .map(|t| glam::DVec3::new(-t.to_radians().sin(), 0.0, t.to_radians().cos()))
+        .collect();
+    let f32s = |v: glam::DVec3| v.as_vec3().to_array();
+    let cases: Vec<LobeCase> = views
+        .iter()
+        .map(|&v| LobeCase::new(f32s(n), f32s(l), f32s(v)))
+        .collect();
+    for direction in ['l', 'v'] {
+        let source = format!(
+            "// @model N dot {direction}\n\
+             fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 {{\n\
+                 return max(dot(n, {direction}), 0.0);\n\
+             }}\n"
+        );
+        let file = model_file::parse_model(&source, "one-direction.wgsl").expect("valid");
+        let evaluator = LobeEvaluator::new(gpu, &file).expect("pipeline");
+        let values = evaluator.evaluate(gpu, &cases, &[]).expect("evaluates");
+        for (theta, value) in thetas.iter().zip(&values) {
+            let want = match direction {
+                'l' => 30.0_f64.to_radians().cos(),
+                _ => theta.to_radians().cos(),
+            };
+            // f32 on the GPU against f64 here: the stability contract's 1/1024.
+            assert!(
+                (f64::from(*value) - want).abs() <= 1.0 / 1024.0,
+                "N·{direction} with V at {theta}°: {value}, by hand {want}"
+            );
+        }
+    }
+}

@@ -569,3 +569,68 @@ fn two_hundred_saves_keep_the_caches_at_the_shown_model() {
     }
     assert_eq!(hashes.len(), 200, "every save is a new content hash");
 }
+
+/// A lobe that reads one of its directions alone: `max(N·L, 0)` or `max(N·V, 0)`, a model file
+/// of no parameters.
+fn one_direction_model(direction: char) -> ModelFile {
+    let source = format!(
+        "// @model N dot {direction}\n\
+         fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 {{\n\
+             return max(dot(n, {direction}), 0.0);\n\
+         }}\n"
+    );
+    model_file::parse_model(&source, &format!("n-dot-{direction}.wgsl")).expect("a valid model")
+}
+
+/// The floor point at pixel centre (px + 0.5, py + 0.5) of a `W` × `H` image by hand, for the
+/// chapter's camera: the eye at (0, 0, 3) looking along −z, 45° vertical field of view, on the
+/// 20 m floor square at y = −0.5.
+fn hand_floor_point(px: u32, py: u32) -> Option<glam::DVec3> {
+    let tan = 22.5f64.to_radians().tan();
+    let ndc_x = 2.0 * (f64::from(px) + 0.5) / f64::from(W) - 1.0;
+    let ndc_y = 1.0 - 2.0 * (f64::from(py) + 0.5) / f64::from(H);
+    let dir = glam::DVec3::new(ndc_x * tan * f64::from(W) / f64::from(H), ndc_y * tan, -1.0);
+    let t = -0.5 / dir.y;
+    let p = glam::DVec3::new(0.0, 0.0, 3.0) + t * dir;
+    (t > 0.0 && p.x.abs() <= 10.0 && p.z.abs() <= 10.0).then_some(p)
+}
+
+/// The lobe is handed L as L and V as V: on a black floor each pixel is 0.3 · N·L (the light
+/// at the origin, 0.5 above the floor) or 0.3 · N·V (the eye at (0, 0, 3), as high) by hand.
+/// The chapter's lobes are symmetric in L and V, so only a lobe of one of them tells the two
+/// apart (the two hand images differ by far more than the tolerance on most of the floor).
+#[test]
+fn a_lobe_of_l_alone_or_v_alone_renders_its_own_direction() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let black = dir.path().join("black.png");
+    image::RgbaImage::from_pixel(4, 4, image::Rgba([0, 0, 0, 255]))
+        .save(&black)
+        .expect("write the texture");
+    let mut scene = chapter_scene();
+    scene.floor.texture_path = Some(black);
+    assert_eq!(scene.color_mode, ColorMode::Legacy, "linear output");
+    let light = scene.light.position.as_dvec3();
+    let eye = scene.camera.position.as_dvec3();
+    let mut renderer = FloorRenderer::new(gpu());
+    for (direction, towards) in [('l', light), ('v', eye)] {
+        let file = one_direction_model(direction);
+        let image = render_custom(&mut renderer, &scene, &file, &[]);
+        let (mut floor, mut within) = (0_usize, 0_usize);
+        for (px, py, pixel) in image.enumerate_pixels() {
+            let Some(p) = hand_floor_point(px, py) else {
+                continue;
+            };
+            let expected = 0.3 * glam::DVec3::Y.dot((towards - p).normalize()).max(0.0);
+            floor += 1;
+            within += usize::from((f64::from(pixel[0]) - 255.0 * expected).abs() <= 1.5);
+        }
+        // f32 shading and 8-bit rounding: within 1 LSB of the rounded value (1.5 of the exact
+        // one) on at least 99.9 % of the floor, as the CLI's hand-computed renders.
+        let share = within as f64 / floor as f64;
+        assert!(floor > 1000, "{floor} floor pixels");
+        assert!(
+            share >= 0.999,
+            "N·{direction}: {within} of {floor} floor pixels match by hand"
+        );
+    }
+}
