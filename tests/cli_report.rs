@@ -5,6 +5,10 @@ use std::path::Path;
 use std::process::Output;
 
 use crate::common::cli_command;
+use specular_lab::experiments::report::{ReportOptions, reference_image, report_scene};
+use specular_lab::gpu::FloorRenderer;
+use specular_lab::gpu::floor::{RenderVariant, builtin_sides};
+use specular_lab::scene::Scene;
 
 fn specular_lab(args: &[&str], dir: &Path) -> Output {
     cli_command(args, dir).output().expect("the binary runs")
@@ -107,6 +111,7 @@ fn report_writes_a_csv_of_every_variant_with_finite_times_and_errors_and_its_cha
         rows.iter().any(|r| &r[pareto] == "true"),
         "the Pareto front names at least one variant"
     );
+    two_variants_errors_are_their_images(&rows, &headers);
     // The Markdown names every variant; the chart is a 900 × 600 PNG and an SVG.
     let markdown = std::fs::read_to_string(folder.join("report.md")).expect("report.md");
     for name in VARIANTS {
@@ -116,6 +121,67 @@ fn report_writes_a_csv_of_every_variant_with_finite_times_and_errors_and_its_cha
     assert_eq!((png.width(), png.height()), (900, 600));
     let svg = std::fs::read_to_string(folder.join("report.svg")).expect("report.svg");
     assert!(svg.contains("<svg"), "report.svg is no SVG");
+}
+
+/// Two variants' errors recomputed here from their images: each rendered by a headless renderer
+/// of the same kind (the same renderer and scene on the same kind of adapter draw the same
+/// pixels), against the f64 reference the report uses, over every RGB channel of the chapter's
+/// scene at 64 × 36.
+fn two_variants_errors_are_their_images(rows: &[csv::StringRecord], headers: &csv::StringRecord) {
+    let scene = report_scene(&Scene::default());
+    let samples = ReportOptions::default().reference_samples;
+    let reference = reference_image(&scene, 64, 36, samples).expect("the reference");
+    for (name, gouraud_quads) in [("per-pixel (shipped)", None), ("Gouraud 4×4", Some(4))] {
+        let row = rows
+            .iter()
+            .find(|r| &r[0] == name)
+            .expect("the variant's row");
+        let mut renderer = FloorRenderer::new(crate::common::gpu());
+        renderer.variant = RenderVariant {
+            gouraud_quads,
+            ..RenderVariant::default()
+        };
+        let image = renderer
+            .render_image(crate::common::gpu(), &scene, builtin_sides(&scene), 64, 36)
+            .expect("renders");
+        let differences: Vec<f64> = image
+            .pixels()
+            .zip(&reference.color)
+            .flat_map(|(p, want)| (0..3).map(move |k| f64::from(p[k]) - 255.0 * want[k]))
+            .collect();
+        let rmse =
+            (differences.iter().map(|d| d * d).sum::<f64>() / differences.len() as f64).sqrt();
+        let max_abs = differences.iter().fold(0.0_f64, |m, d| m.max(d.abs()));
+        // The same sums in another order: equal to rounding.
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1.0);
+        let (csv_rmse, csv_max) = (
+            number(row, headers, "rmse"),
+            number(row, headers, "max_abs"),
+        );
+        assert!(
+            close(csv_rmse, rmse),
+            "{name}: rmse {csv_rmse} in the CSV, {rmse} from its image"
+        );
+        assert!(
+            close(csv_max, max_abs),
+            "{name}: max_abs {csv_max} in the CSV, {max_abs} from its image"
+        );
+    }
+}
+
+/// Holds a printed `ratio` to the quotient of the printed `numerator` and `denominator`: all
+/// three are printed to 3 decimals, so the ratio lies in the quotient's range over their
+/// rounding (±0.0005 each), widened by its own. A ratio of a case with itself (1.0) fails
+/// wherever the two medians differ by more than their rounding.
+fn assert_quotient(ratio: f64, numerator: f64, denominator: f64, what: &str) {
+    const HALF: f64 = 0.0005;
+    assert!(denominator > HALF, "{what}: denominator {denominator}");
+    let low = (numerator - HALF) / (denominator + HALF) - HALF;
+    let high = (numerator + HALF) / (denominator - HALF) + HALF;
+    assert!(
+        (low..=high).contains(&ratio),
+        "{what}{ratio}: not {numerator} / {denominator} (between {low} and {high})"
+    );
 }
 
 /// The figures of every "median M ms (min A, max B, N frames)" in `text`: M, A, B and N.
@@ -149,7 +215,7 @@ fn figure_after(text: &str, prefix: &str) -> f64 {
 }
 
 #[test]
-fn bench_prints_every_section_with_finite_positive_figures() {
+fn bench_prints_every_section_and_each_ratio_is_its_two_medians() {
     let dir = tempfile::tempdir().expect("tempdir");
     let out = specular_lab(
         &[
@@ -177,30 +243,39 @@ fn bench_prints_every_section_with_finite_positive_figures() {
     // times at 800×600 and 1920×1080 one each: eight, every one of 3 frames.
     let stats = frame_stats(&text);
     assert_eq!(stats.len(), 8, "{stats:?}");
-    for ([median, min, max], frames) in stats {
+    for &([median, min, max], frames) in &stats {
         assert!(
             min.is_finite() && min > 0.0 && min <= median && median <= max,
             "{min} ≤ {median} ≤ {max}"
         );
         assert_eq!(frames, 3);
     }
-    for prefix in [
-        "ratio floor / fill (medians): ",
-        "ratio specialized / all-features: ",
-        "ratio without / with: ",
+    // Each ratio is the quotient of its section's two printed GPU medians: floor / fill,
+    // specialized / all-features, without / with.
+    for (prefix, numerator, denominator) in [
+        ("ratio floor / fill (medians): ", 1, 0),
+        ("ratio specialized / all-features: ", 2, 3),
+        ("ratio without / with: ", 4, 5),
     ] {
         let ratio = figure_after(&text, prefix);
-        assert!(ratio.is_finite() && ratio > 0.0, "{prefix}{ratio}");
+        assert_quotient(
+            ratio,
+            stats[numerator].0[0],
+            stats[denominator].0[0],
+            prefix,
+        );
     }
     for variant in ["textured: ", "untextured: "] {
         let line = text
             .lines()
             .find(|l| l.trim_start().starts_with(variant))
             .unwrap_or_else(|| panic!("no {variant} line"));
-        for prefix in ["Phong median of rounds ", "ms, Blinn-Phong ", "/ Phong "] {
-            let ms = figure_after(line, prefix);
-            assert!(ms.is_finite() && ms > 0.0, "{line}");
-        }
+        let [phong, blinn_phong, ratio] =
+            ["Phong median of rounds ", "ms, Blinn-Phong ", "/ Phong "]
+                .map(|prefix| figure_after(line, prefix));
+        assert!(phong > 0.0 && blinn_phong > 0.0, "{line}");
+        // One round: the ratio is that round's Blinn-Phong over its Phong.
+        assert_quotient(ratio, blinn_phong, phong, line);
     }
     // The 4K export wrote a file of a few MiB at least (3840 × 2160 × 4 bytes compress to more
     // than 100 KiB for the textured floor).
