@@ -4,6 +4,7 @@
 
 use std::path::Path;
 
+use specular_lab::analysis::matching::fit_angular;
 use specular_lab::experiments::model_fit::{fit_param, fit_param_floor};
 use specular_lab::model_file::{self, ModelFile};
 use specular_lab::scene::Scene;
@@ -12,6 +13,7 @@ use specular_lab::shading::Model;
 use crate::common::gpu;
 
 const VIEW: (u32, u32) = (320, 240);
+const TOLERANCE: f64 = 1e-3;
 
 fn data(path: &str) -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
@@ -51,6 +53,42 @@ fn a_model_file_fitted_to_its_twin_over_the_floor_pixels_gives_back_the_exponent
         )
         .is_err()
     );
+}
+
+/// The model-file fit is the built-in fit where the two ask the same question: Blinn-Phong as a
+/// file fitted to the chapter's Phong 8 over the floor pixels of its 160 × 120 view gives the
+/// m = 5.54 that `analysis::matching` quotes for its own pixel fit (reproduced apart from this
+/// code), and in the plane of incidence the exponent `matching::fit_angular` fits.
+#[test]
+fn blinn_phong_as_a_file_fitted_to_phong_8_gives_the_built_in_exponents() {
+    let scene = Scene::default();
+    assert!(
+        (scene.material.phong_shininess - 8.0).abs() < f32::EPSILON,
+        "the chapter's Phong 8"
+    );
+    let file = load("blinn-phong.wgsl");
+    let floor =
+        fit_param_floor(gpu(), &file, 0, Model::Phong, 8.0, &scene, (160, 120)).expect("fits");
+    eprintln!("floor pixels: {floor:?}");
+    // 5.54 is quoted to two decimals; the fits differ in their weights (peak-normalized here,
+    // plain lobes there, both peaking at 1 at the mirror pixel), by far less than 0.01.
+    assert!((floor.value - 5.54).abs() <= 0.01, "{floor:?}");
+    assert!(!floor.at_range_end, "{floor:?}");
+    for incidence in [0.0, 30.0, 60.0] {
+        let plane = fit_param(gpu(), &file, 0, Model::Phong, 8.0, incidence).expect("fits");
+        let built_in = fit_angular(8.0, incidence);
+        eprintln!(
+            "plane at {incidence}°: file {} built-in {}",
+            plane.value, built_in.blinn_phong_shininess
+        );
+        // The file's sweep is 0.1° steps with equal weights, the built-in one graded panels:
+        // the same least-squares exponent (1e-5 apart on lavapipe; 1e-3 leaves room for another
+        // f32 GPU, while the fit moves by 6e-3 from 30° to 60°).
+        assert!(
+            (plane.value / built_in.blinn_phong_shininess - 1.0).abs() <= TOLERANCE,
+            "{incidence}°: file {plane:?}, built-in {built_in:?}"
+        );
+    }
 }
 
 #[test]
