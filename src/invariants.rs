@@ -4,18 +4,22 @@
 //!
 //! Each check takes raw bytes, runs them through the very function the tool uses, and returns
 //! `Err` with the broken property in words. "Does not panic" is only the floor: an accepted
-//! scene must survive a round trip unchanged, a refusal must point inside the input.
+//! scene must survive a round trip unchanged, a refusal must point inside the input. And what the
+//! tool ships or writes ([`must_accept`]) must be accepted: a parser that refused everything
+//! with a good place would keep every other property.
 
 use std::path::Path;
 
 use clap::Parser as _;
 
 use crate::cli::{Cli, Command, Failure};
+use crate::gpu::shader_source;
 use crate::model_file;
 use crate::scene::Scene;
 use crate::scene_io::png_scene::{self, PngSceneError};
 use crate::scene_io::scene_file::{self, Location, SceneFileError};
 use crate::texture::{self, ColorSpace, MipChain};
+use wgpu::naga;
 
 /// The name the checks give their input in errors.
 pub const ORIGIN: &str = "fuzz-input";
@@ -204,22 +208,15 @@ pub fn cli_args(bytes: &[u8]) -> Result<(), String> {
     }
 }
 
-/// A model file's bytes: an accepted model reads the same again; a refusal points at a line
-/// and column inside the input.
+/// A model file's bytes: an accepted model, placed into the floor shader and the evaluator as
+/// the tool places it, makes shaders that naga parses and validates (acceptance promises a
+/// pipeline that builds); a refusal points at a line and column inside the input.
 ///
 /// # Errors
 /// The broken property.
 pub fn model_file(bytes: &[u8]) -> Result<(), String> {
     match model_file::parse_model_bytes(bytes, ORIGIN) {
-        Ok(model) => {
-            let again = model_file::parse_model(&model.source, ORIGIN)
-                .map_err(|e| format!("an accepted model is refused on a second read: {e}"))?;
-            if again == model {
-                Ok(())
-            } else {
-                Err("an accepted model reads differently a second time".to_owned())
-            }
-        }
+        Ok(model) => builds_into_the_tools_shaders(&model),
         Err(e) => {
             let place = e
                 .place()
@@ -241,6 +238,28 @@ pub fn model_file(bytes: &[u8]) -> Result<(), String> {
             }
         }
     }
+}
+
+/// `model`'s floor shader and evaluator ([`shader_source`]) parse and validate with naga.
+fn builds_into_the_tools_shaders(model: &model_file::ModelFile) -> Result<(), String> {
+    for (shader, source) in [
+        ("floor", shader_source::floor_model(model)),
+        ("evaluator", shader_source::lobe_eval(model)),
+    ] {
+        let module = naga::front::wgsl::parse_str(&source).map_err(|e| {
+            format!(
+                "an accepted model does not parse in the {shader} shader: {}",
+                e.message()
+            )
+        })?;
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::default(),
+        )
+        .validate(&module)
+        .map_err(|e| format!("an accepted model's {shader} shader does not validate: {e}"))?;
+    }
+    Ok(())
 }
 
 /// `scene` as TOML reads back as the same scene, and writes the same text again.
@@ -318,6 +337,137 @@ pub fn replay_corpus(corpus: &Path) -> Result<Vec<(&'static str, usize)>, String
             }
         }
         counts.push((name, files.len()));
+    }
+    if broken.is_empty() {
+        Ok(counts)
+    } else {
+        Err(broken.join("\n"))
+    }
+}
+
+/// An input that its target must accept: something the tool ships or writes itself.
+#[derive(Clone, Debug)]
+pub struct Seed {
+    /// The target, by its name in [`TARGETS`].
+    pub target: &'static str,
+    /// Where the input comes from, for messages.
+    pub name: String,
+    /// The input.
+    pub bytes: Vec<u8>,
+}
+
+/// Every input that must be accepted, from the checkout at `root`: each shipped scene
+/// (`assets/scenes/`) and each preset's file text for `scene_toml`; each exported PNG in
+/// `docs/presets/` and each preset exported here for `png_scene`; the embedded wood and those
+/// PNGs for `texture`; `--scene` with each preset's name and each shipped scene's path for
+/// `cli_args`; each shipped model (`assets/models/`) for `model_file`. A property that holds
+/// because everything is refused fails on these.
+///
+/// # Errors
+/// Why a folder or a file could not be read, or a preset not written.
+pub fn must_accept(root: &Path) -> Result<Vec<Seed>, String> {
+    let files = |folder: &str, extension: &str| -> Result<Vec<std::path::PathBuf>, String> {
+        let folder = root.join(folder);
+        let mut paths: Vec<_> = std::fs::read_dir(&folder)
+            .map_err(|e| format!("{}: {e}", folder.display()))?
+            .filter_map(Result::ok)
+            .map(|entry| entry.path())
+            .filter(|path| path.extension().is_some_and(|e| e == extension))
+            .collect();
+        paths.sort();
+        Ok(paths)
+    };
+    let read = |path: &Path| std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()));
+    let seed = |target: &'static str, name: String, bytes: Vec<u8>| Seed {
+        target,
+        name,
+        bytes,
+    };
+    let mut seeds = Vec::new();
+    for path in files("assets/scenes", "toml")? {
+        seeds.push(seed("scene_toml", path.display().to_string(), read(&path)?));
+        let args = format!(
+            "--scene\0{}\0--out\0must-accept.png\0--force",
+            path.display()
+        );
+        seeds.push(seed(
+            "cli_args",
+            path.display().to_string(),
+            args.into_bytes(),
+        ));
+    }
+    for preset in crate::scene::presets::PRESETS {
+        let name = format!("preset {}", preset.name);
+        let text = crate::scene_io::scene_source::preset_file_text(preset)
+            .map_err(|e| format!("{name}: {e}"))?;
+        seeds.push(seed("scene_toml", name.clone(), text.into_bytes()));
+        let scene = crate::scene::presets::preset_scene(preset.name)
+            .ok_or_else(|| format!("{name}: no scene"))?;
+        let png = png_scene::encode_png_with_scene(&image::RgbaImage::new(2, 2), &scene)
+            .map_err(|e| format!("{name}: {e}"))?;
+        seeds.push(seed("png_scene", format!("{name}, exported"), png));
+        let args = format!("--scene\0{}\0--out\0must-accept.png\0--force", preset.name);
+        seeds.push(seed("cli_args", name, args.into_bytes()));
+    }
+    for path in files("docs/presets", "png")? {
+        let bytes = read(&path)?;
+        seeds.push(seed("png_scene", path.display().to_string(), bytes.clone()));
+        seeds.push(seed("texture", path.display().to_string(), bytes));
+    }
+    seeds.push(seed(
+        "texture",
+        "the embedded wood".to_owned(),
+        texture::load::WOOD_PNG.to_vec(),
+    ));
+    for path in files("assets/models", "wgsl")? {
+        seeds.push(seed("model_file", path.display().to_string(), read(&path)?));
+    }
+    Ok(seeds)
+}
+
+/// Whether `target`'s parser (the function its check runs first) accepts `bytes`; false for a
+/// target not in [`TARGETS`].
+#[must_use]
+pub fn accepts(target: &str, bytes: &[u8]) -> bool {
+    match target {
+        "scene_toml" => scene_file::parse_scene_bytes(bytes, ORIGIN).is_ok(),
+        "png_scene" => png_scene::read_scene_from_png(bytes, ORIGIN).is_ok(),
+        "texture" => texture::decode_texture(bytes, ORIGIN).is_ok(),
+        "cli_args" => {
+            let text = String::from_utf8_lossy(bytes);
+            let argv = ["specular-lab", "render"]
+                .into_iter()
+                .chain(text.split('\0'))
+                .filter(|arg| !arg.is_empty());
+            match Cli::try_parse_from(argv).map(|cli| cli.command) {
+                Ok(Some(Command::Render(args))) => crate::cli::render::plan(&args).is_ok(),
+                _ => false,
+            }
+        }
+        "model_file" => model_file::parse_model_bytes(bytes, ORIGIN).is_ok(),
+        _ => false,
+    }
+}
+
+/// Replays the seeds of [`must_accept`]: each must be accepted by its target and keep the
+/// target's properties. Returns the number of seeds per target.
+///
+/// # Errors
+/// A list of `seed: what went wrong` lines, or why the seeds could not be read.
+pub fn replay_must_accept(root: &Path) -> Result<Vec<(&'static str, usize)>, String> {
+    let seeds = must_accept(root)?;
+    let mut broken = Vec::new();
+    let mut counts = Vec::new();
+    for (target, check) in TARGETS {
+        let mine: Vec<&Seed> = seeds.iter().filter(|s| s.target == target).collect();
+        for seed in &mine {
+            if !accepts(target, &seed.bytes) {
+                broken.push(format!("{} ({target}): refused", seed.name));
+            } else if let Err(property) = check(&seed.bytes) {
+                broken.push(format!("{} ({target}): {property}", seed.name));
+            }
+        }
+        counts.push((target, mine.len()));
     }
     if broken.is_empty() {
         Ok(counts)

@@ -17,3 +17,28 @@ fn every_kept_fuzz_input_still_keeps_its_target_properties() {
         );
     }
 }
+
+/// What the tool ships and writes must be accepted, not only kept consistent: a parser that
+/// refused everything at 1:1 would keep every property above. Each shipped scene, preset and
+/// model, each exported PNG and the embedded texture is accepted by its target and keeps its
+/// properties.
+#[test]
+fn every_shipped_scene_preset_model_and_exported_png_is_accepted() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let counts = specular_lab::invariants::replay_must_accept(root)
+        .unwrap_or_else(|broken| panic!("inputs the tool must accept:\n{broken}"));
+    let presets = specular_lab::scene::presets::PRESETS.len();
+    let count = |target: &str| {
+        counts
+            .iter()
+            .find(|(t, _)| *t == target)
+            .map_or(0, |(_, n)| *n)
+    };
+    // Every target has seeds: the four shipped scenes and the presets (files, exports, names),
+    // the seven models, the docs' preset renders and the wood.
+    assert!(count("scene_toml") >= 4 + presets, "{counts:?}");
+    assert!(count("png_scene") >= presets, "{counts:?}");
+    assert!(count("cli_args") >= 4 + presets, "{counts:?}");
+    assert!(count("texture") >= 1, "{counts:?}");
+    assert_eq!(count("model_file"), 7, "{counts:?}");
+}
