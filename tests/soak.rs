@@ -55,6 +55,14 @@ fn soak_steps() -> usize {
     }
 }
 
+/// How many times the viewport has rendered so far; 0 while there is none.
+fn render_count(harness: &Harness<'static, SpecularApp>) -> u64 {
+    harness
+        .state()
+        .viewport()
+        .map_or(0, specular_lab::app::Viewport::render_count)
+}
+
 /// Current resident memory of this process, MiB.
 fn rss_mib() -> f64 {
     let status = std::fs::read_to_string("/proc/self/status").expect("proc");
@@ -131,6 +139,8 @@ fn soak_of_random_steps() {
     let mut warm_rss = 0.0;
     let mut per_stretch: Vec<f64> = Vec::new();
     let mut early_rss = 0.0;
+    let mut renders_per_stretch: Vec<u64> = Vec::new();
+    let mut renders_before = render_count(&harness);
     for step in 0..steps {
         let r = next();
         match r % 10 {
@@ -203,9 +213,30 @@ fn soak_of_random_steps() {
         }
         if step % stretch == stretch - 1 {
             let rss = rss_mib();
-            eprintln!("soak: step {}: RSS {rss:.1} MiB", step + 1);
+            let rendered = render_count(&harness);
+            eprintln!(
+                "soak: step {}: RSS {rss:.1} MiB, {} viewport renders in the stretch",
+                step + 1,
+                rendered - renders_before
+            );
             per_stretch.push(rss);
+            renders_per_stretch.push(rendered - renders_before);
+            renders_before = rendered;
         }
+    }
+    // The viewport keeps rendering through the run: most steps change the scene, the view or
+    // the size, and about two thirds of them render (measured: 63 to 75 a 100 steps), whatever
+    // sizes a stretch passes through (a 1×1 or 0×0 window included). A fifth is the floor; a
+    // viewport that froze after some step (a tiny size, a load, a fault) renders nothing in
+    // every later stretch.
+    let least = (stretch / 5) as u64;
+    for (i, &renders) in renders_per_stretch.iter().enumerate() {
+        assert!(
+            renders >= least,
+            "stretch {} ({stretch} steps): {renders} viewport renders, under {least} \
+             ({renders_per_stretch:?})",
+            i + 1
+        );
     }
     let end_rss = rss_mib();
     let renders = harness.state().viewport().expect("viewport").render_count();
