@@ -28,6 +28,7 @@ mod model_difference;
 mod model_files;
 mod model_fit_table;
 mod model_floor;
+mod no_blocking;
 mod panel;
 mod plots;
 mod report;
