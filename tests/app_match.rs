@@ -259,3 +259,38 @@ fn a_model_files_parameter_is_fitted_in_the_background_as_fit_param_fits_it_and_
         floor.fit
     );
 }
+
+/// The app's model-file fit over the floor pixels, held to a figure found apart from it: the
+/// Blinn-Phong model file fitted to the chapter's Phong 8 over the floor pixels of the section's
+/// 160×120 view gives the m = 5.54 that `analysis::matching` quotes for the built-in pixel fit.
+#[test]
+fn the_apps_floor_pixel_fit_of_blinn_phong_to_phong_8_gives_the_quoted_exponent() {
+    use specular_lab::shading::Model;
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models/blinn-phong.wgsl");
+    let mut harness = common::app_harness(SIZE);
+    harness.run();
+    harness.get_by_label_contains("Model files (").click();
+    harness.run();
+    harness.state_mut().models.path_text = path.display().to_string();
+    harness.get_by_label("Load").click();
+    harness.run();
+    harness.get_by_label("Match Blinn-Phong to Phong").click();
+    harness.run();
+    let state = &mut harness.state_mut().matching.model;
+    state.target = Model::Phong;
+    state.exponent = 8.0;
+    state.over = specular_lab::app::FitOver::FloorPixels;
+    harness.run();
+    harness
+        .get_by_label("Fit shininess of Blinn-Phong (model file) to Phong 8")
+        .click();
+    let result = finished_fit(&mut harness);
+    // 5.54 is quoted to two decimals; this fit's peak-normalized weights move it by far less
+    // than 0.01 (5.539).
+    assert!(
+        (result.fit.value - 5.54).abs() <= 0.01,
+        "the app's floor fit {:?}",
+        result.fit
+    );
+}
