@@ -40,45 +40,52 @@ fn a_floor_frame_is_timed_by_timestamps_within_its_wall_clock() {
     assert!(times.to_string().starts_with("GPU median"), "{times}");
 }
 
-/// Batches: N identical passes timed as one and divided give one pass's time (within 1.5×, not
-/// 2× or 8×), and a lone pass's time is most of its frame's wall clock: the division is by N.
+/// Batches: N identical passes timed as one and divided by N on both clocks, the timestamps'
+/// and the wall clock's: per pass, the GPU time is most of the wall clock and never more (not
+/// twice or half of it: dividing by batch/2 or 2·batch), and about one lone pass's time (not
+/// eight: no division).
 #[test]
 fn a_batch_of_passes_is_divided_into_one_pass_time() {
     let gpu = gpu();
-    // A large fill: its frame's submit-and-wait overhead is small beside the pass itself.
+    // A large fill: a frame's submit-and-wait overhead is small beside its passes.
     let target = RenderTarget::new(&gpu.device, 1024, 1024);
     let fill = FillPass::new(gpu);
     let mut record = |encoder: &mut wgpu::CommandEncoder,
                       ts: Option<wgpu::RenderPassTimestampWrites<'_>>| {
         fill.record(encoder, &target, ts);
     };
-    // The rasterizer shares the machine's cores with whatever else runs (the other tests, a
-    // build): that only ever adds time. So the two are timed in turns, five rounds, and each
-    // keeps its fastest frame: the least disturbed measurement of the same work.
-    let (mut one, mut per_pass, mut wall) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
-    for _ in 0..5 {
+    // Three rounds, a lone pass and a batch of eight in turns. The rasterizer shares the
+    // machine's cores with whatever else runs (the other tests, a build): that only ever adds
+    // time, so each figure below is the least disturbed round's.
+    let (mut one, mut per_pass, mut clocks) = (f64::INFINITY, f64::INFINITY, 0.0_f64);
+    for _ in 0..3 {
         let single = time_passes_batched(gpu, 2, 9, 1, &mut record);
         let batched = time_passes_batched(gpu, 2, 9, 8, &mut record);
         assert_eq!(batched.batch, 8);
-        one = one.min(single.gpu.expect("timestamps").min_ms);
-        wall = wall.min(single.wall.min_ms);
-        per_pass = per_pass.min(batched.gpu.expect("timestamps").min_ms);
+        let batched_gpu = batched.gpu.expect("timestamps").median_ms;
+        one = one.min(single.gpu.expect("timestamps").median_ms);
+        per_pass = per_pass.min(batched_gpu);
+        clocks = clocks.max(batched_gpu / batched.wall.median_ms);
     }
-    eprintln!("one pass {one} ms (wall {wall} ms), batched per pass {per_pass} ms");
-    // The same fill on the same target, each at its least disturbed: on an idle or a busy
-    // machine these agree within about 10–20 % (a batch saves a little per-pass overhead). A
-    // missing division reads 8×, dividing by batch/2 reads 2× and by 2·batch 1/2×; 1.5× either
-    // way holds that wander and refuses all three.
-    assert!(
-        per_pass > one / 1.5 && per_pass < one * 1.5,
-        "one pass {one} ms, batched per pass {per_pass} ms"
+    eprintln!(
+        "one pass {one} ms, batched per pass {per_pass} ms, GPU / wall clock per batched pass \
+         {clocks:.3}"
     );
-    // A lone pass is not divided by anything: its GPU time lies inside its own frame's wall
-    // clock (5 % for the clocks' rounding) and, the overhead of a submit and a wait being a
-    // small part of a 1024² fill (10–20 %), above two thirds of it. A divisor of 2 there
-    // (2·batch) reads half the wall clock.
+    // The same frames on two clocks: their GPU interval lies inside their submit-to-idle
+    // interval (5 % for the clocks' rounding), and a frame of eight 1024² fills spends most of
+    // it in the passes (0.95 on an idle machine; a busy one adds a wake-up delay after the
+    // GPU is done, which the least disturbed of three rounds keeps small). Dividing the GPU
+    // time by batch/2 reads at least twice the best ratio, by 2·batch at most 0.53: 0.6 to 1.05
+    // holds the method and refuses both.
     assert!(
-        one > wall / 1.5 && one <= wall * 1.05,
-        "one pass {one} ms in a frame of {wall} ms"
+        clocks > 0.6 && clocks <= 1.05,
+        "GPU time / wall clock of a batched pass: {clocks}"
+    );
+    // Across batch sizes: under load a lone pass's frames carry the scheduler's delays
+    // undivided (measured 6.5 ms against 2.6 ms batched in a full parallel test run; 1.9 against
+    // 1.8 idle), so the two agree only to a few times; a missing division reads 8×.
+    assert!(
+        per_pass < one * 3.0,
+        "one pass {one} ms, batched per pass {per_pass} ms"
     );
 }
