@@ -40,28 +40,52 @@ fn a_floor_frame_is_timed_by_timestamps_within_its_wall_clock() {
     assert!(times.to_string().starts_with("GPU median"), "{times}");
 }
 
-/// Batches: N identical passes timed as one and divided give about one pass's time, and much
-/// less than N of them: the division is done.
+/// Batches: N identical passes timed as one and divided by N on both clocks, the timestamps'
+/// and the wall clock's: per pass, the GPU time is most of the wall clock and never more (not
+/// twice or half of it: dividing by batch/2 or 2·batch), and about one lone pass's time (not
+/// eight: no division).
 #[test]
 fn a_batch_of_passes_is_divided_into_one_pass_time() {
     let gpu = gpu();
-    let target = RenderTarget::new(&gpu.device, 512, 512);
+    // A large fill: a frame's submit-and-wait overhead is small beside its passes.
+    let target = RenderTarget::new(&gpu.device, 1024, 1024);
     let fill = FillPass::new(gpu);
     let mut record = |encoder: &mut wgpu::CommandEncoder,
                       ts: Option<wgpu::RenderPassTimestampWrites<'_>>| {
         fill.record(encoder, &target, ts);
     };
-    let single = time_passes_batched(gpu, 2, 9, 1, &mut record);
-    let batched = time_passes_batched(gpu, 2, 9, 8, &mut record);
-    assert_eq!(batched.batch, 8);
-    let (one, per_pass) = (
-        single.gpu.expect("timestamps").median_ms,
-        batched.gpu.expect("timestamps").median_ms,
+    // Three rounds, a lone pass and a batch of eight in turns. The rasterizer shares the
+    // machine's cores with whatever else runs (the other tests, a build): that only ever adds
+    // time, so each figure below is the least disturbed round's.
+    let (mut one, mut per_pass, mut clocks) = (f64::INFINITY, f64::INFINITY, 0.0_f64);
+    for _ in 0..3 {
+        let single = time_passes_batched(gpu, 2, 9, 1, &mut record);
+        let batched = time_passes_batched(gpu, 2, 9, 8, &mut record);
+        assert_eq!(batched.batch, 8);
+        let batched_gpu = batched.gpu.expect("timestamps").median_ms;
+        one = one.min(single.gpu.expect("timestamps").median_ms);
+        per_pass = per_pass.min(batched_gpu);
+        clocks = clocks.max(batched_gpu / batched.wall.median_ms);
+    }
+    eprintln!(
+        "one pass {one} ms, batched per pass {per_pass} ms, GPU / wall clock per batched pass \
+         {clocks:.3}"
     );
-    // Software rasterizer timings wander by tens of per cent between runs; a missing division
-    // would read 8× and a double one 1/8×.
+    // The same frames on two clocks: their GPU interval lies inside their submit-to-idle
+    // interval (5 % for the clocks' rounding), and a frame of eight 1024² fills spends most of
+    // it in the passes (0.95 on an idle machine; a busy one adds a wake-up delay after the
+    // GPU is done, which the least disturbed of three rounds keeps small). Dividing the GPU
+    // time by batch/2 reads at least twice the best ratio, by 2·batch at most 0.53: 0.6 to 1.05
+    // holds the method and refuses both.
     assert!(
-        per_pass > one / 3.0 && per_pass < one * 3.0,
+        clocks > 0.6 && clocks <= 1.05,
+        "GPU time / wall clock of a batched pass: {clocks}"
+    );
+    // Across batch sizes: under load a lone pass's frames carry the scheduler's delays
+    // undivided (measured 6.5 ms against 2.6 ms batched in a full parallel test run; 1.9 against
+    // 1.8 idle), so the two agree only to a few times; a missing division reads 8×.
+    assert!(
+        per_pass < one * 3.0,
         "one pass {one} ms, batched per pass {per_pass} ms"
     );
 }
