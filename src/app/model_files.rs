@@ -226,6 +226,11 @@ impl ModelFiles {
             let (sender, receiver) = mpsc::channel();
             let ctx = ctx.clone();
             let handler = move |event: notify::Result<notify::Event>| {
+                // Reading a file in a watched folder (this app's own loads, other programs) is
+                // no change: it neither wakes the window nor queues an event.
+                if event.as_ref().is_ok_and(|e| e.kind.is_access()) {
+                    return;
+                }
                 let _ = sender.send(event);
                 ctx.request_repaint();
             };
