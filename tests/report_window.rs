@@ -58,3 +58,21 @@ fn the_report_tables_header_stays_while_its_rows_scroll() {
         "the header stayed"
     );
 }
+
+/// The Report window's headline (the first-ten-minutes trial's item 7): the Pareto front by
+/// name and the shipped variant's place, above the table, so nobody has to scroll for them.
+#[test]
+fn the_report_window_opens_with_its_verdict() {
+    let harness = crate::shots::harness_on_the_fixed_report();
+    let verdict = harness.get_by_label_contains("Verdict: the Pareto front is ");
+    let header = harness.get_by_label("spec RMSE").rect();
+    assert!(
+        verdict.rect().bottom() < header.top(),
+        "the verdict is below the table"
+    );
+    // The same line names the shipped variant's place and why naive pow is not shipped.
+    let place = harness.get_by_label_contains("The shipped per-pixel (shipped) ");
+    let naive = harness.get_by_label_contains("Naive pow is not shipped");
+    assert_eq!(place.rect(), verdict.rect());
+    assert_eq!(naive.rect(), verdict.rect());
+}

@@ -11,7 +11,7 @@ use crate::app::log_axis::{log_grid_marks, log_tick_label};
 use crate::app::plot_legend::{LegendEntry, legend_row};
 use crate::experiments::report::{
     ERROR_AXIS_TITLE, Marker, RMSE_TIE_LSB, Report, ReportOptions, VariantSpec, palette_colour,
-    pareto_front, run_report, time_axis_title, variants,
+    pareto_front, run_report, time_axis_title, variants, verdict,
 };
 use crate::gpu::GpuContext;
 use crate::scene::Scene;
@@ -93,6 +93,9 @@ impl ReportWindow {
                 }
                 job.with_result(|result| match result {
                     Ok(report) => {
+                        // The headline first: the front, the shipped variant's place, naive
+                        // pow's stability failure, before anyone scrolls the table.
+                        ui.label(egui::RichText::new(verdict(&report.variants)).strong());
                         self.show_variant_picker(ui, report);
                         report_plot(ui, report);
                         report_table(ui, report);

@@ -27,7 +27,7 @@ pub use chart::{
 };
 pub use files::{ChartFiles, write_report_files};
 pub use metrics::{ErrorMetrics, full_image_error, psnr_db, specular_error};
-pub use pareto::{RMSE_TIE_LSB, error_tie, pareto_front, time_tie};
+pub use pareto::{RMSE_TIE_LSB, error_tie, pareto_front, time_tie, verdict};
 pub use run::{ReportOptions, VariantSpec, reference_image, report_scene, run_report, variants};
 
 /// How one variant's frame time was measured and what came out.

@@ -1,6 +1,8 @@
 //! The Pareto front of the report: the variants no other beats in time and error, where a
 //! difference smaller than the measurement's own noise is a tie.
 
+use std::fmt::Write as _;
+
 use super::VariantResult;
 
 /// RMSE differences up to this many 8-bit LSB are ties: the reference's own uncertainty. The
@@ -77,4 +79,53 @@ pub fn pareto_front(variants: &[VariantResult]) -> Vec<usize> {
         }
     }
     front
+}
+
+/// The report's headline, in words: the Pareto front by name, where the shipped variant (the
+/// one named "… (shipped)") stands against it (on it, tied with a variant on it, or beaten by
+/// one, by how much), and why the naive `pow` is not shipped however it places: its stability
+/// failure, which the stability probe shows.
+#[must_use]
+pub fn verdict(variants: &[VariantResult]) -> String {
+    let front = pareto_front(variants);
+    let names: Vec<&str> = front.iter().map(|&i| variants[i].name.as_str()).collect();
+    let mut words = format!("Verdict: the Pareto front is {}.", names.join(", "));
+    if let Some((index, shipped)) = variants
+        .iter()
+        .enumerate()
+        .find(|(_, v)| v.name.contains("(shipped)"))
+    {
+        let place = if front.contains(&index) {
+            "is on it".to_owned()
+        } else if let Some(&tied) = front
+            .iter()
+            .find(|&&k| time_tie(&variants[k], shipped) && error_tie(&variants[k], shipped))
+        {
+            format!(
+                "ties with {} within the noise (RMSE within {RMSE_TIE_LSB} LSB, time within the \
+                 spread), which stands for both",
+                variants[tied].name
+            )
+        } else if let Some(&better) = front.iter().find(|&&k| dominates(&variants[k], shipped)) {
+            let b = &variants[better];
+            format!(
+                "is beaten by {} ({:.2} against {:.2} ms, RMSE {:.3} against {:.3})",
+                b.name,
+                b.timing.median_ms,
+                shipped.timing.median_ms,
+                b.full.rmse,
+                shipped.full.rmse
+            )
+        } else {
+            "is off it".to_owned()
+        };
+        let _ = write!(words, " The shipped {} {place}.", shipped.name);
+    }
+    if variants.iter().any(|v| v.name == "naive pow") {
+        words.push_str(
+            " Naive pow is not shipped whatever its place here: it fails the stability probe \
+             (c^n as pow of a cosine that rounds above 1 at large n; see Stability…).",
+        );
+    }
+    words
 }

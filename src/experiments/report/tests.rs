@@ -571,3 +571,45 @@ fn the_chart_matches_its_snapshot() {
         path.display()
     );
 }
+
+#[test]
+fn the_verdict_names_the_front_and_where_the_shipped_variant_stands() {
+    use super::verdict;
+    // On the front: fastest and most accurate.
+    let on = [
+        variant("per-pixel (shipped)", 5.0, 1.0),
+        variant("Gouraud 4×4", 8.0, 9.0),
+    ];
+    let words = verdict(&on);
+    assert!(
+        words.starts_with("Verdict: the Pareto front is per-pixel (shipped).")
+            && words.contains("The shipped per-pixel (shipped) is on it."),
+        "{words}"
+    );
+    assert!(!words.contains("Naive pow"), "{words}");
+    // Tied in both with naive pow, which comes first in time order and stands for both; the
+    // verdict says why naive pow is not shipped all the same.
+    let tied = [
+        variant("per-pixel (shipped)", 5.1, 1.9),
+        variant("naive pow", 5.0, 1.9),
+    ];
+    let words = verdict(&tied);
+    assert!(
+        words.contains("Pareto front is naive pow.")
+            && words.contains("ties with naive pow within the noise")
+            && words.contains("Naive pow is not shipped"),
+        "{words}"
+    );
+    // Beaten beyond the noise in both: by how much, in numbers.
+    let beaten = [
+        variant("per-pixel (shipped)", 10.0, 3.0),
+        variant("supersampled 2×2", 5.0, 1.0),
+    ];
+    let words = verdict(&beaten);
+    assert!(
+        words.contains(
+            "is beaten by supersampled 2×2 (5.00 against 10.00 ms, RMSE 1.000 against 3.000)"
+        ),
+        "{words}"
+    );
+}
