@@ -284,12 +284,13 @@ impl Viewport {
             .iter()
             .map(|m| m.as_ref().map(|(file, _)| file.content_hash))
             .collect();
-        // A model file saved again is a new shader: the earlier versions' go.
-        self.renderer
-            .retain_models(&hashes.iter().flatten().copied().collect::<Vec<_>>());
         let key = (scene.clone(), pixels, hashes);
         let mut result = Ok(());
         if self.rendered.as_ref() != Some(&key) {
+            // A model file saved again is a new shader: the earlier versions' go (only when
+            // something changed, as the files are part of the key).
+            self.renderer
+                .retain_models(&key.2.iter().flatten().copied().collect::<Vec<_>>());
             if self.in_flight >= MAX_RENDERS_IN_FLIGHT {
                 // The GPU is behind: keep showing the last frame and render the newest scene
                 // once one is done, rather than queueing frames nobody will see.

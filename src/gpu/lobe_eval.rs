@@ -67,10 +67,11 @@ impl LobeEvaluator {
             reason,
         };
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(&model.origin),
-            source: wgpu::ShaderSource::Wgsl(super::shader_source::lobe_eval(model).into()),
-        });
+        let module = super::shader_module(
+            device,
+            &model.origin,
+            super::shader_source::lobe_eval(model),
+        );
         let buffer = |binding, ty| wgpu::BindGroupLayoutEntry {
             binding,
             visibility: wgpu::ShaderStages::COMPUTE,

@@ -169,6 +169,7 @@ pub fn plan_draws(
             SideModel::Builtin(model) => (builtin_key(Shade::of_model(model)), model),
             SideModel::Custom(c) => {
                 let mut key = builtin_key(Shade::of_model(place));
+                // Not the run-time shade of an all-features frame: a model pipeline has none.
                 key.shade = Shade::of_model(place);
                 key.normalized = false;
                 key.variant.form = SpecForm::Stable;

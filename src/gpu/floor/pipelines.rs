@@ -268,10 +268,7 @@ impl FloorPipelines {
         self.model_modules
             .entry(model.content_hash)
             .or_insert_with(|| {
-                device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                    label: Some(&model.origin),
-                    source: wgpu::ShaderSource::Wgsl(shader_source::floor_model(model).into()),
-                })
+                shader_module(device, &model.origin, shader_source::floor_model(model))
             })
             .clone()
     }
