@@ -119,18 +119,6 @@ fn a_drag_orbits_the_camera_about_the_floor_point_in_view_at_the_documented_rate
     );
 }
 
-/// One frame's wheel event of `dy` points: under 8 points egui applies it at once, unsmoothed.
-fn wheel(harness: &mut Harness<'_, SpecularApp>, dy: f32) {
-    harness.event(egui::Event::MouseWheel {
-        unit: egui::MouseWheelUnit::Point,
-        delta: egui::vec2(0.0, dy),
-        phase: egui::TouchPhase::Move,
-        source: egui::MouseWheelSource::Unknown,
-        modifiers: egui::Modifiers::NONE,
-    });
-    harness.step();
-}
-
 #[test]
 fn the_wheel_zooms_toward_the_floor_point_in_view_ten_percent_a_step() {
     let start = oblique_camera();
@@ -142,7 +130,7 @@ fn the_wheel_zooms_toward_the_floor_point_in_view_ten_percent_a_step() {
     harness.step();
     // 100 points of scroll up (away from the user) in twenty 5-point events: two steps in.
     for _ in 0..20 {
-        wheel(&mut harness, 5.0);
+        common::wheel(&mut harness, 5.0);
     }
     harness.run();
     let camera = harness.state().scene.camera.clone();
@@ -163,7 +151,7 @@ fn the_wheel_zooms_toward_the_floor_point_in_view_ten_percent_a_step() {
     );
     // Scrolling down as far moves back out to where it started.
     for _ in 0..20 {
-        wheel(&mut harness, -5.0);
+        common::wheel(&mut harness, -5.0);
     }
     harness.run();
     let back = harness.state().scene.camera.position.as_dvec3();

@@ -553,6 +553,16 @@ fn an_edit_marks_the_title_and_closing_with_it_asks_first() {
     assert_eq!(harness.state().window_title(), "edited.toml — specular-lab");
 }
 
+/// The column names of a CSV being read.
+fn csv_header(reader: &mut csv::Reader<&[u8]>) -> Vec<String> {
+    reader
+        .headers()
+        .expect("header")
+        .iter()
+        .map(str::to_owned)
+        .collect()
+}
+
 /// The plot export read back as a user's spreadsheet would: every row of the angular CSV holds
 /// the chapter's two lobes at its angle, computed here from their formulas (Phong cos^8 α up to
 /// its 90° cut-off, Blinn-Phong cos^32(α/2), the half vector lying half-way in the plane).
@@ -560,12 +570,7 @@ fn an_edit_marks_the_title_and_closing_with_it_asks_first() {
 fn the_plot_csv_parses_back_to_the_chapters_formulas() {
     let (angular, profile) = specular_lab::app::plot_csv(&Scene::default());
     let mut reader = csv::Reader::from_reader(angular.as_bytes());
-    let header: Vec<String> = reader
-        .headers()
-        .expect("header")
-        .iter()
-        .map(str::to_owned)
-        .collect();
+    let header = csv_header(&mut reader);
     assert_eq!(header, ["angle_deg", "phong", "blinn_phong"]);
     let mut last = f64::NEG_INFINITY;
     let mut rows = 0;
@@ -602,12 +607,7 @@ fn the_plot_csv_parses_back_to_the_chapters_formulas() {
     let strength = f64::from(scene.material.specular_strength);
     let half = 0.5 * f64::from(scene.floor.size);
     let mut reader = csv::Reader::from_reader(profile.as_bytes());
-    let header: Vec<String> = reader
-        .headers()
-        .expect("header")
-        .iter()
-        .map(str::to_owned)
-        .collect();
+    let header = csv_header(&mut reader);
     assert_eq!(header, ["position", "phong", "blinn_phong"]);
     let (mut last, mut rows, mut brightest) = (f64::NEG_INFINITY, 0, 0.0_f64);
     for record in reader.records() {

@@ -34,12 +34,7 @@ fn ctrl_s_does_not_move_the_camera() {
     let document = dir.path().join("scene.toml");
     let mut harness = harness();
     harness.state_mut().screenshot_folder = dir.path().to_path_buf();
-    let scene = harness.state().scene.clone();
-    harness
-        .state_mut()
-        .files
-        .save(&document, &scene, false)
-        .expect("saved");
+    common::open_document(&mut harness, &document);
     harness.state_mut().scene.light.position.x = 0.5;
     let camera = harness.state().scene.camera.clone();
     // Ctrl held down, then S held with it for several frames, as a hand does.

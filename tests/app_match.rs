@@ -154,31 +154,6 @@ fn the_link_keeps_blinn_phong_at_k_times_phong_while_phongs_rail_moves() {
     assert!(f64::from(material.phong_shininess) < phong);
 }
 
-/// Steps the app until the model-file fit it started has finished (bounded); its result.
-fn finished_fit(
-    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
-) -> specular_lab::app::ModelFitResult {
-    use std::time::{Duration, Instant};
-    harness.step();
-    let start = Instant::now();
-    while harness.state().matching.model.is_running() {
-        assert!(
-            start.elapsed() < Duration::from_mins(5),
-            "the fit did not finish"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-        harness.step();
-    }
-    harness.run();
-    harness
-        .state()
-        .matching
-        .model
-        .result()
-        .expect("a result")
-        .expect("the fit ran")
-}
-
 #[test]
 fn a_model_files_parameter_is_fitted_in_the_background_as_fit_param_fits_it_and_use_sets_it() {
     use specular_lab::experiments::model_fit;
@@ -186,11 +161,7 @@ fn a_model_files_parameter_is_fitted_in_the_background_as_fit_param_fits_it_and_
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models/ggx.wgsl");
     let mut harness = common::app_harness(SIZE);
     harness.run();
-    harness.get_by_label_contains("Model files (").click();
-    harness.run();
-    harness.state_mut().models.path_text = path.display().to_string();
-    harness.get_by_label("Load").click();
-    harness.run();
+    common::load_model_typed(&mut harness, &path);
     harness.get_by_label("Match Blinn-Phong to Phong").click();
     harness.run();
     // The defaults: Blinn-Phong 32 over the plane of incidence.
@@ -199,7 +170,7 @@ fn a_model_files_parameter_is_fitted_in_the_background_as_fit_param_fits_it_and_
     harness
         .get_by_label("Fit roughness of GGX (Trowbridge-Reitz) to Blinn-Phong 32")
         .click();
-    let result = finished_fit(&mut harness);
+    let result = common::finished_fit(&mut harness);
     eprintln!(
         "app fit: roughness {:.6} rms {:.3e} max {:.3e} in {:.2} s",
         result.fit.value,
@@ -233,7 +204,7 @@ fn a_model_files_parameter_is_fitted_in_the_background_as_fit_param_fits_it_and_
     harness
         .get_by_label("Fit roughness of GGX (Trowbridge-Reitz) to Blinn-Phong 32")
         .click();
-    let floor = finished_fit(&mut harness);
+    let floor = common::finished_fit(&mut harness);
     eprintln!(
         "app floor fit: roughness {:.6} rms {:.3e} max {:.3e} in {:.2} s",
         floor.fit.value,
@@ -270,11 +241,7 @@ fn the_apps_floor_pixel_fit_of_blinn_phong_to_phong_8_gives_the_quoted_exponent(
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models/blinn-phong.wgsl");
     let mut harness = common::app_harness(SIZE);
     harness.run();
-    harness.get_by_label_contains("Model files (").click();
-    harness.run();
-    harness.state_mut().models.path_text = path.display().to_string();
-    harness.get_by_label("Load").click();
-    harness.run();
+    common::load_model_typed(&mut harness, &path);
     harness.get_by_label("Match Blinn-Phong to Phong").click();
     harness.run();
     let state = &mut harness.state_mut().matching.model;
@@ -285,7 +252,7 @@ fn the_apps_floor_pixel_fit_of_blinn_phong_to_phong_8_gives_the_quoted_exponent(
     harness
         .get_by_label("Fit shininess of Blinn-Phong (model file) to Phong 8")
         .click();
-    let result = finished_fit(&mut harness);
+    let result = common::finished_fit(&mut harness);
     // 5.54 is quoted to two decimals; this fit's peak-normalized weights move it by far less
     // than 0.01 (5.539).
     assert!(

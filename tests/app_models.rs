@@ -37,16 +37,6 @@ fn harness() -> Harness<'static, SpecularApp> {
     common::app_harness(egui::vec2(1400.0, 1500.0))
 }
 
-fn load_typed(harness: &mut Harness<'_, SpecularApp>, path: &Path) {
-    if harness.query_by_label("Load").is_none() {
-        harness.get_by_label_contains("Model files (").click();
-        harness.run();
-    }
-    harness.state_mut().models.path_text = path.display().to_string();
-    harness.get_by_label("Load").click();
-    harness.run();
-}
-
 fn frame(harness: &mut Harness<'_, SpecularApp>) -> image::RgbaImage {
     for _ in 0..3 {
         harness.step();
@@ -65,7 +55,7 @@ fn a_typed_model_file_joins_the_picker_and_its_slider_changes_the_view() {
     let path = write_lobe(dir.path(), "lobe.wgsl", 1.0);
     let mut harness = harness();
     let before = frame(&mut harness);
-    load_typed(&mut harness, &path);
+    common::load_model_typed(&mut harness, &path);
     let scene = &harness.state().scene;
     assert_eq!(scene.model_files.len(), 1);
     assert_eq!(scene.shown_model_file, Some(0));
@@ -120,10 +110,10 @@ fn a_dropped_model_file_loads_and_a_fifth_is_refused() {
         "not opened as a scene"
     );
     for name in ["b.wgsl", "c.wgsl", "d.wgsl"] {
-        load_typed(&mut harness, &write_lobe(dir.path(), name, 1.0));
+        common::load_model_typed(&mut harness, &write_lobe(dir.path(), name, 1.0));
     }
     assert_eq!(harness.state().scene.model_files.len(), 4);
-    load_typed(&mut harness, &write_lobe(dir.path(), "e.wgsl", 1.0));
+    common::load_model_typed(&mut harness, &write_lobe(dir.path(), "e.wgsl", 1.0));
     assert_eq!(
         harness.state().scene.model_files.len(),
         4,
@@ -151,7 +141,7 @@ fn a_bad_model_file_is_refused_with_its_place() {
     )
     .expect("write");
     let mut harness = harness();
-    load_typed(&mut harness, &path);
+    common::load_model_typed(&mut harness, &path);
     assert!(harness.state().scene.model_files.is_empty());
     let message = harness.state().message.clone().unwrap_or_default();
     let place = format!("{}:3:12:", path.display());
@@ -164,7 +154,7 @@ fn a_saved_scene_reopens_with_its_model_files_and_values() {
     let dir = tempfile::tempdir().expect("tempdir");
     let path = write_lobe(dir.path(), "lobe.wgsl", 1.0);
     let mut harness = harness();
-    load_typed(&mut harness, &path);
+    common::load_model_typed(&mut harness, &path);
     {
         let scene = &mut harness.state_mut().scene;
         scene.model_files[0]
@@ -197,7 +187,7 @@ fn side_by_side_shows_the_chosen_pair() {
     let mut harness = harness();
     harness.state_mut().scene.view.mode = ViewMode::SideBySide;
     let default_pair = frame(&mut harness);
-    load_typed(&mut harness, &path);
+    common::load_model_typed(&mut harness, &path);
     // Loaded in side by side, it shows on the right.
     assert_eq!(harness.state().scene.view.right, ModelChoice::File(0));
     // The left: picked in its list.
@@ -295,7 +285,7 @@ fn shipped(file: &str) -> PathBuf {
 #[test]
 fn a_shown_model_file_is_plotted_from_the_gpu_on_the_built_in_curve() {
     let mut harness = harness();
-    load_typed(&mut harness, &shipped("phong.wgsl"));
+    common::load_model_typed(&mut harness, &shipped("phong.wgsl"));
     for _ in 0..3 {
         harness.step();
     }
@@ -345,7 +335,7 @@ fn a_shown_model_file_is_plotted_from_the_gpu_on_the_built_in_curve() {
 #[test]
 fn the_difference_of_phong_wgsl_and_built_in_phong_is_black_on_the_floor() {
     let mut harness = harness();
-    load_typed(&mut harness, &shipped("phong.wgsl"));
+    common::load_model_typed(&mut harness, &shipped("phong.wgsl"));
     {
         let scene = &mut harness.state_mut().scene;
         scene.view.mode = ViewMode::Difference;
@@ -488,7 +478,7 @@ fn the_check_window_flags_unsafe_phong_with_nan_and_passes_phong() {
     let assets = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models");
     let mut harness = harness();
     harness.run();
-    load_typed(&mut harness, &assets.join("unsafe-phong.wgsl"));
+    common::load_model_typed(&mut harness, &assets.join("unsafe-phong.wgsl"));
     let (verdict, took) = check_first(&mut harness);
     eprintln!(
         "unsafe-phong checked in {:.2} s: {verdict}",
@@ -508,7 +498,7 @@ fn the_check_window_flags_unsafe_phong_with_nan_and_passes_phong() {
     harness.state_mut().model_check.open = false;
     harness.state_mut().scene.remove_model_file(0);
     harness.run();
-    load_typed(&mut harness, &assets.join("phong.wgsl"));
+    common::load_model_typed(&mut harness, &assets.join("phong.wgsl"));
     let (verdict, took) = check_first(&mut harness);
     eprintln!("phong checked in {:.2} s: {verdict}", took.as_secs_f64());
     assert!(verdict.starts_with("Verdict: clean"), "{verdict}");

@@ -12,17 +12,6 @@ use specular_lab::scene::ModelChoice;
 
 const WINDOW: egui::Vec2 = egui::vec2(1400.0, 820.0);
 
-fn wheel(harness: &mut Harness<'_, SpecularApp>, dy: f32) {
-    harness.event(egui::Event::MouseWheel {
-        unit: egui::MouseWheelUnit::Point,
-        delta: egui::vec2(0.0, dy),
-        phase: egui::TouchPhase::Move,
-        source: egui::MouseWheelSource::Unknown,
-        modifiers: egui::Modifiers::NONE,
-    });
-    harness.run();
-}
-
 fn phong_rail(harness: &Harness<'_, SpecularApp>) -> egui::Rect {
     harness
         .get_by_role_and_label(egui::accesskit::Role::Slider, "Phong shininess")
@@ -49,8 +38,9 @@ fn the_wheel_over_an_unclicked_rail_scrolls_the_panel_and_leaves_the_exponent() 
     harness.hover_at(rail.center());
     // Scroll the panel down (content moves up) in steps under egui's smoothing threshold.
     for _ in 0..6 {
-        wheel(&mut harness, -7.0);
+        common::wheel(&mut harness, -7.0);
     }
+    harness.run();
     let after = harness.state().scene.material.phong_shininess;
     assert!(
         after.to_bits() == before.to_bits(),
@@ -72,8 +62,9 @@ fn the_wheel_over_an_unclicked_rail_scrolls_the_panel_and_leaves_the_exponent() 
     let at = phong_rail(&harness);
     harness.hover_at(at.center());
     for _ in 0..5 {
-        wheel(&mut harness, 5.0);
+        common::wheel(&mut harness, 5.0);
     }
+    harness.run();
     let stepped = f64::from(harness.state().scene.material.phong_shininess);
     let decades = (stepped / clicked).log10();
     // 25 points of wheel: half a notch, 0.05 decade (f32 storage: a relative 1e-6).
@@ -123,12 +114,7 @@ fn ctrl_s_saves_the_open_scene_file_and_f12_saves_the_screenshot() {
     let mut harness = common::app_harness(WINDOW);
     harness.state_mut().screenshot_folder = dir.path().to_path_buf();
     harness.run();
-    let scene = harness.state().scene.clone();
-    harness
-        .state_mut()
-        .files
-        .save(&document, &scene, false)
-        .expect("saved");
+    common::open_document(&mut harness, &document);
     harness.state_mut().scene.light.position.x = 0.75;
     harness.run();
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
@@ -281,12 +267,7 @@ fn open_over_unsaved_changes_asks_first() {
     let document = dir.path().join("myscene.toml");
     let mut harness = common::app_harness(WINDOW);
     harness.run();
-    let scene = harness.state().scene.clone();
-    harness
-        .state_mut()
-        .files
-        .save(&document, &scene, false)
-        .expect("saved");
+    common::open_document(&mut harness, &document);
     harness.state_mut().scene.light.position.x = 0.75;
     let edited = harness.state().scene.clone();
     harness.run();
@@ -498,7 +479,6 @@ fn a_small_window_keeps_half_for_the_viewport_and_the_plots_as_a_tab() {
 /// did not say what it compared, and after the light moved no "Stale" showed.
 #[test]
 fn match_targets_the_scenes_exponent_says_what_it_compares_and_goes_stale() {
-    use std::time::{Duration, Instant};
     // Tall enough that the Match section is in sight below the model files.
     let mut harness = common::app_harness(egui::vec2(1400.0, 1500.0));
     harness.run();
@@ -514,17 +494,7 @@ fn match_targets_the_scenes_exponent_says_what_it_compares_and_goes_stale() {
     harness
         .get_by_label("Fit roughness of GGX (Trowbridge-Reitz) to Blinn-Phong 64")
         .click();
-    harness.step();
-    let start = Instant::now();
-    while harness.state().matching.model.is_running() {
-        assert!(
-            start.elapsed() < Duration::from_mins(5),
-            "the fit did not finish"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-        harness.step();
-    }
-    harness.run();
+    common::finished_fit(&mut harness);
     harness.get_by_label_contains("(shapes compared, peaks scaled to 1)");
     harness.get_by_label_contains("incidence ");
     assert!(harness.query_by_label_contains("Stale:").is_none());

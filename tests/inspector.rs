@@ -157,10 +157,10 @@ fn a_floor_point_projects_back_onto_its_pixel_centre() {
 }
 
 mod in_the_app {
-    use crate::common::{self, click_at, frame_shapes};
+    use crate::common::{self, click_at};
     use eframe::egui;
     use egui_kittest::kittest::Queryable as _;
-    use specular_lab::app::{INSPECTOR_WINDOW, VIEWPORT_MARKER_RADIUS};
+    use specular_lab::app::INSPECTOR_WINDOW;
     use specular_lab::scene::ViewMode;
     use specular_lab::shading::Model;
 
@@ -168,17 +168,7 @@ mod in_the_app {
     fn marker_centres(
         harness: &egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
     ) -> Vec<egui::Pos2> {
-        frame_shapes(harness.output())
-            .into_iter()
-            .filter_map(|s| match s {
-                egui::Shape::Circle(c)
-                    if c.radius == VIEWPORT_MARKER_RADIUS && c.fill == egui::Color32::WHITE =>
-                {
-                    Some(c.center)
-                }
-                _ => None,
-            })
-            .collect()
+        crate::common::viewport_marker_centres(harness.output())
     }
 
     #[test]

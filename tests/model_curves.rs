@@ -189,17 +189,6 @@ fn a_ggx_lobe_peaks_at_the_mirror_direction_and_falls_off() {
     }
 }
 
-/// A lobe that reads one of its directions alone: `max(N·L, 0)` or `max(N·V, 0)`.
-fn one_direction_model(direction: char) -> ModelFile {
-    let source = format!(
-        "// @model N dot {direction}\n\
-         fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 {{\n\
-             return max(dot(n, {direction}), 0.0);\n\
-         }}\n"
-    );
-    model_file::parse_model(&source, &format!("n-dot-{direction}.wgsl")).expect("a valid model")
-}
-
 /// The plots hand a lobe L as L and V as V: a lobe of L alone or of V alone plots its own
 /// direction's cosine, by hand. The floor profile is strength · N·L or N·V at each floor point
 /// of the centre line (through the light's foot point along the camera's view flattened onto
@@ -215,7 +204,7 @@ fn a_lobe_of_l_alone_or_v_alone_plots_its_own_direction() {
     let foot = glam::DVec3::new(light.x, f64::from(scene.floor.height), light.z);
     let strength = f64::from(scene.material.specular_strength);
     for direction in ['l', 'v'] {
-        let file = one_direction_model(direction);
+        let file = crate::common::one_direction_model(direction);
         let evaluator = LobeEvaluator::new(gpu(), &file).expect("builds");
         let lobe = ModelLobe {
             evaluator: &evaluator,

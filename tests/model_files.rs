@@ -333,13 +333,7 @@ fn a_lobe_of_l_alone_or_v_alone_evaluates_its_own_direction_on_the_gpu() {
         .map(|&v| LobeCase::new(f32s(n), f32s(l), f32s(v)))
         .collect();
     for direction in ['l', 'v'] {
-        let source = format!(
-            "// @model N dot {direction}\n\
-             fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 {{\n\
-                 return max(dot(n, {direction}), 0.0);\n\
-             }}\n"
-        );
-        let file = model_file::parse_model(&source, "one-direction.wgsl").expect("valid");
+        let file = crate::common::one_direction_model(direction);
         let evaluator = LobeEvaluator::new(gpu, &file).expect("pipeline");
         let values = evaluator.evaluate(gpu, &cases, &[]).expect("evaluates");
         for (theta, value) in thetas.iter().zip(&values) {

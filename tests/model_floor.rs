@@ -570,18 +570,6 @@ fn two_hundred_saves_keep_the_caches_at_the_shown_model() {
     assert_eq!(hashes.len(), 200, "every save is a new content hash");
 }
 
-/// A lobe that reads one of its directions alone: `max(N·L, 0)` or `max(N·V, 0)`, a model file
-/// of no parameters.
-fn one_direction_model(direction: char) -> ModelFile {
-    let source = format!(
-        "// @model N dot {direction}\n\
-         fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 {{\n\
-             return max(dot(n, {direction}), 0.0);\n\
-         }}\n"
-    );
-    model_file::parse_model(&source, &format!("n-dot-{direction}.wgsl")).expect("a valid model")
-}
-
 /// The floor point at pixel centre (px + 0.5, py + 0.5) of a `W` × `H` image by hand, for the
 /// chapter's camera: the eye at (0, 0, 3) looking along −z, 45° vertical field of view, on the
 /// 20 m floor square at y = −0.5.
@@ -613,7 +601,7 @@ fn a_lobe_of_l_alone_or_v_alone_renders_its_own_direction() {
     let eye = scene.camera.position.as_dvec3();
     let mut renderer = FloorRenderer::new(gpu());
     for (direction, towards) in [('l', light), ('v', eye)] {
-        let file = one_direction_model(direction);
+        let file = crate::common::one_direction_model(direction);
         let image = render_custom(&mut renderer, &scene, &file, &[]);
         let (mut floor, mut within) = (0_usize, 0_usize);
         for (px, py, pixel) in image.enumerate_pixels() {

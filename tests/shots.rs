@@ -68,14 +68,7 @@ fn screenshots_of_the_inspector_and_the_legends() {
     // viewport marks it with one white disc.
     harness.get_by_label(&format!("point ({:.3}, {:.3}, {:.3})", p.x, p.y, p.z));
     harness.get_by_label_contains("α (V to R) =");
-    let discs = common::frame_shapes(harness.output())
-        .into_iter()
-        .filter(|s| {
-            matches!(s, egui::Shape::Circle(c)
-                if c.radius == specular_lab::app::VIEWPORT_MARKER_RADIUS
-                    && c.fill == egui::Color32::WHITE)
-        })
-        .count();
+    let discs = common::viewport_marker_centres(harness.output()).len();
     assert_eq!(discs, 1, "the picked point's marker");
     let image = harness.render().expect("renders");
     save(&image, "inspector.png");

@@ -176,14 +176,7 @@ fn inspect_a_point(trial: &mut Trial) {
         trial.harness.state().inspector.point.is_some(),
         "a point picked"
     );
-    let marks = common::frame_shapes(trial.harness.output())
-        .into_iter()
-        .filter(|s| {
-            matches!(s, egui::Shape::Circle(c)
-                if c.radius == specular_lab::app::VIEWPORT_MARKER_RADIUS
-                    && c.fill == egui::Color32::WHITE)
-        })
-        .count();
+    let marks = common::viewport_marker_centres(trial.harness.output()).len();
     assert_eq!(marks, 2, "marks drawn");
 }
 

@@ -194,3 +194,100 @@ pub fn drop_file(
         .push(std::sync::Arc::new(Dropped(path.to_path_buf())));
     harness.run();
 }
+
+/// One frame's wheel event of `dy` points over wherever the pointer is: under 8 points egui
+/// applies it at once, unsmoothed.
+pub fn wheel(harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>, dy: f32) {
+    harness.event(eframe::egui::Event::MouseWheel {
+        unit: eframe::egui::MouseWheelUnit::Point,
+        delta: eframe::egui::vec2(0.0, dy),
+        phase: eframe::egui::TouchPhase::Move,
+        source: eframe::egui::MouseWheelSource::Unknown,
+        modifiers: eframe::egui::Modifiers::NONE,
+    });
+    harness.step();
+}
+
+/// The centres of the white discs that mark the inspected point in the viewport, in the last
+/// frame drawn.
+pub fn viewport_marker_centres(output: &eframe::egui::FullOutput) -> Vec<eframe::egui::Pos2> {
+    frame_shapes(output)
+        .into_iter()
+        .filter_map(|s| match s {
+            eframe::egui::Shape::Circle(c)
+                if c.radius == specular_lab::app::VIEWPORT_MARKER_RADIUS
+                    && c.fill == eframe::egui::Color32::WHITE =>
+            {
+                Some(c.center)
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// A model file of no parameters that reads one of its directions alone: `max(N·L, 0)` for
+/// `'l'`, `max(N·V, 0)` for `'v'`. Its value says which vector reached the model.
+pub fn one_direction_model(direction: char) -> specular_lab::model_file::ModelFile {
+    let source = format!(
+        "// @model N dot {direction}\n\
+         fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 {{\n\
+             return max(dot(n, {direction}), 0.0);\n\
+         }}\n"
+    );
+    specular_lab::model_file::parse_model(&source, &format!("n-dot-{direction}.wgsl"))
+        .expect("a valid model")
+}
+
+/// Loads the model file at `path` through the Model files section's typed path and Load, as a
+/// user does (opening the section first if it is closed).
+pub fn load_model_typed(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    path: &std::path::Path,
+) {
+    use egui_kittest::kittest::Queryable as _;
+    if harness.query_by_label("Load").is_none() {
+        harness.get_by_label_contains("Model files (").click();
+        harness.run();
+    }
+    harness.state_mut().models.path_text = path.display().to_string();
+    harness.get_by_label("Load").click();
+    harness.run();
+}
+
+/// Makes `path` the open document: the scene as it is now, saved there.
+pub fn open_document(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    path: &std::path::Path,
+) {
+    let scene = harness.state().scene.clone();
+    harness
+        .state_mut()
+        .files
+        .save(path, &scene, false)
+        .expect("saved");
+}
+
+/// Steps the app until the model-file fit it started has finished (bounded); its result.
+pub fn finished_fit(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+) -> specular_lab::app::ModelFitResult {
+    use std::time::{Duration, Instant};
+    harness.step();
+    let start = Instant::now();
+    while harness.state().matching.model.is_running() {
+        assert!(
+            start.elapsed() < Duration::from_mins(5),
+            "the fit did not finish"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+        harness.step();
+    }
+    harness.run();
+    harness
+        .state()
+        .matching
+        .model
+        .result()
+        .expect("a result")
+        .expect("the fit ran")
+}
