@@ -81,6 +81,49 @@ pub fn is_narrow(width: f32) -> bool {
     width - CONTROLS_WIDTH - PLOTS_WIDTH < 0.5 * width
 }
 
+/// What the user answered when an action would drop the open document's unsaved changes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum UnsavedAnswer {
+    /// Save the document, then go on.
+    SaveFirst,
+    /// Go on without saving.
+    Discard,
+    /// Do nothing.
+    Cancel,
+}
+
+/// The one question asked before an action (`action`: "open", "close") would drop the unsaved
+/// changes of `document`: "… has changes that are not saved.", `detail` below it, and the
+/// buttons `[save and go on, go on without saving]` and Cancel. None until one is clicked.
+fn ask_about_unsaved(
+    ctx: &egui::Context,
+    action: &str,
+    document: &str,
+    detail: Option<&str>,
+    [save, discard]: [&str; 2],
+) -> Option<UnsavedAnswer> {
+    let mut answer = None;
+    let id = egui::Id::unique(format!("{action} with unsaved changes"));
+    egui::Modal::new(id).show(ctx, |ui| {
+        ui.label(format!("{document} has changes that are not saved."));
+        if let Some(detail) = detail {
+            ui.label(detail);
+        }
+        ui.horizontal(|ui| {
+            if ui.button(save).clicked() {
+                answer = Some(UnsavedAnswer::SaveFirst);
+            }
+            if ui.button(discard).clicked() {
+                answer = Some(UnsavedAnswer::Discard);
+            }
+            if ui.button("Cancel").clicked() {
+                answer = Some(UnsavedAnswer::Cancel);
+            }
+        });
+    });
+    answer
+}
+
 /// What the central room shows in a narrow window.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 enum CentralTab {
@@ -297,35 +340,23 @@ impl SpecularApp {
         let Some(arg) = self.files.pending_open.clone() else {
             return;
         };
-        let mut save_first = None;
-        egui::Modal::new(egui::Id::unique("open over unsaved changes")).show(ctx, |ui| {
-            ui.label(format!(
-                "{} has changes that are not saved.",
-                self.files.document_name()
-            ));
-            ui.label(format!("Open {arg}?"));
-            ui.horizontal(|ui| {
-                if ui.button("Save and open").clicked() {
-                    save_first = Some(true);
-                }
-                if ui.button("Open without saving").clicked() {
-                    save_first = Some(false);
-                }
-                if ui.button("Cancel").clicked() {
-                    self.files.pending_open = None;
-                    self.message = Some(format!("not opened: {arg}"));
-                }
-            });
-        });
-        let Some(save_first) = save_first else {
+        let document = self.files.document_name();
+        let question = format!("Open {arg}?");
+        let buttons = ["Save and open", "Open without saving"];
+        let Some(answer) = ask_about_unsaved(ctx, "open", &document, Some(&question), buttons)
+        else {
             return;
         };
         self.files.pending_open = None;
-        if save_first && let Err(e) = self.files.save_document(&self.scene) {
-            self.message = Some(format!("not opened: {e}"));
-            return;
+        match answer {
+            UnsavedAnswer::Cancel => self.message = Some(format!("not opened: {arg}")),
+            UnsavedAnswer::SaveFirst if let Err(e) = self.files.save_document(&self.scene) => {
+                self.message = Some(format!("not opened: {e}"));
+            }
+            UnsavedAnswer::SaveFirst | UnsavedAnswer::Discard => {
+                self.message = Some(self.files.open(&arg, &mut self.scene).unwrap_or_else(|e| e));
+            }
         }
-        self.message = Some(self.files.open(&arg, &mut self.scene).unwrap_or_else(|e| e));
     }
 
     /// A close with unsaved changes to the open document asks first: save, discard or stay.
@@ -340,29 +371,23 @@ impl SpecularApp {
         if !self.close_prompt {
             return;
         }
-        let mut close = false;
-        egui::Modal::new(egui::Id::unique("close with unsaved changes")).show(ctx, |ui| {
-            ui.label(format!(
-                "{} has changes that are not saved.",
-                self.files.document_name()
-            ));
-            ui.horizontal(|ui| {
-                if ui.button("Save and close").clicked() {
-                    self.close_prompt = false;
-                    match self.files.save_document(&self.scene) {
-                        Ok(_) => close = true,
-                        Err(e) => self.message = Some(format!("not closed: {e}")),
-                    }
+        let document = self.files.document_name();
+        let buttons = ["Save and close", "Close without saving"];
+        let Some(answer) = ask_about_unsaved(ctx, "close", &document, None, buttons) else {
+            return;
+        };
+        self.close_prompt = false;
+        let close = match answer {
+            UnsavedAnswer::Cancel => false,
+            UnsavedAnswer::SaveFirst => match self.files.save_document(&self.scene) {
+                Ok(_) => true,
+                Err(e) => {
+                    self.message = Some(format!("not closed: {e}"));
+                    false
                 }
-                if ui.button("Close without saving").clicked() {
-                    self.close_prompt = false;
-                    close = true;
-                }
-                if ui.button("Cancel").clicked() {
-                    self.close_prompt = false;
-                }
-            });
-        });
+            },
+            UnsavedAnswer::Discard => true,
+        };
         if close {
             self.close_confirmed = true;
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);
