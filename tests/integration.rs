@@ -24,6 +24,7 @@ mod gpu_reference;
 mod hostile_inputs;
 mod inspector;
 mod logging;
+mod model_albedo;
 mod model_curves;
 mod model_difference;
 mod model_files;

@@ -23,7 +23,11 @@ fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>, roughness: f
     }
     let alpha = roughness * roughness;
     let alpha2 = alpha * alpha;
-    let t = nh * nh * (alpha2 - 1.0) + 1.0;
+    // 1 - N.H^2 as |N x H|^2: from N.H it cancels to nothing in f32 at small roughness (the
+    // peak's t is alpha^2 = 1.6e-7 at roughness 0.02, three f32 steps below 1), which gave an
+    // albedo of 1.70 there in `model check`.
+    let across = cross(n, h);
+    let t = dot(across, across) + nh * nh * alpha2;
     let d = alpha2 / (PI * t * t);
     let g = smith_g1(alpha2, nl) * smith_g1(alpha2, nv);
     return d * g / (4.0 * nl * nv);

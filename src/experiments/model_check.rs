@@ -9,25 +9,20 @@
 //! the directional albedo at light direction L is the integral over the hemisphere of
 //! f(L, V) (N.V) dV. A normalized model must keep it at or below 1.
 
-use std::f64::consts::PI;
 use std::fmt::Write as _;
 
 use glam::DVec3;
 
+use super::albedo_quadrature::{self, directional_albedo};
 use crate::gpu::GpuContext;
 use crate::gpu::lobe_eval::{LobeCase, LobeEvalError, LobeEvaluator};
 use crate::model_file::ModelFile;
 
 /// Light elevations (degrees from the normal) of the albedo column.
 pub const ALBEDO_INCIDENCES: [f64; 6] = [0.0, 30.0, 60.0, 75.0, 85.0, 89.0];
-/// Midpoint quadrature over the hemisphere of V: cells in cos(theta) and in the azimuth.
-const QUADRATURE: (usize, usize) = (256, 512);
-/// An albedo above 1 by more than this counts as an energy gain (the quadrature's own error on
-/// a smooth lobe is far below it).
+/// An albedo above 1 by more than this counts as an energy gain (the cubature's error bound,
+/// [`albedo_quadrature::target_error`], is 50 times smaller where it is resolved).
 pub const ENERGY_TOLERANCE: f64 = 0.01;
-/// A lobe whose largest quadrature cell holds more than this share of the albedo is too
-/// narrow for the grid: its albedo is shown as under-resolved.
-const RESOLVED_SHARE: f64 = 0.1;
 /// How many breaking inputs a row keeps, to show.
 const EXAMPLES: usize = 3;
 
@@ -50,7 +45,9 @@ pub struct CheckRow {
     pub reciprocity: f64,
     /// Directional albedo at each of [`ALBEDO_INCIDENCES`].
     pub albedo: Vec<f64>,
-    /// Whether the quadrature resolved the lobe at every incidence.
+    /// The error bound of each albedo, from the adaptive cubature ([`albedo_quadrature`]).
+    pub albedo_error: Vec<f64>,
+    /// Whether the cubature met its error target at every incidence.
     pub albedo_resolved: bool,
     /// Whether the falloff in the plane of incidence decreases away from its peak, or where
     /// it rises again (viewer angle, degrees).
@@ -137,11 +134,7 @@ impl ModelCheck {
                 row.above_bound.map_or("—".to_owned(), |n| n.to_string()),
                 row.reciprocity,
                 albedo.join(" / "),
-                if row.albedo_resolved {
-                    ""
-                } else {
-                    " (under-resolved: lobe narrower than the grid)"
-                },
+                under_resolved(row),
                 row.falloff_rises_at
                     .map_or("decreases".to_owned(), |at| format!(
                         "rises again at {at:.1}°"
@@ -189,7 +182,6 @@ pub fn check_model(gpu: &GpuContext, model: &ModelFile) -> Result<ModelCheck, Lo
         .collect();
     let mut all: Vec<LobeCase> = hard.iter().map(|c| c.case).collect();
     all.extend(swapped);
-    let albedo_cases = albedo_cases();
     let plane = plane_cases();
     let bound = model.bound();
     let mut rows = Vec::new();
@@ -216,6 +208,7 @@ pub fn check_model(gpu: &GpuContext, model: &ModelFile) -> Result<ModelCheck, Lo
                 .map(|(a, b)| f64::from((a - b).abs()))
                 .fold(0.0, f64::max),
             albedo: Vec::new(),
+            albedo_error: Vec::new(),
             albedo_resolved: true,
             falloff_rises_at: None,
             examples: Vec::new(),
@@ -228,23 +221,19 @@ pub fn check_model(gpu: &GpuContext, model: &ModelFile) -> Result<ModelCheck, Lo
                 row.examples.push(format!("{} gives {value}", case.what));
             }
         }
-        let albedo_values = evaluator.evaluate(gpu, &albedo_cases, &gpu_params)?;
-        let (mu_cells, phi_cells) = QUADRATURE;
-        let cell = (1.0 / mu_cells as f64) * (2.0 * PI / phi_cells as f64);
-        for chunk in albedo_values.chunks(mu_cells * phi_cells) {
-            let mut sum = 0.0;
-            let mut largest = 0.0_f64;
-            for (index, value) in chunk.iter().enumerate() {
-                let mu = ((index / phi_cells) as f64 + 0.5) / mu_cells as f64;
-                let contribution = f64::from(*value) * mu * cell;
-                sum += contribution;
-                largest = largest.max(contribution.abs());
-            }
-            if sum > 0.0 && largest > RESOLVED_SHARE * sum {
-                row.albedo_resolved = false;
-            }
-            row.albedo.push(sum);
-        }
+        let estimates = directional_albedo(&ALBEDO_INCIDENCES, |pairs| {
+            let cases: Vec<LobeCase> = pairs
+                .iter()
+                .map(|[l, v]| LobeCase::new(to_f32(DVec3::Z), to_f32(*l), to_f32(*v)))
+                .collect();
+            let values = evaluator.evaluate(gpu, &cases, &gpu_params)?;
+            Ok(values.into_iter().map(f64::from).collect())
+        })?;
+        row.albedo = estimates.iter().map(|e| e.value).collect();
+        row.albedo_error = estimates.iter().map(|e| e.error).collect();
+        row.albedo_resolved = estimates
+            .iter()
+            .all(albedo_quadrature::AlbedoEstimate::resolved);
         let plane_values = evaluator.evaluate(gpu, &plane.cases, &gpu_params)?;
         row.falloff_rises_at = rises_after_peak(&plane.view_angles, &plane_values);
         rows.push(row);
@@ -256,6 +245,16 @@ pub fn check_model(gpu: &GpuContext, model: &ModelFile) -> Result<ModelCheck, Lo
         param_names: model.header.params.iter().map(|p| p.name.clone()).collect(),
         rows,
     })
+}
+
+/// The under-resolved mark of a row's albedo, with the largest error bound, or nothing.
+#[must_use]
+pub fn under_resolved(row: &CheckRow) -> String {
+    if row.albedo_resolved {
+        return String::new();
+    }
+    let worst = row.albedo_error.iter().copied().fold(0.0, f64::max);
+    format!(" (under-resolved: error up to ±{worst:.1e})")
 }
 
 /// The default, then each parameter at its min and at its max (the others at their default).
@@ -344,26 +343,6 @@ fn hard_cases() -> Vec<HardCase> {
             direction(30.0, 90.0),
             format!("tilted normal, L at {t}°"),
         );
-    }
-    cases
-}
-
-/// The albedo quadrature's cases: for each incidence, V at the cell midpoints in (cos theta,
-/// azimuth) over the upper hemisphere.
-fn albedo_cases() -> Vec<LobeCase> {
-    let (mu_cells, phi_cells) = QUADRATURE;
-    let mut cases = Vec::with_capacity(ALBEDO_INCIDENCES.len() * mu_cells * phi_cells);
-    for incidence in ALBEDO_INCIDENCES {
-        let l = direction(incidence, 0.0);
-        for i in 0..mu_cells {
-            let mu = (i as f64 + 0.5) / mu_cells as f64;
-            let sin = (1.0 - mu * mu).sqrt();
-            for j in 0..phi_cells {
-                let phi = (j as f64 + 0.5) / phi_cells as f64 * 2.0 * PI;
-                let v = DVec3::new(sin * phi.cos(), sin * phi.sin(), mu);
-                cases.push(LobeCase::new(to_f32(DVec3::Z), to_f32(l), to_f32(v)));
-            }
-        }
     }
     cases
 }

@@ -9,7 +9,9 @@ use eframe::egui;
 
 use super::WindowEnv;
 use crate::app::job::{Job, is_running};
-use crate::experiments::model_check::{ALBEDO_INCIDENCES, CheckRow, ModelCheck, check_model};
+use crate::experiments::model_check::{
+    ALBEDO_INCIDENCES, CheckRow, ModelCheck, check_model, under_resolved,
+};
 use crate::gpu::GpuContext;
 use crate::model_file::ModelFile;
 
@@ -203,15 +205,7 @@ fn cells(row: &CheckRow) -> Vec<String> {
         row.negative.to_string(),
         row.above_bound.map_or("—".to_owned(), |n| n.to_string()),
         format!("{:.2e}", row.reciprocity),
-        format!(
-            "{}{}",
-            albedo.join(" / "),
-            if row.albedo_resolved {
-                ""
-            } else {
-                " (under-resolved)"
-            }
-        ),
+        format!("{}{}", albedo.join(" / "), under_resolved(row)),
         row.falloff_rises_at.map_or("decreases".to_owned(), |at| {
             format!("rises again at {at:.1}°")
         }),
