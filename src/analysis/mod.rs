@@ -12,7 +12,9 @@
 //! - [`inspector`]: every quantity of the shading at one floor point.
 //! - [`setup`]: set-ups that leave the plots or the view empty, and the line that says why.
 //! - [`numeric`]: the sampling and search helpers they share.
+//! - [`decimate`]: a curve cut down to a plot's resolution, every pixel column's extremes kept.
 
+pub mod decimate;
 pub mod falloff;
 pub mod inspector;
 pub mod matching;
