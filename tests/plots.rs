@@ -5,7 +5,8 @@ use crate::common;
 
 use eframe::egui;
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use specular_lab::analysis::falloff;
 use specular_lab::app::SpecularApp;
 use specular_lab::scene::model_colors::model_rgb;
 use specular_lab::shading::Model;
@@ -172,4 +173,148 @@ fn the_report_plots_legend_is_outside_its_data_and_its_log_axis_has_several_labe
     for t in ["10", "20", "50", "100"] {
         assert!(ticks.iter().any(|x| x == t), "{t} missing in {ticks:?}");
     }
+}
+
+/// The points of the lines painted in `colour` over `frame` in the last frame: what egui was
+/// handed to draw the curves of that colour there.
+fn line_points_over(output: &egui::FullOutput, frame: egui::Rect, colour: egui::Color32) -> usize {
+    common::frame_shapes(output)
+        .into_iter()
+        .filter_map(|s| match s {
+            egui::Shape::Path(path)
+                if path.stroke.color == egui::epaint::ColorMode::Solid(colour)
+                    && egui::Rect::from_points(&path.points).intersects(frame) =>
+            {
+                Some(path.points.len())
+            }
+            _ => None,
+        })
+        .sum()
+}
+
+fn phong_colour() -> egui::Color32 {
+    let [r, g, b] = model_rgb(Model::Phong);
+    egui::Color32::from_rgb(r, g, b)
+}
+
+#[test]
+fn a_falloff_curve_is_handed_to_egui_at_most_two_points_a_pixel_column() {
+    for (n, log_y) in [(32.0, false), (0.5, false), (1e7, false), (1e7, true)] {
+        let mut harness = common::app_harness(SIZE);
+        harness.state_mut().scene.material.phong_shininess = n;
+        harness.state_mut().plots.log_y = log_y;
+        harness.run();
+        let frame = common::plot_frame(&harness.ctx, specular_lab::app::ANGULAR_PLOT);
+        let columns = (frame.width() * harness.ctx.pixels_per_point()).ceil() as usize;
+        let drawn = line_points_over(harness.output(), frame, phong_colour());
+        eprintln!(
+            "Phong n = {n}, log y {log_y}: {drawn} points over {columns} pixel columns \
+             (the curve has up to {})",
+            specular_lab::analysis::PLOT_POINTS
+        );
+        // Phong's lobe falls monotonically to 0 at 90° and stays 0: each column's first and
+        // last points are its extremes. Two a column, and the ones either side of the range.
+        assert!(
+            drawn <= 2 * columns + 4,
+            "n = {n}, log y {log_y}: {drawn} points for {columns} columns"
+        );
+        assert!(
+            drawn >= columns / 2,
+            "n = {n}: {drawn} points, the curve is drawn"
+        );
+    }
+}
+
+/// The hover readout's lines (α, then each curve's value) when the pointer is at `fraction`
+/// of the angular plot's width, halfway down.
+fn hover_readout(harness: &mut Harness<'_, SpecularApp>, fraction: f32) -> (f32, Vec<String>) {
+    let frame = common::plot_frame(&harness.ctx, specular_lab::app::ANGULAR_PLOT);
+    let at = egui::pos2(frame.left() + fraction * frame.width(), frame.center().y);
+    harness.hover_at(at);
+    harness.run();
+    let text = harness
+        .get_by_label_contains("α =")
+        .accesskit_node()
+        // A label's text is its node's value.
+        .value()
+        .expect("the readout's text");
+    (at.x, text.lines().map(str::to_owned).collect())
+}
+
+#[test]
+fn the_hover_readout_reads_the_full_resolution_curve() {
+    let mut harness = common::app_harness(SIZE);
+    harness.state_mut().scene.material.phong_shininess = 8.0;
+    harness.run();
+    let frame = common::plot_frame(&harness.ctx, specular_lab::app::ANGULAR_PLOT);
+    let bounds = *egui_plot::PlotMemory::load(
+        &harness.ctx,
+        egui::Id::unique(specular_lab::app::ANGULAR_PLOT),
+    )
+    .expect("the plot was shown")
+    .transform()
+    .bounds();
+    let degrees_a_column =
+        bounds.width() / f64::from(frame.width() * harness.ctx.pixels_per_point());
+    for fraction in [0.2, 0.37, 0.49] {
+        let (x, lines) = hover_readout(&mut harness, fraction);
+        let number = |line: &str, prefix: &str| -> f64 {
+            line.strip_prefix(prefix)
+                .and_then(|v| v.trim_end_matches('°').trim().parse().ok())
+                .unwrap_or_else(|| panic!("{line:?} is not {prefix}…"))
+        };
+        eprintln!("readout at {fraction}: {lines:?}");
+        let alpha = number(&lines[0], "α =");
+        // The readout's α is that of the point under the pointer, within a column of it: no
+        // coarser than the pixels.
+        let pointer =
+            bounds.min()[0] + f64::from((x - frame.left()) / frame.width()) * bounds.width();
+        assert!(
+            (alpha - pointer).abs() <= 2.0 * degrees_a_column + 1e-3,
+            "at {fraction}: α {alpha} for the pointer at {pointer}"
+        );
+        // Phong's value is the mirror's at that α (to the readout's rounding of α), not a
+        // decimated point's.
+        let phong = number(&lines[1], "Phong");
+        let mirror = |a: f64| falloff::angular_value(Model::Phong, a, 8.0, false);
+        let (lo, hi) = (mirror(alpha + 5e-4), mirror(alpha - 5e-4));
+        assert!(
+            phong >= lo - 1e-5 && phong <= hi + 1e-5,
+            "at α {alpha}: readout {phong}, the mirror {lo}..{hi}"
+        );
+    }
+}
+
+#[test]
+fn a_zoomed_in_falloff_plot_gets_its_detail_back() {
+    let mut harness = common::app_harness(SIZE);
+    harness.state_mut().scene.material.phong_shininess = 32.0;
+    harness.run();
+    let id = egui::Id::unique(specular_lab::app::ANGULAR_PLOT);
+    let frame = common::plot_frame(&harness.ctx, specular_lab::app::ANGULAR_PLOT);
+    let whole = line_points_over(harness.output(), frame, phong_colour());
+    // Zoomed in to 0°–20° as a wheel or a drag leaves it: the bounds set, auto-bounds off.
+    let mut memory = egui_plot::PlotMemory::load(&harness.ctx, id).expect("the plot was shown");
+    let y = memory.bounds().range_y();
+    memory.set_bounds(egui_plot::PlotBounds::from_min_max(
+        [0.0, *y.start()],
+        [20.0, *y.end()],
+    ));
+    memory.auto_bounds = false.into();
+    memory.store(&harness.ctx, id);
+    harness.run();
+    let zoomed = line_points_over(harness.output(), frame, phong_colour());
+    let columns = (frame.width() * harness.ctx.pixels_per_point()).ceil() as usize;
+    eprintln!("Phong 32: {whole} points over 0°–180°, {zoomed} over 0°–20°");
+    // Over 0°–180°, the 20° had at most a ninth of the columns and two points each; now they
+    // have all the columns.
+    let unzoomed = 2 * (columns / 9 + 1) + 4;
+    assert!(
+        zoomed > 3 * unzoomed,
+        "{zoomed} points zoomed in, at most {unzoomed} over 0°–20° before"
+    );
+    assert!(
+        zoomed <= 2 * columns + 4,
+        "{zoomed} points for {columns} columns"
+    );
 }

@@ -379,13 +379,12 @@ fn residual_plot(ui: &mut egui::Ui, result: &MatchResult) {
         .show(ui, |plot| {
             for (model, n) in lobes {
                 let curve = falloff::angular_falloff(model, n, false, CURVE_POINTS);
+                // In a narrow panel the curve has more points than the plot has pixel columns.
+                let points = super::plots::at_plot_resolution(plot, curve.points);
                 plot.line(
-                    Line::new(
-                        format!("{} {n:.3}", model.name()),
-                        PlotPoints::from(curve.points),
-                    )
-                    .color(model_color(model))
-                    .allow_band(false),
+                    Line::new(format!("{} {n:.3}", model.name()), PlotPoints::from(points))
+                        .color(model_color(model))
+                        .allow_band(false),
                 );
             }
         });

@@ -6,9 +6,10 @@
 use std::fmt::Write as _;
 
 use eframe::egui;
-use egui_plot::{Line, Plot, PlotPoints, Points, VLine};
+use egui_plot::{Line, Plot, PlotPoints, PlotUi, Points, VLine};
 
 use crate::analysis::PLOT_POINTS;
+use crate::analysis::decimate::m4_decimate;
 use crate::analysis::falloff::{self, Curve};
 use crate::analysis::inspector::{Inspection, profile_coordinate};
 use crate::analysis::matching::incidence_deg;
@@ -88,6 +89,34 @@ fn to_y(value: f64, log_y: bool) -> f64 {
     }
 }
 
+/// `points` (in the plotted coordinates) cut down to `plot`'s resolution with
+/// [`m4_decimate`]: at most about two points a pixel column of its visible x range, every
+/// column's lowest and highest kept. The range and the width are the last frame's (the plot's
+/// memory; its first frame has the bounds it was built with).
+pub(super) fn at_plot_resolution(plot: &PlotUi<'_>, points: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
+    let transform = plot.transform();
+    let bounds = transform.bounds();
+    let (left, right) = (bounds.min()[0], bounds.max()[0]);
+    let pixels = f64::from(transform.frame().width() * plot.ctx().pixels_per_point());
+    if !(left.is_finite() && right.is_finite() && left < right && pixels >= 1.0) {
+        return points;
+    }
+    let range = if plot.auto_bounds().x {
+        // The plot fits its bounds to the data it is handed: over the last frame's bounds
+        // alone, points beyond them would be dropped, the bounds fitted to what is left, and
+        // the curve cut shorter frame by frame. The whole curve is visible then anyway.
+        points
+            .iter()
+            .map(|p| p[0])
+            .filter(|x| x.is_finite())
+            .fold((left, right), |(lo, hi), x| (lo.min(x), hi.max(x)))
+    } else {
+        (left, right)
+    };
+    let columns = ((range.1 - range.0) / (right - left) * pixels).ceil() as usize;
+    m4_decimate(&points, range, columns.max(1))
+}
+
 /// The points a curve is drawn with: its own points, with y mapped to log10 for a log-y plot.
 fn drawn_points(curve: &Curve, log_y: bool) -> Vec<[f64; 2]> {
     if log_y {
@@ -97,14 +126,17 @@ fn drawn_points(curve: &Curve, log_y: bool) -> Vec<[f64; 2]> {
     }
 }
 
-fn to_line(model: Model, curve: &Curve, log_y: bool) -> Line<'static> {
+/// A built-in model's curve, as `plot` draws it (y mapped for a log-y plot when `log_y`, at the
+/// plot's resolution).
+fn to_line(plot: &PlotUi<'_>, model: Model, curve: &Curve, log_y: bool) -> Line<'static> {
     // Phong is drawn wider, so that where the two curves coincide (Phong 8 against
     // Blinn-Phong 32) both stay visible.
     let width = match model {
         Model::Phong => 3.5,
         Model::BlinnPhong => 1.5,
     };
-    Line::new(model.name(), PlotPoints::from(drawn_points(curve, log_y)))
+    let points = at_plot_resolution(plot, drawn_points(curve, log_y));
+    Line::new(model.name(), PlotPoints::from(points))
         .color(model_color(model))
         .width(width)
         // egui_plot merges the points of each 1-pixel column into a vertical band and joins
@@ -115,14 +147,16 @@ fn to_line(model: Model, curve: &Curve, log_y: bool) -> Line<'static> {
         .allow_band(false)
 }
 
-/// A model file's curve (its points as drawn, y mapped for a log-y plot when `log_y`).
-fn file_line(file: &FileCurves, points: Vec<[f64; 2]>) -> Line<'static> {
+/// A model file's curve through `points` (as plotted: y mapped for a log-y plot), at `plot`'s
+/// resolution.
+fn file_line(plot: &PlotUi<'_>, file: &FileCurves, points: Vec<[f64; 2]>) -> Line<'static> {
     // A user's model may return NaN or Inf (the shipped unsafe Phong does, for the check to
     // find): such points are left out, not drawn (a NaN vertex breaks egui's tessellation).
     let points: Vec<[f64; 2]> = points
         .into_iter()
         .filter(|[x, y]| x.is_finite() && y.is_finite())
         .collect();
+    let points = at_plot_resolution(plot, points);
     Line::new(file.name.clone(), PlotPoints::from(points))
         .color(file.color)
         .width(2.0)
@@ -215,7 +249,9 @@ fn angular_plot(
         .y_axis_label(y_label(log_y))
         .y_axis_formatter(move |mark, _| format_y(mark.value, log_y))
         .label_formatter(move |hover| {
-            // Both models' values at the hovered angle, whichever curve is nearest.
+            // Both models' values at the hovered angle, whichever curve is nearest: from the
+            // mirror and the files' full curves, never from the points drawn (cut down to the
+            // plot's resolution).
             let (egui_plot::HoverPosition::NearDataPoint { position, .. }
             | egui_plot::HoverPosition::Elsewhere { position }) = hover;
             let alpha = position.x.clamp(0.0, 180.0);
@@ -250,10 +286,10 @@ fn angular_plot(
                 let curve = plot
                     .ctx()
                     .memory_mut(|m| m.caches.cache::<AngularCache>().get(key).clone());
-                plot.line(to_line(model, &curve, log_y));
+                plot.line(to_line(plot, model, &curve, log_y));
             }
             for file in files {
-                plot.line(file_line(file, drawn_points(&file.falloff, log_y)));
+                plot.line(file_line(plot, file, drawn_points(&file.falloff, log_y)));
             }
             if let Some(cutoff) = falloff::cutoff_angle_deg(Model::Phong) {
                 plot.vline(
@@ -332,10 +368,10 @@ fn profile_plot(
         .include_y(0.0)
         .show(ui, |plot| {
             for (model, curve) in Model::ALL.into_iter().zip(&curves) {
-                plot.line(to_line(model, curve, log_y));
+                plot.line(to_line(plot, model, curve, log_y));
             }
             for file in files {
-                plot.line(file_line(file, drawn_points(&file.profile, log_y)));
+                plot.line(file_line(plot, file, drawn_points(&file.profile, log_y)));
             }
             plot.vline(VLine::new("light's foot point", 0.0).color(egui::Color32::GRAY));
             if let Some(i) = inspection {
@@ -392,6 +428,8 @@ fn polar_plot(ui: &mut egui::Ui, scene: &Scene, height: f32, files: &[FileCurves
             for model in Model::ALL {
                 let lobe =
                     polar::polar_lobe(model, shininess(model), normalized, incidence, PLOT_POINTS);
+                // The lobe is a parametric curve: each visit of a column is decimated apart.
+                let lobe = at_plot_resolution(plot, lobe);
                 plot.line(
                     Line::new(model.name(), PlotPoints::from(lobe))
                         .color(model_color(model))
@@ -399,7 +437,7 @@ fn polar_plot(ui: &mut egui::Ui, scene: &Scene, height: f32, files: &[FileCurves
                 );
             }
             for file in files {
-                plot.line(file_line(file, file.polar.clone()));
+                plot.line(file_line(plot, file, file.polar.clone()));
             }
             let [mx, my] = polar::mirror_direction(incidence);
             plot.line(
