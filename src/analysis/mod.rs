@@ -13,9 +13,14 @@
 //! - [`setup`]: set-ups that leave the plots or the view empty, and the line that says why.
 //! - [`numeric`]: the sampling and search helpers they share.
 //! - [`decimate`]: a curve cut down to a plot's resolution, every pixel column's extremes kept.
+//! - [`half_diff`]: Rusinkiewicz's half/difference angles of a pair (L, V), both ways.
+//! - [`brdf_lobe`]: the lobe the BRDF views analyse, a built-in (f64) or a model file (GPU).
+//! - [`slice`]: the BRDF image slice over (θh, θd) at one φd, and the difference of two.
 
+pub mod brdf_lobe;
 pub mod decimate;
 pub mod falloff;
+pub mod half_diff;
 pub mod inspector;
 pub mod matching;
 pub mod model_curves;
@@ -24,6 +29,7 @@ pub mod polar;
 pub mod profile;
 pub mod scene_fit;
 pub mod setup;
+pub mod slice;
 
 /// The most points one plotted curve has: the plots' built-in curves and a model file's alike.
 pub const PLOT_POINTS: usize = 2000;

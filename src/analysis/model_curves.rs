@@ -50,6 +50,20 @@ impl ModelLobe<'_> {
             .map(f64::from)
             .collect())
     }
+
+    /// The model's values at (L, V) pairs about the normal N = +Z, one dispatch (per million
+    /// pairs), as f64: the form the BRDF views ([`super::brdf_lobe`]) evaluate in.
+    ///
+    /// # Errors
+    /// [`LobeEvalError`] when the device fails.
+    pub fn pair_values(
+        &self,
+        gpu: &GpuContext,
+        pairs: &[[DVec3; 2]],
+    ) -> Result<Vec<f64>, LobeEvalError> {
+        let cases: Vec<LobeCase> = pairs.iter().map(|[l, v]| case(DVec3::Z, *l, *v)).collect();
+        self.values(gpu, &cases)
+    }
 }
 
 fn case(n: DVec3, l: DVec3, v: DVec3) -> LobeCase {
