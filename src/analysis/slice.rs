@@ -112,11 +112,7 @@ pub fn slice_pairs(samples: usize, phi_d_deg: f64) -> Vec<[DVec3; 2]> {
 ///
 /// # Errors
 /// [`LobeEvalError`] when a model file's evaluation fails on the device.
-pub fn slice(
-    lobe: &BrdfLobe<'_>,
-    samples: usize,
-    phi_d_deg: f64,
-) -> Result<Slice, LobeEvalError> {
+pub fn slice(lobe: &BrdfLobe<'_>, samples: usize, phi_d_deg: f64) -> Result<Slice, LobeEvalError> {
     let pairs = slice_pairs(samples, phi_d_deg);
     let above = |[l, v]: &[DVec3; 2]| l.z > 0.0 && v.z > 0.0;
     let visible: Vec<[DVec3; 2]> = pairs.iter().copied().filter(above).collect();
@@ -199,8 +195,8 @@ mod tests {
         // Not a function of θh alone: down the column at θh ≈ 30° it runs from cos 60°^8
         // to nearly 1.
         let column: Vec<f64> = (0..N).map(|d| s.value(N / 3, d)).collect();
-        let spread = column.iter().copied().fold(0.0, f64::max)
-            - column.iter().copied().fold(1.0, f64::min);
+        let spread =
+            column.iter().copied().fold(0.0, f64::max) - column.iter().copied().fold(1.0, f64::min);
         assert!(spread > 0.9, "{spread}");
     }
 
@@ -221,10 +217,19 @@ mod tests {
                 assert!((*l - expected_l).length() < 1e-12, "{phi_d_deg}° {i}");
                 assert!((*v - expected_v).length() < 1e-12, "{phi_d_deg}° {i}");
                 let back = half_diff(*l, *v).expect("a half vector");
-                assert!((back.theta_h - th).abs() < 1e-9, "{phi_d_deg}° {i}: {back:?}");
-                assert!((back.theta_d - td).abs() < 1e-9, "{phi_d_deg}° {i}: {back:?}");
+                assert!(
+                    (back.theta_h - th).abs() < 1e-9,
+                    "{phi_d_deg}° {i}: {back:?}"
+                );
+                assert!(
+                    (back.theta_d - td).abs() < 1e-9,
+                    "{phi_d_deg}° {i}: {back:?}"
+                );
                 let turn = (back.phi_d - pd).rem_euclid(std::f64::consts::TAU);
-                assert!(turn.min(std::f64::consts::TAU - turn) < 1e-9, "{i}: {back:?}");
+                assert!(
+                    turn.min(std::f64::consts::TAU - turn) < 1e-9,
+                    "{i}: {back:?}"
+                );
             }
         }
     }
@@ -257,7 +262,12 @@ mod tests {
         assert!(zero.min.abs() < f64::EPSILON && zero.max.abs() < f64::EPSILON);
         let b = slice(&builtin(Model::BlinnPhong, 8.0), N, 90.0).expect("f64");
         let diff = slice_difference(&a, &b).expect("same grid");
-        assert!(diff.min < 0.0 && diff.max > 0.0, "{} {}", diff.min, diff.max);
+        assert!(
+            diff.min < 0.0 && diff.max > 0.0,
+            "{} {}",
+            diff.min,
+            diff.max
+        );
         let other = slice(&builtin(Model::Phong, 8.0), N, 45.0).expect("f64");
         assert!(slice_difference(&a, &other).is_err());
     }

@@ -5,6 +5,7 @@
 //! of one of its parameters to a built-in lobe ([`model_fit`]). The CLI and the app's windows
 //! show their results; neither holds any of their logic.
 
+pub mod albedo_curve;
 pub mod albedo_quadrature;
 pub mod model_check;
 pub mod model_fit;
