@@ -64,6 +64,15 @@ impl Slice {
     }
 }
 
+/// The one line that says what a slice at `phi_d_deg` shows.
+#[must_use]
+pub fn slice_caption(phi_d_deg: f64) -> String {
+    format!(
+        "f at φd = {phi_d_deg}°: θh (half vector from the normal) across, θd (light from the \
+         half vector) up; 0 where L or V is below the horizon"
+    )
+}
+
 /// Two slices that do not share a grid.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 #[error(

@@ -14,6 +14,7 @@ use scene::SceneCommand;
 pub mod args;
 pub mod bench;
 pub mod model;
+pub mod plot;
 pub mod progress;
 pub mod render;
 pub mod report;
@@ -110,6 +111,10 @@ pub enum Command {
     /// Model files (your own lobe in WGSL): check one on the GPU.
     #[command(subcommand)]
     Model(model::ModelCommand),
+    /// The BRDF views headless: the θh/θd image slice or the albedo against incidence of a
+    /// built-in model or a model file, as a PNG chart or a CSV.
+    #[command(subcommand)]
+    Plot(plot::PlotCommand),
     /// GPU benchmarks: floor vs fill limit, specialized vs all-features, frame times, start-up,
     /// 4K export. Figures are ratios measured in one run.
     Bench(bench::BenchArgs),
@@ -146,6 +151,7 @@ pub fn main() -> ExitCode {
         Some(Command::Render(args)) => render::run(&args, headless_gpu),
         Some(Command::Scene(command)) => scene::run(&command),
         Some(Command::Model(command)) => model::run(&command),
+        Some(Command::Plot(command)) => plot::run(&command),
         Some(Command::Report(args)) => report::run(&args, headless_gpu),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Stability(args)) => stability::run(&args),

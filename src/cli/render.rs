@@ -28,6 +28,15 @@ pub enum ModelArg {
     BlinnPhong,
 }
 
+impl From<ModelArg> for Model {
+    fn from(model: ModelArg) -> Self {
+        match model {
+            ModelArg::Phong => Self::Phong,
+            ModelArg::BlinnPhong => Self::BlinnPhong,
+        }
+    }
+}
+
 /// A colour mode on the command line.
 #[derive(Clone, Copy, ValueEnum)]
 pub enum GammaArg {
@@ -94,10 +103,7 @@ pub struct RenderArgs {
 /// Applies the flags that override a scene.
 fn apply_overrides(scene: &mut Scene, args: &RenderArgs) {
     if let Some(model) = args.model {
-        scene.model = match model {
-            ModelArg::Phong => Model::Phong,
-            ModelArg::BlinnPhong => Model::BlinnPhong,
-        };
+        scene.model = model.into();
     }
     if let Some(n) = args.shininess {
         *scene.material.shininess_mut(scene.model) = n;
@@ -469,10 +475,17 @@ fn write_output(
 ) -> Result<(), Failure> {
     let bytes = png_scene::encode_png_with_scene(image, scene)
         .map_err(|e| Failure::Runtime(anyhow::anyhow!("encoding {}: {e}", path.display())))?;
-    export::write_atomic(path, &bytes, force).map_err(|e| match e {
+    export::write_atomic(path, &bytes, force).map_err(out_failure)
+}
+
+/// A failed write of `--out`: the destination's fault is bad input (exit 2), a failed write is
+/// failed work (exit 1).
+#[must_use]
+pub fn out_failure(e: ExportError) -> Failure {
+    match e {
         ExportError::Exists(_) | ExportError::NotAFile { .. } | ExportError::Folder { .. } => {
             Failure::Usage(format!("--out: {e}"))
         }
         ExportError::Write { .. } => Failure::Runtime(e.into()),
-    })
+    }
 }

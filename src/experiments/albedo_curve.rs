@@ -11,6 +11,10 @@ use crate::gpu::lobe_eval::LobeEvalError;
 /// What a lobe that is a specular factor is labelled with.
 pub const FACTOR_AS_BRDF: &str = "factor taken as a BRDF";
 
+/// The one line that says what an albedo curve shows.
+pub const ALBEDO_CAPTION: &str = "Directional albedo: the energy the lobe returns (∫ f (N·V) dV) \
+                                  against the light's angle from the normal; 1 returns all of it";
+
 /// The albedo of one lobe at each incidence.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AlbedoCurve {

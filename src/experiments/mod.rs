@@ -2,15 +2,19 @@
 //! the GPU's shading against the f64 mirror over a million hard cases) and the report
 //! ([`report`]: error against run time of every shading variant) and the check of a user's
 //! model file ([`model_check`]: NaN, negative values, reciprocity, albedo, falloff) and the fit
-//! of one of its parameters to a built-in lobe ([`model_fit`]). The CLI and the app's windows
+//! of one of its parameters to a built-in lobe ([`model_fit`]), and the BRDF views' albedo
+//! against incidence ([`albedo_curve`]) with the charts of it and of the image slice
+//! ([`albedo_chart`], [`slice_chart`]). The CLI and the app's windows
 //! show their results; neither holds any of their logic.
 
+pub mod albedo_chart;
 pub mod albedo_curve;
 pub mod albedo_quadrature;
 pub mod model_check;
 pub mod model_fit;
 pub mod plot_style;
 pub mod report;
+pub mod slice_chart;
 pub mod stability;
 
 /// `records` as CSV text (RFC 4180 through the `csv` crate: fields quoted only where they hold a

@@ -4,9 +4,9 @@
 use plotters::coord::Shift;
 use plotters::prelude::{
     BitMapBackend, DrawingArea, DrawingAreaErrorKind, DrawingBackend, IntoDrawingArea as _,
-    SVGBackend,
+    SVGBackend, Text,
 };
-use plotters::style::{FontStyle, RGBColor};
+use plotters::style::{FontStyle, IntoFont as _, RGBColor};
 
 /// Background of every chart.
 pub const BACKGROUND: RGBColor = RGBColor(30, 30, 30);
@@ -117,4 +117,31 @@ pub fn decade_label(v: f64) -> String {
         let digits = (-v.log10()).ceil().max(0.0) as usize;
         format!("{v:.digits$}")
     }
+}
+
+/// The height of [`draw_header`]'s two lines.
+const HEADER_HEIGHT: u32 = 52;
+
+/// A chart's two header lines, the title (what is plotted) and under it the one line that says
+/// what the chart shows; returns the area below them for the chart.
+///
+/// # Errors
+/// When plotters fails to draw the text.
+pub fn draw_header<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    caption: &str,
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let (header, body) = root.split_vertically(HEADER_HEIGHT);
+    header.draw(&Text::new(
+        title.to_owned(),
+        (14, 8),
+        (FONT, 17).into_font().color(&TEXT),
+    ))?;
+    header.draw(&Text::new(
+        caption.to_owned(),
+        (14, 30),
+        (FONT, 14).into_font().color(&TEXT),
+    ))?;
+    Ok(body)
 }
