@@ -41,12 +41,7 @@ pub enum PlotCommand {
 #[derive(Args)]
 pub struct LobeArgs {
     /// A built-in specular model (f64 mirror).
-    #[arg(
-        long,
-        value_enum,
-        required_unless_present = "model_file",
-        conflicts_with = "model_file"
-    )]
+    #[arg(long, value_enum, conflicts_with = "model_file")]
     pub model: Option<ModelArg>,
     /// Exponent of the built-in model, in [0, 1e7] (default: the chapter's 8 or 32).
     #[arg(long, value_name = "N", value_parser = parse_shininess,
@@ -209,7 +204,14 @@ fn with_lobe<T>(
 ) -> Result<T, Failure> {
     let runtime = |e: LobeEvalError| Failure::Runtime(e.into());
     let Some(choice) = model_choice(args.model_file.as_deref(), &args.params)? else {
-        let model = args.model.map_or(Model::Phong, Model::from);
+        // Checked here, not by clap: its "required" error names the flag on a second line,
+        // and the CLI prints one.
+        let model = Model::from(args.model.ok_or_else(|| {
+            Failure::Usage(
+                "--model: missing; give --model phong|blinn-phong or --model-file FILE.wgsl"
+                    .to_owned(),
+            )
+        })?);
         let shininess = args
             .shininess
             .unwrap_or_else(|| Scene::default().material.shininess(model));

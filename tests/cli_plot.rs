@@ -1,0 +1,235 @@
+//! `specular-lab plot slice|albedo` as a user runs it: the files it writes (a PNG of the asked
+//! size, a CSV whose header and rows are right, values checked against closed forms worked
+//! here), and bad input refused by name with exit 2 and nothing left behind.
+
+use std::path::Path;
+use std::process::Output;
+
+fn specular_lab(args: &[&str], dir: &Path) -> Output {
+    crate::common::cli_command(args, dir)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+fn files_in(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("folder")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+/// The CSV's rows after its header, each as numbers (`true`/`false` as 1/0).
+fn csv_rows(path: &Path) -> (String, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).expect("the CSV");
+    let mut lines = text.lines();
+    let header = lines.next().expect("a header").to_owned();
+    let rows = lines
+        .map(|line| {
+            line.split(',')
+                .map(|field| match field {
+                    "true" => 1.0,
+                    "false" => 0.0,
+                    number => number.parse().expect("a number"),
+                })
+                .collect()
+        })
+        .collect();
+    (header, rows)
+}
+
+#[test]
+fn plot_slice_writes_a_png_of_the_asked_size_and_a_csv_of_every_sample() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = specular_lab(
+        &[
+            "plot",
+            "slice",
+            "--model",
+            "phong",
+            "--width",
+            "700",
+            "--height",
+            "560",
+            "--out",
+            "slice.png",
+        ],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let image = image::open(dir.path().join("slice.png"))
+        .expect("a PNG")
+        .into_rgba8();
+    assert_eq!(image.dimensions(), (700, 560));
+    let distinct: std::collections::HashSet<[u8; 4]> = image.pixels().map(|p| p.0).collect();
+    assert!(distinct.len() > 100, "{} colours", distinct.len());
+
+    let out = specular_lab(
+        &[
+            "plot",
+            "slice",
+            "--model",
+            "blinn-phong",
+            "--shininess",
+            "32",
+            "--samples",
+            "300",
+            "--out",
+            "slice.csv",
+        ],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let (header, rows) = csv_rows(&dir.path().join("slice.csv"));
+    assert_eq!(header, "theta_h_deg,theta_d_deg,phi_d_deg,value");
+    assert_eq!(rows.len(), 300 * 300);
+    for row in &rows {
+        // Blinn-Phong's slice is cos^n θh, whatever θd; every row at the default φd = 90°.
+        assert_eq!(row.len(), 4);
+        assert!((row[2] - 90.0).abs() < 1e-12, "{row:?}");
+        let expected = row[0].to_radians().cos().powi(32);
+        assert!((row[3] - expected).abs() < 1e-9, "{row:?}");
+    }
+    assert_eq!(files_in(dir.path()), ["slice.csv", "slice.png"]);
+}
+
+#[test]
+fn plot_slice_of_a_model_file_runs_on_the_gpu_within_1_1024_of_the_closed_form() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models/blinn-phong.wgsl");
+    let out = specular_lab(
+        &[
+            "plot",
+            "slice",
+            "--model-file",
+            file.to_str().expect("UTF-8 path"),
+            "--param",
+            "shininess=8",
+            "--phi-d",
+            "45",
+            "--out",
+            "file.csv",
+        ],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let (_, rows) = csv_rows(&dir.path().join("file.csv"));
+    assert_eq!(rows.len(), 256 * 256);
+    for row in &rows {
+        let expected = row[0].to_radians().cos().powi(8);
+        // At φd = 45° part of the square lies below the horizon: 0 there.
+        let (th, td, pd) = (
+            row[0].to_radians(),
+            row[1].to_radians(),
+            row[2].to_radians(),
+        );
+        let light_z = td.cos() * th.cos() - td.sin() * pd.cos() * th.sin();
+        let view_z = td.cos() * th.cos() + td.sin() * pd.cos() * th.sin();
+        if light_z.min(view_z) > 1e-6 {
+            assert!((row[3] - expected).abs() < 1.0 / 1024.0, "{row:?}");
+        } else if light_z.min(view_z) < -1e-6 {
+            assert!(row[3].abs() < f64::EPSILON, "{row:?}");
+        }
+    }
+}
+
+#[test]
+fn plot_albedo_writes_the_curve_from_0_to_89_degrees() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = specular_lab(
+        &[
+            "plot",
+            "albedo",
+            "--model",
+            "blinn-phong",
+            "--normalized",
+            "--out",
+            "albedo.csv",
+        ],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let (header, rows) = csv_rows(&dir.path().join("albedo.csv"));
+    assert_eq!(header, "incidence_deg,albedo,error_bound,resolved");
+    assert_eq!(rows.len(), 90);
+    for (i, row) in rows.iter().enumerate() {
+        assert!((row[0] - i as f64).abs() < 1e-12, "{row:?}");
+        assert!(row[1] > 0.0 && row[1] <= 1.0 + row[2], "{row:?}");
+    }
+    // Energy-normalized: all of it comes back at normal incidence.
+    assert!((rows[0][1] - 1.0).abs() <= rows[0][2], "{:?}", rows[0]);
+
+    let out = specular_lab(
+        &["plot", "albedo", "--model", "phong", "--out", "albedo.png"],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        String::from_utf8_lossy(&out.stdout).contains("factor taken as a BRDF"),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    let image = image::open(dir.path().join("albedo.png"))
+        .expect("a PNG")
+        .into_rgba8();
+    assert_eq!(image.dimensions(), (800, 520));
+}
+
+#[test]
+fn plot_refuses_bad_input_by_name_and_writes_nothing() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    std::fs::write(dir.path().join("taken.png"), b"mine").expect("a file");
+    let cases: [(&[&str], &str); 8] = [
+        (&["slice", "--model", "phong", "--phi-d", "400"], "--phi-d"),
+        (&["slice", "--model", "phong", "--phi-d", "NaN"], "--phi-d"),
+        (&["slice", "--model", "phong", "--phi-d", "-1"], "--phi-d"),
+        (&["slice", "--model", "ward"], "--model"),
+        (
+            &["slice", "--model", "phong", "--samples", "16"],
+            "--samples",
+        ),
+        (
+            &["slice", "--model", "phong", "--shininess", "-3"],
+            "--shininess",
+        ),
+        (&["albedo", "--model-file", "missing.wgsl"], "--model-file"),
+        (&["slice"], "--model"),
+    ];
+    for (args, field) in cases {
+        let mut all = vec!["plot"];
+        all.extend(args);
+        all.extend(["--out", "x.png"]);
+        let out = specular_lab(&all, dir.path());
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        assert!(stderr(&out).contains(field), "{args:?}: {}", stderr(&out));
+        assert_eq!(
+            stderr(&out).lines().count(),
+            1,
+            "{args:?}: {}",
+            stderr(&out)
+        );
+    }
+    for out_path in ["no-such-folder/x.png", "taken.png", "x.txt"] {
+        let out = specular_lab(
+            &["plot", "slice", "--model", "phong", "--out", out_path],
+            dir.path(),
+        );
+        assert_eq!(out.status.code(), Some(2), "{out_path}: {}", stderr(&out));
+        assert!(
+            stderr(&out).contains("--out"),
+            "{out_path}: {}",
+            stderr(&out)
+        );
+    }
+    // Nothing written, and the existing file untouched.
+    assert_eq!(files_in(dir.path()), ["taken.png"]);
+    assert_eq!(
+        std::fs::read(dir.path().join("taken.png")).expect("read"),
+        b"mine"
+    );
+}
