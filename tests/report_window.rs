@@ -37,7 +37,7 @@ fn the_report_tables_header_stays_while_its_rows_scroll() {
     let mut harness = crate::shots::harness_on_the_fixed_report();
     let header = harness.get_by_label("spec RMSE").rect();
     // Gouraud 1×1's median, a cell of the table's second row.
-    let row = harness.get_by_label("7.502").rect();
+    let row = harness.get_by_label("6.283").rect();
     harness.hover_at(row.center());
     harness.event(egui::Event::MouseWheel {
         unit: egui::MouseWheelUnit::Point,
@@ -47,7 +47,7 @@ fn the_report_tables_header_stays_while_its_rows_scroll() {
         modifiers: egui::Modifiers::NONE,
     });
     harness.run();
-    let scrolled = harness.get_by_label("7.502").rect();
+    let scrolled = harness.get_by_label("6.283").rect();
     assert!(
         scrolled.top() < row.top() - 10.0,
         "the rows scrolled: {row:?} → {scrolled:?}"

@@ -26,7 +26,7 @@ pub struct ReportArgs {
     /// Image height.
     #[arg(long, default_value_t = 1080, value_parser = parse_size)]
     pub height: u32,
-    /// Frames timed per variant (after 3 warm-up frames).
+    /// Frames timed per variant, over 5 interleaved rounds (each round after a warm-up frame).
     #[arg(long, default_value_t = 30)]
     pub frames: usize,
     /// Output folder for report.md, report.csv, report.png and report.svg.

@@ -17,6 +17,10 @@ use super::GpuContext;
 pub struct FrameStats {
     /// Median.
     pub median_ms: f64,
+    /// Lower quartile (linear interpolation between order statistics).
+    pub q1_ms: f64,
+    /// Upper quartile.
+    pub q3_ms: f64,
     /// Fastest frame.
     pub min_ms: f64,
     /// Slowest frame.
@@ -34,18 +38,26 @@ impl FrameStats {
         }
         samples.sort_by(f64::total_cmp);
         let n = samples.len();
-        let median = if n % 2 == 1 {
-            samples[n / 2]
-        } else {
-            0.5 * (samples[n / 2 - 1] + samples[n / 2])
-        };
         Self {
-            median_ms: median,
+            median_ms: quantile(samples, 0.5),
+            q1_ms: quantile(samples, 0.25),
+            q3_ms: quantile(samples, 0.75),
             min_ms: samples[0],
             max_ms: samples[n - 1],
             frames: n,
         }
     }
+}
+
+/// The `q` quantile of sorted, non-empty `samples`, interpolating linearly between the order
+/// statistics at positions `q (n - 1)` (so the median of an even count is the mean of the middle
+/// two).
+fn quantile(samples: &[f64], q: f64) -> f64 {
+    let position = q * (samples.len() - 1) as f64;
+    let below = position.floor() as usize;
+    let above = (below + 1).min(samples.len() - 1);
+    let t = position - below as f64;
+    samples[below] + t * (samples[above] - samples[below])
 }
 
 impl std::fmt::Display for FrameStats {
@@ -282,16 +294,61 @@ pub fn time_passes(
     gpu: &GpuContext,
     warmup: usize,
     frames: usize,
-    mut record_pass: impl FnMut(&mut wgpu::CommandEncoder, Option<wgpu::RenderPassTimestampWrites<'_>>),
+    record_pass: impl FnMut(&mut wgpu::CommandEncoder, Option<wgpu::RenderPassTimestampWrites<'_>>),
 ) -> FrameTimes {
+    sample_passes(gpu, warmup, frames, record_pass).stats()
+}
+
+/// The raw frame times of one case, before they are summarised: what the report pools over its
+/// interleaved rounds.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FrameSamples {
+    /// GPU time per pass, one per frame; None without timestamp queries, or when a frame's
+    /// timestamps did not come back (a partial set would be a biased sample).
+    pub gpu: Option<Vec<f64>>,
+    /// Wall clock per pass, one per frame.
+    pub wall: Vec<f64>,
+    /// Identical passes timed together and divided.
+    pub batch: u32,
+}
+
+impl FrameSamples {
+    /// The samples summarised.
+    #[must_use]
+    pub fn stats(&self) -> FrameTimes {
+        FrameTimes {
+            gpu: self
+                .gpu
+                .clone()
+                .map(|mut gpu| FrameStats::from_samples(&mut gpu)),
+            wall: FrameStats::from_samples(&mut self.wall.clone()),
+            batch: self.batch,
+        }
+    }
+
+    /// The samples of the method comparisons use: GPU time where every frame has one, else the
+    /// wall clock.
+    #[must_use]
+    pub fn best(&self) -> &[f64] {
+        self.gpu.as_deref().unwrap_or(&self.wall)
+    }
+}
+
+/// [`time_passes`] without the summary: the frame times themselves.
+pub fn sample_passes(
+    gpu: &GpuContext,
+    warmup: usize,
+    frames: usize,
+    mut record_pass: impl FnMut(&mut wgpu::CommandEncoder, Option<wgpu::RenderPassTimestampWrites<'_>>),
+) -> FrameSamples {
     if frames == 0 {
-        return FrameTimes {
+        return FrameSamples {
             gpu: None,
-            wall: FrameStats::default(),
+            wall: Vec::new(),
             batch: 1,
         };
     }
-    let probe = time_passes_batched(gpu, 0, warmup.max(1), 1, &mut record_pass);
+    let probe = sample_passes_batched(gpu, 0, warmup.max(1), 1, &mut record_pass).stats();
     // The batch that lifts one frame above the timestamp resolution.
     let period_ms = f64::from(gpu.queue.get_timestamp_period()) * 1e-6;
     let batch = match probe.gpu {
@@ -301,7 +358,7 @@ pub fn time_passes(
         }
         _ => 1,
     };
-    time_passes_batched(gpu, 0, frames, batch, &mut record_pass)
+    sample_passes_batched(gpu, 0, frames, batch, &mut record_pass)
 }
 
 /// Times `frames` frames of `batch` identical passes each (timed together and divided), after
@@ -313,6 +370,17 @@ pub fn time_passes_batched(
     batch: u32,
     record_pass: &mut impl FnMut(&mut wgpu::CommandEncoder, Option<wgpu::RenderPassTimestampWrites<'_>>),
 ) -> FrameTimes {
+    sample_passes_batched(gpu, warmup, frames, batch, record_pass).stats()
+}
+
+/// [`time_passes_batched`] without the summary.
+fn sample_passes_batched(
+    gpu: &GpuContext,
+    warmup: usize,
+    frames: usize,
+    batch: u32,
+    record_pass: &mut impl FnMut(&mut wgpu::CommandEncoder, Option<wgpu::RenderPassTimestampWrites<'_>>),
+) -> FrameSamples {
     let batch = batch.max(1);
     let mut timer = PassTimer::new(gpu);
     let mut gpu_ms = Vec::with_capacity(frames);
@@ -341,11 +409,30 @@ pub fn time_passes_batched(
     }
     // Every frame must have come back for the GPU figure to stand: a partial set would be a
     // biased sample.
-    let gpu = (timer.enabled() && frames > 0 && gpu_ms.len() == frames)
-        .then(|| FrameStats::from_samples(&mut gpu_ms));
-    FrameTimes {
+    let gpu = (timer.enabled() && frames > 0 && gpu_ms.len() == frames).then_some(gpu_ms);
+    FrameSamples {
         gpu,
-        wall: FrameStats::from_samples(&mut wall_ms),
+        wall: wall_ms,
         batch,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::FrameStats;
+
+    #[test]
+    fn quartiles_interpolate_between_order_statistics() {
+        let odd = FrameStats::from_samples(&mut [9.0, 1.0, 5.0, 3.0, 7.0, 2.0, 8.0, 4.0, 6.0]);
+        assert_eq!((odd.q1_ms, odd.median_ms, odd.q3_ms), (3.0, 5.0, 7.0));
+        assert_eq!((odd.min_ms, odd.max_ms, odd.frames), (1.0, 9.0, 9));
+        let even = FrameStats::from_samples(&mut [4.0, 1.0, 3.0, 2.0]);
+        assert_eq!((even.q1_ms, even.median_ms, even.q3_ms), (1.75, 2.5, 3.25));
+        // One stalled frame moves a quartile by at most one order statistic.
+        let stalled =
+            FrameStats::from_samples(&mut [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 1405.0]);
+        assert_eq!((stalled.q1_ms, stalled.q3_ms), (3.0, 7.0));
+        let one = FrameStats::from_samples(&mut [2.0]);
+        assert_eq!((one.q1_ms, one.median_ms, one.q3_ms), (2.0, 2.0, 2.0));
     }
 }

@@ -136,9 +136,10 @@ impl ReportWindow {
 /// while the rows scroll.
 fn report_table(ui: &mut egui::Ui, report: &Report) {
     use egui_extras::{Column, TableBuilder};
-    const HEADER: [&str; 10] = [
+    const HEADER: [&str; 11] = [
         "variant",
         "ms median",
+        "ms quartiles",
         "ms min–max",
         "wall clock ms",
         "RMSE",
@@ -167,6 +168,7 @@ fn report_table(ui: &mut egui::Ui, report: &Report) {
                     let cells = [
                         v.name.clone(),
                         format!("{:.3}", v.timing.median_ms),
+                        format!("{:.3}–{:.3}", v.timing.q1_ms, v.timing.q3_ms),
                         format!("{:.3}–{:.3}", v.timing.min_ms, v.timing.max_ms),
                         format!("{:.3}", v.timing.wall_median_ms),
                         format!("{:.3}", v.full.rmse),
@@ -193,7 +195,7 @@ fn report_table(ui: &mut egui::Ui, report: &Report) {
     ui.label(format!(
         "adapter: {}; ms columns: {method}, wall clock (submit to idle) beside it; Pareto: \
          differences within the noise are ties (RMSE within {RMSE_TIE_LSB} LSB, the \
-         reference's own uncertainty; a median within the other's min–max)",
+         reference's own uncertainty; time quartiles that overlap, over interleaved rounds)",
         report.adapter
     ));
 }

@@ -40,6 +40,11 @@ pub struct Timing {
     pub min_ms: f64,
     /// Slowest frame in milliseconds.
     pub max_ms: f64,
+    /// Lower quartile of the frame times in milliseconds, over every interleaved round: with
+    /// [`Self::q3_ms`] the spread the Pareto front's tie rule uses ([`time_tie`]).
+    pub q1_ms: f64,
+    /// Upper quartile in milliseconds.
+    pub q3_ms: f64,
     /// Number of frames timed.
     pub frames: usize,
     /// How the time was taken: "GPU timestamps" or "wall clock".

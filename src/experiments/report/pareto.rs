@@ -11,10 +11,14 @@ use super::VariantResult;
 /// variants whose RMSE differ by less cannot be told apart by it.
 pub const RMSE_TIE_LSB: f64 = 0.19;
 
-/// Whether `a` is faster than `b` beyond the timing noise: `a`'s median frame is faster than
-/// `b`'s fastest one. Medians within the other's printed min–max spread are ties.
+/// Whether `a` is faster than `b` beyond the timing noise: `a`'s upper quartile lies below `b`'s
+/// lower one, so at least three in four of `a`'s frames beat three in four of `b`'s. Quartiles,
+/// not min–max: one frame stalled by another process (seen here: 5 ms against 1405 ms in one
+/// run) would stretch a min–max spread over every other variant and tie them all, while it
+/// moves a quartile by at most one order statistic. The report times the variants in
+/// interleaved rounds, so a slow spell of the machine lands in every variant's quartiles alike.
 fn faster(a: &VariantResult, b: &VariantResult) -> bool {
-    a.timing.median_ms < b.timing.min_ms
+    a.timing.q3_ms < b.timing.q1_ms
 }
 
 /// Whether `a`'s error is lower than `b`'s by more than the reference's uncertainty.
@@ -103,7 +107,7 @@ pub fn verdict(variants: &[VariantResult]) -> String {
         {
             format!(
                 "ties with {} within the noise (RMSE within {RMSE_TIE_LSB} LSB, time within the \
-                 spread), which stands for both",
+                 quartiles), which stands for both",
                 variants[tied].name
             )
         } else if let Some(&better) = front.iter().find(|&&k| dominates(&variants[k], shipped)) {

@@ -4,7 +4,7 @@
 use super::{Report, ReportError, Timing, VariantResult, full_image_error, specular_error};
 use crate::cpu::reference::{ReferenceImage, render_reference};
 use crate::gpu::floor::{RenderVariant, builtin_sides};
-use crate::gpu::timing::time_passes;
+use crate::gpu::timing::{FrameSamples, sample_passes};
 use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
 use crate::scene::{Scene, ViewMode};
 use crate::shading::SpecForm;
@@ -172,14 +172,37 @@ pub fn reference_image(
     ))
 }
 
-fn render_variant(
+/// Rounds the variants' frames are timed in, interleaved: every variant in every round, so that
+/// a slow spell of the machine (another process, a clock change) falls on all of them alike
+/// instead of on whichever variant was being timed; the tie rule reads the pooled frames'
+/// quartiles ([`super::time_tie`]).
+pub const TIMING_ROUNDS: usize = 5;
+
+/// The order the variants are timed in, per round: each variant once per round, the order
+/// rotated by one each round, so that no variant always follows the same one (a pipeline switch
+/// or a cooling GPU after a heavy variant lands on each in turn).
+#[must_use]
+pub fn timing_schedule(variants: usize, rounds: usize) -> Vec<Vec<usize>> {
+    (0..rounds)
+        .map(|round| (0..variants).map(|i| (i + round) % variants).collect())
+        .collect()
+}
+
+/// Frames of round `round` when `frames` are split over `rounds` (the first rounds take the
+/// remainder, one each).
+#[must_use]
+pub fn round_frames(frames: usize, rounds: usize, round: usize) -> usize {
+    frames / rounds.max(1) + usize::from(round < frames % rounds.max(1))
+}
+
+/// A target for `spec` at the report's size, with the renderer set to draw it.
+fn variant_target(
     gpu: &GpuContext,
     renderer: &mut FloorRenderer,
-    scene: &Scene,
     spec: &VariantSpec,
     options: &ReportOptions,
     specular_only: bool,
-) -> Result<(image::RgbaImage, Timing), ReportError> {
+) -> Result<RenderTarget, ReportError> {
     let k = spec.supersample.max(1);
     let (w, h) = (options.width * k, options.height * k);
     let max = gpu.max_texture_size();
@@ -193,33 +216,87 @@ fn render_variant(
         specular_only,
         ..spec.render
     };
-    let target = RenderTarget::with_samples(&gpu.device, w, h, spec.render.msaa);
-    // The first frame builds the pipeline: outside the timing.
+    Ok(RenderTarget::with_samples(
+        &gpu.device,
+        w,
+        h,
+        spec.render.msaa,
+    ))
+}
+
+/// The image of `spec` (or of its specular contribution alone), box-filtered to the report's
+/// size.
+fn variant_image(
+    gpu: &GpuContext,
+    renderer: &mut FloorRenderer,
+    scene: &Scene,
+    spec: &VariantSpec,
+    options: &ReportOptions,
+    specular_only: bool,
+) -> Result<image::RgbaImage, ReportError> {
+    let target = variant_target(gpu, renderer, spec, options, specular_only)?;
     renderer.render(gpu, scene, builtin_sides(scene), &target, None)?;
-    let frames = if specular_only { 0 } else { options.frames };
-    let times = time_passes(
-        gpu,
-        usize::from(frames > 0) * 3,
-        frames,
-        |encoder, timestamps| {
-            // The uniforms and pipelines were prepared by the render above; each timed frame
-            // records the same pass again.
-            renderer.record(encoder, scene, &target, timestamps);
-        },
+    let image = downsample(
+        &target.read_rgba(gpu).map_err(RenderError::from)?,
+        spec.supersample.max(1),
     );
-    let image = downsample(&target.read_rgba(gpu).map_err(RenderError::from)?, k);
     renderer.variant = RenderVariant::default();
-    Ok((image, {
-        let best = times.best();
-        Timing {
-            median_ms: best.median_ms,
-            min_ms: best.min_ms,
-            max_ms: best.max_ms,
-            frames: best.frames,
-            method: times.method().name().to_owned(),
-            wall_median_ms: times.wall.median_ms,
+    Ok(image)
+}
+
+/// One round's frames of `spec`.
+fn time_variant(
+    gpu: &GpuContext,
+    renderer: &mut FloorRenderer,
+    scene: &Scene,
+    spec: &VariantSpec,
+    options: &ReportOptions,
+    frames: usize,
+) -> Result<FrameSamples, ReportError> {
+    let target = variant_target(gpu, renderer, spec, options, false)?;
+    // The first frame on a new target prepares its uniforms: outside the timing.
+    renderer.render(gpu, scene, builtin_sides(scene), &target, None)?;
+    let samples = sample_passes(gpu, 1, frames, |encoder, timestamps| {
+        // The uniforms and pipelines were prepared by the render above; each timed frame
+        // records the same pass again.
+        renderer.record(encoder, scene, &target, timestamps);
+    });
+    renderer.variant = RenderVariant::default();
+    Ok(samples)
+}
+
+/// `more` appended to `pooled`: the GPU figure stands only while every round has one.
+fn pool(pooled: &mut Option<FrameSamples>, more: FrameSamples) {
+    match pooled {
+        None => *pooled = Some(more),
+        Some(p) => {
+            p.gpu = match (p.gpu.take(), more.gpu) {
+                (Some(mut a), Some(b)) => {
+                    a.extend(b);
+                    Some(a)
+                }
+                _ => None,
+            };
+            p.wall.extend(more.wall);
+            p.batch = p.batch.max(more.batch);
         }
-    }))
+    }
+}
+
+/// The row's timing from its pooled frames.
+fn timing(samples: Option<&FrameSamples>) -> Timing {
+    let times = samples.map_or_else(|| FrameSamples::default().stats(), FrameSamples::stats);
+    let best = times.best();
+    Timing {
+        median_ms: best.median_ms,
+        q1_ms: best.q1_ms,
+        q3_ms: best.q3_ms,
+        min_ms: best.min_ms,
+        max_ms: best.max_ms,
+        frames: best.frames,
+        method: times.method().name().to_owned(),
+        wall_median_ms: times.wall.median_ms,
+    }
 }
 
 /// Runs every variant of [`variants`] on `scene` and measures it against the reference.
@@ -235,7 +312,6 @@ pub fn run_report(
 ) -> Result<Report, ReportError> {
     let scene = report_scene(scene);
     let specs = variants();
-    let steps = specs.len() as f32 + 1.0;
     progress(0.0, "reference (f64, supersampled)");
     let reference = reference_image(
         &scene,
@@ -243,15 +319,20 @@ pub fn run_report(
         options.height,
         options.reference_samples,
     )?;
+    let steps = (specs.len() * (1 + TIMING_ROUNDS)) as f32 + 1.0;
+    let mut step = 1.0;
+    let mut renderers = Vec::with_capacity(specs.len());
     let mut results = Vec::with_capacity(specs.len());
-    for (i, spec) in specs.iter().enumerate() {
-        progress((i as f32 + 1.0) / steps, &spec.name);
-        // A fresh renderer per variant, and the GPU idle between them: each variant's large
-        // targets are freed before the next allocates its own.
+    for spec in &specs {
+        progress(step / steps, &spec.name);
+        step += 1.0;
+        // A renderer per variant, kept for its timing rounds (its pipelines), and the GPU idle
+        // after each image: each variant's large targets are freed before the next allocates
+        // its own.
         let mut renderer = FloorRenderer::new(gpu);
-        let (image, timing) = render_variant(gpu, &mut renderer, &scene, spec, options, false)?;
+        let image = variant_image(gpu, &mut renderer, &scene, spec, options, false)?;
         gpu.wait_idle();
-        let (spec_image, _) = render_variant(gpu, &mut renderer, &scene, spec, options, true)?;
+        let spec_image = variant_image(gpu, &mut renderer, &scene, spec, options, true)?;
         gpu.wait_idle();
         let specular: Vec<f64> = spec_image
             .pixels()
@@ -259,11 +340,39 @@ pub fn run_report(
             .collect();
         results.push(VariantResult {
             name: spec.name.clone(),
-            timing,
+            timing: Timing::default(),
             full: full_image_error(&image, &reference),
             specular: specular_error(&specular, &reference),
             note: spec.note.to_owned(),
         });
+        renderers.push(renderer);
+    }
+    let mut pooled: Vec<Option<FrameSamples>> = vec![None; specs.len()];
+    for (round, order) in timing_schedule(specs.len(), TIMING_ROUNDS)
+        .into_iter()
+        .enumerate()
+    {
+        let frames = round_frames(options.frames, TIMING_ROUNDS, round);
+        for i in order {
+            progress(
+                step / steps,
+                &format!(
+                    "timing round {}/{TIMING_ROUNDS}: {}",
+                    round + 1,
+                    specs[i].name
+                ),
+            );
+            step += 1.0;
+            if frames == 0 {
+                continue;
+            }
+            let samples = time_variant(gpu, &mut renderers[i], &scene, &specs[i], options, frames)?;
+            gpu.wait_idle();
+            pool(&mut pooled[i], samples);
+        }
+    }
+    for (result, samples) in results.iter_mut().zip(&pooled) {
+        result.timing = timing(samples.as_ref());
     }
     progress(1.0, "done");
     let m = &scene.material;

@@ -60,11 +60,13 @@ fn metric_cells(m: &ErrorMetrics) -> String {
 
 /// The CSV columns, in order. `pareto` is written for other tools; [`Report::from_csv`] checks
 /// it is a boolean and otherwise ignores it (it follows from the other columns).
-pub(super) const CSV_HEADER: [&str; 17] = [
+pub(super) const CSV_HEADER: [&str; 19] = [
     "variant",
     "median_ms",
     "min_ms",
     "max_ms",
+    "q1_ms",
+    "q3_ms",
     "frames",
     "timing_method",
     "wall_clock_median_ms",
@@ -133,20 +135,20 @@ fn variant_from_record(line: usize, fields: &[String]) -> Result<VariantResult, 
             share_over_1_lsb: number(first + 3)?,
         })
     };
-    let frames = fields[4]
+    let frames = fields[6]
         .trim()
         .parse::<usize>()
         .map_err(|e| ReportError::Csv {
             line,
             reason: format!(
                 "column 'frames': '{}' is not a frame count ({e})",
-                fields[4]
+                fields[6]
             ),
         })?;
-    if !matches!(fields[15].trim(), "true" | "false") {
+    if !matches!(fields[17].trim(), "true" | "false") {
         return Err(ReportError::Csv {
             line,
-            reason: format!("column 'pareto': '{}' is not true or false", fields[15]),
+            reason: format!("column 'pareto': '{}' is not true or false", fields[17]),
         });
     }
     Ok(VariantResult {
@@ -155,13 +157,15 @@ fn variant_from_record(line: usize, fields: &[String]) -> Result<VariantResult, 
             median_ms: number(1)?,
             min_ms: number(2)?,
             max_ms: number(3)?,
+            q1_ms: number(4)?,
+            q3_ms: number(5)?,
             frames,
-            method: fields[5].clone(),
-            wall_median_ms: number(6)?,
+            method: fields[7].clone(),
+            wall_median_ms: number(8)?,
         },
-        full: metrics(7)?,
-        specular: metrics(11)?,
-        note: fields[16].clone(),
+        full: metrics(9)?,
+        specular: metrics(13)?,
+        note: fields[18].clone(),
     })
 }
 
@@ -175,6 +179,39 @@ impl Report {
         // Writing into a String cannot fail.
         let _ = self.write_markdown(&mut out);
         out
+    }
+
+    /// The table: one row per variant.
+    fn write_variant_table(&self, out: &mut String) -> std::fmt::Result {
+        writeln!(
+            out,
+            "| variant | ms median | ms quartiles | ms min–max | wall clock ms | RMSE | max | PSNR dB | % > 1 LSB \
+             | spec RMSE | spec max | spec PSNR | spec % > 1 LSB | timing | note |"
+        )?;
+        writeln!(
+            out,
+            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|"
+        )?;
+        for v in &self.variants {
+            let t = &v.timing;
+            writeln!(
+                out,
+                "| {} | {} | {}–{} | {}–{} | {} | {} | {} | {} frames, {} | {} |",
+                md_cell(&v.name),
+                fmt_sig(t.median_ms),
+                fmt_sig(t.q1_ms),
+                fmt_sig(t.q3_ms),
+                fmt_sig(t.min_ms),
+                fmt_sig(t.max_ms),
+                fmt_sig(t.wall_median_ms),
+                metric_cells(&v.full),
+                metric_cells(&v.specular),
+                t.frames,
+                md_cell(&t.method),
+                md_cell(&v.note)
+            )?;
+        }
+        Ok(())
     }
 
     fn write_markdown(&self, out: &mut String) -> std::fmt::Result {
@@ -206,32 +243,7 @@ impl Report {
              columns compare the specular contribution alone, over floor pixels."
         )?;
         writeln!(out)?;
-        writeln!(
-            out,
-            "| variant | ms median | ms min–max | wall clock ms | RMSE | max | PSNR dB | % > 1 LSB \
-             | spec RMSE | spec max | spec PSNR | spec % > 1 LSB | timing | note |"
-        )?;
-        writeln!(
-            out,
-            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|"
-        )?;
-        for v in &self.variants {
-            let t = &v.timing;
-            writeln!(
-                out,
-                "| {} | {} | {}–{} | {} | {} | {} | {} frames, {} | {} |",
-                md_cell(&v.name),
-                fmt_sig(t.median_ms),
-                fmt_sig(t.min_ms),
-                fmt_sig(t.max_ms),
-                fmt_sig(t.wall_median_ms),
-                metric_cells(&v.full),
-                metric_cells(&v.specular),
-                t.frames,
-                md_cell(&t.method),
-                md_cell(&v.note)
-            )?;
-        }
+        self.write_variant_table(out)?;
         writeln!(out)?;
         let front: Vec<String> = pareto_front(&self.variants)
             .into_iter()
@@ -247,8 +259,8 @@ impl Report {
             out,
             "Pareto front (time vs full-image RMSE): {front}\n\nDifferences within the \
              measurement's noise are ties: RMSE within {RMSE_TIE_LSB} LSB (the reference's own \
-             uncertainty) and a median within the other's min–max; of variants tied in both the \
-             front names the faster.\n"
+             uncertainty) and time quartiles that overlap (frames pooled over interleaved rounds); of \
+             variants tied in both the front names the faster.\n"
         )?;
         let ((x_lo, x_hi), (y_lo, y_hi)) = chart_ranges(self);
         writeln!(out, "![Error against run time](report.png)")?;
@@ -296,6 +308,8 @@ impl Report {
                 t.median_ms.to_string(),
                 t.min_ms.to_string(),
                 t.max_ms.to_string(),
+                t.q1_ms.to_string(),
+                t.q3_ms.to_string(),
                 t.frames.to_string(),
                 t.method.clone(),
                 t.wall_median_ms.to_string(),

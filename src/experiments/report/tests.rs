@@ -31,6 +31,8 @@ fn variant(name: &str, ms: f64, rmse: f64) -> VariantResult {
         name: name.to_owned(),
         timing: Timing {
             median_ms: ms,
+            q1_ms: ms * 0.95,
+            q3_ms: ms * 1.05,
             min_ms: ms * 0.9,
             max_ms: ms * 1.2,
             frames: 100,
@@ -214,10 +216,61 @@ fn differences_within_the_noise_are_ties() {
         &variant("x", 1.0, 1.85),
         &variant("y", 1.0, 1.85 + 0.20)
     ));
-    // Time: a median inside the other's min–max is a tie; one below the other's fastest frame
-    // is not.
+    // Time: overlapping quartiles (9.5–10.5 against 10.45–11.55) are a tie; an upper quartile
+    // below the other's lower one (8.4 against 9.5) is not.
     assert!(time_tie(&variant("x", 10.0, 1.0), &variant("y", 11.0, 1.0)));
     assert!(!time_tie(&variant("x", 8.0, 1.0), &variant("y", 10.0, 1.0)));
+}
+
+#[test]
+fn one_stalled_frame_does_not_tie_variants_whose_quartiles_are_apart() {
+    use super::time_tie;
+    // As seen on this machine: one frame of 1405 ms among frames of 5-11 ms. Its min–max spans
+    // the other's median (the old rule's tie), its quartiles do not.
+    let mut stalled = variant("stalled", 10.0, 1.0);
+    stalled.timing.min_ms = 5.0;
+    stalled.timing.max_ms = 1405.0;
+    stalled.timing.q1_ms = 9.8;
+    stalled.timing.q3_ms = 10.2;
+    let mut slower = variant("slower", 20.0, 1.0);
+    slower.timing.q1_ms = 19.5;
+    slower.timing.q3_ms = 20.5;
+    assert!(slower.timing.median_ms < stalled.timing.max_ms);
+    assert!(!time_tie(&stalled, &slower));
+    assert_eq!(pareto_front(&[slower, stalled]), vec![1]);
+    // Quartiles that overlap by a hair still tie.
+    let mut close = variant("close", 10.3, 1.0);
+    close.timing.q1_ms = 10.19;
+    close.timing.q3_ms = 10.5;
+    let mut stalled = variant("stalled", 10.0, 1.0);
+    stalled.timing.q1_ms = 9.8;
+    stalled.timing.q3_ms = 10.2;
+    assert!(time_tie(&stalled, &close));
+}
+
+#[test]
+fn every_variant_is_timed_once_a_round_in_a_rotated_order() {
+    use super::run::{round_frames, timing_schedule};
+    let schedule = timing_schedule(4, 5);
+    assert_eq!(schedule.len(), 5);
+    for order in &schedule {
+        let mut sorted = order.clone();
+        sorted.sort_unstable();
+        assert_eq!(sorted, vec![0, 1, 2, 3], "{schedule:?}");
+    }
+    // Each variant opens a round in turn: none always follows the same one.
+    let firsts: Vec<usize> = schedule.iter().map(|o| o[0]).collect();
+    assert_eq!(firsts, vec![0, 1, 2, 3, 0]);
+    // 30 frames over 5 rounds: 6 each; 32: two rounds of 7 first.
+    assert_eq!(
+        (0..5).map(|r| round_frames(30, 5, r)).collect::<Vec<_>>(),
+        vec![6; 5]
+    );
+    assert_eq!(
+        (0..5).map(|r| round_frames(32, 5, r)).collect::<Vec<_>>(),
+        vec![7, 7, 6, 6, 6]
+    );
+    assert_eq!((0..5).map(|r| round_frames(3, 5, r)).sum::<usize>(), 3);
 }
 
 #[test]
@@ -267,7 +320,7 @@ fn markdown_lists_every_variant_and_the_front() {
     let rows: Vec<&str> = md.lines().filter(|l| l.starts_with("| ")).collect();
     assert_eq!(rows.len(), 1 + report.variants.len());
     for row in rows {
-        assert_eq!(row.replace("\\|", "").matches('|').count(), 15, "{row}");
+        assert_eq!(row.replace("\\|", "").matches('|').count(), 16, "{row}");
     }
 }
 
@@ -279,6 +332,8 @@ fn csv_round_trip() {
     report.variants[2].timing.median_ms = 1.0 / 3.0;
     report.variants[2].timing.min_ms = 0.3;
     report.variants[2].timing.max_ms = 0.4;
+    report.variants[2].timing.q1_ms = 0.32;
+    report.variants[2].timing.q3_ms = 0.35;
     report.variants[2].full.max_abs = 1e-300;
     let csv = report.to_csv();
     assert!(csv.starts_with("variant,median_ms,"));
