@@ -52,6 +52,46 @@ fn the_stability_window_shows_a_table_and_the_error_chart() {
             "{name} missing from the chart's legend"
         );
     }
+    // The column notes, at the body's size, and where a stable row shows the step's 1.000e0
+    // over all cases, the line that explains it.
+    let notes = specular_lab::experiments::stability::table::COLUMN_NOTES;
+    let body_height = harness.get_by_label("monotonic").rect().height();
+    for note in notes {
+        let height = harness.get_by_label(note).rect().height();
+        assert!(
+            height >= body_height - 1.0,
+            "{note}: {height} against {body_height}"
+        );
+    }
+    let mut stepped = report.clone();
+    let phong_zero = stepped
+        .rows
+        .iter_mut()
+        .find(|r| {
+            r.model == specular_lab::shading::Model::Phong
+                && r.form == specular_lab::shading::SpecForm::Stable
+        })
+        .expect("a stable Phong row");
+    phong_zero.max_abs_all = 1.0;
+    harness.state_mut().stability.set_report(stepped);
+    harness.run();
+    harness.get_by_label(specular_lab::experiments::stability::table::STEP_NOTE);
+    let marked = harness.query_all_by_label_contains("†").count();
+    assert!(marked >= 1, "{marked} marked cells");
+    // Without such a row, no such line.
+    let mut smooth = report.clone();
+    for row in &mut smooth.rows {
+        row.max_abs_all = row.max_abs_all.min(row.max_abs);
+    }
+    harness.state_mut().stability.set_report(smooth);
+    harness.run();
+    assert!(
+        harness
+            .query_by_label(specular_lab::experiments::stability::table::STEP_NOTE)
+            .is_none()
+    );
+    harness.state_mut().stability.set_report(report.clone());
+    harness.run();
     // The status line shows live timings: the snapshot holds only what is stable.
     let status = harness.get_by_label_contains("adapter:").rect();
     harness.mask(egui::Rect::from_min_max(

@@ -6,7 +6,9 @@ use eframe::egui;
 
 use super::WindowEnv;
 use crate::app::job::{Job, is_running};
-use crate::experiments::stability::table::{COLUMN_NOTES, HEADER, row_cells};
+use crate::experiments::stability::table::{
+    COLUMN_NOTES, HEADER, STEP_NOTE, row_cells, step_marked,
+};
 use crate::experiments::stability::{
     ErrorCurve, StabilityReport, TOLERANCE, error_curves, run_stability,
 };
@@ -132,7 +134,10 @@ fn table(ui: &mut egui::Ui, report: &StabilityReport) {
                                 } else {
                                     text
                                 };
-                                ui.label(text);
+                                let cell = ui.label(text);
+                                if column == 6 && step_marked(row) {
+                                    cell.on_hover_text(STEP_NOTE);
+                                }
                             });
                         }
                     });
@@ -140,8 +145,12 @@ fn table(ui: &mut egui::Ui, report: &StabilityReport) {
             });
     });
     ui.add_space(4.0);
+    // At the body's size and wrapped: these lines say what the columns mean.
     for note in COLUMN_NOTES {
-        ui.small(note);
+        ui.label(note);
+    }
+    if report.rows.iter().any(step_marked) {
+        ui.label(STEP_NOTE);
     }
 }
 

@@ -111,6 +111,23 @@ pub const COLUMN_NOTES: [&str; 5] = [
      form",
 ];
 
+/// The mark after a "max abs err (all)" figure that [`STEP_NOTE`] explains.
+pub const STEP_MARK: &str = "†";
+
+/// Why a stable row that passes can show "max abs err (all)" up to 1.000e0.
+pub const STEP_NOTE: &str = "†: a stable row that passes can show max abs err (all) up to \
+     1.000e0: ill-conditioned cases on a step of the shading contract (Phong's cut-off at R·V = 0, \
+     the light or the viewer at the horizon), where a 2-ulp change of the f32 input moves the \
+     reference across the step, from c^n (near 1 at low n) to 0. The figure is the step's \
+     height, not an error of the form: such cases are left out of the gated max abs err.";
+
+/// Whether `row`'s "max abs err (all)" carries [`STEP_MARK`]: a stable row that passes, with an
+/// error over every case beyond the tolerance (it can only come from ill-conditioned cases).
+#[must_use]
+pub fn step_marked(row: &Row) -> bool {
+    row.form == SpecForm::Stable && row.failures().is_empty() && row.max_abs_all > TOLERANCE
+}
+
 impl StabilityReport {
     /// Whether the stable form passed: in every stable row no NaN/Inf, max abs error over the
     /// well-conditioned cases within [`TOLERANCE`], no backward error, monotonic, at least one
@@ -182,6 +199,9 @@ impl StabilityReport {
         out.push('\n');
         for note in COLUMN_NOTES {
             let _ = writeln!(out, "{note}");
+        }
+        if self.rows.iter().any(step_marked) {
+            let _ = writeln!(out, "{STEP_NOTE}");
         }
         let failures = self.failures();
         if failures.is_empty() {
@@ -276,7 +296,14 @@ pub fn row_cells(r: &Row) -> [String; COLUMNS] {
         r.cases.to_string(),
         r.ill_conditioned.to_string(),
         err(r.max_abs, r.well_conditioned),
-        err(r.max_abs_all, r.cases - r.nan_inf.min(r.cases)),
+        if step_marked(r) {
+            format!(
+                "{} {STEP_MARK}",
+                err(r.max_abs_all, r.cases - r.nan_inf.min(r.cases))
+            )
+        } else {
+            err(r.max_abs_all, r.cases - r.nan_inf.min(r.cases))
+        },
         err(r.max_rel, r.well_conditioned),
         r.backward_errors.to_string(),
         r.nan_inf.to_string(),

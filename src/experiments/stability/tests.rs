@@ -393,3 +393,30 @@ fn csv_has_a_line_per_row() {
     assert!(csv.contains("\"a \"\"quoted\"\", adapter\",Phong,stable,0,"));
     assert!(csv.contains(",\"(1e6, 1e7]\","));
 }
+
+#[test]
+fn an_all_cases_error_beyond_the_tolerance_in_a_passing_stable_row_is_marked_and_explained() {
+    use super::table::{STEP_MARK, STEP_NOTE, row_cells, step_marked};
+    let report = twin_report();
+    let mut stepped = row(report, Model::Phong, SpecForm::Stable, "0").clone();
+    assert!(stepped.failures().is_empty(), "{stepped:?}");
+    // As the GPU shows it: the cut-off's step from 1 to 0 in an ill-conditioned case.
+    stepped.max_abs_all = 1.0;
+    assert!(step_marked(&stepped));
+    assert_eq!(row_cells(&stepped)[6], format!("1.000e0 {STEP_MARK}"));
+    let mut quiet = stepped.clone();
+    quiet.max_abs_all = TOLERANCE / 2.0;
+    assert!(!step_marked(&quiet));
+    assert!(!row_cells(&quiet)[6].contains(STEP_MARK));
+    // A naive row is not excused: its gated figure fails on its own.
+    let mut naive = stepped.clone();
+    naive.form = SpecForm::NaivePow;
+    assert!(!step_marked(&naive));
+    // The table says why wherever a row is marked, and only then.
+    let mut marked = report.clone();
+    marked.rows = vec![stepped];
+    assert!(marked.to_table().contains(STEP_NOTE));
+    let mut unmarked = report.clone();
+    unmarked.rows = vec![quiet];
+    assert!(!unmarked.to_table().contains(STEP_NOTE));
+}
