@@ -35,6 +35,7 @@ mod model_floor;
 mod no_blocking;
 mod panel;
 mod plots;
+mod preview;
 mod report;
 mod report_window;
 mod resources;

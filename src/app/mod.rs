@@ -20,6 +20,7 @@ mod panel_env;
 pub mod persistence;
 mod plot_legend;
 mod plots;
+pub mod preview;
 mod shininess_slider;
 mod sweep;
 mod viewport;
@@ -276,7 +277,13 @@ impl SpecularApp {
             .viewport
             .as_mut()
             .ok_or_else(|| anyhow::anyhow!("no viewport to save"))?;
-        let image = viewport.read_image()?;
+        // A screenshot is never a preview: during a drag it renders the view at its own size.
+        let image = if viewport.preview_scale().is_some() {
+            let [w, h] = viewport.full_size();
+            viewport.render_offscreen(&self.scene, self.models.resolved(), w, h)?
+        } else {
+            viewport.read_image()?
+        };
         let scene = model_files::scene_with_sources(&self.scene, self.models.resolved());
         files::save_png_new_name(&self.screenshot_folder, "specular-lab", &image, &scene)
     }
@@ -708,11 +715,18 @@ impl SpecularApp {
                     (TimingMethod::GpuTimestamps, None) => ("viewport GPU", time),
                     (TimingMethod::WallClock, _) => ("viewport (wall clock)", time),
                 };
+                let size = match v.preview_scale() {
+                    Some(scale) => format!(
+                        "{}×{}, preview at {:.0} % while dragging",
+                        v.size()[0],
+                        v.size()[1],
+                        scale * 100.0
+                    ),
+                    None => format!("{}×{}", v.size()[0], v.size()[1]),
+                };
                 ui.label(format!(
-                    "{name} {time} ({} renders, {}×{})",
-                    v.render_count(),
-                    v.size()[0],
-                    v.size()[1]
+                    "{name} {time} ({} renders, {size})",
+                    v.render_count()
                 ))
                 .on_hover_text(format!(
                     "{}. The view renders only on change and never waits for the GPU: the \

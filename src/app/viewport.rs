@@ -17,6 +17,7 @@ use glam::DVec3;
 use super::camera_control;
 use super::choice_labels::{Resolved, choice_label};
 use super::model_plots::{FileCurves, ModelCurves};
+use super::preview;
 use super::windows::inspector;
 use crate::analysis::inspector::{Inspection, pick_floor, project_to_pixel};
 use crate::analysis::setup::LightSetup;
@@ -49,6 +50,9 @@ pub enum Pick {
     Missed,
 }
 
+/// What a render's "done" callback sends: its wall clock (ms) and its size.
+type RenderDone = (f64, [u32; 2]);
+
 /// Owns the renderer and target of the live view.
 pub struct Viewport {
     gpu: GpuContext,
@@ -66,8 +70,10 @@ pub struct Viewport {
     // The last render's wall clock from submit to the GPU's "done" callback.
     last_wall_ms: Option<f64>,
     timer: PassTimer,
-    // Each submitted render's wall clock, sent by its "done" callback.
-    done: (mpsc::Sender<f64>, mpsc::Receiver<f64>),
+    // Each submitted render's wall clock and size, sent by its "done" callback.
+    done: (mpsc::Sender<RenderDone>, mpsc::Receiver<RenderDone>),
+    // The size of the last render whose "done" came back.
+    last_done_pixels: [u32; 2],
     // Renders submitted and not yet done.
     in_flight: usize,
     orbit_pivot: Option<glam::Vec3>,
@@ -79,6 +85,12 @@ pub struct Viewport {
     difference: Option<((Scene, [u32; 2]), DifferenceStats)>,
     // The plotted curves of the shown model files, evaluated on this device.
     curves: ModelCurves,
+    // The view's own size in pixels; the target is smaller during a preview.
+    full_pixels: [u32; 2],
+    // The scale of the drag in progress, held for the whole drag; None: full size.
+    preview: Option<f64>,
+    // The last full-size render's GPU time over its pixels: what a preview's scale is chosen by.
+    ms_per_pixel: Option<f64>,
 }
 
 impl Viewport {
@@ -105,6 +117,10 @@ impl Viewport {
             rect: egui::Rect::NOTHING,
             difference: None,
             curves: ModelCurves::default(),
+            full_pixels: [0, 0],
+            last_done_pixels: [0, 0],
+            preview: None,
+            ms_per_pixel: None,
         }
     }
 
@@ -147,6 +163,26 @@ impl Viewport {
     #[must_use]
     pub fn timing_method(&self) -> TimingMethod {
         self.timer.method()
+    }
+
+    /// The view's own size in pixels (the target's outside a preview).
+    #[must_use]
+    pub fn full_size(&self) -> [u32; 2] {
+        self.full_pixels
+    }
+
+    /// The scale of the preview in progress (a drag is on and a full-size render would exceed
+    /// its budget, see [`crate::app::preview`]), or None at full size.
+    #[must_use]
+    pub fn preview_scale(&self) -> Option<f64> {
+        self.preview
+    }
+
+    /// The last full-size render's time over its pixels, in milliseconds: the cost a preview's
+    /// scale is chosen by.
+    #[must_use]
+    pub fn ms_per_pixel(&self) -> Option<f64> {
+        self.ms_per_pixel
     }
 
     /// The target size in pixels.
@@ -240,9 +276,37 @@ impl Viewport {
         models: &Resolved,
     ) -> Result<(), RenderError> {
         let area = self.input(ui, scene);
-        let result = self.render(ui.ctx(), scene, models, area.pixels);
+        self.full_pixels = area.pixels;
+        let pixels = self.drag_pixels(ui.ctx(), area.pixels);
+        let result = self.render(ui.ctx(), scene, models, pixels);
         self.overlay(ui, &area, scene, models);
         result
+    }
+
+    /// The size to render at this frame: a preview's while any widget is dragged and a
+    /// full-size render would not fit its budget, else `full`. The scale is chosen when the
+    /// drag starts and held until it ends; the frame it ends renders at full size again.
+    fn drag_pixels(&mut self, ctx: &egui::Context, full: [u32; 2]) -> [u32; 2] {
+        let dragging = ctx.dragged_id().is_some();
+        if !dragging {
+            self.preview = None;
+            // Only a full-size render's time tells the cost of the next drag (a preview's may
+            // still be on its way back after the drag).
+            if let Some(ms) = self.last_render_ms()
+                && self.last_done_pixels == full
+                && self.in_flight == 0
+            {
+                self.ms_per_pixel = Some(ms / (f64::from(full[0]) * f64::from(full[1])).max(1.0));
+            }
+            return full;
+        }
+        if self.preview.is_none() {
+            let frame_ms = f64::from(ctx.input(|i| i.stable_dt)) * 1000.0;
+            let scale = preview::preview_scale(self.ms_per_pixel, full, frame_ms);
+            self.preview = (scale < 1.0).then_some(scale);
+        }
+        self.preview
+            .map_or(full, |scale| preview::preview_pixels(full, scale))
     }
 
     /// Takes the rest of `ui` for the view and applies its input: camera moves and the wipe
@@ -310,8 +374,9 @@ impl Viewport {
                         self.readbacks.push_back(target.start_readback(&self.gpu));
                     }
                     let sender = self.done.0.clone();
+                    let size = [target.width(), target.height()];
                     self.gpu.queue.on_submitted_work_done(move || {
-                        let _ = sender.send(submitted.elapsed().as_secs_f64() * 1000.0);
+                        let _ = sender.send((submitted.elapsed().as_secs_f64() * 1000.0, size));
                     });
                     self.in_flight += 1;
                     self.renders += 1;
@@ -357,9 +422,10 @@ impl Viewport {
     fn collect_times(&mut self, ctx: &egui::Context) {
         // The done callbacks and buffer maps run on a poll; this one returns at once.
         let _ = self.gpu.device.poll(wgpu::PollType::Poll);
-        while let Ok(ms) = self.done.1.try_recv() {
+        while let Ok((ms, pixels)) = self.done.1.try_recv() {
             self.in_flight = self.in_flight.saturating_sub(1);
             self.last_wall_ms = Some(ms);
+            self.last_done_pixels = pixels;
         }
         while let Some(ms) = self.timer.poll(&self.gpu) {
             self.last_gpu_ms = Some(ms);
@@ -384,12 +450,17 @@ impl Viewport {
         }
         if let Some(image) = newest {
             let size = [image.width() as usize, image.height() as usize];
+            // A preview frame is stretched over the view: filtered, not blocky.
+            let filter = if [image.width(), image.height()] == self.full_pixels {
+                egui::TextureOptions::NEAREST
+            } else {
+                egui::TextureOptions::LINEAR
+            };
             let frame = egui::ColorImage::from_rgba_unmultiplied(size, image.as_raw());
             match &mut self.texture {
-                Some(texture) => texture.set(frame, egui::TextureOptions::NEAREST),
+                Some(texture) => texture.set(frame, filter),
                 None => {
-                    self.texture =
-                        Some(ctx.load_texture("viewport", frame, egui::TextureOptions::NEAREST));
+                    self.texture = Some(ctx.load_texture("viewport", frame, filter));
                 }
             }
         }
@@ -401,7 +472,8 @@ impl Viewport {
     /// The figures of the difference view for the current scene and size, from the f64
     /// reference; recomputed only when the scene or size changes.
     pub fn difference_stats(&mut self, scene: &Scene) -> DifferenceStats {
-        let size = self.size();
+        // The view's own size, not a preview's: the figures stay put while dragging.
+        let size = self.full_pixels;
         let key = (scene.clone(), size);
         if let Some((cached, stats)) = &self.difference
             && *cached == key
