@@ -65,6 +65,17 @@ impl BrdfLobe<'_> {
         }
     }
 
+    /// What its values are, as a colour bar or a readout names them: `f (1/sr)` for a BRDF,
+    /// `specular factor` for a bare factor.
+    #[must_use]
+    pub fn value_name(&self) -> &'static str {
+        if self.is_brdf() {
+            "f (1/sr)"
+        } else {
+            "specular factor"
+        }
+    }
+
     /// The lobe's name as the views title it: `Phong 8`, `Blinn-Phong 32 normalized`, a model
     /// file's name and values.
     #[must_use]

@@ -481,6 +481,23 @@ pub fn save_png_new_name(
     Ok(export::write_new_name(folder, stem, "png", &bytes)?)
 }
 
+/// A plot's export: its chart as a PNG carrying the scene and its values as CSV, each under a
+/// new name `stem`-N in `folder`, as the other plots' exports are named; returns both paths.
+///
+/// # Errors
+/// When the scene cannot be encoded or a write fails.
+pub fn save_plot(
+    folder: &Path,
+    stem: &str,
+    image: &image::RgbaImage,
+    csv: &str,
+    scene: &Scene,
+) -> anyhow::Result<(PathBuf, PathBuf)> {
+    let png = save_png_new_name(folder, stem, image, scene)?;
+    let csv = export::write_new_name(folder, stem, "csv", csv.as_bytes())?;
+    Ok((png, csv))
+}
+
 fn save_window_shot(
     folder: &Path,
     shot: &egui::ColorImage,

@@ -1,6 +1,7 @@
 //! The eframe app: a side panel that edits the [`Scene`], the wgpu viewport of the floor, and the
 //! falloff plots beside it.
 
+mod brdf_lobes;
 mod camera_control;
 mod choice_labels;
 mod clamp_note;
@@ -11,6 +12,7 @@ mod files;
 mod gpu_slot;
 mod icon;
 mod job;
+mod keyed_job;
 mod log_axis;
 mod matching;
 mod model_files;
@@ -47,6 +49,8 @@ pub use panel_env::{PanelEnv, PanelRequest, PanelSection};
 pub use plots::{ANGULAR_PLOT, POLAR_PLOT, PROFILE_PLOT, PlotSettings};
 pub use sweep::SWEEP_VAR;
 pub use viewport::{Pick, Viewport, pick};
+pub use windows::albedo::{ALBEDO_EXPORT, ALBEDO_PLOT};
+pub use windows::brdf_slice::{SLICE_EXPORT, SliceSettings, slice_plot_id};
 pub use windows::inspector::{INSPECTOR_WINDOW, VIEWPORT_MARKER_RADIUS};
 pub use windows::model_check::verdict as model_check_verdict;
 pub use windows::report::REPORT_PLOT;
@@ -180,6 +184,10 @@ pub struct SpecularApp {
     pub report: windows::report::ReportWindow,
     /// The model check window.
     pub model_check: windows::model_check::ModelCheckWindow,
+    /// The BRDF slice window.
+    pub brdf_slice: windows::brdf_slice::BrdfSliceWindow,
+    /// The albedo window.
+    pub albedo: windows::albedo::AlbedoWindow,
     /// The status line's on-demand error of the current view.
     pub error_readout: error_readout::ErrorReadout,
     /// Scene files, recent scenes and exports.
@@ -250,6 +258,8 @@ impl SpecularApp {
             stability: windows::stability::StabilityWindow::default(),
             report: windows::report::ReportWindow::default(),
             model_check: windows::model_check::ModelCheckWindow::default(),
+            brdf_slice: windows::brdf_slice::BrdfSliceWindow::default(),
+            albedo: windows::albedo::AlbedoWindow::default(),
             error_readout: error_readout::ErrorReadout::default(),
             files: FileState::default(),
             models: ModelFiles::default(),
@@ -544,6 +554,9 @@ impl SpecularApp {
         }
         let env = windows::WindowEnv {
             scene: &self.scene,
+            resolved: self.models.resolved(),
+            inspection: self.inspector.inspection(&self.scene),
+            folder: &self.screenshot_folder,
             gpu: self.gpu.gpu(),
             viewport_rect: self.gpu.viewport.as_ref().map(Viewport::rect),
         };
@@ -551,6 +564,10 @@ impl SpecularApp {
         self.stability.show(ui, &env);
         self.report.show(ui, &env);
         self.model_check.show(ui, &env);
+        let exported = [self.brdf_slice.show(ui, &env), self.albedo.show(ui, &env)];
+        if let Some(said) = exported.into_iter().flatten().last() {
+            self.message = Some(said);
+        }
     }
 
     /// Files dropped on the window: model files join the model files, a scene or PNG opens.
@@ -642,6 +659,8 @@ impl SpecularApp {
                 }
                 PanelRequest::OpenStability => self.stability.open = true,
                 PanelRequest::OpenReport => self.report.open = true,
+                PanelRequest::OpenBrdfSlice => self.brdf_slice.open = true,
+                PanelRequest::OpenAlbedo => self.albedo.open = true,
             }
         }
     }

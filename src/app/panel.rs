@@ -94,6 +94,12 @@ impl PanelSection for WindowButtons {
             if ui.button("Report…").clicked() {
                 env.requests.push(PanelRequest::OpenReport);
             }
+            if ui.button("BRDF slice…").clicked() {
+                env.requests.push(PanelRequest::OpenBrdfSlice);
+            }
+            if ui.button("Albedo…").clicked() {
+                env.requests.push(PanelRequest::OpenAlbedo);
+            }
         });
     }
 }

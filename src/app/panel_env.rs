@@ -27,6 +27,10 @@ pub enum PanelRequest {
     OpenStability,
     /// Open the Report window.
     OpenReport,
+    /// Open the BRDF slice window.
+    OpenBrdfSlice,
+    /// Open the Albedo window.
+    OpenAlbedo,
 }
 
 /// What every panel section reads and reports through.

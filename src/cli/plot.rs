@@ -11,12 +11,13 @@ use super::args::{parse_shininess, parse_size};
 use super::render::{ModelArg, model_choice, out_failure};
 use crate::analysis::brdf_lobe::BrdfLobe;
 use crate::analysis::model_curves::ModelLobe;
-use crate::analysis::slice::{DEFAULT_PHI_D_DEG, MIN_SLICE_SAMPLES, Slice, slice};
+use crate::analysis::slice::{DEFAULT_PHI_D_DEG, MIN_SLICE_SAMPLES, slice};
 use crate::experiments::albedo_chart::albedo_chart;
-use crate::experiments::albedo_curve::{AlbedoCurve, albedo_curve, curve_incidences};
-use crate::experiments::csv_text;
+use crate::experiments::albedo_curve::{albedo_curve, curve_incidences};
+use crate::experiments::brdf_csv::{albedo_csv, slice_csv};
 use crate::experiments::plot_style::too_small;
-use crate::experiments::slice_chart::slice_chart;
+use crate::experiments::report::palette_colour;
+use crate::experiments::slice_chart::{ColourScale, SlicePanel, slice_chart};
 use crate::export;
 use crate::gpu::lobe_eval::{LobeEvalError, LobeEvaluator};
 use crate::scene::Scene;
@@ -255,20 +256,21 @@ fn run_slice(args: &SliceArgs) -> Result<(), Failure> {
     let (slice, title, value_name) = with_lobe(&args.lobe, |lobe| {
         let slice = slice(lobe, args.samples, args.phi_d)?;
         let title = format!("{} ({})", lobe.name(), lobe.source());
-        let value_name = if lobe.is_brdf() {
-            "f (1/sr)"
-        } else {
-            "specular factor"
-        };
-        Ok((slice, title, value_name))
+        Ok((slice, title, lobe.value_name()))
     })?;
     let bytes = match kind {
         OutKind::Png => {
-            let image = slice_chart(&slice, &title, value_name, args.log, size)
-                .map_err(|e| Failure::Runtime(e.into()))?;
+            let panel = SlicePanel {
+                slice: &slice,
+                title: &title,
+                value_name,
+                scale: ColourScale::of(&slice, args.log),
+            };
+            let image =
+                slice_chart(&[panel], &title, size).map_err(|e| Failure::Runtime(e.into()))?;
             export::encode_png(&image, &args.out.out).map_err(out_failure)?
         }
-        OutKind::Csv => slice_csv(&slice).into_bytes(),
+        OutKind::Csv => slice_csv(&[("value", &slice)]).into_bytes(),
     };
     export::write_atomic(&args.out.out, &bytes, args.out.force).map_err(out_failure)?;
     println!(
@@ -291,11 +293,11 @@ fn run_albedo(args: &AlbedoArgs) -> Result<(), Failure> {
     let bytes = match kind {
         OutKind::Png => {
             let title = format!("{} ({source})", curve.label);
-            let image =
-                albedo_chart(&curve, &title, size).map_err(|e| Failure::Runtime(e.into()))?;
+            let image = albedo_chart(&[(&curve, palette_colour(0))], &title, size)
+                .map_err(|e| Failure::Runtime(e.into()))?;
             export::encode_png(&image, &args.out.out).map_err(out_failure)?
         }
-        OutKind::Csv => albedo_csv(&curve).into_bytes(),
+        OutKind::Csv => albedo_csv(&[&curve]).into_bytes(),
     };
     export::write_atomic(&args.out.out, &bytes, args.out.force).map_err(out_failure)?;
     println!(
@@ -306,38 +308,4 @@ fn run_albedo(args: &AlbedoArgs) -> Result<(), Failure> {
         curve.worst_error()
     );
     Ok(())
-}
-
-/// The slice as CSV: a header, then one row per sample, θd row by row, θh along each.
-fn slice_csv(slice: &Slice) -> String {
-    let header = ["theta_h_deg", "theta_d_deg", "phi_d_deg", "value"].map(str::to_owned);
-    let rows = slice.theta_d_deg.iter().enumerate().flat_map(|(d, td)| {
-        slice.theta_h_deg.iter().enumerate().map(move |(h, th)| {
-            vec![
-                th.to_string(),
-                td.to_string(),
-                slice.phi_d_deg.to_string(),
-                slice.value(h, d).to_string(),
-            ]
-        })
-    });
-    csv_text(std::iter::once(header.to_vec()).chain(rows))
-}
-
-/// The curve as CSV: a header, then one row per incidence.
-fn albedo_csv(curve: &AlbedoCurve) -> String {
-    let header = ["incidence_deg", "albedo", "error_bound", "resolved"].map(str::to_owned);
-    let rows = curve
-        .incidence_deg
-        .iter()
-        .zip(&curve.estimates)
-        .map(|(a, e)| {
-            vec![
-                a.to_string(),
-                e.value.to_string(),
-                e.error.to_string(),
-                e.resolved().to_string(),
-            ]
-        });
-    csv_text(std::iter::once(header.to_vec()).chain(rows))
 }

@@ -1,7 +1,6 @@
 //! `specular-lab render`: one scene to one PNG, or a batch of scenes into a folder. Every PNG
 //! carries its scene in a text chunk.
 
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use crate::export::{self, ExportError};
@@ -161,17 +160,8 @@ impl ModelChoice {
     /// The model's name and its values, `GGX (Trowbridge-Reitz) roughness=0.25`.
     #[must_use]
     pub fn describe(&self) -> String {
-        describe_model(&self.file, &self.params)
+        self.file.describe(&self.params)
     }
-}
-
-/// A model file's name and its values, `GGX (Trowbridge-Reitz) roughness=0.25`.
-fn describe_model(file: &ModelFile, params: &[f64]) -> String {
-    let mut text = file.header.name.clone();
-    for (decl, value) in file.header.params.iter().zip(params) {
-        let _ = write!(text, " {}={value}", decl.name);
-    }
-    text
 }
 
 /// Loads `--model-file` and resolves each `--param NAME=VALUE` against its header.
@@ -455,7 +445,7 @@ fn describe_shown(job: &Job) -> String {
             format!("{} {}", model.name(), scene.material.shininess(model))
         }
         SceneChoice::File(index) => match job.models.get(index) {
-            Some(Some((file, params))) => describe_model(file, params),
+            Some(Some((file, params))) => file.describe(params),
             _ => format!("model_files[{index}]"),
         },
     };

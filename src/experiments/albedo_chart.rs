@@ -1,33 +1,41 @@
-//! Albedo against incidence as a PNG: the curve of one lobe from 0° to 89°, the line at 1 (all
-//! the energy returned), the lobe's name and what the chart shows above it.
+//! Albedo against incidence as a PNG: the curve of each lobe from 0° to 89° in its colour, the
+//! line at 1 (all the energy returned), the lobes' names and what the chart shows above it.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::albedo_curve::{ALBEDO_CAPTION, AlbedoCurve};
 use super::plot_style::{BACKGROUND, FONT, GRID, GRID_MINOR, TEXT, WHITE, draw_header, render_png};
-use super::report::palette_colour;
 
 /// An albedo chart that could not be drawn.
 #[derive(Debug, thiserror::Error)]
 #[error("albedo chart: {0}")]
 pub struct AlbedoChartError(String);
 
-fn draw<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    curve: &AlbedoCurve,
-    title: &str,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    root.fill(&BACKGROUND)?;
-    let body = draw_header(root, title, ALBEDO_CAPTION)?;
-    let points: Vec<(f64, f64)> = curve
+/// A curve's finite points, (incidence, albedo).
+fn points(curve: &AlbedoCurve) -> Vec<(f64, f64)> {
+    curve
         .incidence_deg
         .iter()
         .zip(&curve.estimates)
         .filter(|(_, e)| e.value.is_finite())
         .map(|(a, e)| (*a, e.value))
-        .collect();
-    let top = points.iter().map(|p| p.1).fold(1.0, f64::max) * 1.1;
+        .collect()
+}
+
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    curves: &[(&AlbedoCurve, [u8; 3])],
+    title: &str,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    root.fill(&BACKGROUND)?;
+    let body = draw_header(root, title, ALBEDO_CAPTION)?;
+    let top = curves
+        .iter()
+        .flat_map(|(c, _)| points(c))
+        .map(|p| p.1)
+        .fold(1.0, f64::max)
+        * 1.1;
     let mut chart = ChartBuilder::on(&body)
         .margin(14)
         .x_label_area_size(44)
@@ -52,16 +60,19 @@ fn draw<DB: DrawingBackend>(
         ))?
         .label("1: all the energy returned")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], WHITE.stroke_width(1)));
-    let [r, g, b] = palette_colour(0);
-    let colour = RGBColor(r, g, b);
-    chart
-        .draw_series(LineSeries::new(points, colour.stroke_width(3)))?
-        .label(format!(
-            "{} (error bound up to {:.1e})",
-            curve.label,
-            curve.worst_error()
-        ))
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(3)));
+    for &(curve, [r, g, b]) in curves {
+        let colour = RGBColor(r, g, b);
+        chart
+            .draw_series(LineSeries::new(points(curve), colour.stroke_width(3)))?
+            .label(format!(
+                "{} (error bound up to {:.1e})",
+                curve.label,
+                curve.worst_error()
+            ))
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(3))
+            });
+    }
     chart
         .configure_series_labels()
         .position(SeriesLabelPosition::LowerLeft)
@@ -72,14 +83,14 @@ fn draw<DB: DrawingBackend>(
     Ok(())
 }
 
-/// The curve as a `width` × `height` image titled `title`.
+/// The curves, each in its colour (sRGB bytes), as a `width` × `height` image titled `title`.
 ///
 /// # Errors
 /// [`AlbedoChartError`] below the smallest chart size, or when plotters fails.
 pub fn albedo_chart(
-    curve: &AlbedoCurve,
+    curves: &[(&AlbedoCurve, [u8; 3])],
     title: &str,
     (width, height): (u32, u32),
 ) -> Result<image::RgbaImage, AlbedoChartError> {
-    render_png(width, height, |root| draw(root, curve, title)).map_err(AlbedoChartError)
+    render_png(width, height, |root| draw(root, curves, title)).map_err(AlbedoChartError)
 }

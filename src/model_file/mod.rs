@@ -15,6 +15,7 @@
 //!
 //! Every error names the user's file, line and column: `mylobe.wgsl:14:9: ...`.
 
+use std::fmt::Write as _;
 use std::hash::{Hash as _, Hasher as _};
 use std::path::Path;
 
@@ -115,6 +116,18 @@ pub struct ModelFile {
 }
 
 impl ModelFile {
+    /// The model's name and its values (`params`, in header order), `GGX (Trowbridge-Reitz)
+    /// roughness=0.25`: how the CLI's summaries and the app's BRDF views name it.
+    #[must_use]
+    pub fn describe(&self, params: &[f64]) -> String {
+        let mut text = self.header.name.clone();
+        for (decl, value) in self.header.params.iter().zip(params) {
+            // Writing into a String cannot fail.
+            let _ = write!(text, " {}={value}", decl.name);
+        }
+        text
+    }
+
     /// The parameters' default values, in order.
     #[must_use]
     pub fn default_params(&self) -> Vec<f64> {

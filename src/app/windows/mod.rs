@@ -5,19 +5,35 @@
 //! - [`stability::StabilityWindow`]: the stability probe, run in the background.
 //! - [`report::ReportWindow`]: the error-against-run-time report, run in the background.
 //! - [`model_check::ModelCheckWindow`]: the check of a loaded model file, run in the background.
+//! - [`brdf_slice::BrdfSliceWindow`]: the θh/θd image slice of the shown models, in the
+//!   background.
+//! - [`albedo::AlbedoWindow`]: the shown models' albedo against incidence, in the background.
 
+pub mod albedo;
+pub mod brdf_slice;
 pub mod inspector;
 pub mod model_check;
 pub mod report;
 pub mod stability;
 
+use std::path::Path;
+
+use super::choice_labels::Resolved;
+use crate::analysis::inspector::Inspection;
 use crate::gpu::GpuContext;
 use crate::scene::Scene;
 
-/// What every window reads: the scene and the viewport's GPU (None without one).
+/// What every window reads: the scene, its model files, the inspected point, the working
+/// folder and the viewport's GPU (None without one).
 pub struct WindowEnv<'a> {
     /// The scene being edited.
     pub scene: &'a Scene,
+    /// The scene's model files, checked.
+    pub resolved: &'a Resolved,
+    /// The inspected floor point, taken apart, if one is picked.
+    pub inspection: Option<Inspection>,
+    /// Where exports go.
+    pub folder: &'a Path,
     /// The viewport's GPU, shared by background jobs.
     pub gpu: Option<&'a GpuContext>,
     /// Where the viewport is on screen (None without one): windows open beside it.
