@@ -15,6 +15,7 @@ mod app_models;
 mod app_undo;
 mod architecture;
 mod brdf_slice;
+mod brdf_windows;
 mod cli;
 mod cli_plot;
 mod cli_report;

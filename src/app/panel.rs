@@ -87,7 +87,7 @@ pub struct WindowButtons;
 
 impl PanelSection for WindowButtons {
     fn ui(&mut self, ui: &mut egui::Ui, env: &mut PanelEnv<'_>) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if ui.button("Stability…").clicked() {
                 env.requests.push(PanelRequest::OpenStability);
             }

@@ -186,6 +186,8 @@ fn plot(ui: &mut egui::Ui, result: &AlbedoResult) {
         .include_y(0.0)
         .include_y(1.1)
         .x_axis_label("angle of incidence (degrees from the normal)")
+        // egui_plot's own spacing labels only 0 over a 90° axis this narrow.
+        .x_grid_spacer(egui_plot::uniform_grid_spacer(|_| [10.0, 30.0, 90.0]))
         .y_axis_label("directional albedo")
         .show(ui, |plot| {
             plot.hline(HLine::new(ALL_RETURNED, 1.0).color(egui::Color32::WHITE));

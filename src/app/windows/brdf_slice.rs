@@ -379,7 +379,7 @@ impl BrdfSliceWindow {
         };
         if let Some([h, d]) = inspected {
             ui.label(format!(
-                "◆ the inspected floor point: θh {h:.1}°, θd {d:.1}° (at its own φd)"
+                "white diamond: the inspected floor point, θh {h:.1}°, θd {d:.1}° (at its own φd)"
             ));
         }
         ui.weak(format!("computed in {:.2} s", result.took.as_secs_f64()));
@@ -409,6 +409,8 @@ fn slice_plot(
         .include_y(0.0)
         .include_y(90.0)
         .x_axis_label("θh (degrees)")
+        // egui_plot's own spacing labels only 0 over a 90° axis this narrow.
+        .x_grid_spacer(egui_plot::uniform_grid_spacer(|_| [10.0, 30.0, 90.0]))
         .y_axis_label("θd (degrees)")
         .label_formatter(|hover| {
             let (egui_plot::HoverPosition::NearDataPoint { position, .. }
