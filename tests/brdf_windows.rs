@@ -4,7 +4,6 @@
 //! exports a PNG and a CSV into the working folder.
 
 use std::path::Path;
-use std::time::{Duration, Instant};
 
 use eframe::egui;
 use egui_kittest::Harness;
@@ -19,24 +18,6 @@ use crate::common;
 
 fn harness() -> Harness<'static, SpecularApp> {
     common::app_harness(egui::vec2(1400.0, 900.0))
-}
-
-/// Steps the app until `done` holds (bounded), then lets it settle.
-fn run_until(
-    harness: &mut Harness<'_, SpecularApp>,
-    what: &str,
-    done: impl Fn(&SpecularApp) -> bool,
-) {
-    let start = Instant::now();
-    while !done(harness.state()) {
-        assert!(
-            start.elapsed() < Duration::from_mins(3),
-            "{what} did not finish"
-        );
-        std::thread::sleep(Duration::from_millis(20));
-        harness.step();
-    }
-    harness.run();
 }
 
 /// The slice window's panels' values, once its job is done.
@@ -85,7 +66,7 @@ fn the_slice_window_opens_follows_the_shininess_and_reads_the_hovered_sample() {
     harness.step();
     harness.step();
     assert!(harness.state().brdf_slice.open);
-    run_until(&mut harness, "the slice", slice_done);
+    common::run_until(&mut harness, "the slice", slice_done);
     harness.get_by_label(&slice_caption(90.0));
     let took = harness
         .state()
@@ -108,7 +89,7 @@ fn the_slice_window_opens_follows_the_shininess_and_reads_the_hovered_sample() {
     assert_eq!(harness.state().brdf_slice.runs(), runs, "nothing changed");
 
     harness.state_mut().scene.material.phong_shininess = 64.0;
-    run_until(&mut harness, "the new slice", |app| {
+    common::run_until(&mut harness, "the new slice", |app| {
         slice_done(app) && app.brdf_slice.result_key() != before_key.as_ref()
     });
     let after = slice_values(harness.state());
@@ -142,7 +123,7 @@ fn a_difference_slice_of_a_model_with_itself_is_zero() {
     app.scene.view.right = ModelChoice::Builtin(Model::Phong);
     app.brdf_slice.open = true;
     harness.step();
-    run_until(&mut harness, "the slices", slice_done);
+    common::run_until(&mut harness, "the slices", slice_done);
     let values = slice_values(harness.state());
     assert_eq!(values.len(), 3, "left, right and their difference");
     assert!(values[0].iter().any(|v| *v > 0.5), "the lobe is there");
@@ -152,7 +133,7 @@ fn a_difference_slice_of_a_model_with_itself_is_zero() {
     );
     // Phong | Blinn-Phong differ.
     harness.state_mut().scene.view.right = ModelChoice::Builtin(Model::BlinnPhong);
-    run_until(&mut harness, "the pair", |app| {
+    common::run_until(&mut harness, "the pair", |app| {
         slice_done(app)
             && app
                 .brdf_slice
@@ -196,7 +177,7 @@ fn a_model_file_slices_on_the_gpu_in_the_background() {
     app.scene.shown_model_file = Some(0);
     app.brdf_slice.open = true;
     harness.step();
-    run_until(&mut harness, "the file's slice", slice_done);
+    common::run_until(&mut harness, "the file's slice", slice_done);
     let result = harness
         .state()
         .brdf_slice
@@ -228,7 +209,7 @@ fn the_albedo_window_opens_labels_a_factor_and_follows_the_shininess() {
     harness.step();
     harness.step();
     assert!(harness.state().albedo.open);
-    run_until(&mut harness, "the albedo", albedo_done);
+    common::run_until(&mut harness, "the albedo", albedo_done);
     harness.get_by_label(ALBEDO_CAPTION);
     let curve = |app: &SpecularApp| {
         app.albedo
@@ -263,7 +244,7 @@ fn the_albedo_window_opens_labels_a_factor_and_follows_the_shininess() {
     );
     let before_key = harness.state().albedo.result_key().cloned();
     harness.state_mut().scene.material.phong_shininess = 64.0;
-    run_until(&mut harness, "the new albedo", |app| {
+    common::run_until(&mut harness, "the new albedo", |app| {
         albedo_done(app) && app.albedo.result_key() != before_key.as_ref()
     });
     let after = curve(harness.state());
@@ -298,7 +279,7 @@ fn each_window_exports_a_png_and_a_csv() {
     app.brdf_slice.open = true;
     app.albedo.open = true;
     harness.step();
-    run_until(&mut harness, "both views", |app| {
+    common::run_until(&mut harness, "both views", |app| {
         slice_done(app) && albedo_done(app)
     });
     // One window at a time: they may overlap.

@@ -267,22 +267,32 @@ pub fn open_document(
         .expect("saved");
 }
 
+/// Steps the app until `done` holds (a background job finished; at most five minutes, `what`
+/// named if not), then lets it settle.
+pub fn run_until(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    what: &str,
+    done: impl Fn(&specular_lab::app::SpecularApp) -> bool,
+) {
+    use std::time::{Duration, Instant};
+    let start = Instant::now();
+    while !done(harness.state()) {
+        assert!(
+            start.elapsed() < Duration::from_mins(5),
+            "{what} did not finish"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+        harness.step();
+    }
+    harness.run();
+}
+
 /// Steps the app until the model-file fit it started has finished (bounded); its result.
 pub fn finished_fit(
     harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
 ) -> specular_lab::app::ModelFitResult {
-    use std::time::{Duration, Instant};
     harness.step();
-    let start = Instant::now();
-    while harness.state().matching.model.is_running() {
-        assert!(
-            start.elapsed() < Duration::from_mins(5),
-            "the fit did not finish"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-        harness.step();
-    }
-    harness.run();
+    run_until(harness, "the fit", |app| !app.matching.model.is_running());
     harness
         .state()
         .matching

@@ -386,6 +386,20 @@ impl BrdfSliceWindow {
     }
 }
 
+/// A plot `width` wide and a panel high that keeps its bounds: a map of fixed axes, no grid,
+/// nothing to drag or zoom.
+fn fixed_plot<'a>(id_salt: impl egui::AsIdSalt, width: f32) -> Plot<'a> {
+    Plot::new(id_salt)
+        .width(width)
+        .height(PANEL_SIDE)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .allow_double_click_reset(false)
+        .show_grid(false)
+}
+
 /// One panel's image over θh × θd with the inspected point; returns the hovered (θh, θd).
 fn slice_plot(
     ui: &mut egui::Ui,
@@ -393,17 +407,9 @@ fn slice_plot(
     image: &egui::TextureHandle,
     inspected: Option<[f64; 2]>,
 ) -> Option<[f64; 2]> {
-    Plot::new(("brdf slice", index))
+    fixed_plot(("brdf slice", index), PANEL_SIDE)
         .id(slice_plot_id(index))
-        .width(PANEL_SIDE)
-        .height(PANEL_SIDE)
         .data_aspect(1.0)
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .allow_boxed_zoom(false)
-        .allow_double_click_reset(false)
-        .show_grid(false)
         .include_x(0.0)
         .include_x(90.0)
         .include_y(0.0)
@@ -449,15 +455,7 @@ fn colour_bar(
     value_name: &str,
 ) {
     let (lo, hi) = scale.axis();
-    Plot::new(("brdf slice bar", index))
-        .width(72.0)
-        .height(PANEL_SIDE)
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .allow_boxed_zoom(false)
-        .allow_double_click_reset(false)
-        .show_grid(false)
+    fixed_plot(("brdf slice bar", index), 72.0)
         .show_x(false)
         .show_y(false)
         .show_axes([false, true])
