@@ -87,12 +87,18 @@ pub struct WindowButtons;
 
 impl PanelSection for WindowButtons {
     fn ui(&mut self, ui: &mut egui::Ui, env: &mut PanelEnv<'_>) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if ui.button("Stability…").clicked() {
                 env.requests.push(PanelRequest::OpenStability);
             }
             if ui.button("Report…").clicked() {
                 env.requests.push(PanelRequest::OpenReport);
+            }
+            if ui.button("BRDF slice…").clicked() {
+                env.requests.push(PanelRequest::OpenBrdfSlice);
+            }
+            if ui.button("Albedo…").clicked() {
+                env.requests.push(PanelRequest::OpenAlbedo);
             }
         });
     }
