@@ -94,11 +94,12 @@ fn load_with_enter(harness: &mut Harness<'_, SpecularApp>, path: &std::path::Pat
     // The field keeps the last path typed: start from an empty one.
     harness.state_mut().models.path_text.clear();
     harness.run();
-    let field = harness.get_by_role_and_label(egui::accesskit::Role::TextInput, "WGSL file");
+    let field =
+        harness.get_by_role_and_label(egui::accesskit::Role::TextInput, "WGSL or GLSL file");
     field.focus();
     harness.run();
     harness
-        .get_by_role_and_label(egui::accesskit::Role::TextInput, "WGSL file")
+        .get_by_role_and_label(egui::accesskit::Role::TextInput, "WGSL or GLSL file")
         .type_text(&path.display().to_string());
     harness.run();
     harness.key_press(egui::Key::Enter);

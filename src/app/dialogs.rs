@@ -9,6 +9,7 @@ use std::sync::Arc;
 use eframe::egui;
 
 use super::job::Job;
+use crate::model_file;
 
 /// What a dialog is for: which dialog it shows and where its answer goes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -21,7 +22,7 @@ pub enum DialogPurpose {
     ExportImage([u32; 2]),
     /// Choose the floor's texture image.
     FloorTexture,
-    /// Load a model file (a lobe in WGSL).
+    /// Load a model file (a lobe in WGSL or GLSL).
     ModelFile,
 }
 
@@ -52,7 +53,7 @@ impl DialogPurpose {
             Self::SaveSceneAs => ("Scene file", &["toml"]),
             Self::ExportImage(_) => ("PNG image", &["png"]),
             Self::FloorTexture => ("Image", &["png", "jpg", "jpeg"]),
-            Self::ModelFile => ("Model file (WGSL)", &["wgsl"]),
+            Self::ModelFile => ("Model file (WGSL or GLSL)", &model_file::MODEL_EXTENSIONS),
         }
     }
 

@@ -446,7 +446,7 @@ impl PanelSection for FileState {
     }
 }
 
-/// Opens a file dropped on the window, if any; model files (`.wgsl`) are left to the model
+/// Opens a file dropped on the window, if any; model files (`.wgsl`, `.glsl`) are left to the model
 /// files' section ([`super::model_files::is_model_file`]).
 pub fn handle_drop(ui: &egui::Ui, files: &mut FileState, scene: &mut Scene) -> Option<String> {
     let dropped = ui.input(|i| i.raw.dropped_files.clone());

@@ -1,4 +1,4 @@
-//! The "Model files" section: users' lobes in WGSL loaded by dialog, typed path or drop (at most
+//! The "Model files" section: users' lobes in WGSL or GLSL loaded by dialog, typed path or drop (at most
 //! [`MAX_MODEL_FILES`]), their parameters as sliders while a shown model uses them, and hot
 //! reload: each loaded file's folder is watched (`notify`, not recursive: editors replace a file
 //! on save), a changed file is read again, and a broken save keeps the last good version with
@@ -21,11 +21,11 @@ use super::panel_env::{PanelEnv, PanelRequest, PanelSection};
 use crate::model_file::{self, ModelFile, ParamScale};
 use crate::scene::{MAX_MODEL_FILES, ModelChoice, ModelFileRef, Scene, ViewMode};
 
-/// Whether `path` names a model file (`.wgsl`), which a drop loads as a model, not a scene.
+/// Whether `path` names a model file (`.wgsl` or `.glsl`), which a drop loads as a model, not
+/// a scene.
 #[must_use]
 pub fn is_model_file(path: &Path) -> bool {
-    path.extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("wgsl"))
+    model_file::is_model_path(path)
 }
 
 /// One loaded model file.
@@ -406,7 +406,7 @@ impl PanelSection for ModelFiles {
             // Wrapped: in the panel's width Browse… goes to the next row instead of under the
             // scroll bar.
             ui.horizontal_wrapped(|ui| {
-                let label = ui.label("WGSL file");
+                let label = ui.label("WGSL or GLSL file");
                 let field = ui
                     .add(
                         egui::TextEdit::singleline(&mut self.path_text)

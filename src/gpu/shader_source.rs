@@ -105,11 +105,11 @@ fn with_params(wrapper: &str, params: usize) -> String {
     wrapper.replace("/*PARAMS*/", &list)
 }
 
-/// The floor a model file shades: its source first (so that naga's places in it are the
+/// The floor a model file shades: its WGSL first (so that naga's places in a WGSL file are the
 /// user's lines), the shared files, then `floor_model.wgsl` calling it with its parameters.
 #[must_use]
 pub fn floor_model(model: &ModelFile) -> String {
-    floor_model_of(&model.source, model.header.params.len())
+    floor_model_of(&model.wgsl, model.header.params.len())
 }
 
 /// As [`floor_model`], for a source with `params` parameters.
@@ -125,10 +125,10 @@ pub fn floor_model_of(source: &str, params: usize) -> String {
     ])
 }
 
-/// The evaluator of a model file: its source first, the shared files, then `lobe_eval.wgsl`.
+/// The evaluator of a model file: its WGSL first, the shared files, then `lobe_eval.wgsl`.
 #[must_use]
 pub fn lobe_eval(model: &ModelFile) -> String {
-    lobe_eval_of(&model.source, model.header.params.len())
+    lobe_eval_of(&model.wgsl, model.header.params.len())
 }
 
 /// As [`lobe_eval`], for a source with `params` parameters.

@@ -1,9 +1,11 @@
-//! Model files: a user's specular lobe written in WGSL, beside Phong and Blinn-Phong.
+//! Model files: a user's specular lobe written in WGSL or GLSL, beside Phong and Blinn-Phong.
 //!
-//! A model file is WGSL with a header of `// @` lines ([`header`]) and one function,
+//! A model file is WGSL (`.wgsl`) or GLSL (`.glsl`, [`language`]) with a header of `// @` lines
+//! ([`header`]) and one function,
 //!
 //! ```text
 //! fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>, PARAMS: f32...) -> f32
+//! float specular(vec3 n, vec3 l, vec3 v, vec3 h, float PARAMS...)
 //! ```
 //!
 //! called with unit vectors towards the normal, the light and the viewer, `h` =
@@ -11,7 +13,9 @@
 //! for every point, the light or the viewer below the surface included: returning 0 there is the
 //! model's own job, as in an engine. It may call built-ins and its own helper functions; it may
 //! not declare bindings, entry points, pipeline overrides or loops (a loop that never ends would
-//! hang the GPU), which [`wgsl`] refuses by inspecting naga's IR.
+//! hang the GPU), which [`rules`] refuses by inspecting naga's IR. A WGSL file is checked as
+//! written ([`wgsl`]); a GLSL file is translated to WGSL by naga ([`glsl`]), and the tool's
+//! shaders are built of that WGSL.
 //!
 //! Every error names the user's file, line and column: `mylobe.wgsl:14:9: ...`.
 
@@ -20,11 +24,16 @@ use std::path::Path;
 
 use crate::bounded_read::read_bounded;
 
+pub mod glsl;
 pub mod header;
+pub mod language;
+pub mod naga_messages;
+pub mod rules;
 pub mod scene_ref;
 pub mod wgsl;
 
 pub use header::{Header, MAX_PARAMS, ParamDecl, ParamScale};
+pub use language::{MODEL_EXTENSIONS, ModelLanguage, is_model_path};
 pub use scene_ref::{SceneModelError, resolve_scene_model, scene_model_ref};
 
 /// The largest model file read, in bytes: a lobe is a few dozen lines.
@@ -64,8 +73,8 @@ pub enum ModelFileError {
         /// Why.
         reason: String,
     },
-    /// The file is not UTF-8 text, as WGSL must be.
-    #[error("{at}: not UTF-8 text (byte 0x{byte:02x}); WGSL is UTF-8")]
+    /// The file is not UTF-8 text, as a model file must be.
+    #[error("{at}: not UTF-8 text (byte 0x{byte:02x}); model files are UTF-8")]
     NotUtf8 {
         /// Where the first byte that is not UTF-8 lies.
         at: Place,
@@ -88,6 +97,15 @@ pub enum ModelFileError {
         /// What is wrong, in one line.
         message: String,
     },
+    /// The GLSL does not parse, does not validate, breaks a rule of model files, or naga cannot
+    /// translate it to WGSL.
+    #[error("{at}: {message}")]
+    Glsl {
+        /// Where, in the user's file.
+        at: Place,
+        /// What is wrong, in one line.
+        message: String,
+    },
 }
 
 impl ModelFileError {
@@ -95,7 +113,10 @@ impl ModelFileError {
     #[must_use]
     pub fn place(&self) -> Option<&Place> {
         match self {
-            Self::NotUtf8 { at, .. } | Self::Header { at, .. } | Self::Wgsl { at, .. } => Some(at),
+            Self::NotUtf8 { at, .. }
+            | Self::Header { at, .. }
+            | Self::Wgsl { at, .. }
+            | Self::Glsl { at, .. } => Some(at),
             Self::Read { .. } => None,
         }
     }
@@ -108,9 +129,14 @@ pub struct ModelFile {
     pub origin: String,
     /// What its header says.
     pub header: Header,
-    /// Its WGSL source, as read.
+    /// The language it is written in.
+    pub language: ModelLanguage,
+    /// Its source, as read (in its language): what scenes and exported PNGs carry.
     pub source: String,
-    /// A hash of the source: pipelines built from it are cached by this.
+    /// The WGSL the tool's shaders are built of: the source itself for a WGSL file, naga's
+    /// translation for a GLSL one.
+    pub wgsl: String,
+    /// A hash of the language and the source: pipelines built from it are cached by this.
     pub content_hash: u64,
 }
 
@@ -170,19 +196,31 @@ pub fn parse_model_bytes(bytes: &[u8], origin: &str) -> Result<ModelFile, ModelF
     }
 }
 
-/// Checks a model file's source: its header, then its WGSL.
+/// Checks a model file's source: its header, then its WGSL or GLSL, as `origin`'s extension
+/// says ([`ModelLanguage::of_origin`]).
 ///
 /// # Errors
-/// [`ModelFileError::Header`] or [`ModelFileError::Wgsl`], at their place in the file.
+/// [`ModelFileError::Header`], [`ModelFileError::Wgsl`] or [`ModelFileError::Glsl`], at their
+/// place in the file.
 pub fn parse_model(source: &str, origin: &str) -> Result<ModelFile, ModelFileError> {
     let header = header::parse_header(source, origin)?;
-    wgsl::check_wgsl(source, origin, &header)?;
+    let language = ModelLanguage::of_origin(origin);
+    let wgsl = match language {
+        ModelLanguage::Wgsl => {
+            wgsl::check_wgsl(source, origin, &header)?;
+            source.to_owned()
+        }
+        ModelLanguage::Glsl => glsl::translate_glsl(source, origin, &header)?,
+    };
     let mut hasher = std::collections::hash_map::DefaultHasher::new();
+    language.hash(&mut hasher);
     source.hash(&mut hasher);
     Ok(ModelFile {
         origin: origin.to_owned(),
         header,
+        language,
         source: source.to_owned(),
+        wgsl,
         content_hash: hasher.finish(),
     })
 }

@@ -638,7 +638,7 @@ impl Scene {
             if model.path.as_os_str().is_empty() {
                 return Err(SceneError::new(
                     format!("model_files[{index}].path"),
-                    "expected the path of a model file (.wgsl), found an empty string",
+                    "expected the path of a model file (.wgsl or .glsl), found an empty string",
                 ));
             }
             for (name, value) in &model.params {

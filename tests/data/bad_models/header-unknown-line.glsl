@@ -1,0 +1,6 @@
+// @model Bad
+// @parameter shininess 0.1..1000 = 8 log
+
+float specular(vec3 n, vec3 l, vec3 v, vec3 h, float shininess) {
+    return 0.0;
+}

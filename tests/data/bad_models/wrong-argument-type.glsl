@@ -1,0 +1,6 @@
+// @model Bad
+// @param shininess 0.1..1000 = 8 log
+
+float specular(vec3 n, vec3 l, vec3 v, vec3 h, int shininess) {
+    return pow(max(dot(n, h), 0.0), float(shininess));
+}
