@@ -1,5 +1,5 @@
 //! The plots' curves of a model file, evaluated on the GPU (`analysis::model_curves`): the
-//! chapter's Phong and Blinn-Phong as files lie within 1/1024 of the f64 mirror's curves at
+//! chapter's Phong and Blinn-Phong as files (WGSL and GLSL) lie within 1/1024 of the f64 mirror's curves at
 //! every point (the custom path is honest), and a GGX lobe peaks at the mirror direction and
 //! falls off. The deviations are printed (`--nocapture`).
 
@@ -45,6 +45,8 @@ fn the_chapters_models_as_files_plot_within_1_1024_of_the_f64_mirror() {
     for (file, model) in [
         ("phong.wgsl", Model::Phong),
         ("blinn-phong.wgsl", Model::BlinnPhong),
+        ("phong.glsl", Model::Phong),
+        ("blinn-phong.glsl", Model::BlinnPhong),
     ] {
         let model_file = load(file);
         let evaluator = LobeEvaluator::new(gpu(), &model_file).expect("builds");

@@ -1,4 +1,4 @@
-//! Model files (a user's lobe in WGSL): every shipped example loads, and every bad file gets
+//! Model files (a user's lobe in WGSL or GLSL): every shipped example loads, and every bad file gets
 //! its own named error at its place in the file, never a panic.
 
 use std::path::{Path, PathBuf};
@@ -20,11 +20,12 @@ fn every_shipped_model_loads_with_its_parameters() {
         names.push(model.header.name);
     }
     names.sort();
-    assert_eq!(names.len(), 7, "{names:?}");
+    // Seven in WGSL, the chapter's two in GLSL.
+    assert_eq!(names.len(), 9, "{names:?}");
 }
 
 /// Each bad file, the place its error points at and what the message must say.
-const BAD_MODELS: [(&str, &str, &str); 22] = [
+const BAD_MODELS: [(&str, &str, &str); 38] = [
     (
         "binding.wgsl",
         "4:23",
@@ -127,6 +128,81 @@ const BAD_MODELS: [(&str, &str, &str); 22] = [
         "4:1",
         "'specular' does not return an f32",
     ),
+    // GLSL: every place in the user's file, never in the generated wrapper.
+    (
+        "header-unknown-line.glsl",
+        "2:4",
+        "unknown header line '@parameter'",
+    ),
+    (
+        "int-return.glsl",
+        "6:16",
+        "in 'specular': The `return` expression does not match the declared return type",
+    ),
+    (
+        "loop-for.glsl",
+        "6:5",
+        "a loop in 'specular': model files may not loop",
+    ),
+    (
+        "loop-while-in-helper.glsl",
+        "6:5",
+        "a loop in 'halve': model files may not loop",
+    ),
+    (
+        "main.glsl",
+        "10:1",
+        "entry point 'main': a model file holds functions only",
+    ),
+    (
+        "no-specular-function.glsl",
+        "1:1",
+        "no function 'specular': define `float specular(vec3 n, vec3 l, vec3 v, vec3 h, float \
+         shininess)`",
+    ),
+    ("not-utf8.glsl", "3:7", "not UTF-8 text (byte 0xe9)"),
+    (
+        "reserved-name.glsl",
+        "4:7",
+        "names starting with 'specular_lab_' are the tool's own",
+    ),
+    (
+        "shader-input.glsl",
+        "4:30",
+        "'normal' is a shader input or output: a model file may not declare or read them",
+    ),
+    (
+        "syntax-missing-semicolon.glsl",
+        "6:5",
+        "Expected Comma or Semicolon, found Return",
+    ),
+    (
+        "unclosed-brace.glsl",
+        "5:47",
+        "the file ends before the declaration does",
+    ),
+    (
+        "uniform-block.glsl",
+        "4:29",
+        "global 'Strength': a model file may not declare resources or bindings",
+    ),
+    ("unknown-identifier.glsl", "6:20", "unknown identifier 'nh'"),
+    (
+        "version-line.glsl",
+        "4:1",
+        "a model file has no `#version` line",
+    ),
+    (
+        "wrong-argument-count.glsl",
+        "4:1",
+        "'specular' takes 4 arguments, not 5; expected `float specular(vec3 n, vec3 l, vec3 v, \
+         vec3 h, float shininess)`",
+    ),
+    (
+        "wrong-argument-type.glsl",
+        "4:1",
+        "argument 5 ('shininess') is not a float",
+    ),
 ];
 
 #[test]
@@ -183,6 +259,8 @@ fn the_chapters_models_as_files_match_the_f64_mirror_on_the_gpu() {
     for (file, model) in [
         ("phong.wgsl", Model::Phong),
         ("blinn-phong.wgsl", Model::BlinnPhong),
+        ("phong.glsl", Model::Phong),
+        ("blinn-phong.glsl", Model::BlinnPhong),
     ] {
         let path = data("assets/models").join(file);
         let model_file = model_file::load_model_file(&path).expect("loads");

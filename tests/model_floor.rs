@@ -1,5 +1,5 @@
 //! The floor shaded by a model file (`shaders/floor_model.wgsl`): the chapter's Phong and
-//! Blinn-Phong as files render as the built-in models do, a file whose names clash with the
+//! Blinn-Phong as files (WGSL and GLSL) render as the built-in models do, a file whose names clash with the
 //! floor shader's renders, every shipped model shows its highlight, and pipelines are built
 //! once per file content, never per parameter value.
 
@@ -50,6 +50,8 @@ fn the_chapters_models_as_files_render_within_one_lsb_of_the_built_in_ones() {
     for (file, model) in [
         ("phong.wgsl", Model::Phong),
         ("blinn-phong.wgsl", Model::BlinnPhong),
+        ("phong.glsl", Model::Phong),
+        ("blinn-phong.glsl", Model::BlinnPhong),
     ] {
         let model_file = load(file);
         for color_mode in [ColorMode::Legacy, ColorMode::Srgb] {
