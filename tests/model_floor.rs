@@ -187,7 +187,8 @@ fn every_shipped_model_renders_with_its_highlight() {
         assert!(worst >= 20, "{}: no highlight ({worst})", path.display());
         count += 1;
     }
-    assert_eq!(count, 7);
+    // Seven in WGSL, the chapter's two in GLSL.
+    assert_eq!(count, 9);
 }
 
 /// Side by side, a model file takes the scene's model's side and the other side stays
