@@ -198,6 +198,14 @@ fn keys_1_to_4_switch_view_modes_with_a_snapshot_each() {
         harness.key_press(key);
         harness.run();
         assert_eq!(harness.state().scene.view.mode, mode);
+        if mode == ViewMode::Difference {
+            // The legend's figures come from a background job: the snapshot shows them in.
+            crate::common::run_until(&mut harness, "the difference figures", |app| {
+                app.viewport()
+                    .and_then(|v| v.difference_figures(&app.scene))
+                    .is_some_and(|(_, current)| current)
+            });
+        }
         mask_status(&mut harness);
         harness.snapshot(name);
     }

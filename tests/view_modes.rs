@@ -247,3 +247,36 @@ fn switching_view_modes_builds_each_pipeline_once() {
     // Phong, Blinn-Phong (textured) and the heat map (untextured).
     assert_eq!(first.pipelines_built, 3, "{:?}", first.pipeline_keys);
 }
+
+/// The difference view's figures come from a background job, never from the frame that
+/// shows them: the first frame has none, they arrive equal to the f64 reference at the view's
+/// own size, and a moved light marks them as out of date until the new ones are in.
+#[test]
+fn the_difference_figures_are_computed_in_the_background_and_marked_while_out_of_date() {
+    let mut harness = crate::common::app_harness(eframe::egui::vec2(1280.0, 800.0));
+    harness.state_mut().scene.view.mode = ViewMode::Difference;
+    harness.step();
+    let figures = |app: &specular_lab::app::SpecularApp| {
+        app.viewport()
+            .and_then(|v| v.difference_figures(&app.scene))
+    };
+    crate::common::run_until(&mut harness, "the difference figures", |app| {
+        figures(app).is_some_and(|(_, current)| current)
+    });
+    let [w, h] = harness.state().viewport().expect("viewport").full_size();
+    let expected = specular_difference(&harness.state().scene, w, h);
+    let (stats, current) = figures(harness.state()).expect("figures");
+    assert!(current);
+    assert_eq!(stats, expected);
+    // A moved light: the figures shown are the old ones, marked, until the new ones are in.
+    harness.state_mut().scene.light.position.x += 0.5;
+    let (old, current) = figures(harness.state()).expect("figures");
+    assert_eq!(old, expected);
+    assert!(!current, "figures of the old light must be marked");
+    crate::common::run_until(&mut harness, "the new difference figures", |app| {
+        figures(app).is_some_and(|(_, current)| current)
+    });
+    let moved = specular_difference(&harness.state().scene, w, h);
+    assert_eq!(figures(harness.state()).expect("figures").0, moved);
+    assert_ne!(moved, expected);
+}

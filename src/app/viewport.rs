@@ -16,6 +16,7 @@ use glam::DVec3;
 
 use super::camera_control;
 use super::choice_labels::{Resolved, choice_label};
+use super::keyed_job::KeyedJob;
 use super::model_plots::{FileCurves, ModelCurves};
 use super::preview;
 use super::windows::inspector;
@@ -82,7 +83,8 @@ pub struct Viewport {
     // The point under inspection, marked over the image.
     inspected: Option<Inspection>,
     rect: egui::Rect,
-    difference: Option<((Scene, [u32; 2]), DifferenceStats)>,
+    // The difference view's figures from the f64 reference, computed in the background.
+    difference: KeyedJob<(Scene, [u32; 2]), DifferenceStats>,
     // The plotted curves of the shown model files, evaluated on this device.
     curves: ModelCurves,
     // The view's own size in pixels; the target is smaller during a preview.
@@ -115,7 +117,7 @@ impl Viewport {
             picked: None,
             inspected: None,
             rect: egui::Rect::NOTHING,
-            difference: None,
+            difference: KeyedJob::default(),
             curves: ModelCurves::default(),
             full_pixels: [0, 0],
             last_done_pixels: [0, 0],
@@ -469,20 +471,35 @@ impl Viewport {
         }
     }
 
-    /// The figures of the difference view for the current scene and size, from the f64
-    /// reference; recomputed only when the scene or size changes.
-    pub fn difference_stats(&mut self, scene: &Scene) -> DifferenceStats {
-        // The view's own size, not a preview's: the figures stay put while dragging.
-        let size = self.full_pixels;
-        let key = (scene.clone(), size);
-        if let Some((cached, stats)) = &self.difference
-            && *cached == key
-        {
-            return *stats;
+    /// The figures of the difference view from the f64 reference, for the current scene at the
+    /// view's own size, and whether they are for it: they are computed on a background thread
+    /// when the scene or size changes (one run at a time; a drag's many scenes start a run each
+    /// time the last one is done), and the last figures stay shown, marked, meanwhile. Nothing
+    /// here waits.
+    pub fn difference_stats(
+        &mut self,
+        ctx: &egui::Context,
+        scene: &Scene,
+    ) -> Option<(DifferenceStats, bool)> {
+        let key = (scene.clone(), self.full_pixels);
+        if self.difference.wants(&key) {
+            let (scene, [w, h]) = key.clone();
+            self.difference.start(ctx, key.clone(), move |_| {
+                reference::specular_difference(&scene, w.max(1), h.max(1))
+            });
         }
-        let stats = reference::specular_difference(scene, size[0].max(1), size[1].max(1));
-        self.difference = Some((key, stats));
-        stats
+        self.difference_figures(scene)
+    }
+
+    /// The difference figures shown last, and whether they are for `scene` at the view's own
+    /// size (None before the first have come back); [`Self::difference_stats`] starts them.
+    #[must_use]
+    pub fn difference_figures(&self, scene: &Scene) -> Option<(DifferenceStats, bool)> {
+        let current = self
+            .difference
+            .result_key()
+            .is_some_and(|(s, size)| s == scene && *size == self.full_pixels);
+        self.difference.result().map(|stats| (*stats, current))
     }
 
     fn paint_overlay(
@@ -539,13 +556,20 @@ impl Viewport {
             ViewMode::Difference => {
                 // The f64 reference has the built-in models only: a model file's pair has no
                 // figures.
-                let stats = (!custom_difference(scene)).then(|| self.difference_stats(scene));
+                let stats = if custom_difference(scene) {
+                    DifferenceFigures::None
+                } else {
+                    self.difference_stats(ui.ctx(), scene)
+                        .map_or(DifferenceFigures::Computing, |(stats, current)| {
+                            DifferenceFigures::Shown(stats, current)
+                        })
+                };
                 paint_difference_legend(
                     &painter,
                     rect,
                     scene.view.difference_scale,
                     [&left.0, &right.0],
-                    stats.as_ref(),
+                    &stats,
                 );
             }
         }
@@ -640,6 +664,16 @@ impl Viewport {
     }
 }
 
+/// What the difference legend says in numbers.
+enum DifferenceFigures {
+    /// A pair the f64 reference cannot compute (a model file's).
+    None,
+    /// The first figures are on their way.
+    Computing,
+    /// The last figures, and whether they are for the scene shown.
+    Shown(DifferenceStats, bool),
+}
+
 /// Whether `scene` is a difference view of another pair than the built-in Phong | Blinn-Phong.
 fn custom_difference(scene: &Scene) -> bool {
     scene.view.mode == ViewMode::Difference
@@ -653,7 +687,7 @@ fn paint_difference_legend(
     rect: egui::Rect,
     scale: f32,
     names: [&str; 2],
-    stats: Option<&DifferenceStats>,
+    stats: &DifferenceFigures,
 ) {
     let bar = egui::Rect::from_min_size(
         egui::pos2(rect.left() + 12.0, rect.bottom() - 44.0),
@@ -677,10 +711,10 @@ fn paint_difference_legend(
         bar.left_bottom(),
         egui::Align2::LEFT_TOP,
         // A model file's names are long: the scale's ends name the sides, the title the pair.
-        if stats.is_some() {
-            format!("−{scale} ({} brighter)", names[1])
-        } else {
+        if matches!(stats, DifferenceFigures::None) {
             format!("−{scale} (right brighter)")
+        } else {
+            format!("−{scale} ({} brighter)", names[1])
         },
         font.clone(),
         white,
@@ -688,10 +722,10 @@ fn paint_difference_legend(
     painter.text(
         bar.right_bottom(),
         egui::Align2::RIGHT_TOP,
-        if stats.is_some() {
-            format!("+{scale} ({})", names[0])
-        } else {
+        if matches!(stats, DifferenceFigures::None) {
             format!("+{scale} (left)")
+        } else {
+            format!("+{scale} ({})", names[0])
         },
         font.clone(),
         white,
@@ -699,20 +733,25 @@ fn paint_difference_legend(
     painter.text(
         bar.left_top() - egui::vec2(0.0, 4.0),
         egui::Align2::LEFT_BOTTOM,
-        stats.map_or_else(
-            || {
-                format!(
-                    "left − right: {} − {} (specular, GPU f32)",
-                    names[0], names[1]
-                )
-            },
-            |stats| {
-                format!(
-                    "{} − {} (specular): max |Δ| = {:.4} at pixel ({}, {}), RMS {:.4}",
-                    names[0], names[1], stats.max_abs, stats.at[0], stats.at[1], stats.rms
-                )
-            },
-        ),
+        match stats {
+            DifferenceFigures::None => format!(
+                "left − right: {} − {} (specular, GPU f32)",
+                names[0], names[1]
+            ),
+            DifferenceFigures::Computing => {
+                format!("{} − {} (specular): computing…", names[0], names[1])
+            }
+            DifferenceFigures::Shown(stats, current) => format!(
+                "{} − {} (specular): max |Δ| = {:.4} at pixel ({}, {}), RMS {:.4}{}",
+                names[0],
+                names[1],
+                stats.max_abs,
+                stats.at[0],
+                stats.at[1],
+                stats.rms,
+                if *current { "" } else { " (updating…)" }
+            ),
+        },
         font,
         white,
     );
