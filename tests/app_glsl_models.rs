@@ -3,15 +3,12 @@
 //! and reloads on save (a broken save named in the GLSL file); dropped on the window, the GLSL
 //! Phong loads, and its difference from built-in Phong is black on the floor.
 
-use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use specular_lab::app::SpecularApp;
-use specular_lab::scene::{ModelChoice, ViewMode};
-use specular_lab::shading::Model;
 
 use crate::common;
 
@@ -24,18 +21,6 @@ fn lobe(gain: f32) -> String {
              return {gain:.1} * pow(max(dot(n, h), 0.0), shininess);\n\
          }}\n"
     )
-}
-
-fn frame(harness: &mut Harness<'_, SpecularApp>) -> image::RgbaImage {
-    for _ in 0..3 {
-        harness.step();
-    }
-    harness
-        .state_mut()
-        .viewport_mut()
-        .expect("a viewport")
-        .read_image()
-        .expect("a frame")
 }
 
 /// Steps until the viewport differs from `before` (at most 5 s); how long that took.
@@ -65,7 +50,7 @@ fn a_typed_glsl_model_file_shades_plots_and_reloads() {
     let path = dir.path().join("lobe.glsl");
     std::fs::write(&path, lobe(1.0)).expect("write");
     let mut harness = common::app_harness(egui::vec2(1400.0, 1500.0));
-    let before = frame(&mut harness);
+    let before = common::settled_frame(&mut harness);
     common::load_model_typed(&mut harness, &path);
     assert_eq!(harness.state().scene.model_files.len(), 1);
     assert_eq!(harness.state().scene.shown_model_file, Some(0));
@@ -76,7 +61,7 @@ fn a_typed_glsl_model_file_shades_plots_and_reloads() {
             .next()
             .is_some()
     );
-    let custom = frame(&mut harness);
+    let custom = common::settled_frame(&mut harness);
     assert_ne!(before, custom, "the GLSL file shades the floor");
     // Its legend row in each of the three plots: its curves came from the GPU.
     assert_eq!(harness.query_all_by_label("GLSL lobe (GPU f32)").count(), 3);
@@ -88,7 +73,7 @@ fn a_typed_glsl_model_file_shades_plots_and_reloads() {
         .expect("loaded")
         .params
         .insert("shininess".to_owned(), 200.0);
-    let sharper = frame(&mut harness);
+    let sharper = common::settled_frame(&mut harness);
     assert_ne!(custom, sharper, "the parameter changes the view");
 
     // An editor's save (written beside it, renamed over it) reloads it.
@@ -100,7 +85,7 @@ fn a_typed_glsl_model_file_shades_plots_and_reloads() {
         "GLSL model file reload: viewport changed {:.0} ms after the save",
         latency.as_secs_f64() * 1000.0
     );
-    let good = frame(&mut harness);
+    let good = common::settled_frame(&mut harness);
     // A broken save: named at its place in the GLSL file; the last good version stays.
     std::fs::write(
         &path,
@@ -124,19 +109,17 @@ fn a_typed_glsl_model_file_shades_plots_and_reloads() {
         error.contains("lobe.glsl:4:20: unknown identifier 'nh'"),
         "{error}"
     );
-    assert_eq!(frame(&mut harness), good, "the last good version stays");
-}
-
-fn shipped(file: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("assets/models")
-        .join(file)
+    assert_eq!(
+        common::settled_frame(&mut harness),
+        good,
+        "the last good version stays"
+    );
 }
 
 #[test]
 fn a_dropped_glsl_phong_loads_and_its_difference_from_built_in_phong_is_black() {
     let mut harness = common::app_harness(egui::vec2(1400.0, 1500.0));
-    common::drop_file(&mut harness, &shipped("phong.glsl"));
+    common::drop_file(&mut harness, &common::shipped_model("phong.glsl"));
     assert_eq!(
         harness.state().scene.model_files.len(),
         1,
@@ -146,22 +129,9 @@ fn a_dropped_glsl_phong_loads_and_its_difference_from_built_in_phong_is_black() 
         harness.state().files.current.is_none(),
         "not opened as a scene"
     );
-    {
-        let scene = &mut harness.state_mut().scene;
-        scene.view.mode = ViewMode::Difference;
-        scene.view.left = ModelChoice::File(0);
-        scene.view.right = ModelChoice::Builtin(Model::Phong);
-        scene.show_light_marker = false;
-        scene.material.phong_shininess = 8.0;
-        scene.model_files[0].params.insert("shininess".into(), 8.0);
-    }
-    let image = frame(&mut harness);
-    let grey = (specular_lab::scene::CLEAR_GREY * 255.0).round() as u8;
-    let floor: Vec<u8> = image
-        .pixels()
-        .filter(|p| p.0[..3] != [grey, grey, grey])
-        .map(|p| p[0].max(p[1]).max(p[2]))
-        .collect();
+    common::show_file_against_builtin_phong(&mut harness);
+    let image = common::settled_frame(&mut harness);
+    let floor = common::floor_brightness(&image);
     let brightest = floor.iter().copied().max().unwrap_or(0);
     println!(
         "difference phong.glsl − built-in Phong: {} floor pixels, brightest {brightest}",

@@ -37,24 +37,12 @@ fn harness() -> Harness<'static, SpecularApp> {
     common::app_harness(egui::vec2(1400.0, 1500.0))
 }
 
-fn frame(harness: &mut Harness<'_, SpecularApp>) -> image::RgbaImage {
-    for _ in 0..3 {
-        harness.step();
-    }
-    harness
-        .state_mut()
-        .viewport_mut()
-        .expect("a viewport")
-        .read_image()
-        .expect("a frame")
-}
-
 #[test]
 fn a_typed_model_file_joins_the_picker_and_its_slider_changes_the_view() {
     let dir = tempfile::tempdir().expect("tempdir");
     let path = write_lobe(dir.path(), "lobe.wgsl", 1.0);
     let mut harness = harness();
-    let before = frame(&mut harness);
+    let before = common::settled_frame(&mut harness);
     common::load_model_typed(&mut harness, &path);
     let scene = &harness.state().scene;
     assert_eq!(scene.model_files.len(), 1);
@@ -67,7 +55,7 @@ fn a_typed_model_file_joins_the_picker_and_its_slider_changes_the_view() {
             .next()
             .is_some()
     );
-    let custom = frame(&mut harness);
+    let custom = common::settled_frame(&mut harness);
     assert_ne!(before, custom, "the model file shades the floor");
     // The slider's value lives in the scene; a new value shows in the viewport.
     harness
@@ -78,7 +66,7 @@ fn a_typed_model_file_joins_the_picker_and_its_slider_changes_the_view() {
         .expect("loaded")
         .params
         .insert("shininess".to_owned(), 200.0);
-    let sharper = frame(&mut harness);
+    let sharper = common::settled_frame(&mut harness);
     assert_ne!(custom, sharper, "the parameter changes the view");
     // Back to a built-in model: the slider goes (no shown model uses it).
     harness
@@ -186,7 +174,7 @@ fn side_by_side_shows_the_chosen_pair() {
     let path = write_lobe(dir.path(), "lobe.wgsl", 3.0);
     let mut harness = harness();
     harness.state_mut().scene.view.mode = ViewMode::SideBySide;
-    let default_pair = frame(&mut harness);
+    let default_pair = common::settled_frame(&mut harness);
     common::load_model_typed(&mut harness, &path);
     // Loaded in side by side, it shows on the right.
     assert_eq!(harness.state().scene.view.right, ModelChoice::File(0));
@@ -199,7 +187,7 @@ fn side_by_side_shows_the_chosen_pair() {
     assert_eq!(view.left, ModelChoice::File(0));
     // Right back to Blinn-Phong, then the left half differs from Phong's, the right is the same.
     harness.state_mut().scene.view.right = ModelChoice::Builtin(Model::BlinnPhong);
-    let pair = frame(&mut harness);
+    let pair = common::settled_frame(&mut harness);
     let half = pair.width() / 2;
     let differs = |x0: u32, x1: u32| {
         (x0..x1).any(|x| {
@@ -221,7 +209,7 @@ fn a_saved_change_reloads_within_half_a_second_and_a_broken_save_keeps_the_last_
     let mut harness = common::app_harness(egui::vec2(900.0, 600.0));
     let app = harness.state_mut();
     app.models.add(&path, &mut app.scene).expect("loads");
-    let before = frame(&mut harness);
+    let before = common::settled_frame(&mut harness);
     // An editor's save: the new text written beside it and renamed over it.
     let saved = Instant::now();
     let temporary = dir.path().join(".lobe.wgsl.swp");
@@ -250,7 +238,7 @@ fn a_saved_change_reloads_within_half_a_second_and_a_broken_save_keeps_the_last_
         latency.as_secs_f64() * 1000.0
     );
     assert!(latency < Duration::from_millis(500), "{latency:?}");
-    let good = frame(&mut harness);
+    let good = common::settled_frame(&mut harness);
     // A broken save: the message names the place, the last good version stays on screen.
     std::fs::write(&path, "// @model Test lobe\nfn specular( -> f32 {}\n").expect("write");
     let start = Instant::now();
@@ -273,19 +261,17 @@ fn a_saved_change_reloads_within_half_a_second_and_a_broken_save_keeps_the_last_
             .map(|e| e.contains("lobe.wgsl:2:")),
         Some(true)
     );
-    assert_eq!(frame(&mut harness), good, "the last good version stays");
-}
-
-fn shipped(file: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("assets/models")
-        .join(file)
+    assert_eq!(
+        common::settled_frame(&mut harness),
+        good,
+        "the last good version stays"
+    );
 }
 
 #[test]
 fn a_shown_model_file_is_plotted_from_the_gpu_on_the_built_in_curve() {
     let mut harness = harness();
-    common::load_model_typed(&mut harness, &shipped("phong.wgsl"));
+    common::load_model_typed(&mut harness, &common::shipped_model("phong.wgsl"));
     for _ in 0..3 {
         harness.step();
     }
@@ -335,23 +321,10 @@ fn a_shown_model_file_is_plotted_from_the_gpu_on_the_built_in_curve() {
 #[test]
 fn the_difference_of_phong_wgsl_and_built_in_phong_is_black_on_the_floor() {
     let mut harness = harness();
-    common::load_model_typed(&mut harness, &shipped("phong.wgsl"));
-    {
-        let scene = &mut harness.state_mut().scene;
-        scene.view.mode = ViewMode::Difference;
-        scene.view.left = ModelChoice::File(0);
-        scene.view.right = ModelChoice::Builtin(Model::Phong);
-        scene.show_light_marker = false;
-        scene.material.phong_shininess = 8.0;
-        scene.model_files[0].params.insert("shininess".into(), 8.0);
-    }
-    let image = frame(&mut harness);
-    let grey = (specular_lab::scene::CLEAR_GREY * 255.0).round() as u8;
-    let floor: Vec<u8> = image
-        .pixels()
-        .filter(|p| p.0[..3] != [grey, grey, grey])
-        .map(|p| p[0].max(p[1]).max(p[2]))
-        .collect();
+    common::load_model_typed(&mut harness, &common::shipped_model("phong.wgsl"));
+    common::show_file_against_builtin_phong(&mut harness);
+    let image = common::settled_frame(&mut harness);
+    let floor = common::floor_brightness(&image);
     let brightest = floor.iter().copied().max().unwrap_or(0);
     println!(
         "difference phong.wgsl − built-in Phong: {} floor pixels, brightest {brightest}",
@@ -373,21 +346,17 @@ fn the_difference_of_phong_wgsl_and_built_in_phong_is_black_on_the_floor() {
         .expect("a viewport")
         .render_offscreen(&scene, app.models.resolved(), 200, 150)
         .expect("an export");
-    let exported = export
-        .pixels()
-        .filter(|p| p.0[..3] != [grey, grey, grey])
-        .map(|p| p[0].max(p[1]).max(p[2]))
+    let exported = common::floor_brightness(&export)
+        .into_iter()
         .max()
         .unwrap_or(0);
     assert!(exported <= 1, "brightest exported floor pixel {exported}");
     // The built-in pair stays on its own path: Phong against Blinn-Phong is not black.
     harness.state_mut().scene.view.right = ModelChoice::Builtin(Model::BlinnPhong);
     harness.state_mut().scene.view.left = ModelChoice::Builtin(Model::Phong);
-    let image = frame(&mut harness);
-    let brightest = image
-        .pixels()
-        .filter(|p| p.0[..3] != [grey, grey, grey])
-        .map(|p| p[0].max(p[1]).max(p[2]))
+    let image = common::settled_frame(&mut harness);
+    let brightest = common::floor_brightness(&image)
+        .into_iter()
         .max()
         .unwrap_or(0);
     assert!(brightest > 1, "built-in pair's brightest {brightest}");

@@ -1,26 +1,8 @@
 //! The headless CLI as a user runs it: real process, real files.
 
+use crate::common::{files_in, specular_lab, stderr};
 use std::path::Path;
 use std::process::{Command, Output};
-
-fn specular_lab(args: &[&str], dir: &Path) -> Output {
-    crate::common::cli_command(args, dir)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-fn files_in(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir)
-        .expect("folder")
-        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
-}
 
 #[test]
 fn render_writes_an_image_of_the_requested_size_that_is_not_blank() {

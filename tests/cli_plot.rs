@@ -2,27 +2,8 @@
 //! size, a CSV whose header and rows are right, values checked against closed forms worked
 //! here), and bad input refused by name with exit 2 and nothing left behind.
 
+use crate::common::{files_in, specular_lab, stderr};
 use std::path::Path;
-use std::process::Output;
-
-fn specular_lab(args: &[&str], dir: &Path) -> Output {
-    crate::common::cli_command(args, dir)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-fn files_in(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir)
-        .expect("folder")
-        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
-}
 
 /// The CSV's rows after its header, each as numbers (`true`/`false` as 1/0).
 fn csv_rows(path: &Path) -> (String, Vec<Vec<f64>>) {

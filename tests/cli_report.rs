@@ -1,22 +1,11 @@
 //! `report`, `bench` and `render --no-marker` through the binary, at sizes small enough for a
 //! software rasterizer, their output read back and checked field by field.
 
-use std::path::Path;
-use std::process::Output;
-
-use crate::common::cli_command;
+use crate::common::{specular_lab, stderr};
 use specular_lab::experiments::report::{ReportOptions, reference_image, report_scene};
 use specular_lab::gpu::FloorRenderer;
 use specular_lab::gpu::floor::{RenderVariant, builtin_sides};
 use specular_lab::scene::Scene;
-
-fn specular_lab(args: &[&str], dir: &Path) -> Output {
-    cli_command(args, dir).output().expect("the binary runs")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
 
 /// The report's variants, in the order the README's example report lists them.
 const VARIANTS: [&str; 11] = [

@@ -301,3 +301,70 @@ pub fn finished_fit(
         .expect("a result")
         .expect("the fit ran")
 }
+
+/// A model file shipped in assets/models.
+pub fn shipped_model(file: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/models")
+        .join(file)
+}
+
+/// The viewport's image three frames on (a render's copy comes back a frame or two after it).
+pub fn settled_frame(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+) -> image::RgbaImage {
+    for _ in 0..3 {
+        harness.step();
+    }
+    harness
+        .state_mut()
+        .viewport_mut()
+        .expect("a viewport")
+        .read_image()
+        .expect("a frame")
+}
+
+/// The brightest channel of each floor pixel of `image` (every pixel but the clear grey).
+pub fn floor_brightness(image: &image::RgbaImage) -> Vec<u8> {
+    let grey = (specular_lab::scene::CLEAR_GREY * 255.0).round() as u8;
+    image
+        .pixels()
+        .filter(|p| p.0[..3] != [grey, grey, grey])
+        .map(|p| p[0].max(p[1]).max(p[2]))
+        .collect()
+}
+
+/// Shows the difference of the first model file against built-in Phong, both at shininess 8,
+/// without the light marker: a file that is Phong makes the floor black.
+pub fn show_file_against_builtin_phong(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+) {
+    use specular_lab::scene::{ModelChoice, ViewMode};
+    let scene = &mut harness.state_mut().scene;
+    scene.view.mode = ViewMode::Difference;
+    scene.view.left = ModelChoice::File(0);
+    scene.view.right = ModelChoice::Builtin(specular_lab::shading::Model::Phong);
+    scene.show_light_marker = false;
+    scene.material.phong_shininess = 8.0;
+    scene.model_files[0].params.insert("shininess".into(), 8.0);
+}
+
+/// Runs the binary with `args` in `dir` and waits for it.
+pub fn specular_lab(args: &[&str], dir: &std::path::Path) -> std::process::Output {
+    cli_command(args, dir).output().expect("the binary runs")
+}
+
+/// A run's standard error, as text.
+pub fn stderr(out: &std::process::Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// The names of the files in `dir`, sorted.
+pub fn files_in(dir: &std::path::Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("folder")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}

@@ -289,6 +289,7 @@ pub fn row_cells(r: &Row) -> [String; COLUMNS] {
             "-".to_owned()
         }
     };
+    let all = err(r.max_abs_all, r.cases - r.nan_inf.min(r.cases));
     [
         r.model.name().to_owned(),
         r.form.name().to_owned(),
@@ -297,12 +298,9 @@ pub fn row_cells(r: &Row) -> [String; COLUMNS] {
         r.ill_conditioned.to_string(),
         err(r.max_abs, r.well_conditioned),
         if step_marked(r) {
-            format!(
-                "{} {STEP_MARK}",
-                err(r.max_abs_all, r.cases - r.nan_inf.min(r.cases))
-            )
+            format!("{all} {STEP_MARK}")
         } else {
-            err(r.max_abs_all, r.cases - r.nan_inf.min(r.cases))
+            all
         },
         err(r.max_rel, r.well_conditioned),
         r.backward_errors.to_string(),
