@@ -3,12 +3,10 @@
 //! and reloads on save (a broken save named in the GLSL file); dropped on the window, the GLSL
 //! Phong loads, and its difference from built-in Phong is black on the floor.
 
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use eframe::egui;
-use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use specular_lab::app::SpecularApp;
 
 use crate::common;
 
@@ -21,27 +19,6 @@ fn lobe(gain: f32) -> String {
              return {gain:.1} * pow(max(dot(n, h), 0.0), shininess);\n\
          }}\n"
     )
-}
-
-/// Steps until the viewport differs from `before` (at most 5 s); how long that took.
-fn until_changed(harness: &mut Harness<'_, SpecularApp>, before: &image::RgbaImage) -> Duration {
-    let start = Instant::now();
-    loop {
-        harness.step();
-        let now = harness
-            .state_mut()
-            .viewport_mut()
-            .expect("a viewport")
-            .read_image()
-            .expect("a frame");
-        if &now != before {
-            return start.elapsed();
-        }
-        assert!(
-            start.elapsed() < Duration::from_secs(5),
-            "the viewport never showed the change"
-        );
-    }
 }
 
 #[test]
@@ -80,7 +57,7 @@ fn a_typed_glsl_model_file_shades_plots_and_reloads() {
     let temporary = dir.path().join(".lobe.glsl.swp");
     std::fs::write(&temporary, lobe(4.0)).expect("write");
     std::fs::rename(&temporary, &path).expect("rename");
-    let latency = until_changed(&mut harness, &sharper);
+    let (latency, _) = common::until_viewport_changes(&mut harness, &sharper, Instant::now());
     println!(
         "GLSL model file reload: viewport changed {:.0} ms after the save",
         latency.as_secs_f64() * 1000.0
@@ -94,17 +71,7 @@ fn a_typed_glsl_model_file_shades_plots_and_reloads() {
          return pow(max(nh, 0.0), shininess);\n}\n",
     )
     .expect("write");
-    let start = Instant::now();
-    while harness.state().models.error(0).is_none() {
-        harness.step();
-        assert!(start.elapsed() < Duration::from_secs(5), "no error shown");
-    }
-    let error = harness
-        .state()
-        .models
-        .error(0)
-        .unwrap_or_default()
-        .to_owned();
+    let error = common::until_model_error(&mut harness, 0);
     assert!(
         error.contains("lobe.glsl:4:20: unknown identifier 'nh'"),
         "{error}"

@@ -215,24 +215,7 @@ fn a_saved_change_reloads_within_half_a_second_and_a_broken_save_keeps_the_last_
     let temporary = dir.path().join(".lobe.wgsl.swp");
     std::fs::write(&temporary, lobe(4.0)).expect("write");
     std::fs::rename(&temporary, &path).expect("rename");
-    let mut steps = 0;
-    let latency = loop {
-        harness.step();
-        steps += 1;
-        let now = harness
-            .state_mut()
-            .viewport_mut()
-            .expect("a viewport")
-            .read_image()
-            .expect("a frame");
-        if now != before {
-            break saved.elapsed();
-        }
-        assert!(
-            saved.elapsed() < Duration::from_secs(5),
-            "the viewport never showed the change"
-        );
-    };
+    let (latency, steps) = common::until_viewport_changes(&mut harness, &before, saved);
     println!(
         "model file reload: viewport changed {:.0} ms after the save ({steps} frames)",
         latency.as_secs_f64() * 1000.0
@@ -241,17 +224,7 @@ fn a_saved_change_reloads_within_half_a_second_and_a_broken_save_keeps_the_last_
     let good = common::settled_frame(&mut harness);
     // A broken save: the message names the place, the last good version stays on screen.
     std::fs::write(&path, "// @model Test lobe\nfn specular( -> f32 {}\n").expect("write");
-    let start = Instant::now();
-    while harness.state().models.error(0).is_none() {
-        harness.step();
-        assert!(start.elapsed() < Duration::from_secs(5), "no error shown");
-    }
-    let error = harness
-        .state()
-        .models
-        .error(0)
-        .unwrap_or_default()
-        .to_owned();
+    let error = common::until_model_error(&mut harness, 0);
     assert!(error.contains("lobe.wgsl:2:"), "{error}");
     assert_eq!(
         harness

@@ -3,7 +3,17 @@
 
 use std::path::{Path, PathBuf};
 
+use specular_lab::gpu::lobe_eval::LobeCase;
 use specular_lab::model_file::{self, ModelFileError};
+
+/// The evaluator's cases for normal `n`, light `l` and each of `views`, in f32.
+fn lobe_cases(n: glam::DVec3, l: glam::DVec3, views: &[glam::DVec3]) -> Vec<LobeCase> {
+    let f32s = |v: glam::DVec3| v.as_vec3().to_array();
+    views
+        .iter()
+        .map(|&v| LobeCase::new(f32s(n), f32s(l), f32s(v)))
+        .collect()
+}
 
 fn data(folder: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(folder)
@@ -253,7 +263,7 @@ fn a_huge_file_a_folder_and_a_device_are_refused_unread() {
 /// tolerance for the built-in shader).
 #[test]
 fn the_chapters_models_as_files_match_the_f64_mirror_on_the_gpu() {
-    use specular_lab::gpu::lobe_eval::{LobeCase, LobeEvaluator};
+    use specular_lab::gpu::lobe_eval::LobeEvaluator;
     use specular_lab::shading::{self, Model};
     let gpu = crate::common::gpu();
     for (file, model) in [
@@ -274,11 +284,7 @@ fn the_chapters_models_as_files_match_the_f64_mirror_on_the_gpu() {
                 glam::DVec3::new(-theta.sin(), 0.0, theta.cos())
             })
             .collect();
-        let f32s = |v: glam::DVec3| v.as_vec3().to_array();
-        let cases: Vec<LobeCase> = views
-            .iter()
-            .map(|&v| LobeCase::new(f32s(n), f32s(l), f32s(v)))
-            .collect();
+        let cases = lobe_cases(n, l, &views);
         for exponent in [1.0, 8.0, 32.0, 128.0, 1000.0] {
             let gpu_values = evaluator
                 .evaluate(gpu, &cases, &[exponent as f32])
@@ -396,7 +402,7 @@ fn every_shipped_model_checks_clean_but_the_unsafe_one() {
 /// so only such a lobe tells a swap.
 #[test]
 fn a_lobe_of_l_alone_or_v_alone_evaluates_its_own_direction_on_the_gpu() {
-    use specular_lab::gpu::lobe_eval::{LobeCase, LobeEvaluator};
+    use specular_lab::gpu::lobe_eval::LobeEvaluator;
     let gpu = crate::common::gpu();
     let n = glam::DVec3::Z;
     let l = glam::DVec3::new(0.5, 0.0, 0.75_f64.sqrt());
@@ -405,11 +411,7 @@ fn a_lobe_of_l_alone_or_v_alone_evaluates_its_own_direction_on_the_gpu() {
         .iter()
         .map(|t| glam::DVec3::new(-t.to_radians().sin(), 0.0, t.to_radians().cos()))
         .collect();
-    let f32s = |v: glam::DVec3| v.as_vec3().to_array();
-    let cases: Vec<LobeCase> = views
-        .iter()
-        .map(|&v| LobeCase::new(f32s(n), f32s(l), f32s(v)))
-        .collect();
+    let cases = lobe_cases(n, l, &views);
     for direction in ['l', 'v'] {
         let file = crate::common::one_direction_model(direction);
         let evaluator = LobeEvaluator::new(gpu, &file).expect("pipeline");

@@ -368,3 +368,51 @@ pub fn files_in(dir: &std::path::Path) -> Vec<String> {
     names.sort();
     names
 }
+
+/// Steps until the viewport differs from `before` (failing after 5 s): the time since `since`
+/// and the frames stepped.
+pub fn until_viewport_changes(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    before: &image::RgbaImage,
+    since: std::time::Instant,
+) -> (std::time::Duration, usize) {
+    let mut steps = 0;
+    loop {
+        harness.step();
+        steps += 1;
+        let now = harness
+            .state_mut()
+            .viewport_mut()
+            .expect("a viewport")
+            .read_image()
+            .expect("a frame");
+        if &now != before {
+            return (since.elapsed(), steps);
+        }
+        assert!(
+            since.elapsed() < std::time::Duration::from_secs(5),
+            "the viewport never showed the change"
+        );
+    }
+}
+
+/// Steps until model file `index` shows an error (failing after 5 s); the error.
+pub fn until_model_error(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    index: usize,
+) -> String {
+    let start = std::time::Instant::now();
+    while harness.state().models.error(index).is_none() {
+        harness.step();
+        assert!(
+            start.elapsed() < std::time::Duration::from_secs(5),
+            "no error shown"
+        );
+    }
+    harness
+        .state()
+        .models
+        .error(index)
+        .unwrap_or_default()
+        .to_owned()
+}
