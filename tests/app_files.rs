@@ -233,25 +233,6 @@ fn one_slider_drag_is_one_undo_step() {
     assert_eq!(harness.state().scene.light.position.x, dragged);
 }
 
-#[derive(Default)]
-struct MemoryStorage(std::collections::HashMap<String, String>);
-
-impl eframe::Storage for MemoryStorage {
-    fn get_string(&self, key: &str) -> Option<String> {
-        self.0.get(key).cloned()
-    }
-
-    fn set_string(&mut self, key: &str, value: String) {
-        self.0.insert(key.to_owned(), value);
-    }
-
-    fn remove_string(&mut self, key: &str) {
-        self.0.remove(key);
-    }
-
-    fn flush(&mut self) {}
-}
-
 #[test]
 fn the_session_is_persisted() {
     let mut harness = harness(egui::vec2(1280.0, 800.0));
@@ -259,7 +240,7 @@ fn the_session_is_persisted() {
     let scene = common::a_changed_scene();
     harness.state_mut().scene = scene.clone();
     harness.state_mut().files.recent = vec![PathBuf::from("/somewhere/a.toml")];
-    let mut storage = MemoryStorage::default();
+    let mut storage = common::MemoryStorage::default();
     eframe::App::save(harness.state_mut(), &mut storage);
     let restored: Scene = eframe::get_value(&storage, "specular-lab.scene").expect("scene saved");
     assert_eq!(restored, scene);
@@ -309,7 +290,7 @@ fn after_a_failed_open_save_writes_the_open_document_named_in_sight() {
 }
 
 /// The app started on `storage`, as eframe read it from `file`, after one frame.
-fn started_on(storage: &MemoryStorage, file: &Path) -> Harness<'static, SpecularApp> {
+fn started_on(storage: &common::MemoryStorage, file: &Path) -> Harness<'static, SpecularApp> {
     let storage: &dyn eframe::Storage = storage;
     let mut harness = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
@@ -320,11 +301,11 @@ fn started_on(storage: &MemoryStorage, file: &Path) -> Harness<'static, Specular
 }
 
 /// A storage holding a saved session of `scene`.
-fn saved_session(scene: &Scene) -> MemoryStorage {
+fn saved_session(scene: &Scene) -> common::MemoryStorage {
     let mut harness = harness(egui::vec2(1280.0, 800.0));
     harness.run();
     harness.state_mut().scene = scene.clone();
-    let mut storage = MemoryStorage::default();
+    let mut storage = common::MemoryStorage::default();
     eframe::App::save(harness.state_mut(), &mut storage);
     storage
 }
@@ -370,7 +351,7 @@ fn an_unreadable_storage_file_starts_on_defaults_says_so_and_is_kept() {
     // A file eframe could not parse: it hands the app an empty storage.
     let bytes = b"{\"specular-lab.scene\":\"(camera:(posit";
     std::fs::write(&file, bytes).expect("write");
-    let harness = started_on(&MemoryStorage::default(), &file);
+    let harness = started_on(&common::MemoryStorage::default(), &file);
     assert_eq!(harness.state().scene, Scene::default());
     let message = harness.state().message.clone().expect("a notice");
     let kept = dir.path().join("app.ron.bad");
@@ -388,7 +369,7 @@ fn an_unreadable_storage_file_starts_on_defaults_says_so_and_is_kept() {
     // A readable file without a scene (a first start) is no problem and keeps nothing.
     std::fs::remove_file(&kept).expect("remove");
     std::fs::write(&file, "{\"other\":\"1\"}").expect("write");
-    let harness = started_on(&MemoryStorage::default(), &file);
+    let harness = started_on(&common::MemoryStorage::default(), &file);
     assert_eq!(harness.state().message, None);
     assert!(!kept.exists());
 }
@@ -664,7 +645,7 @@ fn a_saved_session_is_restored_scene_view_recent_files_and_plot_options() {
     ];
     harness.state_mut().files.recent = recent.clone();
     harness.state_mut().plots.log_y = true;
-    let mut storage = MemoryStorage::default();
+    let mut storage = common::MemoryStorage::default();
     eframe::App::save(harness.state_mut(), &mut storage);
     drop(harness);
     let restored = started_on(&storage, &file);

@@ -58,3 +58,91 @@ fn a_typed_light_position_beyond_the_slider_is_clamped_and_says_so() {
     assert!((y - -2.0).abs() < 1e-6, "light y is {y}");
     harness.get_by_label_contains("light y: -100 is outside -2…20; clamped to -2");
 }
+
+/// The controls panel's right edge, where the viewport's room begins, in the last frame.
+fn controls_edge(harness: &egui_kittest::Harness<'_, specular_lab::app::SpecularApp>) -> f32 {
+    harness.state().layout.controls_width
+}
+
+#[test]
+fn the_controls_panel_is_resized_by_its_edge_within_a_range_and_the_camera_stays() {
+    let mut harness = common::app_harness(SIZE);
+    harness.run();
+    let camera = harness.state().scene.camera.clone();
+    let edge = controls_edge(&harness);
+    let viewport = harness.state().viewport().expect("a viewport").rect();
+    let y = viewport.center().y;
+    common::drag(
+        &mut harness,
+        egui::pos2(edge, y),
+        egui::pos2(edge + 100.0, y),
+    );
+    let wider = controls_edge(&harness);
+    assert!(
+        (wider - (edge + 100.0)).abs() <= 2.0,
+        "a 100-point drag of the edge took the panel from {edge} to {wider} points"
+    );
+    let moved = harness.state().viewport().expect("a viewport").rect();
+    assert!(
+        (moved.min.x - (viewport.min.x + 100.0)).abs() <= 2.0,
+        "the viewport's left edge went from {} to {}",
+        viewport.min.x,
+        moved.min.x
+    );
+    assert_eq!(
+        harness.state().scene.camera,
+        camera,
+        "dragging the panel's edge orbited the camera"
+    );
+    // Far to the left, the panel stops at its minimum; far right, at a third of the window.
+    common::drag(&mut harness, egui::pos2(wider, y), egui::pos2(20.0, y));
+    let narrowest = controls_edge(&harness);
+    assert!(
+        (narrowest - 240.0).abs() <= 1.0,
+        "dragged far left the panel is {narrowest} points"
+    );
+    common::drag(
+        &mut harness,
+        egui::pos2(narrowest, y),
+        egui::pos2(SIZE.x - 20.0, y),
+    );
+    let widest = controls_edge(&harness);
+    assert!(
+        (widest - SIZE.x / 3.0).abs() <= 1.0,
+        "dragged far right the panel is {widest} points in a {}-point window",
+        SIZE.x
+    );
+    assert_eq!(harness.state().scene.camera, camera);
+}
+
+#[test]
+fn the_controls_panels_width_is_remembered_across_runs() {
+    let mut harness = common::app_harness(SIZE);
+    harness.run();
+    let edge = controls_edge(&harness);
+    let y = SIZE.y / 2.0;
+    common::drag(
+        &mut harness,
+        egui::pos2(edge, y),
+        egui::pos2(edge + 60.0, y),
+    );
+    let dragged = controls_edge(&harness);
+    assert!((dragged - edge - 60.0).abs() <= 2.0, "{edge} → {dragged}");
+    let mut storage = common::MemoryStorage::default();
+    eframe::App::save(harness.state_mut(), &mut storage);
+
+    let storage: &dyn eframe::Storage = &storage;
+    let mut restarted = egui_kittest::Harness::builder()
+        .with_size(SIZE)
+        .wgpu_setup(common::app_wgpu_setup())
+        .build_eframe(|cc| specular_lab::app::SpecularApp::with_storage(cc, Some(storage), None));
+    restarted.run();
+    let restored = controls_edge(&restarted);
+    assert!(
+        (restored - dragged).abs() <= 0.5,
+        "dragged to {dragged} points, restarted at {restored}"
+    );
+    // The viewport starts where the restored panel ends.
+    let viewport = restarted.state().viewport().expect("a viewport").rect();
+    assert!(viewport.min.x > restored && viewport.min.x < restored + 20.0);
+}

@@ -13,9 +13,9 @@ use crate::common;
 use eframe::egui;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use specular_lab::app::SpecularApp;
-use specular_lab::scene::model_colors::model_rgb;
+use specular_lab::scene::model_colors::{file_rgb, model_rgb};
 use specular_lab::scene::{Scene, ViewMode};
 use specular_lab::shading::Model;
 
@@ -64,7 +64,11 @@ struct Trial {
 
 impl Trial {
     fn new(folder: &Path) -> Self {
-        let mut harness = common::app_harness(SIZE);
+        Self::at_size(folder, SIZE)
+    }
+
+    fn at_size(folder: &Path, size: egui::Vec2) -> Self {
+        let mut harness = common::app_harness(size);
         // Where "Export to folder" writes: set up as a user's working folder is, not a step.
         harness.state_mut().screenshot_folder = folder.to_path_buf();
         harness.run();
@@ -85,9 +89,31 @@ impl Trial {
         self.harness.run();
     }
 
+    /// Scrolls the widget named `label` into view (as a user scrolls to it: no step) and clicks
+    /// it.
     fn click(&mut self, label: &str) {
+        self.harness.get_by_label(label).scroll_to_me();
+        self.harness.run();
         self.harness.get_by_label(label).click();
         self.harness.run();
+    }
+
+    /// The rect of the widget named `label` with `role`, scrolled into view first (no step).
+    fn rect_of(&mut self, role: Role, label: &str) -> egui::Rect {
+        self.harness
+            .get_by_role_and_label(role, label)
+            .scroll_to_me();
+        self.harness.run();
+        self.harness.get_by_role_and_label(role, label).rect()
+    }
+
+    /// As [`Self::click`], for a button that starts a background job: one frame after the
+    /// click, not a settled app (its spinner keeps it repainting).
+    fn click_starting(&mut self, label: &str) {
+        self.harness.get_by_label(label).scroll_to_me();
+        self.harness.run();
+        self.harness.get_by_label(label).click();
+        self.harness.step();
     }
 
     fn key(&mut self, key: egui::Key) {
@@ -97,6 +123,10 @@ impl Trial {
 
     /// Types `text` over the value of the field named `label` with `role`, then Enter.
     fn type_into(&mut self, role: Role, label: &str, text: &str) {
+        self.harness
+            .get_by_role_and_label(role, label)
+            .scroll_to_me();
+        self.harness.run();
         self.harness.get_by_role_and_label(role, label).focus();
         self.harness.run();
         self.harness
@@ -150,12 +180,9 @@ fn match_and_apply(trial: &mut Trial) {
 }
 
 /// 3. Move the light below the floor and read why the plots are empty: a press at the left end
-///    of the light y slider (-2).
-fn light_below_the_floor(trial: &mut Trial) {
-    let slider = trial
-        .harness
-        .get_by_role_and_label(Role::Slider, "light y")
-        .rect();
+///    of the light y slider (-2). The explanation shows at least `places` times.
+fn light_below_the_floor(trial: &mut Trial, places: usize) {
+    let slider = trial.rect_of(Role::Slider, "light y");
     let left = slider.left_center() + egui::vec2(1.0, 0.0);
     trial.drag(left, left);
     assert!(trial.scene().light.position.y < trial.scene().floor.height);
@@ -163,8 +190,7 @@ fn light_below_the_floor(trial: &mut Trial) {
         .harness
         .get_all_by_label_contains("The light is at or below the floor")
         .count();
-    // The viewport says it, and so do the floor profile and the polar plot.
-    assert!(why >= 3, "the explanation shows {why} times");
+    assert!(why >= places, "the explanation shows {why} times");
 }
 
 /// 4. Inspect a point and see it marked (side by side: in both halves).
@@ -180,8 +206,9 @@ fn inspect_a_point(trial: &mut Trial) {
     assert_eq!(marks, 2, "marks drawn");
 }
 
-/// 5. Export a labelled 1920×1080 side by side (labels are on by default).
-fn export_labelled(trial: &mut Trial, folder: &Path) {
+/// 5. Export a labelled 1920×1080 side by side (labels are on by default), the halves' names
+///    in the colours `label_rgb` (left, right).
+fn export_labelled(trial: &mut Trial, folder: &Path, label_rgb: [[u8; 3]; 2]) {
     trial.type_into(Role::SpinButton, "Export size", "1920");
     trial.type_into(Role::SpinButton, "×", "1080");
     trial.click("Export to folder");
@@ -201,13 +228,12 @@ fn export_labelled(trial: &mut Trial, folder: &Path) {
         "no divider at the middle"
     );
     // Each half's name at its top left, in its model's colour.
-    for (model, x0) in [(Model::Phong, 0), (Model::BlinnPhong, 960)] {
-        let [r, g, b] = model_rgb(model);
+    for ([r, g, b], x0) in [(label_rgb[0], 0), (label_rgb[1], 960)] {
         let inked = (0..108)
             .flat_map(|y| (x0..x0 + 400).map(move |x| (x, y)))
             .filter(|&(x, y)| image.get_pixel(x, y).0 == [r, g, b, 255])
             .count();
-        assert!(inked > 50, "{model:?}: {inked} label pixels in its colour");
+        assert!(inked > 50, "at x {x0}: {inked} label pixels in its colour");
     }
 }
 
@@ -215,10 +241,7 @@ fn export_labelled(trial: &mut Trial, folder: &Path) {
 fn undo_a_slider_change(trial: &mut Trial) {
     trial.settle();
     let x = trial.scene().light.position.x;
-    let slider = trial
-        .harness
-        .get_by_role_and_label(Role::Slider, "light x")
-        .rect();
+    let slider = trial.rect_of(Role::Slider, "light x");
     trial.drag(slider.center(), slider.center() + egui::vec2(40.0, 0.0));
     assert!(trial.scene().light.position.x > x);
     trial.settle();
@@ -243,14 +266,16 @@ fn the_trials_task_list_works_in_the_steps_a_user_expects() {
         trial.task_done(),
         4,
     ));
-    light_below_the_floor(&mut trial);
+    // The viewport says it, and so do the floor profile and the polar plot.
+    light_below_the_floor(&mut trial, 3);
     report.push(("light below the floor, read why", trial.task_done(), 1));
     trial.click("Reset");
     trial.task_done();
     trial.settle();
     inspect_a_point(&mut trial);
     report.push(("inspect a point and see it marked", trial.task_done(), 1));
-    export_labelled(&mut trial, folder.path());
+    let chapter_pair = [model_rgb(Model::Phong), model_rgb(Model::BlinnPhong)];
+    export_labelled(&mut trial, folder.path(), chapter_pair);
     report.push((
         "export a labelled 1920×1080 side by side",
         trial.task_done(),
@@ -282,4 +307,143 @@ fn the_trials_task_list_works_in_the_steps_a_user_expects() {
             "{task}: {steps} steps, expected at most {expected}"
         );
     }
+}
+
+/// The texts of the last frame that show a number but are cut off: past the controls panel's
+/// edge (under its scroll bar or beyond it) when they are in the panel, past the window's edge
+/// otherwise. Read through the accessibility tree, as a screen reader finds them: every run of
+/// text (a label's rows, the plots' legends) and every button, check box and radio button.
+fn cut_numbers(harness: &Harness<'_, SpecularApp>) -> Vec<String> {
+    // The panel's scroll bar takes the last few points of its width when it shows.
+    const SCROLL_BAR: f32 = 10.0;
+    // The panel's resize handle runs down its edge, from the top to the status line.
+    let panel = harness.get_by_label("Resize panel").rect();
+    let window = harness.ctx.content_rect();
+    harness
+        .query_all_by(|node| {
+            matches!(
+                node.role(),
+                Role::TextRun | Role::Button | Role::CheckBox | Role::RadioButton
+            )
+        })
+        .filter_map(|node| {
+            let ak = node.accesskit_node();
+            let text = ak.label().or_else(|| ak.value())?;
+            if !text.chars().any(|c| c.is_ascii_digit()) || ak.bounding_box().is_none() {
+                return None;
+            }
+            let rect = node.rect();
+            let in_panel = rect.min.x < panel.center().x && rect.min.y < panel.max.y;
+            let limit = if in_panel {
+                panel.center().x - SCROLL_BAR
+            } else {
+                window.max.x
+            };
+            (rect.max.x > limit + 0.5)
+                .then(|| format!("{text:?} ends at x = {:.1}, past {limit:.1}", rect.max.x))
+        })
+        .collect()
+}
+
+/// Checks that no number is cut after `task`.
+fn assert_no_cut_number(trial: &Trial, task: &str) {
+    let cut = cut_numbers(&trial.harness);
+    assert!(cut.is_empty(), "after {task}: {cut:#?}");
+}
+
+/// Loads the shipped GGX model file by typing its path and Enter.
+fn load_a_model_file(trial: &mut Trial) {
+    trial.click(&format!(
+        "Model files (0 of {})",
+        specular_lab::scene::MAX_MODEL_FILES
+    ));
+    let ggx = common::shipped_model("ggx.wgsl");
+    trial.type_into(
+        Role::TextInput,
+        "WGSL or GLSL file",
+        &ggx.display().to_string(),
+    );
+    assert_eq!(trial.scene().model_files.len(), 1, "loaded");
+}
+
+/// Fits the GGX file's roughness to the scene's Blinn-Phong and uses it.
+fn fit_the_model_file(trial: &mut Trial) {
+    let n = trial.scene().material.blinn_phong_shininess;
+    let button = format!("Fit roughness of GGX (Trowbridge-Reitz) to Blinn-Phong {n}");
+    trial.click_starting(&button);
+    let fit = common::finished_fit(&mut trial.harness);
+    trial.click("Use");
+    let used = trial.scene().model_files[0]
+        .params
+        .get("roughness")
+        .copied();
+    assert_eq!(used, Some(fit.fit.value));
+}
+
+/// Checks the model file in the Model check window.
+fn check_the_model_file(trial: &mut Trial) {
+    trial.click_starting("Check…");
+    common::run_until(&mut trial.harness, "the model check", |app| {
+        app.model_check.outcome().is_some()
+    });
+    // Read, then closed: at the smallest window it covers the panel.
+    trial
+        .harness
+        .get_by_role_and_label(Role::Window, "Model check")
+        .get_by_label("Close window")
+        .click();
+    trial.harness.run();
+}
+
+/// Shows the model file on the right of side by side.
+fn compare_side_by_side(trial: &mut Trial) {
+    trial.key(egui::Key::Num2);
+    trial.click("Right");
+    trial.click("GGX (Trowbridge-Reitz)");
+    assert_eq!(
+        trial.scene().view.right,
+        specular_lab::scene::ModelChoice::File(0)
+    );
+}
+
+/// The ten tasks of issue 27's trial at `size`, a number cut by no label after any of them.
+fn the_ten_tasks_at(size: egui::Vec2) {
+    let folder = tempfile::tempdir().expect("tempdir");
+    let mut trial = Trial::at_size(folder.path(), size);
+    assert_no_cut_number(&trial, "the start");
+    find_the_cut_off(&mut trial);
+    assert_no_cut_number(&trial, "1. show the cut-off");
+    match_and_apply(&mut trial);
+    assert_no_cut_number(&trial, "2. match and apply");
+    // In a narrow window the plots are a tab: the viewport says it.
+    light_below_the_floor(&mut trial, 1);
+    assert_no_cut_number(&trial, "3. the light below the floor");
+    trial.click("Reset");
+    trial.settle();
+    inspect_a_point(&mut trial);
+    assert_no_cut_number(&trial, "4. inspect a point");
+    load_a_model_file(&mut trial);
+    assert_no_cut_number(&trial, "5. load a model file");
+    fit_the_model_file(&mut trial);
+    assert_no_cut_number(&trial, "6. fit the model file");
+    check_the_model_file(&mut trial);
+    assert_no_cut_number(&trial, "7. check the model file");
+    compare_side_by_side(&mut trial);
+    assert_no_cut_number(&trial, "8. compare side by side");
+    undo_a_slider_change(&mut trial);
+    assert_no_cut_number(&trial, "9. undo a slider change");
+    // Phong on the left, the model file on the right.
+    let pair = [model_rgb(Model::Phong), file_rgb(0)];
+    export_labelled(&mut trial, folder.path(), pair);
+    assert_no_cut_number(&trial, "10. export a labelled side by side");
+}
+
+#[test]
+fn the_ten_tasks_at_1400x820_cut_no_number() {
+    the_ten_tasks_at(egui::vec2(1400.0, 820.0));
+}
+
+#[test]
+fn the_ten_tasks_at_the_minimum_window_size_cut_no_number() {
+    the_ten_tasks_at(egui::vec2(900.0, 560.0));
 }

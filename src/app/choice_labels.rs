@@ -7,21 +7,13 @@ use eframe::egui;
 
 use super::model_color;
 use crate::model_file::ModelFile;
-use crate::scene::{MAX_MODEL_FILES, ModelChoice, Scene};
-
-/// The colours of model files' labels, by their index in the scene (after Phong orange and
-/// Blinn-Phong blue: green, purple, teal, pink).
-const FILE_COLORS: [[u8; 3]; MAX_MODEL_FILES] = [
-    [60, 180, 75],
-    [170, 110, 220],
-    [0, 175, 175],
-    [230, 100, 160],
-];
+use crate::scene::model_colors::file_rgb;
+use crate::scene::{ModelChoice, Scene};
 
 /// The colour of a model file's labels and sliders.
 #[must_use]
 pub fn file_color(index: usize) -> egui::Color32 {
-    let [r, g, b] = FILE_COLORS[index % MAX_MODEL_FILES];
+    let [r, g, b] = file_rgb(index);
     egui::Color32::from_rgb(r, g, b)
 }
 

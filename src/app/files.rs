@@ -410,7 +410,7 @@ impl PanelSection for FileState {
                 if let Some(asked) = self.export_rows(ui, dialogs, folder, scene.view.mode) {
                     action = Some(asked);
                 }
-                ui.horizontal(|ui| {
+                ui.horizontal_wrapped(|ui| {
                     if ui.button("Window screenshot").clicked() {
                         let slot = Arc::clone(&self.window_shot);
                         let ctx = ui.ctx().clone();

@@ -166,6 +166,14 @@ impl ModelFitState {
     }
 }
 
+/// An exponent as the panel writes it: the shortest text of its f32 value, the precision the
+/// scene keeps (the scene's 65.08889 is not written 65.08889465332031).
+fn exponent_text(n: f64) -> String {
+    #[allow(clippy::cast_possible_truncation)]
+    let n = n as f32;
+    n.to_string()
+}
+
 /// The button's words: "Fit roughness of GGX to Blinn-Phong 32".
 fn fit_label(state: &ModelFitState, resolved: &Resolved) -> Option<String> {
     let (file, _) = resolved.get(state.file).and_then(Option::as_ref)?;
@@ -175,7 +183,7 @@ fn fit_label(state: &ModelFitState, resolved: &Resolved) -> Option<String> {
         param.name,
         file.header.name,
         state.target.name(),
-        state.exponent
+        exponent_text(state.exponent)
     ))
 }
 
@@ -251,14 +259,15 @@ fn model_fit_section(
             });
         target_exponent(ui, scene, state);
     });
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.radio_value(&mut state.over, FitOver::Plane, "plane of incidence");
         ui.radio_value(&mut state.over, FitOver::FloorPixels, "floor pixels");
     });
     let running = state.is_running();
     if let Some(label) = fit_label(state, resolved) {
         let clicked = ui
-            .add_enabled(gpu.is_some() && !running, egui::Button::new(label))
+            // Wrapped: the name and exponent stay whole in a narrow panel.
+            .add_enabled(gpu.is_some() && !running, egui::Button::new(label).wrap())
             .on_hover_text(match state.over {
                 FitOver::Plane => ANGULAR_MEANING,
                 FitOver::FloorPixels => PIXELS_MEANING,
@@ -325,12 +334,13 @@ fn show_model_fit(ui: &mut egui::Ui, scene: &mut Scene, result: &ModelFitResult)
     };
     ui.label(
         egui::RichText::new(format!(
-            "{} of {} = {:.4} matches {} {n} over {}{incidence} (shapes compared, peaks scaled \
+            "{} of {} = {:.4} matches {} {} over {}{incidence} (shapes compared, peaks scaled \
              to 1)",
             fit.name,
             result.model_name,
             fit.value,
             target.name(),
+            exponent_text(n),
             result.over.name(),
         ))
         .color(file_color(result.file)),
@@ -405,7 +415,9 @@ impl PanelSection for MatchState {
 
 /// The built-in fit: its buttons, and the last result with "Use the fitted exponent".
 fn builtin_section(ui: &mut egui::Ui, scene: &mut Scene, state: &mut Option<MatchResult>) {
-    ui.horizontal(|ui| {
+    // Wrapped: in a narrow panel the second button goes to the next row instead of widening
+    // the panel's content (and every row under it) past the panel's edge.
+    ui.horizontal_wrapped(|ui| {
         if ui
             .button("Match: plane of incidence")
             .on_hover_text("Least squares over the falloff in the plane of incidence")

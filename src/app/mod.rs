@@ -13,6 +13,7 @@ mod gpu_slot;
 mod icon;
 mod job;
 mod keyed_job;
+mod layout;
 mod log_axis;
 mod matching;
 mod model_files;
@@ -73,19 +74,6 @@ pub fn mark_process_start() {
     let _ = PROCESS_START.set(Instant::now());
 }
 
-/// The controls panel's width, in points.
-const CONTROLS_WIDTH: f32 = 270.0;
-/// The plots panel's width, in points.
-const PLOTS_WIDTH: f32 = 360.0;
-
-/// Whether a window `width` points wide is too narrow for the controls, the viewport and the
-/// plots side by side with the viewport at least half the window: then the plots are a tab
-/// beside the viewport.
-#[must_use]
-pub fn is_narrow(width: f32) -> bool {
-    width - CONTROLS_WIDTH - PLOTS_WIDTH < 0.5 * width
-}
-
 /// What the user answered when an action would drop the open document's unsaved changes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum UnsavedAnswer {
@@ -143,6 +131,8 @@ enum CentralTab {
 const FILES_KEY: &str = "specular-lab.files";
 /// The storage key of the plot options.
 const PLOTS_KEY: &str = "specular-lab.plots";
+/// The storage key of the window layout (the controls panel's width).
+const LAYOUT_KEY: &str = "specular-lab.layout";
 
 fn new_undoer() -> egui::util::undoer::Undoer<Scene> {
     egui::util::undoer::Undoer::with_settings(egui::util::undoer::Settings {
@@ -212,6 +202,8 @@ pub struct SpecularApp {
     shown_title: String,
     /// What the central room shows in a narrow window.
     central_tab: CentralTab,
+    /// The controls panel's width, remembered across runs.
+    pub layout: layout::Layout,
 }
 
 impl SpecularApp {
@@ -240,6 +232,9 @@ impl SpecularApp {
             }
             if let Some(plots) = eframe::get_value::<PlotSettings>(storage, PLOTS_KEY) {
                 app.plots = plots;
+            }
+            if let Some(layout) = eframe::get_value::<layout::Layout>(storage, LAYOUT_KEY) {
+                app.layout = layout;
             }
         }
         app
@@ -273,6 +268,7 @@ impl SpecularApp {
             close_confirmed: false,
             shown_title: String::new(),
             central_tab: CentralTab::Viewport,
+            layout: layout::Layout::default(),
         }
     }
 
@@ -495,7 +491,7 @@ impl SpecularApp {
             // Fixed as the controls are: the inspected point's legend entries, or any wider
             // row, must not move the viewport under the point it marks.
             .resizable(false)
-            .exact_size(PLOTS_WIDTH)
+            .exact_size(layout::PLOTS_WIDTH)
             .show(ui, |ui| self.plots_contents(ui));
     }
 
@@ -627,27 +623,36 @@ impl SpecularApp {
             folder: &self.screenshot_folder,
             requests: Vec::new(),
         };
-        egui::Panel::left("controls")
-            // A fixed width: a section that opens with wider content must not take the room
-            // from the viewport (its rows wrap or scroll instead).
-            .resizable(false)
-            .exact_size(CONTROLS_WIDTH)
+        let window_width = ui.max_rect().width();
+        let shown = egui::Panel::left("controls")
+            // The user drags the edge to make room for long names and results; the width
+            // stays within the range and is remembered.
+            .resizable(true)
+            .default_size(self.layout.controls_width_in(window_width))
+            .size_range(layout::CONTROLS_MIN_WIDTH..=layout::controls_max_width(window_width))
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.heading("specular-lab");
-                    self.files.ui(ui, &mut env);
-                    ui.separator();
-                    panel::ViewControls.ui(ui, &mut env);
-                    ui.separator();
-                    self.models.ui(ui, &mut env);
-                    ui.separator();
-                    panel::SceneControls.ui(ui, &mut env);
-                    ui.separator();
-                    self.matching.ui(ui, &mut env);
-                    ui.separator();
-                    panel::WindowButtons.ui(ui, &mut env);
-                });
+                // Scrollable both ways and never shrunk to its content: a section that opens
+                // with a wider row (a long file name, an unwrapped row of buttons) scrolls
+                // within the panel instead of widening it and moving the viewport. Text wraps
+                // to the panel's width first.
+                egui::ScrollArea::both()
+                    .auto_shrink([false, true])
+                    .show(ui, |ui| {
+                        ui.heading("specular-lab");
+                        self.files.ui(ui, &mut env);
+                        ui.separator();
+                        panel::ViewControls.ui(ui, &mut env);
+                        ui.separator();
+                        self.models.ui(ui, &mut env);
+                        ui.separator();
+                        panel::SceneControls.ui(ui, &mut env);
+                        ui.separator();
+                        self.matching.ui(ui, &mut env);
+                        ui.separator();
+                        panel::WindowButtons.ui(ui, &mut env);
+                    });
             });
+        self.layout.controls_width = shown.response.rect.width();
         env.requests
     }
 
@@ -772,7 +777,7 @@ impl eframe::App for SpecularApp {
         self.route_dialog_answer();
         self.take_drops(ui);
         let requests = self.controls_panel(ui);
-        let narrow = is_narrow(ui.max_rect().width());
+        let narrow = layout::is_narrow(ui.max_rect().width(), self.layout.controls_width);
         if !narrow {
             self.plots_panel(ui);
         }
@@ -836,6 +841,7 @@ impl eframe::App for SpecularApp {
         eframe::set_value(storage, persistence::SCENE_KEY, &self.scene);
         eframe::set_value(storage, FILES_KEY, &self.files);
         eframe::set_value(storage, PLOTS_KEY, &self.plots);
+        eframe::set_value(storage, LAYOUT_KEY, &self.layout);
     }
 }
 

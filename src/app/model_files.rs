@@ -335,12 +335,15 @@ impl ModelFiles {
                 *value = value.clamp(decl.min, decl.max);
                 let text = egui::RichText::new(format!("{}: {}", file.header.name, decl.name))
                     .color(file_color(index));
+                // The name on its own row, wrapped: beside the slider a long model name would
+                // push the slider's number past the panel's edge.
+                let label = ui.label(text);
                 ui.add(
                     egui::Slider::new(value, decl.min..=decl.max)
                         .logarithmic(decl.scale == ParamScale::Log)
-                        .text(text)
                         .clamping(egui::SliderClamping::Always),
-                );
+                )
+                .labelled_by(label.id);
             }
         }
     }
@@ -368,7 +371,7 @@ impl PanelSection for ModelFiles {
                 let name = entry
                     .and_then(|e| e.good.as_ref())
                     .map_or_else(|| "(not loaded)".to_owned(), |f| f.header.name.clone());
-                ui.horizontal(|ui| {
+                ui.horizontal_wrapped(|ui| {
                     if ui
                         .add_enabled(
                             entry.is_some_and(|e| e.good.is_some()),

@@ -2,6 +2,7 @@
 //! difference heat map: the shaders' heat map (`shaders/shared/heat_map.wgsl`) gets them as
 //! constants generated from these (`gpu::shader_source::heat_map_colors`).
 
+use super::MAX_MODEL_FILES;
 use crate::shading::Model;
 
 /// Phong's colour (orange), sRGB bytes.
@@ -17,6 +18,22 @@ pub fn model_rgb(model: Model) -> [u8; 3] {
         Model::Phong => PHONG_RGB,
         Model::BlinnPhong => BLINN_PHONG_RGB,
     }
+}
+
+/// The colours of model files' labels, by their index in the scene (after Phong orange and
+/// Blinn-Phong blue: green, purple, teal, pink).
+const FILE_RGB: [[u8; 3]; MAX_MODEL_FILES] = [
+    [60, 180, 75],
+    [170, 110, 220],
+    [0, 175, 175],
+    [230, 100, 160],
+];
+
+/// The colour of the model file at `index` in the scene (its labels, sliders, curves), sRGB
+/// bytes.
+#[must_use]
+pub fn file_rgb(index: usize) -> [u8; 3] {
+    FILE_RGB[index % MAX_MODEL_FILES]
 }
 
 /// The heat-map colour of a normalized difference d (clamped to [−1, 1]), as

@@ -416,3 +416,42 @@ pub fn until_model_error(
         .unwrap_or_default()
         .to_owned()
 }
+
+/// An `eframe::Storage` in memory: what eframe would write to its storage file.
+#[derive(Default)]
+pub struct MemoryStorage(pub std::collections::HashMap<String, String>);
+
+impl eframe::Storage for MemoryStorage {
+    fn get_string(&self, key: &str) -> Option<String> {
+        self.0.get(key).cloned()
+    }
+
+    fn set_string(&mut self, key: &str, value: String) {
+        self.0.insert(key.to_owned(), value);
+    }
+
+    fn remove_string(&mut self, key: &str) {
+        self.0.remove(key);
+    }
+
+    fn flush(&mut self) {}
+}
+
+/// A pointer drag from `from` to `to` in four steps with the button held, one frame a step, as
+/// a hand drags; then the app settles.
+pub fn drag(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    from: eframe::egui::Pos2,
+    to: eframe::egui::Pos2,
+) {
+    harness.hover_at(from);
+    harness.step();
+    harness.drag_at(from);
+    harness.step();
+    for i in 1..=4u8 {
+        harness.hover_at(from.lerp(to, f32::from(i) / 4.0));
+        harness.step();
+    }
+    harness.drop_at(to);
+    harness.run();
+}
