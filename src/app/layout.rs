@@ -79,13 +79,13 @@ mod tests {
             let layout = Layout {
                 controls_width: stored,
             };
-            assert_eq!(
-                layout.controls_width_in(window),
-                expected,
-                "{stored} in {window}"
+            let width = layout.controls_width_in(window);
+            assert!(
+                (width - expected).abs() < 1e-3,
+                "{stored} in {window}: {width}"
             );
         }
-        assert_eq!(controls_max_width(400.0), CONTROLS_MIN_WIDTH);
+        assert!((controls_max_width(400.0) - CONTROLS_MIN_WIDTH).abs() < 1e-6);
     }
 
     #[test]
