@@ -33,7 +33,7 @@ fn specular_lab_shade(albedo: vec3<f32>, world: vec3<f32>) -> vec4<f32> {
     let n = vec3<f32>(0.0, 1.0, 0.0);
     let l = specular_lab_unit_or_zero(u.light.xyz - world);
     let diffuse = max(dot(n, l), 0.0);
-    let spec = specular_lab_model_specular(world);
+    let spec = u.model_scale * specular_lab_model_specular(world);
     let color = (u.ambient + diffuse) * albedo + vec3<f32>(u.specular_strength * spec);
     if (specular_lab_SRGB_OUTPUT) {
         return vec4<f32>(specular_lab_linear_to_srgb(color), 1.0);
@@ -57,5 +57,5 @@ fn specular_lab_fs_plain(in: specular_lab_FloorVertex) -> @location(0) vec4<f32>
 @fragment
 fn specular_lab_fs_specular_value(in: specular_lab_FloorVertex) -> @location(0) vec4<f32> {
     let world = specular_lab_on_floor(in.world);
-    return vec4<f32>(specular_lab_model_specular(world), 1.0, 0.0, 0.0);
+    return vec4<f32>(specular_lab_u.model_scale * specular_lab_model_specular(world), 1.0, 0.0, 0.0);
 }

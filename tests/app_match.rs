@@ -261,3 +261,62 @@ fn the_apps_floor_pixel_fit_of_blinn_phong_to_phong_8_gives_the_quoted_exponent(
         result.fit
     );
 }
+
+/// GGX's value, as assets/models/ggx.wgsl defines it, written out here in f64.
+fn ggx(n: glam::DVec3, l: glam::DVec3, v: glam::DVec3, roughness: f64) -> f64 {
+    let h = (l + v).normalize();
+    let (nl, nv, nh) = (n.dot(l), n.dot(v), n.dot(h));
+    if nl <= 0.0 || nv <= 0.0 || nh <= 0.0 {
+        return 0.0;
+    }
+    let a2 = roughness.powi(4);
+    let g1 = |c: f64| 2.0 * c / (c + (a2 + (1.0 - a2) * c * c).sqrt());
+    let t = nh * nh * (a2 - 1.0) + 1.0;
+    a2 / (std::f64::consts::PI * t * t) * g1(nl) * g1(nv) / (4.0 * nl * nv)
+}
+
+#[test]
+fn also_matching_the_peak_sets_the_specular_scale_that_makes_the_fitted_lobe_peak_at_the_targets() {
+    use glam::DVec3;
+    let mut harness = common::app_harness(SIZE);
+    harness.run();
+    common::load_model_typed(&mut harness, &common::shipped_model("ggx.wgsl"));
+    harness.get_by_label("Match Blinn-Phong to Phong").click();
+    harness.run();
+    harness.get_by_label("also match the peak").click();
+    harness.run();
+    harness
+        .get_by_label("Fit roughness of GGX (Trowbridge-Reitz) to Blinn-Phong 32")
+        .click();
+    let result = common::finished_fit(&mut harness);
+    let roughness = result.fit.value;
+    // The peaks over the plane of incidence, on a grid of 0.01° of this test's own: Blinn-Phong
+    // 32 peaks at 1 at the mirror direction; GGX wherever its in-plane maximum is.
+    let theta = result.incidence_deg.to_radians();
+    let l = DVec3::new(theta.sin(), 0.0, theta.cos());
+    let ggx_peak = (0..=18_000)
+        .map(|i| {
+            let a = (f64::from(i) / 100.0 - 90.0).to_radians();
+            ggx(DVec3::Z, l, DVec3::new(-a.sin(), 0.0, a.cos()), roughness)
+        })
+        .fold(0.0, f64::max);
+    let expected = 1.0 / ggx_peak;
+    let scale = result.fit.peak_scale;
+    eprintln!("roughness {roughness:.4}: GGX peaks {ggx_peak:.4}, scale {scale:.5}");
+    // f32 on the GPU against f64 here, and two grids 0.1° and 0.01° apart: 1e-3 relative.
+    assert!(
+        (scale - expected).abs() <= 1e-3 * expected,
+        "peak scale {scale}, expected {expected}"
+    );
+    harness.get_by_label_contains("peak matched by a specular scale of ×");
+    harness.get_by_label("Use").click();
+    harness.run();
+    let reference = &harness.state().scene.model_files[0];
+    assert_eq!(reference.params["roughness"], roughness);
+    assert_eq!(reference.specular_scale, scale);
+    // The panel says the floor is scaled, and ×1 takes it back.
+    harness.get_by_label_contains("specular ×");
+    harness.get_by_label("×1").click();
+    harness.run();
+    assert_eq!(harness.state().scene.model_files[0].specular_scale, 1.0);
+}

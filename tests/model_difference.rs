@@ -77,6 +77,7 @@ fn a_model_file_against_the_built_in_model_it_copies_is_black() {
             let custom = SideModel::Custom(CustomModel {
                 file: &model_file,
                 params: &params,
+                specular_scale: 1.0,
             });
             let image = difference(&mut renderer, &scene, custom, SideModel::Builtin(model));
             let (count, brightest) = floor_pixels(&image);
@@ -142,10 +143,12 @@ fn two_model_files_and_one_file_at_two_values_render() {
     let a = SideModel::Custom(CustomModel {
         file: &ggx,
         params: &rough_a,
+        specular_scale: 1.0,
     });
     let b = SideModel::Custom(CustomModel {
         file: &beckmann,
         params: &rough_b,
+        specular_scale: 1.0,
     });
     let image = difference(&mut renderer, &scene, a, b);
     let (count, brightest) = floor_pixels(&image);
@@ -161,10 +164,12 @@ fn two_model_files_and_one_file_at_two_values_render() {
         SideModel::Custom(CustomModel {
             file: &blinn,
             params: &eight,
+            specular_scale: 1.0,
         }),
         SideModel::Custom(CustomModel {
             file: &blinn,
             params: &big,
+            specular_scale: 1.0,
         }),
     );
     // Blinn-Phong 8 is broader: orange (side A brighter) around the highlight.
@@ -188,6 +193,7 @@ fn two_model_files_and_one_file_at_two_values_render() {
     let wrong = SideModel::Custom(CustomModel {
         file: &ggx,
         params: &none,
+        specular_scale: 1.0,
     });
     assert!(difference_result(&mut renderer, &scene, wrong, a).is_err());
 }
@@ -212,7 +218,11 @@ fn difference_pipelines_are_built_only_when_drawn() {
         difference(
             &mut renderer,
             &scene,
-            SideModel::Custom(CustomModel { file: &ggx, params }),
+            SideModel::Custom(CustomModel {
+                file: &ggx,
+                params,
+                specular_scale: 1.0,
+            }),
             SideModel::Builtin(Model::Phong),
         );
     }
@@ -221,4 +231,44 @@ fn difference_pipelines_are_built_only_when_drawn() {
     assert_eq!(after.difference_pipelines, 3);
     assert_eq!(after.model_modules, 1);
     assert_eq!(after.pipelines_built, before.pipelines_built);
+}
+
+#[test]
+fn a_specular_scale_multiplies_the_model_files_side_of_the_difference() {
+    // Phong − Blinn-Phong as files at a specular scale of 2 is the built-in difference at twice
+    // the specular strength: the compose pass multiplies strength × (a − b), so the scale
+    // must reach the side images. 1 LSB: the two differ only by f32 rounding.
+    let mut renderer = FloorRenderer::new(gpu());
+    let phong = load("phong.wgsl");
+    let blinn = load("blinn-phong.wgsl");
+    let mut scene = chapter_scene();
+    scene.material.phong_shininess = 8.0;
+    scene.material.blinn_phong_shininess = 8.0;
+    let (n_phong, n_blinn) = ([8.0], [8.0]);
+    let scaled = difference(
+        &mut renderer,
+        &scene,
+        SideModel::Custom(CustomModel {
+            file: &phong,
+            params: &n_phong,
+            specular_scale: 2.0,
+        }),
+        SideModel::Custom(CustomModel {
+            file: &blinn,
+            params: &n_blinn,
+            specular_scale: 2.0,
+        }),
+    );
+    let mut doubled = scene.clone();
+    doubled.material.specular_strength *= 2.0;
+    let (a, b) = (
+        SideModel::Builtin(Model::Phong),
+        SideModel::Builtin(Model::BlinnPhong),
+    );
+    let builtin = difference(&mut renderer, &doubled, a, b);
+    let worst = common::max_channel_difference(&scaled, &builtin);
+    assert!(worst <= 1, "{worst} of 255 apart");
+    // And it is not the unscaled difference.
+    let unscaled = difference(&mut renderer, &scene, a, b);
+    assert!(common::max_channel_difference(&scaled, &unscaled) > 20);
 }

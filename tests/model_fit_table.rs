@@ -168,6 +168,10 @@ fn model_fit_over_the_floor_pixels_from_the_command_line() {
         ),
         "{stdout}"
     );
+    assert!(
+        stdout.contains("peak: a specular scale of ×") && stdout.contains("as Blinn-Phong 32"),
+        "{stdout}"
+    );
     let bad = crate::common::cli_command(
         &[
             "model",

@@ -34,7 +34,14 @@ fn render_custom(
         .render_image(
             gpu(),
             scene,
-            replacing_scene_model(scene, Some(CustomModel { file, params })),
+            replacing_scene_model(
+                scene,
+                Some(CustomModel {
+                    file,
+                    params,
+                    specular_scale: 1.0,
+                }),
+            ),
             W,
             H,
         )
@@ -157,6 +164,7 @@ fn model_pipelines_are_built_once_per_content_not_per_value() {
                 Some(CustomModel {
                     file: &file,
                     params: &[],
+                    specular_scale: 1.0,
                 }),
             ),
             W,
@@ -547,6 +555,7 @@ fn two_hundred_saves_keep_the_caches_at_the_shown_model() {
         let custom = CustomModel {
             file: &saved,
             params: &params,
+            specular_scale: 1.0,
         };
         let sides = replacing_scene_model(&scene, Some(custom));
         renderer
@@ -623,5 +632,45 @@ fn a_lobe_of_l_alone_or_v_alone_renders_its_own_direction() {
             share >= 0.999,
             "N·{direction}: {within} of {floor} floor pixels match by hand"
         );
+    }
+}
+
+#[test]
+fn a_specular_scale_renders_as_that_much_specular_strength() {
+    // Phong's file at a specular scale of 0.5 is the built-in Phong at half the specular
+    // strength, in both colour modes; 1 LSB as the chapter's models as files are.
+    let mut renderer = FloorRenderer::new(gpu());
+    let file = load("phong.wgsl");
+    for color_mode in [ColorMode::Legacy, ColorMode::Srgb] {
+        let mut scene = chapter_scene();
+        scene.model = Model::Phong;
+        scene.color_mode = color_mode;
+        scene.material.specular_strength = 1.0;
+        let params = [f64::from(scene.material.phong_shininess)];
+        let scaled = renderer
+            .render_image(
+                gpu(),
+                &scene,
+                replacing_scene_model(
+                    &scene,
+                    Some(CustomModel {
+                        file: &file,
+                        params: &params,
+                        specular_scale: 0.5,
+                    }),
+                ),
+                W,
+                H,
+            )
+            .expect("renders");
+        let mut half = scene.clone();
+        half.material.specular_strength = 0.5;
+        let builtin = renderer
+            .render_image(gpu(), &half, builtin_sides(&half), W, H)
+            .expect("renders");
+        let worst = common::max_channel_difference(&scaled, &builtin);
+        assert!(worst <= 1, "{color_mode:?}: {worst} of 255 apart");
+        let full = render_custom(&mut renderer, &scene, &file, &params);
+        assert!(common::max_channel_difference(&scaled, &full) > 10);
     }
 }

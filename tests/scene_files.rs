@@ -554,3 +554,34 @@ fn write_png_corpus() {
     corrupt[at] ^= 0xff;
     write("corrupt-texture.png", &corrupt);
 }
+
+#[test]
+fn a_model_files_specular_scale_round_trips_and_a_bad_one_names_its_field() {
+    let toml = "[[model_files]]\npath = \"ggx.wgsl\"\nspecular_scale = 0.125\n";
+    let scene = scene_file::parse_scene(toml, "scaled.toml").expect("parses");
+    assert_eq!(scene.model_files[0].specular_scale, 0.125);
+    let written = scene_file::to_toml(&scene).expect("writes");
+    assert!(written.contains("specular_scale = 0.125"), "{written}");
+    assert_eq!(
+        scene_file::parse_scene(&written, "again.toml").expect("parses"),
+        scene
+    );
+    // Left out, it is 1, and a scale of 1 is not written.
+    let plain = scene_file::parse_scene("[[model_files]]\npath = \"ggx.wgsl\"\n", "plain.toml")
+        .expect("parses");
+    assert_eq!(plain.model_files[0].specular_scale, 1.0);
+    assert!(
+        !scene_file::to_toml(&plain)
+            .expect("writes")
+            .contains("specular_scale")
+    );
+    for bad in ["0", "-2", "nan", "inf"] {
+        let text = format!("[[model_files]]\npath = \"ggx.wgsl\"\nspecular_scale = {bad}\n");
+        let e = scene_file::parse_scene(&text, "bad.toml").expect_err(bad);
+        let said = e.to_string();
+        assert!(
+            said.contains("model_files[0].specular_scale") && said.contains("above 0"),
+            "{bad}: {said}"
+        );
+    }
+}

@@ -18,6 +18,9 @@ struct specular_lab_FloorUniforms {
     normalized: u32,
     // |Phong - Blinn-Phong| (specular contribution) that maps to full colour in the heat map.
     difference_scale: f32,
+    // What floor_model.wgsl multiplies a model file's specular value by (the scene's
+    // specular_scale of that file); floor.wgsl does not read it.
+    model_scale: f32,
 }
 
 @group(0) @binding(0) var<uniform> specular_lab_u: specular_lab_FloorUniforms;

@@ -66,6 +66,8 @@ pub struct ModelFitResult {
     /// What the fit was computed from (the light, camera and floor): once the scene differs,
     /// the result is stale.
     pub inputs: FitInputs,
+    /// Whether "Use" also sets the model file's specular scale to the fit's peak scale.
+    pub match_peak: bool,
 }
 
 /// The choices of the model-file fit and its job.
@@ -82,6 +84,9 @@ pub struct ModelFitState {
     pub exponent_edited: bool,
     /// Where the lobes are compared.
     pub over: FitOver,
+    /// Also match the peak: "Use" sets the model file's specular scale so that the fitted lobe
+    /// peaks as bright as the target on the floor, not only shaped like it.
+    pub match_peak: bool,
     job: Option<Job<Result<ModelFitResult, String>>>,
 }
 
@@ -94,6 +99,7 @@ impl Default for ModelFitState {
             exponent: 32.0,
             exponent_edited: false,
             over: FitOver::Plane,
+            match_peak: false,
             job: None,
         }
     }
@@ -130,8 +136,14 @@ impl ModelFitState {
             return;
         };
         let (gpu, model, scene) = (gpu.clone(), file.clone(), scene.clone());
-        let (index, param, target, exponent, over) =
-            (self.file, self.param, self.target, self.exponent, self.over);
+        let (index, param, target, exponent, over, match_peak) = (
+            self.file,
+            self.param,
+            self.target,
+            self.exponent,
+            self.over,
+            self.match_peak,
+        );
         let incidence_deg = matching::incidence_deg(&scene);
         let inputs = FitInputs::of(&scene);
         self.job = Some(Job::spawn(ctx, move |_| {
@@ -160,6 +172,7 @@ impl ModelFitState {
                 incidence_deg,
                 took: start.elapsed(),
                 inputs,
+                match_peak,
             })
             .map_err(|e| e.to_string())
         }));
@@ -263,6 +276,12 @@ fn model_fit_section(
         ui.radio_value(&mut state.over, FitOver::Plane, "plane of incidence");
         ui.radio_value(&mut state.over, FitOver::FloorPixels, "floor pixels");
     });
+    ui.checkbox(&mut state.match_peak, "also match the peak")
+        .on_hover_text(
+            "The fit compares shapes, each lobe scaled to a peak of 1. With this, Use also sets \
+             the model file's specular scale so that it peaks as bright as the lobe it was \
+             fitted to: the pair then looks alike on the floor.",
+        );
     let running = state.is_running();
     if let Some(label) = fit_label(state, resolved) {
         let clicked = ui
@@ -351,6 +370,26 @@ fn show_model_fit(ui: &mut egui::Ui, scene: &mut Scene, result: &ModelFitResult)
         fit.max,
         result.took.as_secs_f64()
     ));
+    if result.match_peak {
+        ui.label(if fit.peak_scale.is_finite() {
+            format!(
+                "peak matched by a specular scale of ×{:.4} ({} peaks {:.4}× as bright as {} \
+                 {} over {})",
+                fit.peak_scale,
+                result.model_name,
+                1.0 / fit.peak_scale,
+                target.name(),
+                exponent_text(n),
+                result.over.name(),
+            )
+        } else {
+            format!(
+                "peak not matched: {} returns no value above 0 over {}",
+                result.model_name,
+                result.over.name()
+            )
+        });
+    }
     if fit.at_range_end {
         ui.colored_label(
             egui::Color32::YELLOW,
@@ -360,11 +399,21 @@ fn show_model_fit(ui: &mut egui::Ui, scene: &mut Scene, result: &ModelFitResult)
     let loaded = scene.model_files.get_mut(result.file);
     if ui
         .add_enabled(loaded.is_some(), egui::Button::new("Use"))
-        .on_hover_text(format!("Set {} to {:.4} in the scene", fit.name, fit.value))
+        .on_hover_text(if result.match_peak && fit.peak_scale.is_finite() {
+            format!(
+                "Set {} to {:.4} and the specular scale to ×{:.4} in the scene",
+                fit.name, fit.value, fit.peak_scale
+            )
+        } else {
+            format!("Set {} to {:.4} in the scene", fit.name, fit.value)
+        })
         .clicked()
         && let Some(reference) = loaded
     {
         reference.params.insert(fit.name.clone(), fit.value);
+        if result.match_peak && fit.peak_scale.is_finite() {
+            reference.specular_scale = fit.peak_scale;
+        }
     }
 }
 

@@ -162,6 +162,7 @@ impl ModelFiles {
                 .map(|p| (p.name.clone(), p.default))
                 .collect(),
             source: None,
+            specular_scale: crate::scene::unit_specular_scale(),
         });
         scene.shown_model_file = Some(index);
         if scene.view.mode != ViewMode::Single {
@@ -344,6 +345,25 @@ impl ModelFiles {
                         .clamping(egui::SliderClamping::Always),
                 )
                 .labelled_by(label.id);
+            }
+            // Set by a fit's "also match the peak"; shown while it scales the floor.
+            if (reference.specular_scale - 1.0).abs() > f64::EPSILON {
+                ui.horizontal_wrapped(|ui| {
+                    ui.colored_label(
+                        file_color(index),
+                        format!(
+                            "{}: specular ×{:.4} on the floor",
+                            file.header.name, reference.specular_scale
+                        ),
+                    )
+                    .on_hover_text(
+                        "Set by a fit's \"also match the peak\"; the plots and the model check \
+                         show the model as its file defines it",
+                    );
+                    if ui.small_button("×1").clicked() {
+                        reference.specular_scale = 1.0;
+                    }
+                });
             }
         }
     }

@@ -212,5 +212,14 @@ fn run_fit(command: &ModelCommand) -> Result<(), Failure> {
         },
         target.name()
     );
+    if fit.peak_scale.is_finite() {
+        // What the app's "also match the peak" sets: the pair then looks alike on the floor.
+        println!(
+            "peak: a specular scale of ×{:.4} makes it peak as bright as {} {exponent} \
+             (a scene's model_files[].specular_scale)",
+            fit.peak_scale,
+            target.name()
+        );
+    }
     Ok(())
 }

@@ -8,7 +8,9 @@ use crate::gpu::floor::{CustomModel, scene_sides};
 use crate::gpu::{FloorRenderer, GpuContext};
 use crate::model_file::{self, ModelFile};
 use crate::scene::presets;
-use crate::scene::{ColorMode, MAX_MODEL_FILES, ModelChoice as SceneChoice, Scene, ViewMode};
+use crate::scene::{
+    ColorMode, MAX_MODEL_FILES, ModelChoice as SceneChoice, ModelFileRef, Scene, ViewMode,
+};
 use crate::scene_io::png_scene;
 use crate::scene_io::scene_source;
 use crate::shading::Model;
@@ -154,6 +156,7 @@ impl ModelChoice {
         CustomModel {
             file: &self.file,
             params: &self.params,
+            specular_scale: 1.0,
         }
     }
 
@@ -373,9 +376,15 @@ fn scene_models(
             ViewMode::Difference => {}
         }
     }
+    // The scene's own files keep their specular scales (`--model-file`'s is 1).
+    let scales: Vec<f64> = scene.model_files.iter().map(|r| r.specular_scale).collect();
     scene.model_files = models
         .iter()
-        .map(|(path, (file, params))| model_file::scene_model_ref(file, path, params))
+        .zip(scales.into_iter().chain(std::iter::repeat(1.0)))
+        .map(|((path, (file, params)), scale)| ModelFileRef {
+            specular_scale: scale,
+            ..model_file::scene_model_ref(file, path, params)
+        })
         .collect();
     Ok(models
         .into_iter()

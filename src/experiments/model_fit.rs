@@ -40,6 +40,10 @@ pub struct ParamFit {
     /// Whether the best value lies at an end of the parameter's range (the model cannot get
     /// closer within its declared range).
     pub at_range_end: bool,
+    /// The target's peak over the model's peak at the fitted value, over the same sweep: the
+    /// specular scale that makes the fitted model peak as bright as the target ("also match
+    /// the peak"). NaN where the model's peak is not above 0.
+    pub peak_scale: f64,
 }
 
 /// Fits parameter `param` of `model` (the others at their default) to the built-in `target`
@@ -116,12 +120,12 @@ fn fit_over(
             reason: format!("no parameter {param}"),
         })?;
     let evaluator = LobeEvaluator::new(gpu, model)?;
-    let wanted = peak_normalized(
-        configs
-            .iter()
-            .map(|(n, l, v)| shading::light_terms(*n, *l, *v, target, exponent, false).specular)
-            .collect(),
-    );
+    let wanted: Vec<f64> = configs
+        .iter()
+        .map(|(n, l, v)| shading::light_terms(*n, *l, *v, target, exponent, false).specular)
+        .collect();
+    let wanted_peak = peak_of(&wanted);
+    let wanted = peak_normalized(wanted);
     let cases: Vec<LobeCase> = configs
         .iter()
         .map(|(n, l, v)| {
@@ -139,24 +143,26 @@ fn fit_over(
         ParamScale::Log => (decl.min.ln() + t * (decl.max.ln() - decl.min.ln())).exp(),
     };
     let failure = std::cell::RefCell::new(None);
-    // (rms, max) of the residual at t.
+    // (rms, max) of the residual at t, and the model's own peak there.
     let residual_at = |t: f64| {
         let mut params: Vec<f32> = defaults.iter().map(|p| *p as f32).collect();
         params[param] = value_at(t) as f32;
         match evaluator.evaluate(gpu, &cases, &params) {
             Ok(values) => {
-                let got = peak_normalized(values.iter().map(|v| f64::from(*v)).collect());
+                let got: Vec<f64> = values.iter().map(|v| f64::from(*v)).collect();
+                let peak = peak_of(&got);
+                let got = peak_normalized(got);
                 let sum: f64 = got.iter().zip(&wanted).map(|(a, b)| (a - b).powi(2)).sum();
                 let max = got
                     .iter()
                     .zip(&wanted)
                     .map(|(a, b)| (a - b).abs())
                     .fold(0.0, f64::max);
-                ((sum / got.len() as f64).sqrt(), max)
+                ((sum / got.len() as f64).sqrt(), max, peak)
             }
             Err(e) => {
                 failure.borrow_mut().get_or_insert(e);
-                (f64::INFINITY, f64::INFINITY)
+                (f64::INFINITY, f64::INFINITY, f64::NAN)
             }
         }
     };
@@ -186,7 +192,7 @@ fn fit_over(
     } else {
         (t, rms)
     };
-    let (_, max) = residual_at(t);
+    let (_, max, peak) = residual_at(t);
     if let Some(e) = failure.borrow_mut().take() {
         return Err(e);
     }
@@ -196,17 +202,27 @@ fn fit_over(
         rms,
         max,
         at_range_end: t <= 1e-9 || t >= 1.0 - 1e-9,
+        peak_scale: if peak > 0.0 {
+            wanted_peak / peak
+        } else {
+            f64::NAN
+        },
     })
+}
+
+/// The largest finite value of `values` (0 when there is none above 0).
+fn peak_of(values: &[f64]) -> f64 {
+    values
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max)
 }
 
 /// `values` scaled to a largest value of 1 (all zero, or NaN where a value is not finite,
 /// stays as it is).
 fn peak_normalized(values: Vec<f64>) -> Vec<f64> {
-    let peak = values
-        .iter()
-        .copied()
-        .filter(|v| v.is_finite())
-        .fold(0.0, f64::max);
+    let peak = peak_of(&values);
     if peak > 0.0 {
         values.into_iter().map(|v| v / peak).collect()
     } else {

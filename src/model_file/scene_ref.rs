@@ -82,5 +82,6 @@ pub fn scene_model_ref(file: &ModelFile, path: &std::path::Path, values: &[f64])
             .map(|(decl, value)| (decl.name.clone(), *value))
             .collect(),
         source: Some(file.source.clone()),
+        specular_scale: crate::scene::unit_specular_scale(),
     }
 }

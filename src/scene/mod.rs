@@ -383,6 +383,62 @@ pub struct ModelFileRef {
     /// file, so the exact lobe comes back without it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub source: Option<String>,
+    /// What the floor multiplies the model's specular value by, on top of the material's
+    /// specular strength: 1 unless "also match the peak" of a fit set it, so that the fitted
+    /// lobe peaks as bright as the lobe it was fitted to. The plots of the lobe and the model
+    /// check take the model as its file defines it (unscaled).
+    #[serde(
+        default = "unit_specular_scale",
+        skip_serializing_if = "is_unit_specular_scale"
+    )]
+    pub specular_scale: f64,
+}
+
+impl ModelFileRef {
+    /// Checks the reference as the scene at `model_files[index]` holds it: a path, finite
+    /// values and a specular scale above 0.
+    ///
+    /// # Errors
+    /// [`SceneError`] naming the field (`model_files[index].…`) and what is wrong.
+    pub fn validate(&self, index: usize) -> Result<(), SceneError> {
+        let model = self;
+        if model.path.as_os_str().is_empty() {
+            return Err(SceneError::new(
+                format!("model_files[{index}].path"),
+                "expected the path of a model file (.wgsl or .glsl), found an empty string",
+            ));
+        }
+        if !(model.specular_scale.is_finite() && model.specular_scale > 0.0) {
+            return Err(SceneError::new(
+                format!("model_files[{index}].specular_scale"),
+                format!(
+                    "expected a finite number above 0, found {}",
+                    model.specular_scale
+                ),
+            ));
+        }
+        for (name, value) in &model.params {
+            if !value.is_finite() {
+                return Err(SceneError::new(
+                    format!("model_files[{index}].params.{name}"),
+                    format!("expected a finite number, found {value}"),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A model file's specular scale when none is given: the model as its file defines it.
+#[must_use]
+pub fn unit_specular_scale() -> f64 {
+    1.0
+}
+
+// Serde's `skip_serializing_if` takes the field by reference.
+#[allow(clippy::trivially_copy_pass_by_ref)]
+fn is_unit_specular_scale(scale: &f64) -> bool {
+    (*scale - 1.0).abs() < f64::EPSILON
 }
 
 /// Everything a render depends on.
@@ -635,20 +691,7 @@ impl Scene {
             ));
         }
         for (index, model) in self.model_files.iter().enumerate() {
-            if model.path.as_os_str().is_empty() {
-                return Err(SceneError::new(
-                    format!("model_files[{index}].path"),
-                    "expected the path of a model file (.wgsl or .glsl), found an empty string",
-                ));
-            }
-            for (name, value) in &model.params {
-                if !value.is_finite() {
-                    return Err(SceneError::new(
-                        format!("model_files[{index}].params.{name}"),
-                        format!("expected a finite number, found {value}"),
-                    ));
-                }
-            }
+            model.validate(index)?;
         }
         let files = self.model_files.len();
         let missing = |index: usize| {

@@ -243,7 +243,10 @@ impl FloorRenderer {
             self.ensure_slot(&gpu.device, draw.slot, draw.key.textured);
             let [_, _, w, h] = draw.viewport;
             let aspect = f64::from(w.max(1)) / f64::from(h.max(1));
-            let uniforms = FloorUniforms::new(scene, aspect, draw.model);
+            let mut uniforms = FloorUniforms::new(scene, aspect, draw.model);
+            if let SideModel::Custom(c) = sides[draw.slot] {
+                uniforms = uniforms.with_model_scale(c.specular_scale);
+            }
             gpu.queue.write_buffer(
                 &self.slots[draw.slot].uniforms,
                 0,

@@ -14,6 +14,9 @@ pub struct CustomModel<'a> {
     pub file: &'a ModelFile,
     /// One value per declared parameter, in header order.
     pub params: &'a [f64],
+    /// What the floor multiplies its specular value by ([`crate::scene::ModelFileRef`]'s
+    /// `specular_scale`; 1 for the model as its file defines it).
+    pub specular_scale: f32,
 }
 
 /// What shades one side of the view: the left (slot 0) and the right (slot 1) of side by side,
@@ -50,7 +53,16 @@ pub fn scene_sides<'a>(
     [0, 1].map(|side| match choices[side] {
         ModelChoice::Builtin(model) => SideModel::Builtin(model),
         ModelChoice::File(index) => match files.get(index) {
-            Some(Some((file, params))) => SideModel::Custom(CustomModel { file, params }),
+            Some(Some((file, params))) => SideModel::Custom(CustomModel {
+                file,
+                params,
+                // The scene's scale of this file, in the f32 the uniforms take.
+                #[allow(clippy::cast_possible_truncation)]
+                specular_scale: scene
+                    .model_files
+                    .get(index)
+                    .map_or(1.0, |r| r.specular_scale as f32),
+            }),
             _ => SideModel::Builtin(fallback[side]),
         },
     })

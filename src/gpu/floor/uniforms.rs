@@ -6,7 +6,7 @@ use crate::scene::{ColorMode, Scene};
 use crate::shading::Model;
 
 /// The floor's uniforms, as `shared/floor_stage.wgsl` declares them: 16-byte aligned vectors first, then
-/// scalars, 144 bytes in all.
+/// scalars, 160 bytes in all.
 #[repr(C)]
 #[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct FloorUniforms {
@@ -34,6 +34,11 @@ pub struct FloorUniforms {
     pub normalized: u32,
     /// The specular difference that maps to full colour in the heat map.
     pub difference_scale: f32,
+    /// What a model file's specular value is multiplied by (its `specular_scale`); 1 for the
+    /// built-in models, which do not read it.
+    pub model_scale: f32,
+    /// Pads the block to a multiple of 16 bytes, as WGSL lays it out.
+    pub padding: [f32; 3],
 }
 
 impl FloorUniforms {
@@ -55,6 +60,17 @@ impl FloorUniforms {
             srgb: u32::from(scene.color_mode == ColorMode::Srgb),
             normalized: u32::from(m.normalized),
             difference_scale: scene.view.difference_scale,
+            model_scale: 1.0,
+            padding: [0.0; 3],
+        }
+    }
+
+    /// These uniforms for a model file drawn at `specular_scale` (see [`Self::model_scale`]).
+    #[must_use]
+    pub fn with_model_scale(self, specular_scale: f32) -> Self {
+        Self {
+            model_scale: specular_scale,
+            ..self
         }
     }
 }
@@ -66,7 +82,7 @@ mod tests {
     use super::FloorUniforms;
     use crate::gpu::floor::ModelParams;
 
-    fn fields() -> [(&'static str, usize); 12] {
+    fn fields() -> [(&'static str, usize); 13] {
         [
             ("view_proj", offset_of!(FloorUniforms, view_proj)),
             ("eye", offset_of!(FloorUniforms, eye)),
@@ -92,6 +108,7 @@ mod tests {
                 "difference_scale",
                 offset_of!(FloorUniforms, difference_scale),
             ),
+            ("model_scale", offset_of!(FloorUniforms, model_scale)),
         ]
     }
 

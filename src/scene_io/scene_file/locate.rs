@@ -363,6 +363,8 @@ impl Schema {
             path: PathBuf::from("model.wgsl"),
             params: std::collections::BTreeMap::new(),
             source: None,
+            // Not 1, so that the field is written out.
+            specular_scale: 2.0,
         }];
         full.shown_model_file = Some(0);
         full.view.left = crate::scene::ModelChoice::File(0);
