@@ -314,9 +314,31 @@ fn also_matching_the_peak_sets_the_specular_scale_that_makes_the_fitted_lobe_pea
     let reference = &harness.state().scene.model_files[0];
     assert_eq!(reference.params["roughness"], roughness);
     assert_eq!(reference.specular_scale, scale);
+    // The floor profile plot shows what the floor shows: the scaled lobe; the falloff plot the
+    // model's own.
+    let profile_peak = |harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>| {
+        let app = harness.state_mut();
+        let (scene, resolved) = (app.scene.clone(), app.models.resolved().clone());
+        let curves = app
+            .viewport_mut()
+            .expect("a viewport")
+            .model_curves(&scene, &resolved);
+        let peak = |points: &[[f64; 2]]| points.iter().map(|p| p[1]).fold(0.0, f64::max);
+        (
+            peak(&curves[0].profile.points),
+            peak(&curves[0].falloff.points),
+        )
+    };
+    let (scaled_profile, scaled_falloff) = profile_peak(&mut harness);
     // The panel says the floor is scaled, and ×1 takes it back.
     harness.get_by_label_contains("specular ×");
     harness.get_by_label("×1").click();
     harness.run();
     assert_eq!(harness.state().scene.model_files[0].specular_scale, 1.0);
+    let (profile, falloff) = profile_peak(&mut harness);
+    assert!(
+        (scaled_profile - scale * profile).abs() <= 1e-12 * profile,
+        "{scaled_profile} against {scale} × {profile}"
+    );
+    assert_eq!(scaled_falloff, falloff);
 }

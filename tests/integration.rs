@@ -45,6 +45,7 @@ mod resources;
 mod scene_files;
 mod shading_props;
 mod shots;
+mod shots_first_minutes;
 mod stability;
 mod stability_window;
 mod timing;

@@ -357,8 +357,9 @@ impl ModelFiles {
                         ),
                     )
                     .on_hover_text(
-                        "Set by a fit's \"also match the peak\"; the plots and the model check \
-                         show the model as its file defines it",
+                        "Set by a fit's \"also match the peak\"; the floor profile follows it, \
+                         the falloff and polar plots and the model check show the model as its \
+                         file defines it",
                     );
                     if ui.small_button("×1").clicked() {
                         reference.specular_scale = 1.0;

@@ -190,12 +190,22 @@ impl ModelCurves {
             .flatten()
             .next()
             .cloned();
+            // The floor profile is what the floor shows: the file's specular scale (a fit's
+            // "also match the peak") applies; the falloff and polar lobes are the model's own.
+            let scale = scene
+                .model_files
+                .get(index)
+                .map_or(1.0, |r| r.specular_scale);
+            let mut profile = profile.unwrap_or_default();
+            for point in &mut profile.points {
+                point[1] *= scale;
+            }
             curves.push(FileCurves {
                 index,
                 name: curve_name(file),
                 color: file_color(index),
                 falloff: falloff.unwrap_or_default(),
-                profile: profile.unwrap_or_default(),
+                profile,
                 polar: polar.unwrap_or_default(),
                 error,
             });

@@ -385,8 +385,8 @@ pub struct ModelFileRef {
     pub source: Option<String>,
     /// What the floor multiplies the model's specular value by, on top of the material's
     /// specular strength: 1 unless "also match the peak" of a fit set it, so that the fitted
-    /// lobe peaks as bright as the lobe it was fitted to. The plots of the lobe and the model
-    /// check take the model as its file defines it (unscaled).
+    /// lobe peaks as bright as the lobe it was fitted to. The floor profile plot follows it;
+    /// the falloff and polar plots and the model check take the model as its file defines it.
     #[serde(
         default = "unit_specular_scale",
         skip_serializing_if = "is_unit_specular_scale"
