@@ -57,7 +57,11 @@ fn load_model(harness: &mut Harness<'_, SpecularApp>, file: &str) {
         harness.get_by_label_contains("Model files (").click();
         harness.run();
     }
-    harness.state_mut().models.path_text = common::shipped_model(file).display().to_string();
+    harness.state_mut().models.path_text = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/models")
+        .join(file)
+        .display()
+        .to_string();
     click(harness, "Load");
 }
 
