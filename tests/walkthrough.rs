@@ -310,12 +310,14 @@ fn the_trials_task_list_works_in_the_steps_a_user_expects() {
 }
 
 /// The texts of the last frame that show a number but are cut off: past the controls panel's
-/// edge (under its scroll bar or beyond it) when they are in the panel, past the window's edge
+/// edge (past its content's margin) when they are in the panel, past the window's edge
 /// otherwise. Read through the accessibility tree, as a screen reader finds them: every run of
 /// text (a label's rows, the plots' legends) and every button, check box and radio button.
 fn cut_numbers(harness: &Harness<'_, SpecularApp>) -> Vec<String> {
-    // The panel's scroll bar takes the last few points of its width when it shows.
-    const SCROLL_BAR: f32 = 10.0;
+    // The panel's content ends at its frame's inner margin (8 points) and separator (1): past
+    // that a text is clipped. (Its scroll bar floats over the content's last points, thin
+    // until hovered, as egui's scroll bars do.)
+    const MARGIN: f32 = 9.0;
     // The panel's resize handle runs down its edge, from the top to the status line.
     let panel = harness.get_by_label("Resize panel").rect();
     let window = harness.ctx.content_rect();
@@ -335,7 +337,7 @@ fn cut_numbers(harness: &Harness<'_, SpecularApp>) -> Vec<String> {
             let rect = node.rect();
             let in_panel = rect.min.x < panel.center().x && rect.min.y < panel.max.y;
             let limit = if in_panel {
-                panel.center().x - SCROLL_BAR
+                panel.center().x - MARGIN
             } else {
                 window.max.x
             };
@@ -406,10 +408,19 @@ fn compare_side_by_side(trial: &mut Trial) {
     );
 }
 
-/// The ten tasks of issue 27's trial at `size`, a number cut by no label after any of them.
-fn the_ten_tasks_at(size: egui::Vec2) {
+/// The ten tasks of issue 27's trial at `size` (with the controls panel dragged to its
+/// narrowest first, if `narrowest_panel`), a number cut by no label after any of them.
+fn the_ten_tasks_at(size: egui::Vec2, narrowest_panel: bool) {
     let folder = tempfile::tempdir().expect("tempdir");
     let mut trial = Trial::at_size(folder.path(), size);
+    if narrowest_panel {
+        let edge = trial.harness.state().layout.controls_width;
+        let y = 0.5 * size.y;
+        common::drag(&mut trial.harness, egui::pos2(edge, y), egui::pos2(0.0, y));
+        let width = trial.harness.state().layout.controls_width;
+        assert!(width < edge, "the panel stayed {width} points wide");
+        trial.task_done();
+    }
     assert_no_cut_number(&trial, "the start");
     find_the_cut_off(&mut trial);
     assert_no_cut_number(&trial, "1. show the cut-off");
@@ -436,14 +447,22 @@ fn the_ten_tasks_at(size: egui::Vec2) {
     let pair = [model_rgb(Model::Phong), file_rgb(0)];
     export_labelled(&mut trial, folder.path(), pair);
     assert_no_cut_number(&trial, "10. export a labelled side by side");
+    // And the rest of the panel: the material opened, the wipe and difference views' sliders.
+    trial.click("Material");
+    assert_no_cut_number(&trial, "opening Material");
+    for (key, view) in [(egui::Key::Num3, "wipe"), (egui::Key::Num4, "difference")] {
+        trial.key(key);
+        assert_no_cut_number(&trial, view);
+    }
 }
 
 #[test]
 fn the_ten_tasks_at_1400x820_cut_no_number() {
-    the_ten_tasks_at(egui::vec2(1400.0, 820.0));
+    the_ten_tasks_at(egui::vec2(1400.0, 820.0), false);
 }
 
 #[test]
 fn the_ten_tasks_at_the_minimum_window_size_cut_no_number() {
-    the_ten_tasks_at(egui::vec2(900.0, 560.0));
+    // The window's minimum (main.rs), with the controls panel dragged to its narrowest.
+    the_ten_tasks_at(egui::vec2(900.0, 560.0), true);
 }

@@ -205,7 +205,7 @@ impl FileDialogs {
     pub fn show_status(&mut self, ui: &mut egui::Ui, here: impl Fn(DialogPurpose) -> bool) {
         if let Some((purpose, _)) = &self.pending {
             if here(*purpose) {
-                ui.horizontal(|ui| {
+                ui.horizontal_wrapped(|ui| {
                     ui.label("Waiting for the file dialog…");
                     if ui.small_button("Stop waiting").clicked() {
                         // Its thread ends when the dialog does; its answer is dropped.

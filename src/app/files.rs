@@ -279,7 +279,9 @@ impl FileState {
         // The open document, named where Save is: the path field below is only what
         // Open reads and Save as writes, and may name another file.
         ui.label(format!("Document: {}", self.document_name()));
-        ui.horizontal(|ui| {
+        // Wrapped, as every row of buttons in the panel: at the panel's narrowest a button goes
+        // to the next row instead of past the edge.
+        ui.horizontal_wrapped(|ui| {
             let request = |purpose, file_name| DialogRequest {
                 purpose,
                 folder: Some(start.to_path_buf()),
@@ -306,7 +308,7 @@ impl FileState {
             )
             .labelled_by(label.id);
         });
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if ui.button("Open").clicked() {
                 let arg = self.path_text.trim().to_owned();
                 let opened = self.open_asking(&arg, scene);
@@ -351,7 +353,7 @@ impl FileState {
             ui.add(egui::DragValue::new(&mut self.export_size[1]).range(1..=16384))
                 .labelled_by(height.id);
         });
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let size = self.export_size;
             dialogs.button(ui, "Export image…", || DialogRequest {
                 purpose: DialogPurpose::ExportImage(size),

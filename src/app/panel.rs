@@ -120,10 +120,11 @@ fn view_controls(ui: &mut egui::Ui, view: &mut View) {
             );
         }
         ViewMode::Difference => {
-            ui.add(
+            slider_under_its_name(
+                ui,
+                "heat-map scale",
                 egui::Slider::new(&mut view.difference_scale, 0.001..=1.0)
                     .logarithmic(true)
-                    .text("heat-map scale")
                     .clamping(egui::SliderClamping::Always),
             );
         }
@@ -226,7 +227,7 @@ fn pair_and_exponents(ui: &mut egui::Ui, scene: &mut Scene, models: &Resolved) {
     if shown.len() < 2 {
         return;
     }
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.checkbox(&mut scene.material.link, "link: Blinn-Phong =");
         ui.add(
             egui::DragValue::new(&mut scene.material.link_ratio)
@@ -276,9 +277,10 @@ fn material_controls(ui: &mut egui::Ui, material: &mut Material) {
         .default_open(false)
         .show(ui, |ui| {
             ui.add(egui::Slider::new(&mut material.ambient, 0.0..=1.0).text("ambient"));
-            ui.add(
-                egui::Slider::new(&mut material.specular_strength, 0.0..=2.0)
-                    .text("specular strength"),
+            slider_under_its_name(
+                ui,
+                "specular strength",
+                egui::Slider::new(&mut material.specular_strength, 0.0..=2.0),
             );
             ui.checkbox(&mut material.normalized, "Energy-normalized lobes");
             if ui.button("Reset material").clicked() {
@@ -293,7 +295,8 @@ fn floor_controls(ui: &mut egui::Ui, floor: &mut Floor, dialogs: &mut FileDialog
     if !floor.textured {
         return;
     }
-    ui.horizontal(|ui| {
+    // Wrapped: in a narrow panel Choose… goes to the next row, not under the panel's edge.
+    ui.horizontal_wrapped(|ui| {
         let label = ui.label("Texture");
         // The text being typed lives in egui's memory until the field loses focus; only then
         // does it enter the scene (so half a path never reaches the renderer).
@@ -333,10 +336,19 @@ fn floor_controls(ui: &mut egui::Ui, floor: &mut Floor, dialogs: &mut FileDialog
         });
     });
     dialogs.show_status(ui, |p| p == DialogPurpose::FloorTexture);
-    ui.add(
+    slider_under_its_name(
+        ui,
+        "texture repeats",
         egui::Slider::new(&mut floor.texture_repeat, 0.5..=50.0)
             .logarithmic(true)
-            .text("texture repeats")
             .clamping(egui::SliderClamping::Always),
     );
+}
+
+/// `slider` with its name on the row above: beside the rail a long name would push the
+/// slider's number past the edge of a narrow panel. The slider is labelled by it (screen readers
+/// and tests find it by its name).
+fn slider_under_its_name(ui: &mut egui::Ui, name: &str, slider: egui::Slider<'_>) {
+    let label = ui.label(name);
+    ui.add(slider).labelled_by(label.id);
 }
