@@ -1,6 +1,6 @@
 //! Screenshots of the first ten minutes' items 1 to 5 (issue 27), made by the app itself
 //! (kittest's wgpu renderer): with `SPECULAR_LAB_SHOTS` naming a folder the test writes
-//! `wheel-over-the-rails.png`, `long-texts-in-the-panel.png`, `picker-with-a-long-model-name.png`,
+//! `wheel-over-the-rails.png`, `long-texts-in-the-panel.png`, `picker-with-a-long-model-name.png` (and `-opened`),
 //! `matched-ggx-beside-blinn-phong.png` and `window-at-900x600.png` there; docs/shots/ keeps them
 //! as `NAME-before.png` (the code the issue was filed on) and `NAME-after.png`. Without the
 //! variable they only check that all render.
@@ -144,6 +144,12 @@ fn screenshots_of_the_first_ten_minutes_items_one_to_five() {
     let image = harness.render().expect("renders");
     save(&image, "matched-ggx-beside-blinn-phong.png");
 
+    // Item 5: the window at 900×600.
+    let mut harness = common::app_harness(egui::vec2(900.0, 600.0));
+    harness.run();
+    settle(&mut harness);
+    let image = harness.render().expect("renders");
+    save(&image, "window-at-900x600.png");
     // Item 3: the Right picker with a long model name, opened.
     let mut harness = common::app_harness(size);
     harness.run();
@@ -151,16 +157,13 @@ fn screenshots_of_the_first_ten_minutes_items_one_to_five() {
     harness.run();
     load_model(&mut harness, "unsafe-phong.wgsl");
     harness.get_by_label("Right").scroll_to_me();
-    harness.run();
-    harness.get_by_label("Right").click();
     settle(&mut harness);
     let image = harness.render().expect("renders");
     save_left(&image, 420, "picker-with-a-long-model-name.png");
-
-    // Item 5: the window at 900×600.
-    let mut harness = common::app_harness(egui::vec2(900.0, 600.0));
-    harness.run();
+    // Opened. (On the code the issue was filed on, egui's tessellator met NaN here in a debug
+    // build: the list never opened.)
+    harness.get_by_label("Right").click();
     settle(&mut harness);
     let image = harness.render().expect("renders");
-    save(&image, "window-at-900x600.png");
+    save_left(&image, 420, "picker-with-a-long-model-name-opened.png");
 }
