@@ -317,12 +317,7 @@ fn also_matching_the_peak_sets_the_specular_scale_that_makes_the_fitted_lobe_pea
     // The floor profile plot shows what the floor shows: the scaled lobe; the falloff plot the
     // model's own.
     let profile_peak = |harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>| {
-        let app = harness.state_mut();
-        let (scene, resolved) = (app.scene.clone(), app.models.resolved().clone());
-        let curves = app
-            .viewport_mut()
-            .expect("a viewport")
-            .model_curves(&scene, &resolved);
+        let curves = common::settled_model_curves(harness);
         let peak = |points: &[[f64; 2]]| points.iter().map(|p| p[1]).fold(0.0, f64::max);
         (
             peak(&curves[0].profile.points),

@@ -245,9 +245,7 @@ fn a_saved_change_reloads_within_half_a_second_and_a_broken_save_keeps_the_last_
 fn a_shown_model_file_is_plotted_from_the_gpu_on_the_built_in_curve() {
     let mut harness = harness();
     common::load_model_typed(&mut harness, &common::shipped_model("phong.wgsl"));
-    for _ in 0..3 {
-        harness.step();
-    }
+    let curves = common::settled_model_curves(&mut harness);
     let name = "Phong (model file) (GPU f32)";
     // Its legend row in each of the three plots.
     assert_eq!(harness.query_all_by_label(name).count(), 3);
@@ -256,8 +254,10 @@ fn a_shown_model_file_is_plotted_from_the_gpu_on_the_built_in_curve() {
     let scene = app.scene.clone();
     let viewport = app.gpu.viewport.as_mut().expect("a viewport");
     let evaluations = viewport.model_curve_evaluations();
-    let curves = viewport.model_curves(&scene, app.models.resolved());
     // The plots' own curves, kept: asking again does no GPU work.
+    let again = common::settled_model_curves(&mut harness);
+    assert_eq!(again, curves);
+    let viewport = harness.state().viewport().expect("a viewport");
     assert_eq!(viewport.model_curve_evaluations(), evaluations);
     let [file] = curves.as_slice() else {
         panic!("one shown model file's curves: {curves:?}");
@@ -335,16 +335,10 @@ fn the_difference_of_phong_wgsl_and_built_in_phong_is_black_on_the_floor() {
     assert!(brightest > 1, "built-in pair's brightest {brightest}");
 }
 
-/// The plotted curves of the shown model files, as the last frame drew them (kept: reading
-/// them evaluates nothing).
+/// The plotted curves of the shown model files, once their background jobs are done (kept:
+/// reading them evaluates nothing).
 fn plotted(harness: &mut Harness<'_, SpecularApp>) -> Vec<specular_lab::app::FileCurves> {
-    let app = harness.state_mut();
-    let scene = app.scene.clone();
-    app.gpu
-        .viewport
-        .as_mut()
-        .expect("a viewport")
-        .model_curves(&scene, app.models.resolved())
+    common::settled_model_curves(harness)
 }
 
 #[test]
@@ -446,4 +440,34 @@ fn the_check_window_flags_unsafe_phong_with_nan_and_passes_phong() {
     assert!(verdict.starts_with("Verdict: clean"), "{verdict}");
     harness.get_by_label(&verdict);
     assert!(harness.query_by_label_contains("breaks at ").is_none());
+}
+
+#[test]
+fn moving_the_light_replots_a_shown_model_file_with_no_wait_on_the_ui_thread() {
+    use specular_lab::gpu::GpuContext;
+    let mut harness = harness();
+    common::load_model_typed(&mut harness, &common::shipped_model("phong.wgsl"));
+    let before = common::settled_model_curves(&mut harness);
+    let evaluations = harness
+        .state()
+        .viewport()
+        .expect("a viewport")
+        .model_curve_evaluations();
+    // The app runs on this thread: every wait it made would be counted here.
+    let waits = GpuContext::blocking_waits_on_this_thread();
+    for _ in 0..5 {
+        harness.state_mut().scene.light.position.x += 0.5;
+        harness.step();
+    }
+    assert_eq!(
+        GpuContext::blocking_waits_on_this_thread(),
+        waits,
+        "the UI thread waited for the GPU while the light moved"
+    );
+    let after = common::settled_model_curves(&mut harness);
+    let viewport = harness.state().viewport().expect("a viewport");
+    assert!(viewport.model_curve_evaluations() > evaluations);
+    // The profile follows the light; the falloff does not depend on it and was not redone.
+    assert_ne!(after[0].profile, before[0].profile);
+    assert_eq!(after[0].falloff, before[0].falloff);
 }

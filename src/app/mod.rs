@@ -503,7 +503,7 @@ impl SpecularApp {
             .gpu
             .viewport
             .as_mut()
-            .map(|v| v.model_curves(&self.scene, self.models.resolved()))
+            .map(|v| v.model_curves(ui.ctx(), &self.scene, self.models.resolved()))
             .unwrap_or_default();
         plots::show(
             ui,

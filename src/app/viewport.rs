@@ -126,10 +126,22 @@ impl Viewport {
         }
     }
 
-    /// The plots' curves of the model files `scene` shows (from `models`), evaluated on this
-    /// viewport's device where not kept from an earlier frame (see [`ModelCurves`]).
-    pub fn model_curves(&mut self, scene: &Scene, models: &Resolved) -> Vec<FileCurves> {
-        self.curves.shown(&self.gpu, scene, models)
+    /// The plots' curves of the model files `scene` shows (from `models`): the last ones
+    /// evaluated on this viewport's device, with a background job for each whose inputs changed
+    /// (see [`ModelCurves`]; `ctx` repaints when one is done).
+    pub fn model_curves(
+        &mut self,
+        ctx: &egui::Context,
+        scene: &Scene,
+        models: &Resolved,
+    ) -> Vec<FileCurves> {
+        self.curves.shown(ctx, &self.gpu, scene, models)
+    }
+
+    /// Whether a model file's curve is being evaluated in the background.
+    #[must_use]
+    pub fn model_curves_running(&self) -> bool {
+        self.curves.is_running()
     }
 
     /// How many model-file curves were evaluated on the GPU so far.

@@ -6,6 +6,11 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::faults::GpuFaults;
 
+thread_local! {
+    /// How many blocking waits ([`GpuContext::wait`]) this thread made.
+    static WAITS_ON_THIS_THREAD: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
 /// No usable adapter or device. The message names the fix.
 #[derive(Debug, thiserror::Error)]
 pub enum GpuError {
@@ -197,7 +202,16 @@ impl GpuContext {
     /// wgpu's poll error (a lost device).
     pub fn wait(&self) -> Result<wgpu::PollStatus, wgpu::PollError> {
         self.blocking_waits.fetch_add(1, Ordering::Relaxed);
+        WAITS_ON_THIS_THREAD.with(|waits| waits.set(waits.get() + 1));
         self.device.poll(wgpu::PollType::wait_indefinitely())
+    }
+
+    /// How many blocking waits ([`Self::wait`]) the calling thread made so far, on any device:
+    /// the app's UI thread is held to none while a model file is shown and the light moves (its
+    /// curves are evaluated by background jobs, which wait on threads of their own).
+    #[must_use]
+    pub fn blocking_waits_on_this_thread() -> u64 {
+        WAITS_ON_THIS_THREAD.with(std::cell::Cell::get)
     }
 
     /// How many blocking waits ([`Self::wait`]) were made on this device so far.

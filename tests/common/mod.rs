@@ -72,6 +72,9 @@ pub fn app_harness(
     egui_kittest::Harness::builder()
         .with_size(size)
         .wgpu_setup(app_wgpu_setup())
+        // A shown model file's three curves come from background jobs, each asking for a frame
+        // when it is done: `run` may take a few frames more than kittest's 4 to settle.
+        .with_max_steps(16)
         .build_eframe(|cc| {
             let mut app = specular_lab::app::SpecularApp::with_scene(cc, Scene::default());
             // A test never shows the desktop's file dialog (on a desktop it would wait for a
@@ -454,4 +457,29 @@ pub fn drag(
     }
     harness.drop_at(to);
     harness.run();
+}
+
+/// The plots' curves of the shown model files once their background jobs are done (asking for
+/// them starts the jobs their inputs want, as the plots do each frame, shown or not; then the
+/// app steps until none runs, at most a minute): what the plots draw from then on.
+pub fn settled_model_curves(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+) -> Vec<specular_lab::app::FileCurves> {
+    let start = std::time::Instant::now();
+    loop {
+        let ctx = harness.ctx.clone();
+        let app = harness.state_mut();
+        let (scene, resolved) = (app.scene.clone(), app.models.resolved().clone());
+        let viewport = app.viewport_mut().expect("a viewport");
+        let curves = viewport.model_curves(&ctx, &scene, &resolved);
+        if !viewport.model_curves_running() {
+            return curves;
+        }
+        assert!(
+            start.elapsed() < std::time::Duration::from_mins(1),
+            "the model files' curves did not finish"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(10));
+        harness.step();
+    }
 }
