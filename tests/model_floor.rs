@@ -30,22 +30,30 @@ fn render_custom(
     file: &ModelFile,
     params: &[f64],
 ) -> image::RgbaImage {
-    renderer
-        .render_image(
-            gpu(),
-            scene,
-            replacing_scene_model(
-                scene,
-                Some(CustomModel {
-                    file,
-                    params,
-                    specular_scale: 1.0,
-                }),
-            ),
-            W,
-            H,
-        )
+    render_custom_scaled(renderer, scene, file, params, 1.0)
         .unwrap_or_else(|e| panic!("{}: {e}", file.origin))
+}
+
+/// The chapter's side of `scene` shaded by `file` at `params` and `specular_scale`.
+fn render_custom_scaled(
+    renderer: &mut FloorRenderer,
+    scene: &Scene,
+    file: &ModelFile,
+    params: &[f64],
+    specular_scale: f32,
+) -> Result<image::RgbaImage, specular_lab::gpu::RenderError> {
+    let custom = CustomModel {
+        file,
+        params,
+        specular_scale,
+    };
+    renderer.render_image(
+        gpu(),
+        scene,
+        replacing_scene_model(scene, Some(custom)),
+        W,
+        H,
+    )
 }
 
 /// The honesty test: the chapter's scene, textured, in both colour modes, through the
@@ -155,22 +163,7 @@ fn model_pipelines_are_built_once_per_content_not_per_value() {
         after.pipelines_built, after.model_modules
     );
     // Wrong number of values: an error naming the file, not a panic.
-    let e = renderer
-        .render_image(
-            gpu(),
-            &scene,
-            replacing_scene_model(
-                &scene,
-                Some(CustomModel {
-                    file: &file,
-                    params: &[],
-                    specular_scale: 1.0,
-                }),
-            ),
-            W,
-            H,
-        )
-        .expect_err("no values");
+    let e = render_custom_scaled(&mut renderer, &scene, &file, &[], 1.0).expect_err("no values");
     assert!(e.to_string().contains("0 parameter values for 1"), "{e}");
 }
 
@@ -647,22 +640,8 @@ fn a_specular_scale_renders_as_that_much_specular_strength() {
         scene.color_mode = color_mode;
         scene.material.specular_strength = 1.0;
         let params = [f64::from(scene.material.phong_shininess)];
-        let scaled = renderer
-            .render_image(
-                gpu(),
-                &scene,
-                replacing_scene_model(
-                    &scene,
-                    Some(CustomModel {
-                        file: &file,
-                        params: &params,
-                        specular_scale: 0.5,
-                    }),
-                ),
-                W,
-                H,
-            )
-            .expect("renders");
+        let scaled =
+            render_custom_scaled(&mut renderer, &scene, &file, &params, 0.5).expect("renders");
         let mut half = scene.clone();
         half.material.specular_strength = 0.5;
         let builtin = renderer
