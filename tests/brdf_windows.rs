@@ -39,25 +39,6 @@ fn slice_done(app: &SpecularApp) -> bool {
     !app.brdf_slice.is_running() && app.brdf_slice.result().is_some()
 }
 
-/// Masks what changes from run to run: the status line and the "computed in" lines.
-fn mask_live_text(harness: &mut Harness<'_, SpecularApp>) {
-    let mut rects: Vec<egui::Rect> = harness
-        .query_all_by_label_contains("computed in")
-        .map(|n| n.rect())
-        .collect();
-    rects.extend(
-        harness
-            .query_all_by_label_contains("adapter:")
-            .map(|n| n.rect()),
-    );
-    for rect in rects {
-        harness.mask(egui::Rect::from_min_max(
-            egui::pos2(0.0, rect.min.y - 2.0),
-            egui::pos2(1400.0, rect.max.y + 2.0),
-        ));
-    }
-}
-
 #[test]
 fn the_slice_window_opens_follows_the_shininess_and_reads_the_hovered_sample() {
     let mut harness = harness();
@@ -110,7 +91,7 @@ fn the_slice_window_opens_follows_the_shininess_and_reads_the_hovered_sample() {
     assert!(readout.starts_with("θh 4"), "{readout}");
     // At θh = θd = 45°, φd = 90°, Phong's R·V is sin² θd + cos² θd cos 2θh = 1/2.
     assert!(readout.contains("e-20"), "0.5^64 ≈ 5.4e-20: {readout}");
-    mask_live_text(&mut harness);
+    common::mask_live_text(&mut harness);
     harness.snapshot("brdf_slice_window");
 }
 
@@ -164,7 +145,7 @@ fn a_difference_slice_of_a_model_with_itself_is_zero() {
             .is_some(),
         "{marked}"
     );
-    mask_live_text(&mut harness);
+    common::mask_live_text(&mut harness);
     harness.snapshot("brdf_slice_difference");
 }
 
@@ -254,7 +235,7 @@ fn the_albedo_window_opens_labels_a_factor_and_follows_the_shininess() {
         before.estimates[0].value,
         after.estimates[0].value
     );
-    mask_live_text(&mut harness);
+    common::mask_live_text(&mut harness);
     harness.snapshot("albedo_window");
 }
 

@@ -15,6 +15,7 @@ mod app_match;
 mod app_models;
 mod app_undo;
 mod architecture;
+mod brdf_lobe_3d;
 mod brdf_slice;
 mod brdf_windows;
 mod cli;

@@ -16,12 +16,15 @@
 //! - [`half_diff`]: Rusinkiewicz's half/difference angles of a pair (L, V), both ways.
 //! - [`brdf_lobe`]: the lobe the BRDF views analyse, a built-in (f64) or a model file (GPU).
 //! - [`slice`]: the BRDF image slice over (θh, θd) at one φd, and the difference of two.
+//! - [`lobe_surface`]: the lobe f(L, ω) over the hemisphere for one L (the 3D lobe view), and
+//!   which L the views take.
 
 pub mod brdf_lobe;
 pub mod decimate;
 pub mod falloff;
 pub mod half_diff;
 pub mod inspector;
+pub mod lobe_surface;
 pub mod matching;
 pub mod model_curves;
 pub mod numeric;

@@ -53,6 +53,7 @@ pub use viewport::{Pick, Viewport, pick};
 pub use windows::albedo::{ALBEDO_EXPORT, ALBEDO_PLOT};
 pub use windows::brdf_slice::{SLICE_EXPORT, SliceSettings, slice_plot_id};
 pub use windows::inspector::{INSPECTOR_WINDOW, VIEWPORT_MARKER_RADIUS};
+pub use windows::lobe_3d::{LOBE_EXPORT, LOBE_WINDOW, LobeSettings};
 pub use windows::model_check::verdict as model_check_verdict;
 pub use windows::report::REPORT_PLOT;
 
@@ -189,6 +190,8 @@ pub struct SpecularApp {
     pub brdf_slice: windows::brdf_slice::BrdfSliceWindow,
     /// The albedo window.
     pub albedo: windows::albedo::AlbedoWindow,
+    /// The 3D lobe window.
+    pub lobe_3d: windows::lobe_3d::Lobe3dWindow,
     /// The status line's on-demand error of the current view.
     pub error_readout: error_readout::ErrorReadout,
     /// Scene files, recent scenes and exports.
@@ -261,6 +264,7 @@ impl SpecularApp {
             model_check: windows::model_check::ModelCheckWindow::default(),
             brdf_slice: windows::brdf_slice::BrdfSliceWindow::default(),
             albedo: windows::albedo::AlbedoWindow::default(),
+            lobe_3d: windows::lobe_3d::Lobe3dWindow::default(),
             error_readout: error_readout::ErrorReadout::default(),
             files: FileState::default(),
             models: ModelFiles::default(),
@@ -571,7 +575,11 @@ impl SpecularApp {
         self.stability.show(ui, &env);
         self.report.show(ui, &env);
         self.model_check.show(ui, &env);
-        let exported = [self.brdf_slice.show(ui, &env), self.albedo.show(ui, &env)];
+        let exported = [
+            self.brdf_slice.show(ui, &env),
+            self.albedo.show(ui, &env),
+            self.lobe_3d.show(ui, &env),
+        ];
         if let Some(said) = exported.into_iter().flatten().last() {
             self.message = Some(said);
         }
@@ -668,6 +676,7 @@ impl SpecularApp {
                 PanelRequest::OpenReport => self.report.open = true,
                 PanelRequest::OpenBrdfSlice => self.brdf_slice.open = true,
                 PanelRequest::OpenAlbedo => self.albedo.open = true,
+                PanelRequest::OpenLobe3d => self.lobe_3d.open = true,
             }
         }
     }

@@ -100,6 +100,9 @@ impl PanelSection for WindowButtons {
             if ui.button("Albedo…").clicked() {
                 env.requests.push(PanelRequest::OpenAlbedo);
             }
+            if ui.button("BRDF lobe 3D…").clicked() {
+                env.requests.push(PanelRequest::OpenLobe3d);
+            }
         });
     }
 }

@@ -31,6 +31,8 @@ pub enum PanelRequest {
     OpenBrdfSlice,
     /// Open the Albedo window.
     OpenAlbedo,
+    /// Open the BRDF lobe 3D window.
+    OpenLobe3d,
 }
 
 /// What every panel section reads and reports through.

@@ -1,9 +1,11 @@
 //! The BRDF views' values as CSV, one layout for the CLI's `plot slice|albedo --out FILE.csv`
 //! and the app's exports: the slice a row per sample (θh, θd, φd, then a column per slice), the
-//! albedo a row per incidence (then albedo, error bound and resolved per curve).
+//! albedo a row per incidence (then albedo, error bound and resolved per curve), the 3D lobe a
+//! row per direction (θ, φ, then a column per lobe).
 
 use super::albedo_curve::AlbedoCurve;
 use super::csv_text;
+use crate::analysis::lobe_surface::LobeSurface;
 use crate::analysis::slice::Slice;
 
 /// The slices (named by their columns' titles; one grid, the first's) as CSV: a header, then
@@ -65,6 +67,30 @@ pub fn albedo_csv(curves: &[&AlbedoCurve]) -> String {
                 )
             }))
             .collect::<Vec<String>>()
+    });
+    csv_text(std::iter::once(header).chain(rows))
+}
+
+/// The 3D lobes' values (named by their columns' titles; one grid, the first's) as CSV: a
+/// header, then one row per direction ω, θ row by row, φ along each. One lobe is titled
+/// `value`.
+#[must_use]
+pub fn lobe_csv(columns: &[(&str, &LobeSurface)]) -> String {
+    let Some((_, grid)) = columns.first() else {
+        return String::new();
+    };
+    let header: Vec<String> = ["theta_deg", "phi_deg"]
+        .into_iter()
+        .chain(columns.iter().map(|(title, _)| *title))
+        .map(str::to_owned)
+        .collect();
+    let rows = grid.theta_deg.iter().enumerate().flat_map(|(r, t)| {
+        grid.phi_deg.iter().enumerate().map(move |(c, p)| {
+            [t.to_string(), p.to_string()]
+                .into_iter()
+                .chain(columns.iter().map(|(_, s)| s.value(r, c).to_string()))
+                .collect::<Vec<String>>()
+        })
     });
     csv_text(std::iter::once(header).chain(rows))
 }

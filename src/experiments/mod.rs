@@ -4,13 +4,15 @@
 //! model file ([`model_check`]: NaN, negative values, reciprocity, albedo, falloff) and the fit
 //! of one of its parameters to a built-in lobe ([`model_fit`]), and the BRDF views' albedo
 //! against incidence ([`albedo_curve`]) with the charts of it and of the image slice
-//! ([`albedo_chart`], [`slice_chart`]) and their values as CSV ([`brdf_csv`]). The CLI and the app's windows
+//! ([`albedo_chart`], [`slice_chart`]), the 3D lobe's mesh, camera and chart ([`lobe_view`])
+//! and their values as CSV ([`brdf_csv`]). The CLI and the app's windows
 //! show their results; neither holds any of their logic.
 
 pub mod albedo_chart;
 pub mod albedo_curve;
 pub mod albedo_quadrature;
 pub mod brdf_csv;
+pub mod lobe_view;
 pub mod model_check;
 pub mod model_fit;
 pub mod plot_style;

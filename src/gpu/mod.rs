@@ -1,5 +1,5 @@
 //! Everything that talks to wgpu: the device, the offscreen target, the floor renderer, the
-//! light marker, the fill pass, the stability compute pass and frame timing. The same objects
+//! light marker, the fill pass, the 3D lobe view's mesh, the stability compute pass and frame timing. The same objects
 //! serve the app's viewport, the CLI and the tests.
 
 pub mod context;
@@ -7,6 +7,7 @@ pub mod faults;
 pub mod fill;
 pub mod floor;
 pub mod lobe_eval;
+pub mod lobe_mesh;
 pub mod marker;
 pub mod pipeline;
 pub mod shader_source;

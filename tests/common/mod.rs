@@ -416,3 +416,24 @@ pub fn until_model_error(
         .unwrap_or_default()
         .to_owned()
 }
+
+/// Masks what changes from run to run in a window's snapshot: the status line (the adapter)
+/// and the "computed in" lines.
+pub fn mask_live_text(harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>) {
+    use egui_kittest::kittest::Queryable as _;
+    let mut rects: Vec<eframe::egui::Rect> = harness
+        .query_all_by_label_contains("computed in")
+        .map(|n| n.rect())
+        .collect();
+    rects.extend(
+        harness
+            .query_all_by_label_contains("adapter:")
+            .map(|n| n.rect()),
+    );
+    for rect in rects {
+        harness.mask(eframe::egui::Rect::from_min_max(
+            eframe::egui::pos2(0.0, rect.min.y - 2.0),
+            eframe::egui::pos2(1400.0, rect.max.y + 2.0),
+        ));
+    }
+}

@@ -9,11 +9,11 @@ use std::time::{Duration, Instant};
 
 use eframe::egui;
 use egui_plot::{Plot, PlotImage, PlotPoint, Points};
-use glam::DVec3;
 
 use super::WindowEnv;
 use crate::analysis::half_diff::half_diff;
 use crate::analysis::inspector::Inspection;
+use crate::analysis::lobe_surface::floor_to_z_up;
 use crate::analysis::slice::{
     DEFAULT_PHI_D_DEG, MIN_SLICE_SAMPLES, Slice, slice, slice_caption, slice_difference,
 };
@@ -181,9 +181,7 @@ fn bar_image(scale: ColourScale) -> egui::ColorImage {
 /// The inspected point's (θh, θd) in degrees, when both L and V are above the floor.
 #[must_use]
 pub fn inspected_angles(inspection: &Inspection) -> Option<[f64; 2]> {
-    // The floor's normal is +y; the slice's is +z: a rotation about x takes one to the other.
-    let to_z_up = |d: DVec3| DVec3::new(d.x, -d.z, d.y);
-    let (l, v) = (to_z_up(inspection.l), to_z_up(inspection.v));
+    let (l, v) = (floor_to_z_up(inspection.l), floor_to_z_up(inspection.v));
     if l.z <= 0.0 || v.z <= 0.0 {
         return None;
     }

@@ -1,0 +1,267 @@
+//! The lobe in 3D: its mesh's largest radius lies along the mirror direction for Phong (and for
+//! Blinn-Phong at normal incidence), within the grid's angular resolution; the chapter's
+//! models as files give the f64 mirror's values within 1/1024; the app's window opens from the
+//! panel, says what it shows, draws a view per side, follows the light, costs nothing while
+//! nothing changes, and exports a PNG and a CSV.
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use glam::DVec3;
+use specular_lab::analysis::brdf_lobe::BrdfLobe;
+use specular_lab::analysis::lobe_surface::{
+    LightAt, LobeLight, PHI_STEPS, THETA_STEPS, lobe_caption, lobe_light, lobe_surface,
+};
+use specular_lab::analysis::model_curves::ModelLobe;
+use specular_lab::app::SpecularApp;
+use specular_lab::experiments::lobe_view::lobe_mesh;
+use specular_lab::gpu::lobe_eval::LobeEvaluator;
+use specular_lab::model_file;
+use specular_lab::scene::{ModelChoice, ViewMode};
+use specular_lab::shading::Model;
+
+use crate::common;
+
+/// A unit direction at polar angle θ and azimuth φ (degrees) about +Z, written out here.
+fn unit(theta_deg: f64, phi_deg: f64) -> DVec3 {
+    let (t, p) = (theta_deg.to_radians(), phi_deg.to_radians());
+    DVec3::new(t.sin() * p.cos(), t.sin() * p.sin(), t.cos())
+}
+
+/// The angle between two directions, degrees.
+fn angle_deg(a: DVec3, b: DVec3) -> f64 {
+    a.cross(b).length().atan2(a.dot(b)).to_degrees()
+}
+
+/// Half the diagonal of the grid's cell at polar angle θ: no direction is farther than this
+/// from the grid's nearest vertex.
+fn resolution_deg(theta_deg: f64) -> f64 {
+    let d_theta = 90.0 / THETA_STEPS as f64;
+    let d_phi = 360.0 / PHI_STEPS as f64 * theta_deg.to_radians().sin();
+    0.5 * d_theta.hypot(d_phi) + 1e-9
+}
+
+/// The direction of the mesh's surface vertex farthest from the origin (the surface's
+/// vertices come first, one per grid point), and that radius.
+fn farthest_surface_vertex(light: DVec3, lobe: &BrdfLobe<'_>) -> (DVec3, f64) {
+    let surface = lobe_surface(lobe, light).expect("evaluates");
+    let mesh = lobe_mesh(&surface);
+    let count = surface.theta_deg.len() * surface.phi_deg.len();
+    mesh.vertices[..count]
+        .iter()
+        .map(|v| {
+            DVec3::new(
+                v.position[0].into(),
+                v.position[1].into(),
+                v.position[2].into(),
+            )
+        })
+        .fold((DVec3::ZERO, 0.0), |(best, r), p| {
+            if p.length() > r {
+                (p, p.length())
+            } else {
+                (best, r)
+            }
+        })
+}
+
+#[test]
+fn the_phong_lobe_is_largest_along_the_mirror_direction() {
+    for (theta, phi) in [(33.3, 47.1), (71.565, 90.0), (60.0, 200.0), (5.0, 310.0)] {
+        let l = unit(theta, phi);
+        // R = 2(N·L)N − L with N = +Z.
+        let r = DVec3::new(-l.x, -l.y, l.z);
+        for n in [8.0, 64.0] {
+            let phong = BrdfLobe::Builtin {
+                model: Model::Phong,
+                shininess: n,
+                normalized: false,
+            };
+            let (peak, radius) = farthest_surface_vertex(l, &phong);
+            let off = angle_deg(peak, r);
+            eprintln!("Phong {n}, L θ {theta}° φ {phi}°: peak {off:.3}° from R");
+            assert!(
+                off <= resolution_deg(theta),
+                "θ {theta} φ {phi} n {n}: {off}°"
+            );
+            assert!(
+                (radius - 1.0).abs() < 1e-6,
+                "the largest radius is 1: {radius}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_blinn_phong_lobe_at_normal_incidence_is_largest_along_the_normal() {
+    let blinn = BrdfLobe::Builtin {
+        model: Model::BlinnPhong,
+        shininess: 32.0,
+        normalized: true,
+    };
+    let (peak, radius) = farthest_surface_vertex(DVec3::Z, &blinn);
+    // At normal incidence R = N.
+    assert!(angle_deg(peak, DVec3::Z) <= resolution_deg(0.0), "{peak}");
+    assert!((radius - 1.0).abs() < 1e-6);
+}
+
+#[test]
+fn the_chapters_models_as_files_give_the_f64_lobe_within_1_1024() {
+    for (file, model) in [
+        ("phong.wgsl", Model::Phong),
+        ("blinn-phong.wgsl", Model::BlinnPhong),
+    ] {
+        let model_file = model_file::load_model_file(&common::shipped_model(file)).expect("loads");
+        let evaluator = LobeEvaluator::new(common::gpu(), &model_file).expect("builds");
+        for n in [8.0, 64.0] {
+            let params = [n];
+            let on_gpu = BrdfLobe::File {
+                gpu: common::gpu(),
+                lobe: ModelLobe {
+                    evaluator: &evaluator,
+                    params: &params,
+                },
+                name: file,
+                normalized: false,
+            };
+            let mirror = BrdfLobe::Builtin {
+                model,
+                shininess: n,
+                normalized: false,
+            };
+            for l in [unit(71.565, 90.0), unit(20.0, 10.0)] {
+                let a = lobe_surface(&on_gpu, l).expect("evaluates");
+                let b = lobe_surface(&mirror, l).expect("f64");
+                let worst = a
+                    .values
+                    .iter()
+                    .zip(&b.values)
+                    .map(|(x, y)| (x - y).abs())
+                    .fold(0.0, f64::max);
+                eprintln!(
+                    "{file} n {n} L {l}: worst {worst:.2e} over {}",
+                    a.values.len()
+                );
+                assert!(worst < 1.0 / 1024.0, "{file} n {n}: {worst}");
+            }
+        }
+    }
+}
+
+fn harness() -> Harness<'static, SpecularApp> {
+    common::app_harness(eframe::egui::vec2(1400.0, 900.0))
+}
+
+/// The window's job is done and every view shows its frame.
+fn shown(app: &SpecularApp) -> bool {
+    !app.lobe_3d.is_running() && app.lobe_3d.frames().is_some()
+}
+
+#[test]
+fn the_lobe_window_opens_draws_each_side_and_follows_the_light() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut harness = harness();
+    harness.state_mut().screenshot_folder = dir.path().to_path_buf();
+    harness.run();
+    harness.get_by_label("BRDF lobe 3D…").click();
+    harness.step();
+    harness.step();
+    assert!(harness.state().lobe_3d.open);
+    common::run_until(&mut harness, "the lobe", shown);
+    // The chapter's light from its mirror point: θ = atan 3 from the normal.
+    let light = lobe_light(&harness.state().scene, None).expect("above the floor");
+    assert_eq!(light.at, LightAt::MirrorPoint);
+    let expected = LobeLight {
+        l: light.l,
+        at: LightAt::MirrorPoint,
+    };
+    harness.get_by_label(&lobe_caption(&expected));
+    assert!(lobe_caption(&expected).contains("L at θ 71.6°"));
+    let took = harness
+        .state()
+        .lobe_3d
+        .result()
+        .and_then(|r| r.as_ref().ok())
+        .map(|r| r.took)
+        .expect("computed");
+    eprintln!(
+        "3D lobe of Phong (f64 mirror, {} directions) in the background: {:.3} s",
+        (THETA_STEPS + 1) * PHI_STEPS,
+        took.as_secs_f64()
+    );
+    // An unchanged frame starts nothing.
+    let runs = harness.state().lobe_3d.runs();
+    for _ in 0..3 {
+        harness.step();
+    }
+    assert_eq!(harness.state().lobe_3d.runs(), runs, "nothing changed");
+    // The view is lit where the lobe is: some pixels are far from the background.
+    let frames = harness.state().lobe_3d.frames().expect("shown");
+    assert_eq!(frames.len(), 1);
+    let lit = frames[0]
+        .pixels()
+        .filter(|p| p[0].abs_diff(30) > 40 || p[1].abs_diff(30) > 40)
+        .count();
+    assert!(lit > 2000, "{lit} lit pixels");
+    common::mask_live_text(&mut harness);
+    harness.snapshot("brdf_lobe_3d_window");
+
+    // The light slider moves L: a new job, a new caption.
+    let before = harness.state().lobe_3d.result_key().cloned();
+    harness.state_mut().scene.light.position.x += 1.0;
+    common::run_until(&mut harness, "the moved light's lobe", |app| {
+        shown(app) && app.lobe_3d.result_key() != before.as_ref()
+    });
+    let moved = lobe_light(&harness.state().scene, None).expect("above the floor");
+    assert!(angle_deg(moved.l, light.l) > 1.0);
+    harness.get_by_label(&lobe_caption(&moved));
+
+    // A pair: a view per side, side by side, exported with both names.
+    let app = harness.state_mut();
+    app.scene.view.mode = ViewMode::SideBySide;
+    app.scene.view.left = ModelChoice::Builtin(Model::Phong);
+    app.scene.view.right = ModelChoice::Builtin(Model::BlinnPhong);
+    common::run_until(&mut harness, "the pair", |app| {
+        shown(app) && app.lobe_3d.frames().is_some_and(|f| f.len() == 2)
+    });
+    harness.get_by_label("Export PNG + CSV").click();
+    harness.run();
+    let names = common::files_in(dir.path());
+    let export = |ext: &str| {
+        names
+            .iter()
+            .find(|n| {
+                let path = std::path::Path::new(n.as_str());
+                n.starts_with(specular_lab::app::LOBE_EXPORT)
+                    && path
+                        .extension()
+                        .is_some_and(|e| e.eq_ignore_ascii_case(ext))
+            })
+            .unwrap_or_else(|| panic!("a .{ext} in {names:?}"))
+    };
+    let (png, csv) = (export("png"), export("csv"));
+    let image = image::open(dir.path().join(png)).expect("decodes");
+    assert!(
+        image.width() >= 600,
+        "two views side by side: {}",
+        image.width()
+    );
+    let text = std::fs::read_to_string(dir.path().join(csv)).expect("reads");
+    let header = text.lines().next().expect("a header");
+    eprintln!("{csv}: {header}");
+    assert!(header.starts_with("theta_deg,phi_deg,Phong 8"), "{header}");
+    assert!(header.contains("Blinn-Phong 32"), "{header}");
+    assert_eq!(text.lines().count(), 1 + (THETA_STEPS + 1) * PHI_STEPS);
+    // The first row is ω = N: Phong's factor there is (R·N)^8 = cos^8 θL, θL from the scene.
+    let first: Vec<f64> = text
+        .lines()
+        .nth(1)
+        .expect("a row")
+        .split(',')
+        .map(|f| f.parse().expect("a number"))
+        .collect();
+    let l = lobe_light(&harness.state().scene, None)
+        .expect("above the floor")
+        .l;
+    assert_eq!(&first[..2], &[0.0, 0.0]);
+    assert!((first[2] - l.z.powi(8)).abs() < 1e-12, "{first:?}");
+}
