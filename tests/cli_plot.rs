@@ -161,11 +161,95 @@ fn plot_albedo_writes_the_curve_from_0_to_89_degrees() {
     assert_eq!(image.dimensions(), (800, 520));
 }
 
+/// `plot slice` of `lobe` (its flags) to `out` in `dir`, which must succeed.
+fn slice_to(dir: &Path, lobe: &[&str], out: &str) -> (String, Vec<Vec<f64>>) {
+    let mut args = vec!["plot", "slice"];
+    args.extend(lobe);
+    args.extend(["--out", out]);
+    let run = specular_lab(&args, dir);
+    assert!(run.status.success(), "{lobe:?}: {}", stderr(&run));
+    csv_rows(&dir.join(out))
+}
+
+#[test]
+fn plot_slice_minus_a_lobe_is_the_two_slices_subtracted() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    // A model minus itself: 0 at every sample.
+    let (header, rows) = slice_to(
+        dir.path(),
+        &["--model", "phong", "--minus-model", "phong"],
+        "self.csv",
+    );
+    assert_eq!(
+        header,
+        "theta_h_deg,theta_d_deg,phi_d_deg,Phong 8 (f64 mirror),Phong 8 (f64 mirror),\
+         difference: left − right"
+    );
+    assert_eq!(rows.len(), 256 * 256);
+    assert!(rows.iter().any(|r| r[3] > 0.5), "the lobe is there");
+    assert!(rows.iter().all(|r| r[5] == 0.0), "Phong − Phong is 0");
+
+    // Phong − Blinn-Phong: each column is that model's own slice, and the last their
+    // difference.
+    let (_, pair) = slice_to(
+        dir.path(),
+        &[
+            "--model",
+            "phong",
+            "--minus-model",
+            "blinn-phong",
+            "--minus-shininess",
+            "16",
+        ],
+        "pair.csv",
+    );
+    let (_, phong) = slice_to(dir.path(), &["--model", "phong"], "phong.csv");
+    let (_, blinn) = slice_to(
+        dir.path(),
+        &["--model", "blinn-phong", "--shininess", "16"],
+        "blinn.csv",
+    );
+    assert_eq!(pair.len(), phong.len());
+    let mut largest: f64 = 0.0;
+    for ((row, p), b) in pair.iter().zip(&phong).zip(&blinn) {
+        assert_eq!(&row[..3], &p[..3]);
+        // The same values as the single slices, to the digit.
+        assert_eq!(row[3].to_bits(), p[3].to_bits());
+        assert_eq!(row[4].to_bits(), b[3].to_bits());
+        // Blinn-Phong's slice is cos^16 θh.
+        assert!(
+            (row[4] - row[0].to_radians().cos().powi(16)).abs() < 1e-9,
+            "{row:?}"
+        );
+        assert!((row[5] - (p[3] - b[3])).abs() <= 1e-15, "{row:?}");
+        largest = largest.max(row[5].abs());
+    }
+    assert!(largest > 0.1, "Phong and Blinn-Phong differ: {largest}");
+
+    // The PNG: both slices and the difference side by side.
+    let out = specular_lab(
+        &[
+            "plot",
+            "slice",
+            "--model",
+            "phong",
+            "--minus-model",
+            "blinn-phong",
+            "--out",
+            "pair.png",
+        ],
+        dir.path(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let image = image::open(dir.path().join("pair.png")).expect("a PNG");
+    assert_eq!((image.width(), image.height()), (3 * 760, 640));
+}
+
 #[test]
 fn plot_refuses_bad_input_by_name_and_writes_nothing() {
     let dir = tempfile::tempdir().expect("tempdir");
     std::fs::write(dir.path().join("taken.png"), b"mine").expect("a file");
-    let cases: [(&[&str], &str); 8] = [
+    let cases: [(&[&str], &str); 12] = [
         (&["slice", "--model", "phong", "--phi-d", "400"], "--phi-d"),
         (&["slice", "--model", "phong", "--phi-d", "NaN"], "--phi-d"),
         (&["slice", "--model", "phong", "--phi-d", "-1"], "--phi-d"),
@@ -180,6 +264,28 @@ fn plot_refuses_bad_input_by_name_and_writes_nothing() {
         ),
         (&["albedo", "--model-file", "missing.wgsl"], "--model-file"),
         (&["slice"], "--model"),
+        (
+            &["slice", "--model", "phong", "--minus-model", "ward"],
+            "--minus-model",
+        ),
+        (
+            &["slice", "--model", "phong", "--minus-shininess", "16"],
+            "--minus-model",
+        ),
+        (
+            &["slice", "--model", "phong", "--minus-param", "n=3"],
+            "--minus-param",
+        ),
+        (
+            &[
+                "slice",
+                "--model",
+                "phong",
+                "--minus-model-file",
+                "missing.wgsl",
+            ],
+            "--minus-model-file",
+        ),
     ];
     for (args, field) in cases {
         let mut all = vec!["plot"];

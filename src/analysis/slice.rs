@@ -17,6 +17,10 @@ use crate::gpu::lobe_eval::LobeEvalError;
 pub const DEFAULT_PHI_D_DEG: f64 = 90.0;
 /// The fewest samples along each axis the views use.
 pub const MIN_SLICE_SAMPLES: usize = 256;
+/// The title of a pair's signed difference, the panel right of the pair's two.
+pub const DIFFERENCE_TITLE: &str = "difference: left − right";
+/// What a signed difference's values are, as its colour bar names them.
+pub const DIFFERENCE_VALUE_NAME: &str = "left − right";
 
 /// Samples of f over the (θh, θd) square at one φd.
 #[derive(Clone, Debug, PartialEq)]

@@ -1,6 +1,7 @@
 //! `specular-lab plot slice|albedo`: the BRDF views headless, as a PNG chart or a CSV table:
-//! the θh/θd image slice at one φd, and the directional albedo against incidence, of a built-in
-//! model (f64 mirror) or a model file (GPU).
+//! the θh/θd image slice at one φd (or the signed difference of two lobes' slices, with
+//! `--minus-…`), and the directional albedo against incidence, of a built-in model (f64
+//! mirror) or a model file (GPU).
 
 use std::path::PathBuf;
 
@@ -11,7 +12,10 @@ use super::args::{parse_shininess, parse_size};
 use super::render::{ModelArg, model_choice, out_failure};
 use crate::analysis::brdf_lobe::BrdfLobe;
 use crate::analysis::model_curves::ModelLobe;
-use crate::analysis::slice::{DEFAULT_PHI_D_DEG, MIN_SLICE_SAMPLES, slice};
+use crate::analysis::slice::{
+    DEFAULT_PHI_D_DEG, DIFFERENCE_TITLE, DIFFERENCE_VALUE_NAME, MIN_SLICE_SAMPLES, Slice, slice,
+    slice_difference,
+};
 use crate::experiments::albedo_chart::albedo_chart;
 use crate::experiments::albedo_curve::{albedo_curve, curve_incidences};
 use crate::experiments::brdf_csv::{albedo_csv, slice_csv};
@@ -61,6 +65,56 @@ pub struct LobeArgs {
     pub params: Vec<String>,
 }
 
+/// The lobe subtracted from `--model`/`--model-file`'s in a difference slice: the same flags,
+/// each named `--minus-…`.
+#[derive(Args)]
+pub struct MinusLobeArgs {
+    /// Plot the signed difference (the first lobe's slice minus this built-in model's),
+    /// beside both slices, in the difference view's heat map.
+    #[arg(
+        long,
+        value_enum,
+        value_name = "MODEL",
+        conflicts_with = "minus_model_file"
+    )]
+    pub minus_model: Option<ModelArg>,
+    /// Exponent of the subtracted built-in model (default: the chapter's 8 or 32).
+    #[arg(long, value_name = "N", value_parser = parse_shininess,
+          allow_negative_numbers = true, conflicts_with = "minus_model_file")]
+    pub minus_shininess: Option<f32>,
+    /// The subtracted built-in lobe scaled to a BRDF.
+    #[arg(long, conflicts_with = "minus_model_file")]
+    pub minus_normalized: bool,
+    /// Plot the signed difference with this model file's slice subtracted.
+    #[arg(long, value_name = "FILE.wgsl")]
+    pub minus_model_file: Option<PathBuf>,
+    /// A parameter of the subtracted model file as NAME=VALUE; repeat for several.
+    #[arg(
+        long = "minus-param",
+        value_name = "NAME=VALUE",
+        allow_hyphen_values = true
+    )]
+    pub minus_params: Vec<String>,
+}
+
+impl MinusLobeArgs {
+    /// The subtracted lobe's flags as a lobe's, when any is given.
+    fn lobe(&self) -> Option<LobeArgs> {
+        let given = self.minus_model.is_some()
+            || self.minus_shininess.is_some()
+            || self.minus_normalized
+            || self.minus_model_file.is_some()
+            || !self.minus_params.is_empty();
+        given.then(|| LobeArgs {
+            model: self.minus_model,
+            shininess: self.minus_shininess,
+            normalized: self.minus_normalized,
+            model_file: self.minus_model_file.clone(),
+            params: self.minus_params.clone(),
+        })
+    }
+}
+
 /// Where a view goes.
 #[derive(Args)]
 pub struct OutArgs {
@@ -95,6 +149,9 @@ pub struct SliceArgs {
     /// Colours on a log scale (four decades below the largest value).
     #[arg(long)]
     pub log: bool,
+    /// The lobe subtracted, for a difference slice.
+    #[command(flatten)]
+    pub minus: MinusLobeArgs,
     /// The output.
     #[command(flatten)]
     pub out: OutArgs,
@@ -251,35 +308,90 @@ pub fn run(command: &PlotCommand) -> Result<(), Failure> {
     }
 }
 
-fn run_slice(args: &SliceArgs) -> Result<(), Failure> {
-    let (kind, size) = plan_out(&args.out, (760, 640))?;
-    let (slice, title, value_name) = with_lobe(&args.lobe, |lobe| {
+/// One lobe's slice on the grid `args` names, with its title and what its values are.
+///
+/// # Errors
+/// As [`with_lobe`].
+fn lobe_slice(lobe: &LobeArgs, args: &SliceArgs) -> Result<(Slice, String, &'static str), Failure> {
+    with_lobe(lobe, |lobe| {
         let slice = slice(lobe, args.samples, args.phi_d)?;
         let title = format!("{} ({})", lobe.name(), lobe.source());
         Ok((slice, title, lobe.value_name()))
-    })?;
+    })
+}
+
+/// `failure` with every flag it names as the subtracted lobe's: `--model` as `--minus-model`.
+fn as_minus(failure: Failure) -> Failure {
+    match failure {
+        Failure::Usage(message) => Failure::Usage(message.replace("--", "--minus-")),
+        other @ Failure::Runtime(_) => other,
+    }
+}
+
+fn run_slice(args: &SliceArgs) -> Result<(), Failure> {
+    let minus = args.minus.lobe();
+    let panels = if minus.is_some() { 3 } else { 1 };
+    let (kind, size) = plan_out(&args.out, (760 * panels, 640))?;
+    let mut slices = vec![lobe_slice(&args.lobe, args)?];
+    if let Some(minus) = &minus {
+        slices.push(lobe_slice(minus, args).map_err(as_minus)?);
+        let difference =
+            slice_difference(&slices[0].0, &slices[1].0).map_err(|e| Failure::Runtime(e.into()))?;
+        slices.push((
+            difference,
+            DIFFERENCE_TITLE.to_owned(),
+            DIFFERENCE_VALUE_NAME,
+        ));
+    }
+    let title = slices
+        .iter()
+        .take(2)
+        .map(|(_, title, _)| title.as_str())
+        .collect::<Vec<_>>()
+        .join(" | ");
     let bytes = match kind {
         OutKind::Png => {
-            let panel = SlicePanel {
-                slice: &slice,
-                title: &title,
-                value_name,
-                scale: ColourScale::of(&slice, args.log),
-            };
+            let chart: Vec<SlicePanel<'_>> = slices
+                .iter()
+                .enumerate()
+                .map(|(i, (slice, title, value_name))| SlicePanel {
+                    slice,
+                    title,
+                    value_name,
+                    scale: if i == 2 {
+                        ColourScale::difference(slice)
+                    } else {
+                        ColourScale::of(slice, args.log)
+                    },
+                })
+                .collect();
             let image =
-                slice_chart(&[panel], &title, size).map_err(|e| Failure::Runtime(e.into()))?;
+                slice_chart(&chart, &title, size).map_err(|e| Failure::Runtime(e.into()))?;
             export::encode_png(&image, &args.out.out).map_err(out_failure)?
         }
-        OutKind::Csv => slice_csv(&[("value", &slice)]).into_bytes(),
+        OutKind::Csv => {
+            let columns: Vec<(&str, &Slice)> = if let [(only, _, _)] = slices.as_slice() {
+                vec![("value", only)]
+            } else {
+                slices.iter().map(|(s, t, _)| (t.as_str(), s)).collect()
+            };
+            slice_csv(&columns).into_bytes()
+        }
     };
     export::write_atomic(&args.out.out, &bytes, args.out.force).map_err(out_failure)?;
+    let shown = slices.last().map_or(&slices[0].0, |(s, _, _)| s);
     println!(
-        "wrote {} ({n}×{n} slice at φd = {}°, {title}, values {:.4e} to {:.4e})",
+        "wrote {} ({n}×{n} slice{} at φd = {}°, {title}, values {:.4e} to {:.4e})",
         args.out.out.display(),
-        slice.phi_d_deg,
-        slice.min,
-        slice.max,
-        n = slice.samples,
+        if minus.is_some() {
+            "s and their difference"
+        } else {
+            ""
+        },
+        shown.phi_d_deg,
+        shown.min,
+        shown.max,
+        n = shown.samples,
     );
     Ok(())
 }

@@ -15,7 +15,8 @@ use crate::analysis::half_diff::half_diff;
 use crate::analysis::inspector::Inspection;
 use crate::analysis::lobe_surface::floor_to_z_up;
 use crate::analysis::slice::{
-    DEFAULT_PHI_D_DEG, MIN_SLICE_SAMPLES, Slice, slice, slice_caption, slice_difference,
+    DEFAULT_PHI_D_DEG, DIFFERENCE_TITLE, DIFFERENCE_VALUE_NAME, MIN_SLICE_SAMPLES, Slice, slice,
+    slice_caption, slice_difference,
 };
 use crate::app::brdf_lobes::{LobeKey, ShownLobe, evaluate_lobes, side_lobes};
 use crate::app::files::save_plot;
@@ -131,8 +132,8 @@ fn compute(
     if let [a, b] = panels.as_slice() {
         let slice = slice_difference(&a.slice, &b.slice).map_err(|e| e.to_string())?;
         panels.push(ShownSlice {
-            title: "difference: left − right".to_owned(),
-            value_name: "left − right",
+            title: DIFFERENCE_TITLE.to_owned(),
+            value_name: DIFFERENCE_VALUE_NAME,
             color: egui::Color32::LIGHT_GRAY,
             slice,
             difference: true,
