@@ -269,6 +269,68 @@ fn the_session_is_persisted() {
 }
 
 #[test]
+fn the_brdf_windows_settings_survive_a_save_and_restore() {
+    use specular_lab::app::{BRDF_WINDOWS_KEY, BrdfWindowSettings, SliceSettings};
+    use specular_lab::experiments::lobe_view::LobeOrbit;
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("app.ron");
+    let mut harness = harness(egui::vec2(1280.0, 800.0));
+    harness.run();
+    let app = harness.state_mut();
+    app.brdf_slice.open = true;
+    app.brdf_slice.settings = SliceSettings {
+        phi_d_deg: 45.0,
+        samples: 300,
+        log: true,
+    };
+    app.albedo.open = false;
+    app.lobe_3d.open = true;
+    app.lobe_3d.settings.orbit = LobeOrbit {
+        yaw_deg: 123.0,
+        pitch_deg: 40.0,
+    };
+    let mut storage = MemoryStorage::default();
+    eframe::App::save(harness.state_mut(), &mut storage);
+    drop(harness);
+
+    let harness = started_on(&storage, &file);
+    let app = harness.state();
+    assert!(app.brdf_slice.open && !app.albedo.open && app.lobe_3d.open);
+    assert_eq!(app.brdf_slice.settings.phi_d_deg, 45.0);
+    assert_eq!(app.brdf_slice.settings.samples, 300);
+    assert!(app.brdf_slice.settings.log);
+    assert_eq!(
+        app.lobe_3d.settings.orbit,
+        LobeOrbit {
+            yaw_deg: 123.0,
+            pitch_deg: 40.0
+        }
+    );
+    drop(harness);
+
+    // A session saved before these settings existed: the windows closed, on their defaults.
+    storage.0.remove(BRDF_WINDOWS_KEY);
+    let harness = started_on(&storage, &file);
+    let app = harness.state();
+    assert!(!app.brdf_slice.open && !app.lobe_3d.open);
+    assert_eq!(app.brdf_slice.settings, SliceSettings::default());
+    assert_eq!(app.lobe_3d.settings.orbit, LobeOrbit::default());
+    drop(harness);
+
+    // Values out of range (a hand-edited file) come back inside the windows' ranges.
+    let mut wild = BrdfWindowSettings::default();
+    wild.slice.samples = 1 << 30;
+    wild.slice.phi_d_deg = 720.0;
+    wild.lobe.orbit.pitch_deg = 200.0;
+    eframe::set_value(&mut storage, BRDF_WINDOWS_KEY, &wild);
+    let harness = started_on(&storage, &file);
+    let app = harness.state();
+    assert_eq!(app.brdf_slice.settings.samples, 1024);
+    assert_eq!(app.brdf_slice.settings.phi_d_deg, 360.0);
+    assert_eq!(app.lobe_3d.settings.orbit.pitch_deg, 89.0);
+}
+
+#[test]
 fn after_a_failed_open_save_writes_the_open_document_named_in_sight() {
     let dir = tempfile::tempdir().expect("tempdir");
     let mine = dir.path().join("myscene.toml");

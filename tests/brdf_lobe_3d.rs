@@ -156,17 +156,21 @@ fn shown(app: &SpecularApp) -> bool {
     !app.lobe_3d.is_running() && app.lobe_3d.frames().is_some()
 }
 
-#[test]
-fn the_lobe_window_opens_draws_each_side_and_follows_the_light() {
-    let dir = tempfile::tempdir().expect("tempdir");
+/// The app with the window opened from the panel's button and its first lobe shown.
+fn opened() -> Harness<'static, SpecularApp> {
     let mut harness = harness();
-    harness.state_mut().screenshot_folder = dir.path().to_path_buf();
     harness.run();
     harness.get_by_label("BRDF lobe 3D…").click();
     harness.step();
     harness.step();
     assert!(harness.state().lobe_3d.open);
     common::run_until(&mut harness, "the lobe", shown);
+    harness
+}
+
+#[test]
+fn the_lobe_window_opens_says_what_it_shows_and_costs_nothing_unchanged() {
+    let mut harness = opened();
     // The chapter's light from its mirror point: θ = atan 3 from the normal.
     let light = lobe_light(&harness.state().scene, None).expect("above the floor");
     assert_eq!(light.at, LightAt::MirrorPoint);
@@ -204,6 +208,39 @@ fn the_lobe_window_opens_draws_each_side_and_follows_the_light() {
     assert!(lit > 2000, "{lit} lit pixels");
     common::mask_live_text(&mut harness);
     harness.snapshot("brdf_lobe_3d_window");
+}
+
+#[test]
+fn a_drag_orbits_the_view_and_the_light_slider_moves_the_lobe() {
+    let mut harness = opened();
+    let runs = harness.state().lobe_3d.runs();
+    let light = lobe_light(&harness.state().scene, None).expect("above the floor");
+    // A drag over the view orbits it (and redraws it), with no new job: the values are the
+    // same.
+    let view = harness
+        .get_by_label(&format!(
+            "{}Phong 8 (f64 mirror)",
+            specular_lab::app::LOBE_VIEW_PREFIX
+        ))
+        .rect()
+        .center();
+    let before_orbit = harness.state().lobe_3d.settings.orbit;
+    harness.hover_at(view);
+    harness.drag_at(view);
+    harness.hover_at(view + eframe::egui::vec2(40.0, -20.0));
+    harness.drop_at(view + eframe::egui::vec2(40.0, -20.0));
+    common::run_until(&mut harness, "the orbited view", shown);
+    let orbit = harness.state().lobe_3d.settings.orbit;
+    assert!(
+        (orbit.yaw_deg - before_orbit.yaw_deg).abs() > 5.0,
+        "{before_orbit:?} then {orbit:?}"
+    );
+    assert!(orbit.pitch_deg < before_orbit.pitch_deg, "{orbit:?}");
+    assert_eq!(
+        harness.state().lobe_3d.runs(),
+        runs,
+        "an orbit is no new job"
+    );
 
     // The light slider moves L: a new job, a new caption.
     let before = harness.state().lobe_3d.result_key().cloned();
@@ -214,9 +251,14 @@ fn the_lobe_window_opens_draws_each_side_and_follows_the_light() {
     let moved = lobe_light(&harness.state().scene, None).expect("above the floor");
     assert!(angle_deg(moved.l, light.l) > 1.0);
     harness.get_by_label(&lobe_caption(&moved));
+}
 
-    // A pair: a view per side, side by side, exported with both names.
+#[test]
+fn a_pair_shows_a_view_per_side_and_exports_both() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut harness = opened();
     let app = harness.state_mut();
+    app.screenshot_folder = dir.path().to_path_buf();
     app.scene.view.mode = ViewMode::SideBySide;
     app.scene.view.left = ModelChoice::Builtin(Model::Phong);
     app.scene.view.right = ModelChoice::Builtin(Model::BlinnPhong);

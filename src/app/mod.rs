@@ -51,9 +51,10 @@ pub use plots::{ANGULAR_PLOT, POLAR_PLOT, PROFILE_PLOT, PlotSettings};
 pub use sweep::SWEEP_VAR;
 pub use viewport::{Pick, Viewport, pick};
 pub use windows::albedo::{ALBEDO_EXPORT, ALBEDO_PLOT};
+pub use windows::brdf_settings::{BRDF_WINDOWS_KEY, BrdfWindowSettings};
 pub use windows::brdf_slice::{SLICE_EXPORT, SliceSettings, slice_plot_id};
 pub use windows::inspector::{INSPECTOR_WINDOW, VIEWPORT_MARKER_RADIUS};
-pub use windows::lobe_3d::{LOBE_EXPORT, LOBE_WINDOW, LobeSettings};
+pub use windows::lobe_3d::{LOBE_EXPORT, LOBE_VIEW_PREFIX, LOBE_WINDOW, LobeSettings};
 pub use windows::model_check::verdict as model_check_verdict;
 pub use windows::report::REPORT_PLOT;
 
@@ -219,7 +220,7 @@ pub struct SpecularApp {
 
 impl SpecularApp {
     /// Creates the app on eframe's wgpu device, restoring the last session's scene, view mode,
-    /// recent scenes and plot options if they were saved.
+    /// recent scenes, plot options and BRDF windows' settings if they were saved.
     /// An unreadable saved scene or storage file starts the app on the defaults, with a notice
     /// in the status line and the bad bytes kept beside the file (see [`persistence`]).
     #[must_use]
@@ -243,6 +244,9 @@ impl SpecularApp {
             }
             if let Some(plots) = eframe::get_value::<PlotSettings>(storage, PLOTS_KEY) {
                 app.plots = plots;
+            }
+            if let Some(brdf) = eframe::get_value::<BrdfWindowSettings>(storage, BRDF_WINDOWS_KEY) {
+                brdf.apply(&mut app.brdf_slice, &mut app.albedo, &mut app.lobe_3d);
             }
         }
         app
@@ -845,6 +849,11 @@ impl eframe::App for SpecularApp {
         eframe::set_value(storage, persistence::SCENE_KEY, &self.scene);
         eframe::set_value(storage, FILES_KEY, &self.files);
         eframe::set_value(storage, PLOTS_KEY, &self.plots);
+        eframe::set_value(
+            storage,
+            BRDF_WINDOWS_KEY,
+            &BrdfWindowSettings::of(&self.brdf_slice, &self.albedo, &self.lobe_3d),
+        );
     }
 }
 

@@ -27,7 +27,7 @@ use crate::experiments::slice_chart::{ColourScale, SlicePanel, slice_chart};
 /// The file stem of the window's exports.
 pub const SLICE_EXPORT: &str = "specular-lab-slice";
 /// The most samples per axis the window offers.
-const MAX_WINDOW_SAMPLES: usize = 1024;
+pub const MAX_WINDOW_SAMPLES: usize = 1024;
 /// The size of one exported panel, pixels.
 const EXPORT_PANEL: (u32, u32) = (760, 640);
 /// The side of a shown panel's image, points.

@@ -29,6 +29,8 @@ pub const LOBE_EXPORT: &str = "specular-lab-lobe-3d";
 pub const LOBE_WINDOW: &str = "BRDF lobe 3D";
 /// What the window says when the light is not above the floor.
 pub const NO_LIGHT: &str = "the light is not above the floor: no lobe to show";
+/// What a view's accessible label starts with; the lobe's title follows.
+pub const LOBE_VIEW_PREFIX: &str = "3D view of ";
 /// The side of one view, points.
 const VIEW_SIDE: f32 = 300.0;
 
@@ -278,6 +280,13 @@ impl Lobe3dWindow {
                     ui.colored_label(panel.color, &panel.title);
                     let (rect, response) = ui
                         .allocate_exact_size(egui::vec2(VIEW_SIDE, VIEW_SIDE), egui::Sense::drag());
+                    response.widget_info(|| {
+                        egui::WidgetInfo::labeled(
+                            egui::Role::Image,
+                            true,
+                            format!("{LOBE_VIEW_PREFIX}{}", panel.title),
+                        )
+                    });
                     if response.dragged() {
                         let d = response.drag_delta();
                         orbit = orbit.dragged([d.x, d.y]);

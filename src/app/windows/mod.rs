@@ -8,10 +8,12 @@
 //! - [`brdf_slice::BrdfSliceWindow`]: the θh/θd image slice of the shown models, in the
 //!   background.
 //! - [`albedo::AlbedoWindow`]: the shown models' albedo against incidence, in the background.
+//! - [`brdf_settings::BrdfWindowSettings`]: the BRDF windows' settings as they persist.
 //! - [`lobe_3d::Lobe3dWindow`]: the shown models' lobes in 3D for the current light, computed
 //!   in the background and drawn on the GPU.
 
 pub mod albedo;
+pub mod brdf_settings;
 pub mod brdf_slice;
 pub mod inspector;
 pub mod lobe_3d;
