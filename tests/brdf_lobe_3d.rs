@@ -2,7 +2,9 @@
 //! Blinn-Phong at normal incidence), within the grid's angular resolution; the chapter's
 //! models as files give the f64 mirror's values within 1/1024; the app's window opens from the
 //! panel, says what it shows, draws a view per side, follows the light, costs nothing while
-//! nothing changes, and exports a PNG and a CSV.
+//! nothing changes, and exports a PNG and a CSV. With `SPECULAR_LAB_DOCS_BRDF` naming a folder
+//! (docs/brdf), the pair's exported PNG is kept there as `lobe-3d-window-export.png`, the
+//! picture docs/guide.md shows.
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
@@ -281,6 +283,13 @@ fn a_pair_shows_a_view_per_side_and_exports_both() {
             .unwrap_or_else(|| panic!("a .{ext} in {names:?}"))
     };
     let (png, csv) = (export("png"), export("csv"));
+    if let Some(folder) = std::env::var_os("SPECULAR_LAB_DOCS_BRDF") {
+        std::fs::copy(
+            dir.path().join(png),
+            std::path::Path::new(&folder).join("lobe-3d-window-export.png"),
+        )
+        .expect("kept for the docs");
+    }
     let image = image::open(dir.path().join(png)).expect("decodes");
     assert!(
         image.width() >= 600,

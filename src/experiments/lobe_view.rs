@@ -238,6 +238,8 @@ pub struct LobePanel<'a> {
     pub colour: [u8; 3],
 }
 
+/// The narrowest lobe chart: its caption's line fits.
+const MIN_CHART_WIDTH: u32 = 860;
 /// The height of a panel's title line.
 const PANEL_TITLE: u32 = 26;
 
@@ -251,13 +253,15 @@ pub fn lobe_chart(
     title: &str,
     caption: &str,
 ) -> Result<image::RgbaImage, LobeChartError> {
-    let width = panels.iter().map(|p| p.image.width()).sum::<u32>().max(480) + 28;
+    let views = panels.iter().map(|p| p.image.width()).sum::<u32>();
+    // Wide enough for the caption's line whatever the views' width; the views centred.
+    let width = (views + 28).max(MIN_CHART_WIDTH);
     let tallest = panels.iter().map(|p| p.image.height()).max().unwrap_or(0);
     let height = (52 + PANEL_TITLE + tallest + 30).max(320);
     render_png(width, height, |root| {
         root.fill(&BACKGROUND)?;
         let body = draw_header(root, title, caption)?;
-        let mut x = 14;
+        let mut x = ((width - views) / 2) as i32;
         for panel in panels {
             let [r, g, b] = panel.colour;
             body.draw(&Text::new(
