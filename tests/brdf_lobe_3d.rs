@@ -13,11 +13,8 @@ use specular_lab::analysis::brdf_lobe::BrdfLobe;
 use specular_lab::analysis::lobe_surface::{
     LightAt, LobeLight, PHI_STEPS, THETA_STEPS, lobe_caption, lobe_light, lobe_surface,
 };
-use specular_lab::analysis::model_curves::ModelLobe;
 use specular_lab::app::SpecularApp;
 use specular_lab::experiments::lobe_view::lobe_mesh;
-use specular_lab::gpu::lobe_eval::LobeEvaluator;
-use specular_lab::model_file;
 use specular_lab::scene::{ModelChoice, ViewMode};
 use specular_lab::shading::Model;
 
@@ -108,45 +105,23 @@ fn the_blinn_phong_lobe_at_normal_incidence_is_largest_along_the_normal() {
 
 #[test]
 fn the_chapters_models_as_files_give_the_f64_lobe_within_1_1024() {
-    for (file, model) in [
-        ("phong.wgsl", Model::Phong),
-        ("blinn-phong.wgsl", Model::BlinnPhong),
-    ] {
-        let model_file = model_file::load_model_file(&common::shipped_model(file)).expect("loads");
-        let evaluator = LobeEvaluator::new(common::gpu(), &model_file).expect("builds");
-        for n in [8.0, 64.0] {
-            let params = [n];
-            let on_gpu = BrdfLobe::File {
-                gpu: common::gpu(),
-                lobe: ModelLobe {
-                    evaluator: &evaluator,
-                    params: &params,
-                },
-                name: file,
-                normalized: false,
-            };
-            let mirror = BrdfLobe::Builtin {
-                model,
-                shininess: n,
-                normalized: false,
-            };
-            for l in [unit(71.565, 90.0), unit(20.0, 10.0)] {
-                let a = lobe_surface(&on_gpu, l).expect("evaluates");
-                let b = lobe_surface(&mirror, l).expect("f64");
-                let worst = a
-                    .values
-                    .iter()
-                    .zip(&b.values)
-                    .map(|(x, y)| (x - y).abs())
-                    .fold(0.0, f64::max);
-                eprintln!(
-                    "{file} n {n} L {l}: worst {worst:.2e} over {}",
-                    a.values.len()
-                );
-                assert!(worst < 1.0 / 1024.0, "{file} n {n}: {worst}");
-            }
+    common::for_each_shipped_lobe_pair(&[8.0, 64.0], |file, n, on_gpu, mirror| {
+        for l in [unit(71.565, 90.0), unit(20.0, 10.0)] {
+            let a = lobe_surface(on_gpu, l).expect("evaluates");
+            let b = lobe_surface(mirror, l).expect("f64");
+            let worst = a
+                .values
+                .iter()
+                .zip(&b.values)
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f64::max);
+            eprintln!(
+                "{file} n {n} L {l}: worst {worst:.2e} over {}",
+                a.values.len()
+            );
+            assert!(worst < 1.0 / 1024.0, "{file} n {n}: {worst}");
         }
-    }
+    });
 }
 
 fn harness() -> Harness<'static, SpecularApp> {
@@ -253,6 +228,13 @@ fn a_drag_orbits_the_view_and_the_light_slider_moves_the_lobe() {
     let moved = lobe_light(&harness.state().scene, None).expect("above the floor");
     assert!(angle_deg(moved.l, light.l) > 1.0);
     harness.get_by_label(&lobe_caption(&moved));
+    // A light under the floor lights no lobe: the window says so, and starts nothing.
+    let runs = harness.state().lobe_3d.runs();
+    let floor = harness.state().scene.floor.height;
+    harness.state_mut().scene.light.position.y = floor - 1.0;
+    harness.run();
+    harness.get_by_label(specular_lab::app::NO_LIGHT);
+    assert_eq!(harness.state().lobe_3d.runs(), runs);
 }
 
 #[test]
@@ -315,4 +297,46 @@ fn a_pair_shows_a_view_per_side_and_exports_both() {
         .l;
     assert_eq!(&first[..2], &[0.0, 0.0]);
     assert!((first[2] - l.z.powi(8)).abs() < 1e-12, "{first:?}");
+}
+
+#[test]
+fn a_model_file_in_the_3d_view_runs_on_the_gpu_within_1_1024_of_the_f64_mirror() {
+    let mut harness = harness();
+    let app = harness.state_mut();
+    app.models
+        .add(&common::shipped_model("phong.wgsl"), &mut app.scene)
+        .expect("loads");
+    app.scene.shown_model_file = Some(0);
+    app.lobe_3d.open = true;
+    harness.step();
+    common::run_until(&mut harness, "the file's lobe", shown);
+    let result = harness
+        .state()
+        .lobe_3d
+        .result()
+        .cloned()
+        .expect("a result")
+        .expect("computed");
+    let panel = &result.panels[0];
+    assert!(panel.title.contains("GPU f32"), "{}", panel.title);
+    eprintln!(
+        "3D lobe of phong.wgsl (GPU f32) in the background: {:.3} s",
+        result.took.as_secs_f64()
+    );
+    // The file's default exponent, 8, from the f64 mirror at the window's own L.
+    let mirror = BrdfLobe::Builtin {
+        model: Model::Phong,
+        shininess: 8.0,
+        normalized: false,
+    };
+    let expected = lobe_surface(&mirror, result.light.l).expect("f64");
+    let worst = panel
+        .surface
+        .values
+        .iter()
+        .zip(&expected.values)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    eprintln!("phong.wgsl in the 3D window: worst {worst:.2e}");
+    assert!(worst < 1.0 / 1024.0, "{worst}");
 }

@@ -54,7 +54,7 @@ pub use windows::albedo::{ALBEDO_EXPORT, ALBEDO_PLOT};
 pub use windows::brdf_settings::{BRDF_WINDOWS_KEY, BrdfWindowSettings};
 pub use windows::brdf_slice::{SLICE_EXPORT, SliceSettings, slice_plot_id};
 pub use windows::inspector::{INSPECTOR_WINDOW, VIEWPORT_MARKER_RADIUS};
-pub use windows::lobe_3d::{LOBE_EXPORT, LOBE_VIEW_PREFIX, LOBE_WINDOW, LobeSettings};
+pub use windows::lobe_3d::{LOBE_EXPORT, LOBE_VIEW_PREFIX, LOBE_WINDOW, LobeSettings, NO_LIGHT};
 pub use windows::model_check::verdict as model_check_verdict;
 pub use windows::report::REPORT_PLOT;
 

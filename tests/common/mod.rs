@@ -437,3 +437,46 @@ pub fn mask_live_text(harness: &mut egui_kittest::Harness<'_, specular_lab::app:
         ));
     }
 }
+
+/// Runs `check` on each of the chapter's models shipped as a file (phong.wgsl, blinn-phong.wgsl)
+/// at each exponent of `exponents`: the file's name, the exponent, the file's lobe on the GPU
+/// and the built-in model's from the f64 mirror (both bare factors).
+pub fn for_each_shipped_lobe_pair(
+    exponents: &[f64],
+    mut check: impl FnMut(
+        &str,
+        f64,
+        &specular_lab::analysis::brdf_lobe::BrdfLobe<'_>,
+        &specular_lab::analysis::brdf_lobe::BrdfLobe<'_>,
+    ),
+) {
+    use specular_lab::analysis::brdf_lobe::BrdfLobe;
+    use specular_lab::shading::Model;
+    for (file, model) in [
+        ("phong.wgsl", Model::Phong),
+        ("blinn-phong.wgsl", Model::BlinnPhong),
+    ] {
+        let model_file =
+            specular_lab::model_file::load_model_file(&shipped_model(file)).expect("loads");
+        let evaluator =
+            specular_lab::gpu::lobe_eval::LobeEvaluator::new(gpu(), &model_file).expect("builds");
+        for &n in exponents {
+            let params = [n];
+            let on_gpu = BrdfLobe::File {
+                gpu: gpu(),
+                lobe: specular_lab::analysis::model_curves::ModelLobe {
+                    evaluator: &evaluator,
+                    params: &params,
+                },
+                name: file,
+                normalized: false,
+            };
+            let mirror = BrdfLobe::Builtin {
+                model,
+                shininess: n,
+                normalized: false,
+            };
+            check(file, n, &on_gpu, &mirror);
+        }
+    }
+}
