@@ -340,3 +340,54 @@ fn a_model_file_in_the_3d_view_runs_on_the_gpu_within_1_1024_of_the_f64_mirror()
     eprintln!("phong.wgsl in the 3D window: worst {worst:.2e}");
     assert!(worst < 1.0 / 1024.0, "{worst}");
 }
+
+/// Dragging the light x slider with the window open: the lobe follows during the drag (new
+/// results for new L while the button is held) and the UI thread never waits on the GPU.
+#[test]
+fn the_lobe_follows_a_light_slider_drag_without_a_blocking_wait() {
+    let mut harness = opened();
+    let waits = |h: &Harness<'_, SpecularApp>| {
+        h.state()
+            .viewport()
+            .expect("a viewport")
+            .gpu()
+            .blocking_waits()
+    };
+    let waits_before = waits(&harness);
+    let slider = harness
+        .get_by_role_and_label(eframe::egui::accesskit::Role::Slider, "light x")
+        .rect();
+    let start = slider.center();
+    let mut keys = vec![harness.state().lobe_3d.result_key().cloned()];
+    harness.drag_at(start);
+    harness.step();
+    for i in 1..=20 {
+        harness.hover_at(start + eframe::egui::vec2(2.0 * i as f32, 0.0));
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        harness.step();
+        keys.push(harness.state().lobe_3d.result_key().cloned());
+    }
+    harness.drop_at(start + eframe::egui::vec2(40.0, 0.0));
+    keys.dedup();
+    eprintln!(
+        "the lobe followed the drag {} times in 20 steps",
+        keys.len() - 1
+    );
+    // How often depends on the machine's speed (one job at a time): at least once while held.
+    assert!(
+        keys.len() >= 2,
+        "the lobe followed the drag only {} times",
+        keys.len() - 1
+    );
+    assert_eq!(waits(&harness) - waits_before, 0, "blocking GPU waits");
+    common::run_until(&mut harness, "the last light's lobe", |app| {
+        shown(app)
+            && app
+                .lobe_3d
+                .result()
+                .and_then(|r| r.as_ref().ok())
+                .is_some_and(|r| Some(r.light) == lobe_light(&app.scene, None))
+    });
+    let light = lobe_light(&harness.state().scene, None).expect("above the floor");
+    harness.get_by_label(&lobe_caption(&light));
+}
