@@ -33,6 +33,8 @@ pub const NO_LIGHT: &str = "the light is not above the floor: no lobe to show";
 pub const LOBE_VIEW_PREFIX: &str = "3D view of ";
 /// The side of one view, points.
 const VIEW_SIDE: f32 = 300.0;
+/// The width of the window's contents: two views side by side.
+const WINDOW_WIDTH: f32 = 2.0 * (VIEW_SIDE + 8.0);
 
 /// The window's own settings.
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -77,6 +79,8 @@ type FrameKey = (LobeViewKey, LobeOrbit, [u32; 2]);
 
 /// One view on the GPU: its renderer, the frame on its way back, the frame shown.
 struct View {
+    // The device it draws on: a view on a device since replaced (after a fault) is rebuilt.
+    device: wgpu::Device,
     renderer: LobeMeshRenderer,
     // What the renderer holds and last drew: the result's key, the orbit and the size.
     uploaded: Option<LobeViewKey>,
@@ -176,8 +180,8 @@ impl Lobe3dWindow {
         }
         let ctx = ui.ctx().clone();
         let light = lobe_light(env.scene, env.inspection.as_ref());
+        let lobes = side_lobes(env.scene, env.resolved);
         if let Some(light) = light {
-            let lobes = side_lobes(env.scene, env.resolved);
             let key: LobeViewKey = (
                 lobes.iter().map(ShownLobe::key).collect(),
                 light.l.to_array().map(f64::to_bits),
@@ -195,14 +199,20 @@ impl Lobe3dWindow {
             .default_pos(env.viewport_rect.map_or(egui::pos2(360.0, 120.0), |r| {
                 r.left_top() + egui::vec2(8.0, 88.0)
             }))
-            .show(&ctx, |ui| match light {
-                None => {
-                    ui.label(NO_LIGHT);
-                }
-                Some(light) => {
-                    ui.label(lobe_caption(&light));
-                    said = self.controls(ui, env);
-                    self.views(ui, env.gpu);
+            .resizable(false)
+            .show(&ctx, |ui| {
+                // One width whatever is running or shown, the caption wrapped to it.
+                ui.set_width(WINDOW_WIDTH);
+                match light {
+                    None => {
+                        ui.label(NO_LIGHT);
+                    }
+                    Some(light) => {
+                        ui.label(lobe_caption(&light));
+                        ui.label(ARROW_LEGEND);
+                        said = self.controls(ui, env);
+                        self.views(ui, env.gpu);
+                    }
                 }
             });
         self.open = open;
@@ -231,7 +241,6 @@ impl Lobe3dWindow {
                     Err(e) => format!("lobe export failed: {e:#}"),
                 });
             }
-            ui.label(ARROW_LEGEND);
         });
         said
     }
@@ -259,9 +268,11 @@ impl Lobe3dWindow {
         let Some(key) = self.job.result_key().cloned() else {
             return;
         };
+        self.views.retain(|v| v.device == gpu.device);
         self.views.truncate(result.panels.len());
         while self.views.len() < result.panels.len() {
             self.views.push(View {
+                device: gpu.device.clone(),
                 renderer: LobeMeshRenderer::new(gpu, 1, 1),
                 uploaded: None,
                 drawn: None,
