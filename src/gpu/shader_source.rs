@@ -187,11 +187,12 @@ mod tests {
         }
         on_disk.sort();
         let mut listed: Vec<String> = FILES.iter().map(|(p, _)| (*p).to_owned()).collect();
-        listed.extend(["fill.wgsl".to_owned(), "marker.wgsl".to_owned()]);
+        // The shaders built on their own, not composed here.
+        listed.extend(["fill.wgsl", "marker.wgsl", "lobe_mesh.wgsl"].map(str::to_owned));
         listed.sort();
         assert_eq!(
             on_disk, listed,
-            "shaders/ and FILES (+ fill, marker) differ"
+            "shaders/ and FILES (+ fill, marker, lobe_mesh) differ"
         );
         let mut all: Vec<(String, String)> = Vec::new();
         for path in on_disk {
