@@ -14,7 +14,7 @@ use specular_lab::analysis::lobe_surface::{
     LightAt, LobeLight, PHI_STEPS, THETA_STEPS, lobe_caption, lobe_light, lobe_surface,
 };
 use specular_lab::app::SpecularApp;
-use specular_lab::experiments::lobe_view::lobe_mesh;
+use specular_lab::experiments::lobe_view::{ARROW_COLOURS, LobeOrbit, lobe_mesh, render_lobe};
 use specular_lab::scene::{ModelChoice, ViewMode};
 use specular_lab::shading::Model;
 
@@ -390,4 +390,94 @@ fn the_lobe_follows_a_light_slider_drag_without_a_blocking_wait() {
     });
     let light = lobe_light(&harness.state().scene, None).expect("above the floor");
     harness.get_by_label(&lobe_caption(&light));
+}
+
+/// The pixel (x right, y down) where `p` lands in a `side` × `side` view through `orbit`.
+fn projected(orbit: LobeOrbit, p: DVec3, side: u32) -> [u32; 2] {
+    let clip = orbit.view_proj(1.0) * p.as_vec3().extend(1.0);
+    let ndc = clip.truncate() / clip.w;
+    let s = side as f32;
+    [
+        ((ndc.x + 1.0) * 0.5 * s) as u32,
+        ((1.0 - ndc.y) * 0.5 * s) as u32,
+    ]
+}
+
+/// The side of the rendered test view, pixels.
+const SIDE: u32 = 400;
+
+#[test]
+fn the_view_draws_the_arrows_of_n_l_and_r_where_they_point() {
+    let l = unit(60.0, 90.0);
+    let phong = BrdfLobe::Builtin {
+        model: Model::Phong,
+        shininess: 8.0,
+        normalized: false,
+    };
+    let surface = lobe_surface(&phong, l).expect("f64");
+    let orbit = LobeOrbit::default();
+    let start = std::time::Instant::now();
+    let image =
+        render_lobe(common::gpu(), &lobe_mesh(&surface), &orbit, SIDE, SIDE).expect("renders");
+    eprintln!(
+        "a 3D lobe view of {SIDE}×{SIDE} drawn and read back in {:.3} s",
+        start.elapsed().as_secs_f64()
+    );
+    // Just short of each arrow's tip (1.25 long): N up, L, and R = L mirrored about N.
+    let r = DVec3::new(-l.x, -l.y, l.z);
+    for (d, rgb) in [DVec3::Z, l, r].into_iter().zip(ARROW_COLOURS) {
+        let [x, y] = projected(orbit, d * 1.2, SIDE);
+        // The arrow's colour, lit by some share, at or next to the pixel.
+        let near = (x.saturating_sub(2)..=x + 2)
+            .flat_map(|x| (y.saturating_sub(2)..=y + 2).map(move |y| (x, y)))
+            .map(|(x, y)| image.get_pixel(x, y).0)
+            .any(|p| {
+                let [pr, pg, pb] = [p[0], p[1], p[2]].map(f64::from);
+                let [cr, cg, cb] = rgb.map(f64::from);
+                let share = (pr + pg + pb) / (cr + cg + cb);
+                share > 0.3
+                    && (pr - share * cr).abs() < 40.0
+                    && (pg - share * cg).abs() < 40.0
+                    && (pb - share * cb).abs() < 40.0
+            });
+        assert!(near, "no {rgb:?} arrow near ({x}, {y}) along {d}");
+    }
+    // Below the floor there is nothing: the bottom corners are the background.
+    for (x, y) in [(2, SIDE - 3), (SIDE - 3, SIDE - 3)] {
+        assert_eq!(image.get_pixel(x, y).0, [30, 30, 30, 255]);
+    }
+}
+
+#[test]
+fn an_inspected_point_gives_the_lobe_its_light() {
+    let mut harness = opened();
+    let height = f64::from(harness.state().scene.floor.height);
+    harness.state_mut().inspector.point = Some(DVec3::new(0.5, height, 1.0));
+    harness.run();
+    let inspection = harness
+        .state()
+        .inspector
+        .inspection(&harness.state().scene)
+        .expect("inspected");
+    // The inspector's L, from the floor's frame (normal +y) to the lobe's (normal +z).
+    let l = DVec3::new(inspection.l.x, -inspection.l.z, inspection.l.y);
+    common::run_until(&mut harness, "the inspected point's lobe", |app| {
+        shown(app)
+            && app
+                .lobe_3d
+                .result()
+                .and_then(|r| r.as_ref().ok())
+                .is_some_and(|r| r.light.at == LightAt::Inspected)
+    });
+    let light = harness
+        .state()
+        .lobe_3d
+        .result()
+        .and_then(|r| r.as_ref().ok())
+        .map(|r| r.light)
+        .expect("computed");
+    assert!((light.l - l).length() < 1e-12, "{} vs {l}", light.l);
+    let caption = lobe_caption(&light);
+    assert!(caption.ends_with("(from the inspected point)"), "{caption}");
+    harness.get_by_label(&caption);
 }
