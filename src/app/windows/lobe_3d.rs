@@ -255,7 +255,8 @@ impl Lobe3dWindow {
             return;
         };
         let result = match outcome {
-            Ok(result) => result.clone(),
+            // Borrowed, not copied: the meshes are large, and the views below are another field.
+            Ok(result) => result,
             Err(e) => {
                 ui.colored_label(egui::Color32::LIGHT_RED, e);
                 return;
@@ -265,7 +266,7 @@ impl Lobe3dWindow {
             ui.label("no GPU to draw the lobe on");
             return;
         };
-        let Some(key) = self.job.result_key().cloned() else {
+        let Some(key) = self.job.result_key() else {
             return;
         };
         self.views.retain(|v| v.device == gpu.device);
