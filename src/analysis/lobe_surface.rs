@@ -109,7 +109,7 @@ pub struct LobeSurface {
     pub phi_deg: Vec<f64>,
     /// f(L, ω) at (row r, column c) at `values[r * phi_deg.len() + c]`.
     pub values: Vec<f64>,
-    /// The largest value (0 when nothing is above 0).
+    /// The largest finite value (0 when nothing is above 0).
     pub max: f64,
 }
 
@@ -126,11 +126,13 @@ impl LobeSurface {
         self.values[row * self.phi_deg.len() + column]
     }
 
-    /// The surface's radius at (row, column): the value over the largest, 0 where all are 0.
+    /// The surface's radius at (row, column): the value over the largest, in [0, 1] (a value
+    /// a broken model gives, NaN or below 0, is 0; +∞ is 1); 0 where nothing is above 0.
     #[must_use]
     pub fn radius(&self, row: usize, column: usize) -> f64 {
         if self.max > 0.0 {
-            self.value(row, column).max(0.0) / self.max
+            let r = self.value(row, column) / self.max;
+            if r.is_nan() { 0.0 } else { r.clamp(0.0, 1.0) }
         } else {
             0.0
         }
@@ -174,6 +176,16 @@ pub fn phi_axis() -> Vec<f64> {
         .collect()
 }
 
+/// The largest finite value of `values`, at least 0.
+#[must_use]
+pub fn finite_max(values: &[f64]) -> f64 {
+    values
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max)
+}
+
 /// The values of `lobe` for light `l` (unit, lobe frame) at every direction of the grid (one
 /// batch: one dispatch for a model file).
 ///
@@ -187,7 +199,7 @@ pub fn lobe_surface(lobe: &BrdfLobe<'_>, l: DVec3) -> Result<LobeSurface, LobeEv
         .flat_map(|t| phi_deg.iter().map(move |p| [l, direction(*t, *p)]))
         .collect();
     let values = lobe.values(&pairs)?;
-    let max = values.iter().copied().fold(0.0, f64::max);
+    let max = finite_max(&values);
     Ok(LobeSurface {
         light: l,
         theta_deg,

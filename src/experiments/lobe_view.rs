@@ -292,3 +292,55 @@ pub fn lobe_chart(
     })
     .map_err(LobeChartError)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::lobe_surface::{finite_max, phi_axis, theta_axis};
+
+    /// A surface over the grid with `value` at every direction but the first three, which hold
+    /// NaN, +∞ and −1 (what a broken model file may return).
+    fn broken_surface(value: f64) -> LobeSurface {
+        let (theta_deg, phi_deg) = (theta_axis(), phi_axis());
+        let mut values = vec![value; theta_deg.len() * phi_deg.len()];
+        values[..3].copy_from_slice(&[f64::NAN, f64::INFINITY, -1.0]);
+        let max = finite_max(&values);
+        LobeSurface {
+            light: DVec3::Z,
+            theta_deg,
+            phi_deg,
+            values,
+            max,
+        }
+    }
+
+    #[test]
+    fn a_broken_lobe_still_gives_finite_triangles_inside_the_unit_radius() {
+        let mesh = lobe_mesh(&broken_surface(0.5));
+        assert!(!mesh.indices.is_empty());
+        let count = mesh.vertices.len() as u32;
+        assert!(mesh.indices.iter().all(|i| *i < count));
+        for v in &mesh.vertices {
+            assert!(v.position.iter().all(|c| c.is_finite()), "{v:?}");
+            assert!(v.colour.iter().all(|c| (0.0..=1.0).contains(c)), "{v:?}");
+        }
+        let surface = broken_surface(0.5);
+        let radii: Vec<f64> = (0..3).map(|c| surface.radius(0, c)).collect();
+        // NaN and −1 at the centre, +∞ as far out as the surface goes.
+        assert_eq!(radii, [0.0, 1.0, 0.0]);
+        assert!(
+            (surface.radius(1, 0) - 1.0).abs() < 1e-12,
+            "0.5 is the largest finite value"
+        );
+    }
+
+    #[test]
+    fn an_orbit_stays_in_range_and_keeps_the_eye_at_its_distance() {
+        let orbit = LobeOrbit::default().dragged([1000.0, 1000.0]);
+        assert!((0.0..360.0).contains(&orbit.yaw_deg), "{orbit:?}");
+        assert!((orbit.pitch_deg - 89.0).abs() < f32::EPSILON, "{orbit:?}");
+        let orbit = orbit.dragged([0.0, -10_000.0]);
+        assert!((orbit.pitch_deg + 5.0).abs() < f32::EPSILON, "{orbit:?}");
+        assert!(((orbit.eye() - LOOK_AT).length() - DISTANCE).abs() < 1e-4);
+    }
+}
