@@ -109,12 +109,7 @@ fn the_chapters_models_as_files_give_the_f64_lobe_within_1_1024() {
         for l in [unit(71.565, 90.0), unit(20.0, 10.0)] {
             let a = lobe_surface(on_gpu, l).expect("evaluates");
             let b = lobe_surface(mirror, l).expect("f64");
-            let worst = a
-                .values
-                .iter()
-                .zip(&b.values)
-                .map(|(x, y)| (x - y).abs())
-                .fold(0.0, f64::max);
+            let worst = common::max_abs_difference(&a.values, &b.values);
             eprintln!(
                 "{file} n {n} L {l}: worst {worst:.2e} over {}",
                 a.values.len()
@@ -330,13 +325,7 @@ fn a_model_file_in_the_3d_view_runs_on_the_gpu_within_1_1024_of_the_f64_mirror()
         normalized: false,
     };
     let expected = lobe_surface(&mirror, result.light.l).expect("f64");
-    let worst = panel
-        .surface
-        .values
-        .iter()
-        .zip(&expected.values)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max);
+    let worst = common::max_abs_difference(&panel.surface.values, &expected.values);
     eprintln!("phong.wgsl in the 3D window: worst {worst:.2e}");
     assert!(worst < 1.0 / 1024.0, "{worst}");
 }

@@ -15,12 +15,7 @@ fn the_chapters_models_as_files_slice_within_1_1024_of_the_f64_mirror() {
         for phi_d in [90.0, 0.0, 45.0] {
             let a = slice(on_gpu, MIN_SLICE_SAMPLES, phi_d).expect("evaluates");
             let b = slice(mirror, MIN_SLICE_SAMPLES, phi_d).expect("f64");
-            let worst = a
-                .values
-                .iter()
-                .zip(&b.values)
-                .map(|(x, y)| (x - y).abs())
-                .fold(0.0, f64::max);
+            let worst = common::max_abs_difference(&a.values, &b.values);
             eprintln!("{file} n {n} φd {phi_d}: worst {worst:.2e}");
             assert!(worst < TOLERANCE, "{file} n {n} φd {phi_d}: {worst}");
         }

@@ -480,3 +480,12 @@ pub fn for_each_shipped_lobe_pair(
         }
     }
 }
+
+/// The largest |a − b| over two equally long value lists (0 for none).
+pub fn max_abs_difference(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len(), "values of different grids");
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
