@@ -227,7 +227,9 @@ fn a_drag_orbits_the_view_and_the_light_slider_moves_the_lobe() {
     let runs = harness.state().lobe_3d.runs();
     let floor = harness.state().scene.floor.height;
     harness.state_mut().scene.light.position.y = floor - 1.0;
-    harness.run();
+    // Steps, not run(): the viewport and the window may still be drawing under load.
+    harness.step();
+    harness.step();
     harness.get_by_label(specular_lab::app::NO_LIGHT);
     assert_eq!(harness.state().lobe_3d.runs(), runs);
 }
@@ -245,7 +247,9 @@ fn a_pair_shows_a_view_per_side_and_exports_both() {
         shown(app) && app.lobe_3d.frames().is_some_and(|f| f.len() == 2)
     });
     harness.get_by_label("Export PNG + CSV").click();
-    harness.run();
+    // Steps, not run(): the viewport and the window may still be drawing under load.
+    harness.step();
+    harness.step();
     let names = common::files_in(dir.path());
     let export = |ext: &str| {
         names
@@ -442,7 +446,9 @@ fn an_inspected_point_gives_the_lobe_its_light() {
     let mut harness = opened();
     let height = f64::from(harness.state().scene.floor.height);
     harness.state_mut().inspector.point = Some(DVec3::new(0.5, height, 1.0));
-    harness.run();
+    // Steps, not run(): the viewport and the window may still be drawing under load.
+    harness.step();
+    harness.step();
     let inspection = harness
         .state()
         .inspector
