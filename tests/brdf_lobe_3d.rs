@@ -7,7 +7,7 @@
 //! picture docs/guide.md shows.
 
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use glam::DVec3;
 use specular_lab::analysis::brdf_lobe::BrdfLobe;
 use specular_lab::analysis::lobe_surface::{
@@ -163,6 +163,24 @@ fn the_lobe_window_opens_says_what_it_shows_and_costs_nothing_unchanged() {
         "3D lobe of Phong (f64 mirror, {} directions) in the background: {:.3} s",
         (THETA_STEPS + 1) * PHI_STEPS,
         took.as_secs_f64()
+    );
+    // The view's name line gives the radius 1's value: Phong's factor peaks at 1 on R, and the
+    // grid's vertex nearest R lies within its resolution of it.
+    let largest = (resolution_deg(71.6).to_radians().cos()).powi(8);
+    assert!(
+        harness
+            .query_all_by_label_contains("Phong 8 (f64 mirror), largest ")
+            .filter_map(|n| n.accesskit_node().value())
+            .any(|text| {
+                let value: f64 = text
+                    .split("largest ")
+                    .nth(1)
+                    .and_then(|t| t.split(' ').next())
+                    .and_then(|t| t.parse().ok())
+                    .unwrap_or(0.0);
+                text.ends_with("(specular factor)") && value >= largest - 5e-5 && value <= 1.0
+            }),
+        "the largest value named over the view"
     );
     // An unchanged frame starts nothing.
     let runs = harness.state().lobe_3d.runs();

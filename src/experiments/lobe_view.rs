@@ -16,8 +16,8 @@ use crate::gpu::target::ReadbackError;
 
 /// The arrows' colours, sRGB bytes, as the caption names them: N white, L red, R cyan.
 pub const ARROW_COLOURS: [[u8; 3]; 3] = [[235, 235, 235], [255, 90, 60], [40, 210, 255]];
-/// The arrows' legend, one line.
-pub const ARROW_LEGEND: &str = "arrows: N white, L red, R (mirror of L) cyan";
+/// The colours' and the arrows' legend, one line.
+pub const ARROW_LEGEND: &str = "colour: the value, dark at 0 to yellow at the largest · arrows: N white, L red, R (mirror of L) cyan";
 /// The arrows' length, in the surface's units (its largest radius is 1).
 const ARROW_LENGTH: f64 = 1.25;
 /// Half the width of an arrow's shaft and of its head's base, and the head's length.
@@ -228,20 +228,29 @@ pub fn render_lobe(
 #[error("lobe chart: {0}")]
 pub struct LobeChartError(String);
 
+/// What a lobe's radius 1 stands for: its largest value, in what its values are (`f (1/sr)`,
+/// `specular factor`): `largest 0.9998 (specular factor)`.
+#[must_use]
+pub fn largest_note(surface: &LobeSurface, value_name: &str) -> String {
+    format!("largest {:.4} ({value_name})", surface.max)
+}
+
 /// One panel of a lobe chart: the rendered view and its lobe's name, in its colour.
 pub struct LobePanel<'a> {
     /// The rendered view.
     pub image: &'a image::RgbaImage,
     /// The lobe's name and source.
     pub title: &'a str,
+    /// The line under it: its largest value ([`largest_note`]).
+    pub note: &'a str,
     /// The title's colour, sRGB bytes.
     pub colour: [u8; 3],
 }
 
 /// The narrowest lobe chart: its caption's line fits.
 const MIN_CHART_WIDTH: u32 = 860;
-/// The height of a panel's title line.
-const PANEL_TITLE: u32 = 26;
+/// The height of a panel's two title lines.
+const PANEL_TITLE: u32 = 44;
 
 /// The panels side by side under the chart's header (`title`, `caption`) and over the arrows'
 /// legend, as one PNG image.
@@ -268,6 +277,11 @@ pub fn lobe_chart(
                 panel.title.to_owned(),
                 (x, 4),
                 (FONT, 15).into_font().color(&RGBColor(r, g, b)),
+            ))?;
+            body.draw(&Text::new(
+                panel.note.to_owned(),
+                (x, 22),
+                (FONT, 13).into_font().color(&TEXT),
             ))?;
             let rgb: Vec<u8> = panel
                 .image

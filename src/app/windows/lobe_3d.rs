@@ -19,7 +19,9 @@ use crate::app::brdf_lobes::{LobeKey, ShownLobe, evaluate_lobes, side_lobes};
 use crate::app::files::save_plot;
 use crate::app::keyed_job::KeyedJob;
 use crate::experiments::brdf_csv::lobe_csv;
-use crate::experiments::lobe_view::{ARROW_LEGEND, LobeOrbit, LobePanel, lobe_chart, lobe_mesh};
+use crate::experiments::lobe_view::{
+    ARROW_LEGEND, LobeOrbit, LobePanel, largest_note, lobe_chart, lobe_mesh,
+};
 use crate::gpu::lobe_mesh::{LobeMesh, LobeMeshRenderer};
 use crate::gpu::{GpuContext, Readback};
 
@@ -52,6 +54,8 @@ pub type LobeViewKey = (Vec<LobeKey>, [u64; 3]);
 pub struct ShownSurface {
     /// Its name: the lobe's name and source.
     pub title: String,
+    /// What its values are (`f (1/sr)`, `specular factor`).
+    pub value_name: &'static str,
     /// The colour of its title.
     pub color: egui::Color32,
     /// Its values over the hemisphere.
@@ -109,12 +113,14 @@ fn compute(gpu: Option<&GpuContext>, lobes: &[ShownLobe], light: LobeLight) -> L
         Ok((
             lobe_surface(lobe, light.l)?,
             format!("{} ({})", lobe.name(), lobe.source()),
+            lobe.value_name(),
         ))
     })?
     .into_iter()
     .zip(lobes)
-    .map(|((surface, title), shown)| ShownSurface {
+    .map(|((surface, title, value_name), shown)| ShownSurface {
         title,
+        value_name,
         color: shown.color,
         mesh: lobe_mesh(&surface),
         surface,
@@ -289,7 +295,14 @@ impl Lobe3dWindow {
         ui.horizontal(|ui| {
             for (panel, view) in result.panels.iter().zip(&mut self.views) {
                 ui.vertical(|ui| {
-                    ui.colored_label(panel.color, &panel.title);
+                    ui.colored_label(
+                        panel.color,
+                        format!(
+                            "{}, {}",
+                            panel.title,
+                            largest_note(&panel.surface, panel.value_name)
+                        ),
+                    );
                     let (rect, response) = ui
                         .allocate_exact_size(egui::vec2(VIEW_SIDE, VIEW_SIDE), egui::Sense::drag());
                     response.widget_info(|| {
@@ -386,13 +399,20 @@ fn export(
     result: &LobeResult,
     frames: &[&image::RgbaImage],
 ) -> anyhow::Result<(std::path::PathBuf, std::path::PathBuf)> {
+    let notes: Vec<String> = result
+        .panels
+        .iter()
+        .map(|p| largest_note(&p.surface, p.value_name))
+        .collect();
     let panels: Vec<LobePanel<'_>> = result
         .panels
         .iter()
         .zip(frames)
-        .map(|(p, image)| LobePanel {
+        .zip(&notes)
+        .map(|((p, image), note)| LobePanel {
             image,
             title: &p.title,
+            note,
             colour: [p.color.r(), p.color.g(), p.color.b()],
         })
         .collect();
