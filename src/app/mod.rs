@@ -52,8 +52,10 @@ pub use plots::{ANGULAR_PLOT, POLAR_PLOT, PROFILE_PLOT, PlotSettings};
 pub use sweep::SWEEP_VAR;
 pub use viewport::{Pick, Viewport, pick};
 pub use windows::albedo::{ALBEDO_EXPORT, ALBEDO_PLOT};
+pub use windows::brdf_settings::{BRDF_WINDOWS_KEY, BrdfWindowSettings};
 pub use windows::brdf_slice::{SLICE_EXPORT, SliceSettings, slice_plot_id};
 pub use windows::inspector::{INSPECTOR_WINDOW, VIEWPORT_MARKER_RADIUS};
+pub use windows::lobe_3d::{LOBE_EXPORT, LOBE_VIEW_PREFIX, LOBE_WINDOW, LobeSettings, NO_LIGHT};
 pub use windows::model_check::verdict as model_check_verdict;
 pub use windows::report::REPORT_PLOT;
 
@@ -179,6 +181,8 @@ pub struct SpecularApp {
     pub brdf_slice: windows::brdf_slice::BrdfSliceWindow,
     /// The albedo window.
     pub albedo: windows::albedo::AlbedoWindow,
+    /// The 3D lobe window.
+    pub lobe_3d: windows::lobe_3d::Lobe3dWindow,
     /// The status line's on-demand error of the current view.
     pub error_readout: error_readout::ErrorReadout,
     /// Scene files, recent scenes and exports.
@@ -208,7 +212,7 @@ pub struct SpecularApp {
 
 impl SpecularApp {
     /// Creates the app on eframe's wgpu device, restoring the last session's scene, view mode,
-    /// recent scenes and plot options if they were saved.
+    /// recent scenes, plot options and BRDF windows' settings if they were saved.
     /// An unreadable saved scene or storage file starts the app on the defaults, with a notice
     /// in the status line and the bad bytes kept beside the file (see [`persistence`]).
     #[must_use]
@@ -236,6 +240,9 @@ impl SpecularApp {
             if let Some(layout) = eframe::get_value::<layout::Layout>(storage, LAYOUT_KEY) {
                 app.layout = layout;
             }
+            if let Some(brdf) = eframe::get_value::<BrdfWindowSettings>(storage, BRDF_WINDOWS_KEY) {
+                brdf.apply(&mut app.brdf_slice, &mut app.albedo, &mut app.lobe_3d);
+            }
         }
         app
     }
@@ -256,6 +263,7 @@ impl SpecularApp {
             model_check: windows::model_check::ModelCheckWindow::default(),
             brdf_slice: windows::brdf_slice::BrdfSliceWindow::default(),
             albedo: windows::albedo::AlbedoWindow::default(),
+            lobe_3d: windows::lobe_3d::Lobe3dWindow::default(),
             error_readout: error_readout::ErrorReadout::default(),
             files: FileState::default(),
             models: ModelFiles::default(),
@@ -567,7 +575,11 @@ impl SpecularApp {
         self.stability.show(ui, &env);
         self.report.show(ui, &env);
         self.model_check.show(ui, &env);
-        let exported = [self.brdf_slice.show(ui, &env), self.albedo.show(ui, &env)];
+        let exported = [
+            self.brdf_slice.show(ui, &env),
+            self.albedo.show(ui, &env),
+            self.lobe_3d.show(ui, &env),
+        ];
         if let Some(said) = exported.into_iter().flatten().last() {
             self.message = Some(said);
         }
@@ -673,6 +685,7 @@ impl SpecularApp {
                 PanelRequest::OpenReport => self.report.open = true,
                 PanelRequest::OpenBrdfSlice => self.brdf_slice.open = true,
                 PanelRequest::OpenAlbedo => self.albedo.open = true,
+                PanelRequest::OpenLobe3d => self.lobe_3d.open = true,
             }
         }
     }
@@ -842,6 +855,11 @@ impl eframe::App for SpecularApp {
         eframe::set_value(storage, FILES_KEY, &self.files);
         eframe::set_value(storage, PLOTS_KEY, &self.plots);
         eframe::set_value(storage, LAYOUT_KEY, &self.layout);
+        eframe::set_value(
+            storage,
+            BRDF_WINDOWS_KEY,
+            &BrdfWindowSettings::of(&self.brdf_slice, &self.albedo, &self.lobe_3d),
+        );
     }
 }
 

@@ -483,3 +483,76 @@ pub fn settled_model_curves(
         harness.step();
     }
 }
+
+/// Masks what changes from run to run in a window's snapshot: the status line (the adapter)
+/// and the "computed in" lines.
+pub fn mask_live_text(harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>) {
+    use egui_kittest::kittest::Queryable as _;
+    let mut rects: Vec<eframe::egui::Rect> = harness
+        .query_all_by_label_contains("computed in")
+        .map(|n| n.rect())
+        .collect();
+    rects.extend(
+        harness
+            .query_all_by_label_contains("adapter:")
+            .map(|n| n.rect()),
+    );
+    for rect in rects {
+        harness.mask(eframe::egui::Rect::from_min_max(
+            eframe::egui::pos2(0.0, rect.min.y - 2.0),
+            eframe::egui::pos2(1400.0, rect.max.y + 2.0),
+        ));
+    }
+}
+
+/// Runs `check` on each of the chapter's models shipped as a file (phong.wgsl, blinn-phong.wgsl)
+/// at each exponent of `exponents`: the file's name, the exponent, the file's lobe on the GPU
+/// and the built-in model's from the f64 mirror (both bare factors).
+pub fn for_each_shipped_lobe_pair(
+    exponents: &[f64],
+    mut check: impl FnMut(
+        &str,
+        f64,
+        &specular_lab::analysis::brdf_lobe::BrdfLobe<'_>,
+        &specular_lab::analysis::brdf_lobe::BrdfLobe<'_>,
+    ),
+) {
+    use specular_lab::analysis::brdf_lobe::BrdfLobe;
+    use specular_lab::shading::Model;
+    for (file, model) in [
+        ("phong.wgsl", Model::Phong),
+        ("blinn-phong.wgsl", Model::BlinnPhong),
+    ] {
+        let model_file =
+            specular_lab::model_file::load_model_file(&shipped_model(file)).expect("loads");
+        let evaluator =
+            specular_lab::gpu::lobe_eval::LobeEvaluator::new(gpu(), &model_file).expect("builds");
+        for &n in exponents {
+            let params = [n];
+            let on_gpu = BrdfLobe::File {
+                gpu: gpu(),
+                lobe: specular_lab::analysis::model_curves::ModelLobe {
+                    evaluator: &evaluator,
+                    params: &params,
+                },
+                name: file,
+                normalized: false,
+            };
+            let mirror = BrdfLobe::Builtin {
+                model,
+                shininess: n,
+                normalized: false,
+            };
+            check(file, n, &on_gpu, &mirror);
+        }
+    }
+}
+
+/// The largest |a − b| over two equally long value lists (0 for none).
+pub fn max_abs_difference(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len(), "values of different grids");
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}

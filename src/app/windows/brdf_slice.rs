@@ -9,13 +9,14 @@ use std::time::{Duration, Instant};
 
 use eframe::egui;
 use egui_plot::{Plot, PlotImage, PlotPoint, Points};
-use glam::DVec3;
 
 use super::WindowEnv;
 use crate::analysis::half_diff::half_diff;
 use crate::analysis::inspector::Inspection;
+use crate::analysis::lobe_surface::floor_to_z_up;
 use crate::analysis::slice::{
-    DEFAULT_PHI_D_DEG, MIN_SLICE_SAMPLES, Slice, slice, slice_caption, slice_difference,
+    DEFAULT_PHI_D_DEG, DIFFERENCE_TITLE, DIFFERENCE_VALUE_NAME, MIN_SLICE_SAMPLES, Slice, slice,
+    slice_caption, slice_difference,
 };
 use crate::app::brdf_lobes::{LobeKey, ShownLobe, evaluate_lobes, side_lobes};
 use crate::app::files::save_plot;
@@ -26,7 +27,7 @@ use crate::experiments::slice_chart::{ColourScale, SlicePanel, slice_chart};
 /// The file stem of the window's exports.
 pub const SLICE_EXPORT: &str = "specular-lab-slice";
 /// The most samples per axis the window offers.
-const MAX_WINDOW_SAMPLES: usize = 1024;
+pub const MAX_WINDOW_SAMPLES: usize = 1024;
 /// The size of one exported panel, pixels.
 const EXPORT_PANEL: (u32, u32) = (760, 640);
 /// The side of a shown panel's image, points.
@@ -131,8 +132,8 @@ fn compute(
     if let [a, b] = panels.as_slice() {
         let slice = slice_difference(&a.slice, &b.slice).map_err(|e| e.to_string())?;
         panels.push(ShownSlice {
-            title: "difference: left − right".to_owned(),
-            value_name: "left − right",
+            title: DIFFERENCE_TITLE.to_owned(),
+            value_name: DIFFERENCE_VALUE_NAME,
             color: egui::Color32::LIGHT_GRAY,
             slice,
             difference: true,
@@ -181,9 +182,7 @@ fn bar_image(scale: ColourScale) -> egui::ColorImage {
 /// The inspected point's (θh, θd) in degrees, when both L and V are above the floor.
 #[must_use]
 pub fn inspected_angles(inspection: &Inspection) -> Option<[f64; 2]> {
-    // The floor's normal is +y; the slice's is +z: a rotation about x takes one to the other.
-    let to_z_up = |d: DVec3| DVec3::new(d.x, -d.z, d.y);
-    let (l, v) = (to_z_up(inspection.l), to_z_up(inspection.v));
+    let (l, v) = (floor_to_z_up(inspection.l), floor_to_z_up(inspection.v));
     if l.z <= 0.0 || v.z <= 0.0 {
         return None;
     }
