@@ -505,9 +505,9 @@ pub fn mask_live_text(harness: &mut egui_kittest::Harness<'_, specular_lab::app:
     }
 }
 
-/// Runs `check` on each of the chapter's models shipped as a file (phong.wgsl, blinn-phong.wgsl)
-/// at each exponent of `exponents`: the file's name, the exponent, the file's lobe on the GPU
-/// and the built-in model's from the f64 mirror (both bare factors).
+/// Runs `check` on each of the chapter's models shipped as a file (phong.wgsl, blinn-phong.wgsl
+/// and their GLSL twins) at each exponent of `exponents`: the file's name, the exponent, the
+/// file's lobe on the GPU and the built-in model's from the f64 mirror (both bare factors).
 pub fn for_each_shipped_lobe_pair(
     exponents: &[f64],
     mut check: impl FnMut(
@@ -522,6 +522,8 @@ pub fn for_each_shipped_lobe_pair(
     for (file, model) in [
         ("phong.wgsl", Model::Phong),
         ("blinn-phong.wgsl", Model::BlinnPhong),
+        ("phong.glsl", Model::Phong),
+        ("blinn-phong.glsl", Model::BlinnPhong),
     ] {
         let model_file =
             specular_lab::model_file::load_model_file(&shipped_model(file)).expect("loads");
