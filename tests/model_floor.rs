@@ -300,7 +300,7 @@ fn render_plans_model_files_and_refuses_bad_params_by_name() {
         ),
         (
             vec!["--param", "roughness=0.3"],
-            "--param: 'roughness=0.3' needs --model-file FILE.wgsl",
+            "--param: 'roughness=0.3' needs --model-file FILE.wgsl|.glsl|.brdf",
         ),
         (vec!["--model-file", &bad_file], "--model-file: "),
         (

@@ -20,7 +20,7 @@ pub enum ModelCommand {
     /// when clean, 1 when NaN/Inf or negative values are found, 2 for a bad file.
     Check {
         /// The model file.
-        #[arg(value_name = "FILE.wgsl")]
+        #[arg(value_name = "FILE.wgsl|.glsl|.brdf")]
         file: PathBuf,
     },
     /// Fit one parameter of a model file so that its lobe best matches Phong or Blinn-Phong at
@@ -28,7 +28,7 @@ pub enum ModelCommand {
     /// (shapes: both scaled to a peak of 1), e.g. the GGX roughness that matches Blinn-Phong 32.
     Fit {
         /// The model file.
-        #[arg(value_name = "FILE.wgsl")]
+        #[arg(value_name = "FILE.wgsl|.glsl|.brdf")]
         file: PathBuf,
         /// The lobe to match: `phong:N` or `blinn-phong:N`.
         #[arg(long, value_name = "MODEL:N", value_parser = parse_target)]

@@ -57,7 +57,7 @@ pub struct LobeArgs {
     #[arg(long, conflicts_with = "model_file")]
     pub normalized: bool,
     /// A model file (WGSL or GLSL with a `// @model` header), evaluated on the GPU.
-    #[arg(long, value_name = "FILE.wgsl")]
+    #[arg(long, value_name = "FILE.wgsl|.glsl|.brdf")]
     pub model_file: Option<PathBuf>,
     /// A parameter of the model file as NAME=VALUE, within its declared range; repeat for
     /// several (default: the header's defaults).
@@ -86,7 +86,7 @@ pub struct MinusLobeArgs {
     #[arg(long, conflicts_with = "minus_model_file")]
     pub minus_normalized: bool,
     /// Plot the signed difference with this model file's slice subtracted.
-    #[arg(long, value_name = "FILE.wgsl")]
+    #[arg(long, value_name = "FILE.wgsl|.glsl|.brdf")]
     pub minus_model_file: Option<PathBuf>,
     /// A parameter of the subtracted model file as NAME=VALUE; repeat for several.
     #[arg(
@@ -266,7 +266,7 @@ fn with_lobe<T>(
         // and the CLI prints one.
         let model = Model::from(args.model.ok_or_else(|| {
             Failure::Usage(
-                "--model: missing; give --model phong|blinn-phong or --model-file FILE.wgsl"
+                "--model: missing; give --model phong|blinn-phong or --model-file FILE.wgsl|.glsl|.brdf"
                     .to_owned(),
             )
         })?);

@@ -66,7 +66,7 @@ pub struct RenderArgs {
     /// A model file (WGSL or GLSL with a `// @model` header, see `model check`) shading the floor in
     /// place of the scene's model (in single view, or that model's side of side by side and
     /// wipe); it joins the scene's model files, at most 4.
-    #[arg(long, value_name = "FILE.wgsl")]
+    #[arg(long, value_name = "FILE.wgsl|.glsl|.brdf")]
     pub model_file: Option<PathBuf>,
     /// A parameter of the model file as NAME=VALUE, within its declared range; repeat for
     /// several (default: the header's defaults).
@@ -178,7 +178,7 @@ pub fn model_choice(
     let Some(path) = model_file else {
         return match params.first() {
             Some(first) => Err(Failure::Usage(format!(
-                "--param: '{first}' needs --model-file FILE.wgsl, whose parameter it sets"
+                "--param: '{first}' needs --model-file FILE.wgsl|.glsl|.brdf, whose parameter it sets"
             ))),
             None => Ok(None),
         };
