@@ -28,13 +28,18 @@ pub const ORIGIN: &str = "fuzz-input";
 pub type Check = fn(&[u8]) -> Result<(), String>;
 
 /// The fuzz targets, by the name of their folder in `fuzz/corpus/` and `fuzz/fuzz_targets/`.
-pub const TARGETS: [(&str, Check); 5] = [
+pub const TARGETS: [(&str, Check); 6] = [
     ("scene_toml", scene_toml),
     ("png_scene", png_scene),
     ("texture", texture),
     ("cli_args", cli_args),
     ("model_file", model_file),
+    ("glsl_model_file", glsl_model_file),
 ];
+
+/// The name the GLSL model-file check gives its input: a `.glsl` name, which is what sends a
+/// model file through the GLSL path.
+pub const GLSL_ORIGIN: &str = "fuzz-input.glsl";
 
 /// A scene file's bytes: an accepted scene writes back to TOML that reads as the same scene
 /// (and writes the same text again); a refused one is named at a line and column inside the
@@ -215,7 +220,22 @@ pub fn cli_args(bytes: &[u8]) -> Result<(), String> {
 /// # Errors
 /// The broken property.
 pub fn model_file(bytes: &[u8]) -> Result<(), String> {
-    match model_file::parse_model_bytes(bytes, ORIGIN) {
+    model_file_named(bytes, ORIGIN)
+}
+
+/// A GLSL model file's bytes ([`GLSL_ORIGIN`]): the properties of [`model_file`], through naga's
+/// GLSL front end and the tool's wrapper: an accepted model builds into the tool's shaders, and
+/// a refusal points at a line and column inside the user's file (never the wrapper's).
+///
+/// # Errors
+/// The broken property.
+pub fn glsl_model_file(bytes: &[u8]) -> Result<(), String> {
+    model_file_named(bytes, GLSL_ORIGIN)
+}
+
+/// The model-file properties for `bytes` read as a file named `origin`.
+fn model_file_named(bytes: &[u8], origin: &str) -> Result<(), String> {
+    match model_file::parse_model_bytes(bytes, origin) {
         Ok(model) => builds_into_the_tools_shaders(&model),
         Err(e) => {
             let place = e
@@ -227,9 +247,9 @@ pub fn model_file(bytes: &[u8]) -> Result<(), String> {
                 column: place.column,
                 field: String::new(),
             };
-            location_inside(&at, ORIGIN, &String::from_utf8_lossy(bytes))?;
+            location_inside(&at, origin, &String::from_utf8_lossy(bytes))?;
             let shown = e.to_string();
-            if shown.starts_with(&format!("{ORIGIN}:{}:{}: ", place.line, place.column)) {
+            if shown.starts_with(&format!("{origin}:{}:{}: ", place.line, place.column)) {
                 Ok(())
             } else {
                 Err(format!(
@@ -360,7 +380,8 @@ pub struct Seed {
 /// (`assets/scenes/`) and each preset's file text for `scene_toml`; each exported PNG in
 /// `docs/presets/` and each preset exported here for `png_scene`; the embedded wood and those
 /// PNGs for `texture`; `--scene` with each preset's name and each shipped scene's path for
-/// `cli_args`; each shipped model (`assets/models/`) for `model_file`. A property that holds
+/// `cli_args`; each shipped WGSL model (`assets/models/`) for `model_file` and each GLSL one for
+/// `glsl_model_file`. A property that holds
 /// because everything is refused fails on these.
 ///
 /// # Errors
@@ -422,6 +443,13 @@ pub fn must_accept(root: &Path) -> Result<Vec<Seed>, String> {
     for path in files("assets/models", "wgsl")? {
         seeds.push(seed("model_file", path.display().to_string(), read(&path)?));
     }
+    for path in files("assets/models", "glsl")? {
+        seeds.push(seed(
+            "glsl_model_file",
+            path.display().to_string(),
+            read(&path)?,
+        ));
+    }
     Ok(seeds)
 }
 
@@ -445,6 +473,7 @@ pub fn accepts(target: &str, bytes: &[u8]) -> bool {
             }
         }
         "model_file" => model_file::parse_model_bytes(bytes, ORIGIN).is_ok(),
+        "glsl_model_file" => model_file::parse_model_bytes(bytes, GLSL_ORIGIN).is_ok(),
         _ => false,
     }
 }

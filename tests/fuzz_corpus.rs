@@ -41,4 +41,11 @@ fn every_shipped_scene_preset_model_and_exported_png_is_accepted() {
     assert!(count("cli_args") >= 4 + presets, "{counts:?}");
     assert!(count("texture") >= 1, "{counts:?}");
     assert_eq!(count("model_file"), 7, "{counts:?}");
+    let glsl = std::fs::read_dir(root.join("assets/models"))
+        .expect("assets/models")
+        .filter_map(Result::ok)
+        .filter(|e| e.path().extension().is_some_and(|x| x == "glsl"))
+        .count();
+    assert!(glsl >= 2, "{glsl} shipped GLSL models");
+    assert_eq!(count("glsl_model_file"), glsl, "{counts:?}");
 }
