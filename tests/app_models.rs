@@ -443,7 +443,7 @@ fn the_check_window_flags_unsafe_phong_with_nan_and_passes_phong() {
 }
 
 #[test]
-fn moving_the_light_replots_a_shown_model_file_with_no_wait_on_the_ui_thread() {
+fn moving_the_light_replots_a_shown_model_file_with_no_wait_on_the_ui_thread_in_any_view() {
     use specular_lab::gpu::GpuContext;
     let mut harness = harness();
     common::load_model_typed(&mut harness, &common::shipped_model("phong.wgsl"));
@@ -464,6 +464,22 @@ fn moving_the_light_replots_a_shown_model_file_with_no_wait_on_the_ui_thread() {
         waits,
         "the UI thread waited for the GPU while the light moved"
     );
+    // In every view mode, the file on the side it shows on: no wait either.
+    for mode in specular_lab::scene::ViewMode::ALL {
+        harness.state_mut().scene.view.mode = mode;
+        harness.state_mut().scene.view.right = specular_lab::scene::ModelChoice::File(0);
+        for _ in 0..3 {
+            harness.state_mut().scene.light.position.z += 0.25;
+            harness.step();
+        }
+        assert_eq!(
+            GpuContext::blocking_waits_on_this_thread(),
+            waits,
+            "the UI thread waited for the GPU in the {mode:?} view"
+        );
+    }
+    harness.state_mut().scene.view.mode = specular_lab::scene::ViewMode::Single;
+    harness.state_mut().scene.light.position.z = 0.0;
     let after = common::settled_model_curves(&mut harness);
     let viewport = harness.state().viewport().expect("a viewport");
     assert!(viewport.model_curve_evaluations() > evaluations);
