@@ -1,7 +1,8 @@
 // floor_model.wgsl: the chapter's floor shaded by a user's model file. The model's source is
 // placed before this file, then shared/vectors.wgsl, shared/srgb.wgsl, shared/floor_stage.wgsl
 // (floor.wgsl's uniform block, bindings and vertex stage) and shared/model_params.wgsl
-// (src/gpu/shader_source.rs); `/*PARAMS*/` becomes its parameters, read from the uniform block
+// (src/gpu/shader_source.rs) and the constant `specular_lab_RETURNS_BRDF` (what its header's
+// `@returns` says); `/*PARAMS*/` becomes its parameters, read from the uniform block
 // of group 1 in the order its header declares them (as lobe_eval.wgsl does).
 //
 // Why not floor.wgsl: floor.wgsl is built with shading.wgsl, which declares globals with plain
@@ -16,14 +17,20 @@ override specular_lab_SRGB_OUTPUT: bool = false;
 
 @group(1) @binding(0) var<uniform> specular_lab_params: specular_lab_Params;
 
-// The model's specular factor at a floor point: unit vectors by shading.wgsl's rule.
+// The model's specular factor at a floor point: unit vectors by shading.wgsl's rule. A model
+// whose header says `@returns brdf` returns a BRDF f, whose light is f · N·L (none below the
+// surface); `specular_lab_RETURNS_BRDF` is written before this file by the composition.
 fn specular_lab_model_specular(world: vec3<f32>) -> f32 {
     let u = specular_lab_u;
     let n = vec3<f32>(0.0, 1.0, 0.0);
     let l = specular_lab_unit_or_zero(u.light.xyz - world);
     let v = specular_lab_unit_or_zero(u.eye.xyz - world);
     let h = specular_lab_unit_or_zero(l + v);
-    return specular(n, l, v, h/*PARAMS*/);
+    let value = specular(n, l, v, h/*PARAMS*/);
+    if (specular_lab_RETURNS_BRDF) {
+        return value * max(dot(n, l), 0.0);
+    }
+    return value;
 }
 
 // floor.wgsl's shade and combine: the diffuse factor max(N.L, 0) (zero for L = 0), the model's

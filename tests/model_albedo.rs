@@ -165,3 +165,26 @@ fn every_shipped_models_albedo_matches_a_half_vector_reference_or_says_it_is_und
         checks[ggx].to_markdown()
     );
 }
+
+/// `@returns brdf`: a Lambertian BRDF, 1/π above the surface, sends back all the light: its
+/// albedo is 1 at every incidence (∫ (1/π) N·V dV = 1), and the report says the albedo is the
+/// BRDF's own; the same value as a factor is reported as a factor taken as a BRDF.
+#[test]
+fn a_brdf_models_albedo_is_its_own_and_a_factor_is_taken_as_a_brdf() {
+    let body = "fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 {\n\
+        if (dot(n, l) <= 0.0 || dot(n, v) <= 0.0) { return 0.0; }\n\
+        return 0.3183098861837907;\n}\n";
+    for (returns, meaning) in [
+        ("// @returns brdf\n", "Returns a BRDF (`@returns brdf`)"),
+        ("", "the albedo is the factor taken as a BRDF"),
+    ] {
+        let source = format!("// @model Lambert\n// @bound 1\n{returns}{body}");
+        let file = model_file::parse_model(&source, "lambert.wgsl").expect("valid");
+        let check = check_model(crate::common::gpu(), &file).expect("runs");
+        for (incidence, albedo) in ALBEDO_INCIDENCES.iter().zip(&check.rows[0].albedo) {
+            assert!((albedo - 1.0).abs() < 1e-3, "{incidence}°: {albedo}");
+        }
+        let report = check.to_markdown();
+        assert!(report.contains(meaning), "{report}");
+    }
+}

@@ -593,13 +593,7 @@ fn hand_floor_point(px: u32, py: u32) -> Option<glam::DVec3> {
 #[test]
 fn a_lobe_of_l_alone_or_v_alone_renders_its_own_direction() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let black = dir.path().join("black.png");
-    image::RgbaImage::from_pixel(4, 4, image::Rgba([0, 0, 0, 255]))
-        .save(&black)
-        .expect("write the texture");
-    let mut scene = chapter_scene();
-    scene.floor.texture_path = Some(black);
-    assert_eq!(scene.color_mode, ColorMode::Legacy, "linear output");
+    let scene = black_floor_scene(dir.path());
     let light = scene.light.position.as_dvec3();
     let eye = scene.camera.position.as_dvec3();
     let mut renderer = FloorRenderer::new(gpu());
@@ -624,4 +618,79 @@ fn a_lobe_of_l_alone_or_v_alone_renders_its_own_direction() {
             "N·{direction}: {within} of {floor} floor pixels match by hand"
         );
     }
+}
+
+/// The chapter's scene on a black texture in linear output: a pixel of the floor is its
+/// specular light alone (ambient and diffuse times a black albedo are 0).
+fn black_floor_scene(dir: &Path) -> Scene {
+    let black = dir.join("black.png");
+    image::RgbaImage::from_pixel(4, 4, image::Rgba([0, 0, 0, 255]))
+        .save(&black)
+        .expect("write the texture");
+    let mut scene = chapter_scene();
+    scene.floor.texture_path = Some(black);
+    assert_eq!(scene.color_mode, ColorMode::Legacy, "linear output");
+    scene
+}
+
+/// The chapter's Phong of exponent `n` by hand, in f64, with the tool's contract (nothing with
+/// the light or the viewer at or below the surface, nothing past the cut-off).
+fn hand_phong(n_vec: glam::DVec3, l: glam::DVec3, v: glam::DVec3, n: f64) -> f64 {
+    let (nl, nv) = (n_vec.dot(l), n_vec.dot(v));
+    let c = (2.0 * nl * n_vec - l).dot(v);
+    if nl <= 0.0 || nv <= 0.0 || c <= 0.0 {
+        0.0
+    } else {
+        c.min(1.0).powf(n)
+    }
+}
+
+/// `@returns brdf`: the floor lights the same Phong lobe as strength · f · N·L, where the
+/// default (a factor) is strength · f, each against the f64 formula at every floor pixel.
+#[test]
+fn a_brdf_model_is_lit_by_n_dot_l_and_a_factor_is_not() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene = black_floor_scene(dir.path());
+    let strength = f64::from(scene.material.specular_strength);
+    let light = scene.light.position.as_dvec3();
+    let eye = scene.camera.position.as_dvec3();
+    let shininess = 8.0;
+    let body = "// @param shininess 0.1..1000 = 8 log\n\
+        fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>, shininess: f32) \
+        -> f32 {\n\
+            if (dot(n, l) <= 0.0 || dot(n, v) <= 0.0) { return 0.0; }\n\
+            let c = dot(reflect(-l, n), v);\n\
+            if (c <= 0.0) { return 0.0; }\n\
+            return pow(min(c, 1.0), shininess);\n\
+        }\n";
+    let mut renderer = FloorRenderer::new(gpu());
+    let mut images = Vec::new();
+    for (returns, brdf) in [("", false), ("// @returns brdf\n", true)] {
+        let source = format!("// @model Phong\n{returns}{body}");
+        let file = model_file::parse_model(&source, "phong-variant.wgsl").expect("valid");
+        assert_eq!(file.header.returns == model_file::Returns::Brdf, brdf);
+        let image = render_custom(&mut renderer, &scene, &file, &[shininess]);
+        let (mut floor, mut within, mut lit) = (0_usize, 0_usize, 0_usize);
+        for (px, py, pixel) in image.enumerate_pixels() {
+            let Some(p) = hand_floor_point(px, py) else {
+                continue;
+            };
+            let (l, v) = ((light - p).normalize(), (eye - p).normalize());
+            let n_dot_l = glam::DVec3::Y.dot(l).max(0.0);
+            let f = hand_phong(glam::DVec3::Y, l, v, shininess);
+            let expected = strength * f * if brdf { n_dot_l } else { 1.0 };
+            floor += 1;
+            lit += usize::from(expected > 0.05);
+            within += usize::from((f64::from(pixel[0]) - 255.0 * expected).abs() <= 1.5);
+        }
+        let share = within as f64 / floor as f64;
+        assert!(lit > 500, "{lit} lit pixels: the highlight is in view");
+        assert!(
+            share >= 0.999,
+            "brdf {brdf}: {within} of {floor} floor pixels match by hand"
+        );
+        images.push(image);
+    }
+    // The two differ where N·L is well below 1 (the light is 0.5 above the floor).
+    assert!(common::max_channel_difference(&images[0], &images[1]) >= 20);
 }

@@ -159,7 +159,7 @@ pub fn evaluate_lobes<T>(
                         params,
                     },
                     name: &name,
-                    normalized: file.header.normalized,
+                    normalized: file.header.value_is_brdf(),
                 })
                 .map_err(|e| e.to_string())
             }

@@ -394,6 +394,10 @@ impl PanelSection for ModelFiles {
                     )
                     .on_hover_text(reference.path.display().to_string());
                 });
+                if let Some(file) = entry.and_then(|e| e.good.as_ref()) {
+                    // What the value is decides how the floor lights it: say it.
+                    ui.weak(details(file));
+                }
                 if let Some(error) = entry.and_then(|e| e.error.as_deref()) {
                     ui.colored_label(egui::Color32::LIGHT_RED, error);
                 }
@@ -449,6 +453,17 @@ impl PanelSection for ModelFiles {
             env.say(said);
         }
     }
+}
+
+/// A loaded file's details under its name: its language and what it returns,
+/// `GLSL · returns a BRDF (the floor adds f · N·L · light)`.
+#[must_use]
+pub fn details(file: &ModelFile) -> String {
+    format!(
+        "{} · returns {}",
+        file.language.name(),
+        file.header.returns.description()
+    )
 }
 
 /// Reads `reference` (its carried source, or its file) into an entry.

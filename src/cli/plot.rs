@@ -233,7 +233,7 @@ fn with_lobe<T>(
             params: &choice.params,
         },
         name: &name,
-        normalized: choice.file.header.normalized,
+        normalized: choice.file.header.value_is_brdf(),
     };
     let result = work(&lobe);
     super::check_gpu_faults(&gpu)?;

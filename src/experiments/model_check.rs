@@ -5,9 +5,11 @@
 //! reciprocity, integrates the directional albedo against incidence, and tells whether the
 //! falloff in the plane of incidence decreases away from its peak.
 //!
-//! Convention: the model's value is taken as a BRDF (the chapter's normalized lobes are), so
-//! the directional albedo at light direction L is the integral over the hemisphere of
-//! f(L, V) (N.V) dV. A normalized model must keep it at or below 1.
+//! Convention: the directional albedo at light direction L is the integral over the hemisphere
+//! of f(L, V) (N.V) dV. A model that says `@returns brdf` gives f itself (the floor lights it
+//! f · N·L, so this is the share of the light it sends back); a specular factor (`@returns
+//! factor`, the default) is taken as a BRDF there, as the chapter's normalized lobes are, and
+//! the report says so. A normalized model must keep it at or below 1.
 
 use std::fmt::Write as _;
 
@@ -16,7 +18,7 @@ use glam::DVec3;
 use super::albedo_quadrature::{self, directional_albedo};
 use crate::gpu::GpuContext;
 use crate::gpu::lobe_eval::{LobeCase, LobeEvalError, LobeEvaluator};
-use crate::model_file::ModelFile;
+use crate::model_file::{ModelFile, Returns};
 
 /// Light elevations (degrees from the normal) of the albedo column.
 pub const ALBEDO_INCIDENCES: [f64; 6] = [0.0, 30.0, 60.0, 75.0, 85.0, 89.0];
@@ -71,6 +73,9 @@ pub struct ModelCheck {
     pub name: String,
     /// Whether it claims energy conservation.
     pub normalized: bool,
+    /// What its function returns: a BRDF's albedo is its own, a factor's is the factor taken
+    /// as a BRDF.
+    pub returns: Returns,
     /// The bound its values are held to.
     pub bound: Option<f64>,
     /// The parameter names, for the table's first column.
@@ -98,6 +103,20 @@ impl ModelCheck {
             .collect()
     }
 
+    /// What its albedo column is, in words: a BRDF's own, or a factor taken as a BRDF.
+    #[must_use]
+    pub fn albedo_meaning(&self) -> &'static str {
+        match self.returns {
+            Returns::Brdf => {
+                "Returns a BRDF (`@returns brdf`): the albedo is the integral of f (N.V)."
+            }
+            Returns::Factor => {
+                "Returns a specular factor (`@returns factor`): the albedo is the factor taken as \
+                 a BRDF, the integral of factor (N.V)."
+            }
+        }
+    }
+
     /// The report as Markdown: a table, then the findings in words.
     #[must_use]
     pub fn to_markdown(&self) -> String {
@@ -115,6 +134,7 @@ impl ModelCheck {
                 "not normalized"
             }
         );
+        let _ = writeln!(out, "{}\n", self.albedo_meaning());
         let incidences: Vec<String> = ALBEDO_INCIDENCES.iter().map(|a| format!("{a}°")).collect();
         let _ = writeln!(
             out,
@@ -241,6 +261,7 @@ pub fn check_model(gpu: &GpuContext, model: &ModelFile) -> Result<ModelCheck, Lo
     Ok(ModelCheck {
         name: model.header.name.clone(),
         normalized: model.header.normalized,
+        returns: model.header.returns,
         bound,
         param_names: model.header.params.iter().map(|p| p.name.clone()).collect(),
         rows,

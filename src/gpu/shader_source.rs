@@ -5,7 +5,7 @@
 
 use std::fmt::Write as _;
 
-use crate::model_file::ModelFile;
+use crate::model_file::{ModelFile, Returns};
 use crate::scene::model_colors::{BLINN_PHONG_RGB, PHONG_RGB};
 
 /// `shaders/shading.wgsl`: the shading math.
@@ -106,21 +106,27 @@ fn with_params(wrapper: &str, params: usize) -> String {
 }
 
 /// The floor a model file shades: its WGSL first (so that naga's places in a WGSL file are the
-/// user's lines), the shared files, then `floor_model.wgsl` calling it with its parameters.
+/// user's lines), the shared files, then `floor_model.wgsl` calling it with its parameters and
+/// shading its value as its header's `@returns` says.
 #[must_use]
 pub fn floor_model(model: &ModelFile) -> String {
-    floor_model_of(&model.wgsl, model.header.params.len())
+    floor_model_of(&model.wgsl, model.header.params.len(), model.header.returns)
 }
 
-/// As [`floor_model`], for a source with `params` parameters.
+/// As [`floor_model`], for a source with `params` parameters that returns `returns`.
 #[must_use]
-pub fn floor_model_of(source: &str, params: usize) -> String {
+pub fn floor_model_of(source: &str, params: usize, returns: Returns) -> String {
+    let returns = format!(
+        "const specular_lab_RETURNS_BRDF: bool = {};\n",
+        returns == Returns::Brdf
+    );
     compose(&[
         source,
         VECTORS,
         SRGB,
         FLOOR_STAGE,
         MODEL_PARAMS,
+        &returns,
         &with_params(FLOOR_MODEL, params),
     ])
 }
@@ -242,7 +248,11 @@ mod tests {
         validate("floor", &floor());
         validate("stability", &stability());
         validate("difference_compose", &difference_compose());
-        validate("floor_model", &floor_model_of(STAND_IN, 2));
+        validate("floor_model", &floor_model_of(STAND_IN, 2, Returns::Factor));
+        validate(
+            "floor_model brdf",
+            &floor_model_of(STAND_IN, 2, Returns::Brdf),
+        );
         validate("lobe_eval", &lobe_eval_of(STAND_IN, 2));
     }
 

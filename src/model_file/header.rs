@@ -4,10 +4,12 @@
 //! // @model GGX (Trowbridge-Reitz)
 //! // @normalized
 //! // @bound 1000
+//! // @returns factor
 //! // @param roughness 0.02..1 = 0.25 linear
 //! ```
 //!
-//! `@model NAME` is required; `@normalized` says the lobe claims to conserve energy (the check
+//! `@model NAME` is required; `@returns brdf|factor` says what the function's value is
+//! ([`Returns`]; a specular factor when the line is left out); `@normalized` says the lobe claims to conserve energy (the check
 //! flags an albedo above 1); `@bound B` states the largest value the model returns (the check
 //! counts values above it; without it the bound is 1, or none for a normalized model);
 //! `@param NAME MIN..MAX = DEFAULT linear|log`, at most [`MAX_PARAMS`], become the sliders and the
@@ -18,6 +20,48 @@ use super::{ModelFileError, Place};
 
 /// The most parameters a model declares (one uniform block of two `vec4`s carries them).
 pub const MAX_PARAMS: usize = 8;
+
+/// What a model's function returns, as its `@returns` line says.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Returns {
+    /// A specular factor, as the chapter's lobes are: the floor adds factor · light, no N·L.
+    #[default]
+    Factor,
+    /// A BRDF value f (1/sr), as BRDF Explorer's files are: the floor adds f · N·L · light.
+    Brdf,
+}
+
+impl Returns {
+    /// The word of its `@returns` line.
+    #[must_use]
+    pub fn word(self) -> &'static str {
+        match self {
+            Self::Factor => "factor",
+            Self::Brdf => "brdf",
+        }
+    }
+
+    /// The kind a `@returns` line's word names.
+    ///
+    /// # Errors
+    /// What is expected, for a word that is neither.
+    pub fn from_word(word: &str) -> Result<Self, String> {
+        match word {
+            "brdf" => Ok(Self::Brdf),
+            "factor" => Ok(Self::Factor),
+            other => Err(format!("`@returns` takes brdf or factor, found '{other}'")),
+        }
+    }
+
+    /// What it is, in the panel's words.
+    #[must_use]
+    pub fn description(self) -> &'static str {
+        match self {
+            Self::Factor => "a specular factor (the floor adds factor · light)",
+            Self::Brdf => "a BRDF (the floor adds f · N·L · light)",
+        }
+    }
+}
 
 /// How a parameter's slider moves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -52,8 +96,19 @@ pub struct Header {
     pub normalized: bool,
     /// The largest value it claims to return, if it states one.
     pub bound: Option<f64>,
+    /// What its function returns.
+    pub returns: Returns,
     /// Its parameters, in the order of the function's arguments.
     pub params: Vec<ParamDecl>,
+}
+
+impl Header {
+    /// Whether the model's value is a BRDF: it says it returns one, or it is normalized (the
+    /// chapter's normalized lobes are BRDFs), so its views name it `f (1/sr)`.
+    #[must_use]
+    pub fn value_is_brdf(&self) -> bool {
+        self.normalized || self.returns == Returns::Brdf
+    }
 }
 
 /// Reads the header lines of `source`; `origin` names the file in errors.
@@ -64,6 +119,7 @@ pub fn parse_header(source: &str, origin: &str) -> Result<Header, ModelFileError
     let mut name: Option<String> = None;
     let mut normalized = false;
     let mut bound = None;
+    let mut returns: Option<Returns> = None;
     let mut params: Vec<ParamDecl> = Vec::new();
     for (index, line) in source.lines().enumerate() {
         let trimmed = line.trim_start();
@@ -113,6 +169,12 @@ pub fn parse_header(source: &str, origin: &str) -> Result<Header, ModelFileError
                 })?;
                 bound = Some(value);
             }
+            "returns" => {
+                if returns.is_some() {
+                    return Err(fail("a second `@returns` line".into()));
+                }
+                returns = Some(Returns::from_word(argument).map_err(fail)?);
+            }
             "param" => {
                 let param = parse_param(argument).map_err(fail)?;
                 if params.iter().any(|p| p.name == param.name) {
@@ -130,7 +192,7 @@ pub fn parse_header(source: &str, origin: &str) -> Result<Header, ModelFileError
             }
             other => {
                 return Err(fail(format!(
-                    "unknown header line '@{other}' (known: @model, @param, @normalized, @bound)"
+                    "unknown header line '@{other}' (known: @model, @param, @normalized, @bound, @returns)"
                 )));
             }
         }
@@ -147,6 +209,7 @@ pub fn parse_header(source: &str, origin: &str) -> Result<Header, ModelFileError
         name,
         normalized,
         bound,
+        returns: returns.unwrap_or_default(),
         params,
     })
 }
@@ -244,6 +307,7 @@ mod tests {
         assert_eq!(header.name, "GGX (Trowbridge-Reitz)");
         assert!(header.normalized);
         assert_eq!(header.bound, Some(1000.0));
+        assert_eq!(header.returns, Returns::Factor, "factor without the line");
         assert_eq!(header.params.len(), 2);
         assert_eq!(
             header.params[1],
@@ -285,6 +349,10 @@ mod tests {
             ),
             ("// @bound -1", "`@bound` needs a positive finite number"),
             ("// @normalized yes", "`@normalized` takes nothing after it"),
+            (
+                "// @returns radiance",
+                "`@returns` takes brdf or factor, found 'radiance'",
+            ),
         ];
         for (line, wanted) in cases {
             let text = format!("// @model M\n{line}\n");
@@ -299,6 +367,14 @@ mod tests {
         )
         .expect_err("duplicate");
         assert_eq!(e.to_string(), "m.wgsl:3:4: parameter 'r' is declared twice");
+        let brdf = parse_header("// @model M\n// @returns brdf\n", "m.wgsl").expect("brdf");
+        assert_eq!(brdf.returns, Returns::Brdf);
+        let e = parse_header(
+            "// @model M\n// @returns brdf\n// @returns brdf\n",
+            "m.wgsl",
+        )
+        .expect_err("twice");
+        assert_eq!(e.to_string(), "m.wgsl:3:4: a second `@returns` line");
         let e = parse_header("fn f() {}\n", "m.wgsl").expect_err("no model line");
         assert!(
             e.to_string()

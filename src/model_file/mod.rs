@@ -33,7 +33,7 @@ pub mod rules;
 pub mod scene_ref;
 pub mod wgsl;
 
-pub use header::{Header, MAX_PARAMS, ParamDecl, ParamScale};
+pub use header::{Header, MAX_PARAMS, ParamDecl, ParamScale, Returns};
 pub use language::{MODEL_EXTENSIONS, ModelLanguage, is_model_path};
 pub use scene_ref::{SceneModelError, resolve_scene_model, scene_model_ref};
 
