@@ -694,3 +694,58 @@ fn a_brdf_model_is_lit_by_n_dot_l_and_a_factor_is_not() {
     // The two differ where N·L is well below 1 (the light is 0.5 above the floor).
     assert!(common::max_channel_difference(&images[0], &images[1]) >= 20);
 }
+
+/// The parameter block carries 32 values (BRDF Explorer's Disney file needs 13 floats): a model
+/// of 32 parameters returning a weighted sum of them gives that sum on the GPU evaluator, and
+/// the floor lights a model returning the last one alone as strength · p31.
+#[test]
+fn thirty_two_parameters_reach_the_model() {
+    use std::fmt::Write as _;
+
+    use specular_lab::gpu::lobe_eval::{LobeCase, LobeEvaluator};
+    let names: Vec<String> = (0..32).map(|i| format!("p{i}")).collect();
+    let (mut header, mut arguments) = (String::new(), String::new());
+    for name in &names {
+        let _ = writeln!(header, "// @param {name} 0..100 = 1 linear");
+        let _ = write!(arguments, ", {name}: f32");
+    }
+    let terms: Vec<String> = names
+        .iter()
+        .enumerate()
+        .map(|(i, name)| format!("{name} * {}.0", i + 1))
+        .collect();
+    let model = |name: &str, value: &str| {
+        let source = format!(
+            "// @model {name}\n{header}fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, \
+             h: vec3<f32>{arguments}) -> f32 {{\n    return {value};\n}}\n"
+        );
+        model_file::parse_model(&source, "many.wgsl").expect("valid")
+    };
+    let sum = model("Sum", &terms.join(" + "));
+    let values: Vec<f32> = (0..32).map(|i| 0.25 * (32 - i) as f32).collect();
+    let expected: f64 = values
+        .iter()
+        .enumerate()
+        .map(|(i, v)| f64::from(*v) * (i + 1) as f64)
+        .sum();
+    let evaluator = LobeEvaluator::new(gpu(), &sum).expect("builds");
+    let case = LobeCase::new([0.0, 0.0, 1.0], [0.0, 0.6, 0.8], [0.0, -0.6, 0.8]);
+    let got = evaluator.evaluate(gpu(), &[case], &values).expect("runs");
+    assert!(
+        (f64::from(got[0]) - expected).abs() < 1e-3,
+        "{got:?} vs {expected}"
+    );
+
+    let last = model("Last", "p31 * 0.01");
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene = black_floor_scene(dir.path());
+    let mut params = vec![0.0; 32];
+    params[31] = 50.0;
+    let image = render_custom(&mut FloorRenderer::new(gpu()), &scene, &last, &params);
+    let wanted = 255.0 * f64::from(scene.material.specular_strength) * 0.5;
+    let centre = image.get_pixel(W / 2, H - 1);
+    assert!(
+        (f64::from(centre[0]) - wanted).abs() <= 1.0,
+        "{centre:?} vs {wanted}"
+    );
+}

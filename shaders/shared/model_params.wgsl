@@ -3,9 +3,10 @@
 // this struct where its layout puts it. Prefixed with `specular_lab_`, which model files may not
 // use.
 
-// The values in header order (at most 8), four to a vec4.
+// The values in header order (at most 32, src/model_file/header.rs's MAX_PARAMS), four to a
+// vec4 (a uniform array's stride is 16 bytes: no padding between them).
 struct specular_lab_Params {
-    values: array<vec4<f32>, 2>,
+    values: array<vec4<f32>, 8>,
 }
 
 fn specular_lab_param(i: u32) -> f32 {

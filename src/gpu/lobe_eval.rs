@@ -5,7 +5,8 @@
 use wgpu::util::DeviceExt as _;
 
 use super::GpuContext;
-use crate::model_file::{MAX_PARAMS, ModelFile};
+use super::floor::ModelParams;
+use crate::model_file::ModelFile;
 
 /// One input of the model: normal, towards the light, towards the viewer (normalized on the
 /// GPU, as the floor does; zero stays zero). Padded to `vec4`s as WGSL lays them out.
@@ -135,13 +136,12 @@ impl LobeEvaluator {
                 self.params
             )));
         }
-        let mut block = [0.0_f32; MAX_PARAMS];
-        block[..params.len()].copy_from_slice(params);
+        let block = ModelParams::from_f32(params);
         let uniform = gpu
             .device
             .create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("lobe params"),
-                contents: bytemuck::cast_slice(&block),
+                contents: bytemuck::bytes_of(&block),
                 usage: wgpu::BufferUsages::UNIFORM,
             });
         let mut values = Vec::with_capacity(cases.len());

@@ -18,8 +18,9 @@
 
 use super::{ModelFileError, Place};
 
-/// The most parameters a model declares (one uniform block of two `vec4`s carries them).
-pub const MAX_PARAMS: usize = 8;
+/// The most parameters a model declares (one uniform block of eight `vec4`s carries them):
+/// BRDF Explorer's Disney file has 11, one of them a colour of three.
+pub const MAX_PARAMS: usize = 32;
 
 /// What a model's function returns, as its `@returns` line says.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -293,6 +294,8 @@ fn char_column(line: &str, byte_column: usize) -> usize {
 
 #[cfg(test)]
 mod tests {
+    use std::fmt::Write as _;
+
     use super::*;
 
     #[test]
@@ -375,6 +378,19 @@ mod tests {
         )
         .expect_err("twice");
         assert_eq!(e.to_string(), "m.wgsl:3:4: a second `@returns` line");
+        let many = |count: usize| {
+            let mut text = "// @model M\n".to_owned();
+            for i in 0..count {
+                let _ = writeln!(text, "// @param p{i} 0..1 = 0.5 linear");
+            }
+            parse_header(&text, "m.wgsl")
+        };
+        assert_eq!(many(32).expect("32 parameters").params.len(), 32);
+        let e = many(33).expect_err("33 parameters");
+        assert_eq!(
+            e.to_string(),
+            "m.wgsl:34:4: more than 32 parameters; a model takes at most 32"
+        );
         let e = parse_header("fn f() {}\n", "m.wgsl").expect_err("no model line");
         assert!(
             e.to_string()

@@ -15,25 +15,29 @@ use crate::model_file::{MAX_PARAMS, ModelFile};
 use crate::shading::SpecForm;
 
 /// A model file's parameter values as `shared/model_params.wgsl`'s `specular_lab_Params` holds them:
-/// eight f32s in two `vec4`s, in header order, unused ones zero.
+/// [`MAX_PARAMS`] f32s in `vec4`s, in header order, unused ones zero (no padding: every `vec4`
+/// fills its 16-byte array stride).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct ModelParams {
     /// The values, four to a `vec4`.
-    pub values: [[f32; 4]; 2],
+    pub values: [[f32; 4]; MAX_PARAMS / 4],
 }
 
 impl ModelParams {
     /// The block holding `values` (at most [`MAX_PARAMS`]; more are left out).
     #[must_use]
     pub fn new(values: &[f64]) -> Self {
-        let mut flat = [0.0_f32; MAX_PARAMS];
-        for (slot, value) in flat.iter_mut().zip(values) {
-            *slot = *value as f32;
-        }
+        let narrowed: Vec<f32> = values.iter().map(|v| *v as f32).collect();
+        Self::from_f32(&narrowed)
+    }
+
+    /// The block holding `values` as they are (at most [`MAX_PARAMS`]; more are left out).
+    #[must_use]
+    pub fn from_f32(values: &[f32]) -> Self {
         let mut block = Self::default();
-        for (i, value) in flat.into_iter().enumerate() {
-            block.values[i / 4][i % 4] = value;
+        for (i, value) in values.iter().take(MAX_PARAMS).enumerate() {
+            block.values[i / 4][i % 4] = *value;
         }
         block
     }
