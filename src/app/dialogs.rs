@@ -22,7 +22,7 @@ pub enum DialogPurpose {
     ExportImage([u32; 2]),
     /// Choose the floor's texture image.
     FloorTexture,
-    /// Load a model file (a lobe in WGSL or GLSL).
+    /// Load a model file (a lobe in WGSL or GLSL, or a BRDF Explorer .brdf file).
     ModelFile,
 }
 
@@ -53,7 +53,10 @@ impl DialogPurpose {
             Self::SaveSceneAs => ("Scene file", &["toml"]),
             Self::ExportImage(_) => ("PNG image", &["png"]),
             Self::FloorTexture => ("Image", &["png", "jpg", "jpeg"]),
-            Self::ModelFile => ("Model file (WGSL or GLSL)", &model_file::MODEL_EXTENSIONS),
+            Self::ModelFile => (
+                "Model file (WGSL, GLSL or .brdf)",
+                &model_file::MODEL_EXTENSIONS,
+            ),
         }
     }
 

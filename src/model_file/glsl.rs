@@ -20,7 +20,8 @@ use super::rules::{check_rules, span_start};
 use super::wgsl::narrowest_span;
 use super::{ENTRY_FUNCTION, ModelFileError, RESERVED_PREFIX};
 
-/// What comes before the user's text: its first byte is the wrapper's byte `PREFIX.len()`.
+/// What comes before a `.glsl` file's text: its first byte is the wrapper's byte
+/// `PREFIX.len()`.
 const PREFIX: &str = "#version 450\n";
 
 /// What comes after it: the entry point naga's GLSL front end requires.
@@ -30,7 +31,46 @@ const SUFFIX: &str = "\nvoid main() {}\n";
 const GLSL_ENTRY: &str = "main";
 
 /// A problem at a byte offset in the user's text, and its message.
-type Problem = (usize, String);
+pub type Problem = (usize, String);
+
+/// The generated text naga parses around the user's: `prefix` (starting `#version 450` and
+/// ending with a newline) before it, `suffix` (ending with the entry point naga requires, the
+/// last function) after it.
+#[derive(Clone, Debug)]
+pub struct Wrapper {
+    /// Before the user's text.
+    pub prefix: String,
+    /// After it.
+    pub suffix: String,
+}
+
+impl Wrapper {
+    /// The wrapper of a `.glsl` file: nothing but the version and the entry point.
+    #[must_use]
+    pub fn plain() -> Self {
+        Self {
+            prefix: PREFIX.to_owned(),
+            suffix: SUFFIX.to_owned(),
+        }
+    }
+
+    /// A wrapper of `declarations` (whole lines) after the version line and `functions` before
+    /// the entry point.
+    #[must_use]
+    pub fn around(declarations: &str, functions: &str) -> Self {
+        Self {
+            prefix: format!("{PREFIX}{declarations}"),
+            suffix: format!("\n{functions}{SUFFIX}"),
+        }
+    }
+}
+
+/// Where the user's text lies in the wrapped text: from byte `start`, `end` bytes long.
+#[derive(Clone, Copy)]
+struct Bounds {
+    start: usize,
+    end: usize,
+}
 
 /// Translates `source` (the GLSL file `origin`) into WGSL holding the user's functions and
 /// constants, after the model-file rules and naga's validator.
@@ -42,13 +82,18 @@ pub fn translate_glsl(
     origin: &str,
     header: &Header,
 ) -> Result<String, ModelFileError> {
-    translate(source, header).map_err(|(offset, message)| ModelFileError::Glsl {
+    translate(source, header, &Wrapper::plain()).map_err(|(offset, message)| ModelFileError::Glsl {
         at: place_at(source, offset, origin),
         message,
     })
 }
 
-fn translate(source: &str, header: &Header) -> Result<String, Problem> {
+/// Translates `source` inside `wrapper` (whose suffix defines `specular`), after the rules and
+/// naga's validator.
+///
+/// # Errors
+/// The first problem, at its byte offset in `source`.
+pub fn translate(source: &str, header: &Header, wrapper: &Wrapper) -> Result<String, Problem> {
     if let Some(offset) = source.find(RESERVED_PREFIX) {
         return Err((
             offset,
@@ -63,21 +108,24 @@ fn translate(source: &str, header: &Header) -> Result<String, Problem> {
                 .to_owned(),
         ));
     }
-    let wrapped = format!("{PREFIX}{source}{SUFFIX}");
-    let end = source.len();
+    let wrapped = format!("{}{source}{}", wrapper.prefix, wrapper.suffix);
+    let bounds = Bounds {
+        start: wrapper.prefix.len(),
+        end: source.len(),
+    };
     let module = match parse(&wrapped) {
         Ok(module) => module,
-        Err((offset, message)) if offset <= PREFIX.len() + end => {
-            return Err((user_offset(offset, end), message));
+        Err((offset, message)) if offset <= bounds.start + bounds.end => {
+            return Err((user_offset(offset, bounds), message));
         }
-        Err((_, message)) => return Err(explain_generated(source, header, &message)),
+        Err((_, message)) => return Err(explain_generated(source, header, wrapper, &message)),
     };
-    let module = without_generated_entry(module, end)?;
-    let user_module = in_user_offsets(&module, end);
+    let module = without_generated_entry(module, bounds)?;
+    let user_module = in_user_offsets(&module, bounds);
     check_rules(&user_module, header, ModelLanguage::Glsl, 0)?;
     let info = validate(&module).map_err(|e| {
         (
-            user_offset(narrowest_span(&e), end),
+            user_offset(narrowest_span(&e), bounds),
             with_hint(&type_names(&error_chain(e.as_inner()), ModelLanguage::Glsl)),
         )
     })?;
@@ -151,19 +199,43 @@ fn validate(
     .map_err(Box::new)
 }
 
-/// The offset in the user's text of wrapper offset `offset` (clamped to the text, `end` bytes).
-fn user_offset(offset: usize, end: usize) -> usize {
-    offset.saturating_sub(PREFIX.len()).min(end)
+/// The offset in the user's text of wrapper offset `offset` (clamped to the text).
+fn user_offset(offset: usize, bounds: Bounds) -> usize {
+    offset.saturating_sub(bounds.start).min(bounds.end)
+}
+
+/// The user's text parsed after `prefix` (without the wrapper's functions), its spans offsets
+/// in the user's text: for a container's own checks before [`translate`].
+///
+/// # Errors
+/// naga's first error, placed in the user's text.
+pub fn parse_user(source: &str, prefix: &str) -> Result<naga::Module, Problem> {
+    let bounds = Bounds {
+        start: prefix.len(),
+        end: source.len(),
+    };
+    match parse(&format!("{prefix}{source}{SUFFIX}")) {
+        Ok(module) => Ok(in_user_offsets(&module, bounds)),
+        Err((offset, message)) => Err((user_offset(offset, bounds), message)),
+    }
 }
 
 /// An error naga found in the generated `main`, explained by the user's code: the text parsed
 /// without it fails at the user's own place (a block or comment left open), or parses, and then
 /// it defines `main` itself.
-fn explain_generated(source: &str, header: &Header, naga_message: &str) -> Problem {
-    let end = source.len();
-    match parse(&format!("{PREFIX}{source}")) {
+fn explain_generated(
+    source: &str,
+    header: &Header,
+    wrapper: &Wrapper,
+    naga_message: &str,
+) -> Problem {
+    let bounds = Bounds {
+        start: wrapper.prefix.len(),
+        end: source.len(),
+    };
+    match parse(&format!("{}{source}", wrapper.prefix)) {
         Ok(module) => {
-            let module = in_user_offsets(&module, end);
+            let module = in_user_offsets(&module, bounds);
             let at = main_offset(&module).unwrap_or(0);
             check_rules(&module, header, ModelLanguage::Glsl, at)
                 .err()
@@ -174,11 +246,11 @@ fn explain_generated(source: &str, header: &Header, naga_message: &str) -> Probl
                     ),
                 ))
         }
-        Err((offset, message)) if offset < PREFIX.len() + end => {
-            (user_offset(offset, end), message)
+        Err((offset, message)) if offset < bounds.start + bounds.end => {
+            (user_offset(offset, bounds), message)
         }
         Err(_) => (
-            end,
+            bounds.end,
             "the file ends inside a comment, a block or a declaration: close it".to_owned(),
         ),
     }
@@ -187,14 +259,17 @@ fn explain_generated(source: &str, header: &Header, naga_message: &str) -> Probl
 /// `module` without the generated `main` (the last function, as the wrapper's last text) and
 /// its entry point; a `main` of the user's, or shader inputs and outputs the entry point would
 /// carry, are refused.
-fn without_generated_entry(mut module: naga::Module, end: usize) -> Result<naga::Module, Problem> {
+fn without_generated_entry(
+    mut module: naga::Module,
+    bounds: Bounds,
+) -> Result<naga::Module, Problem> {
     let generated = module
         .functions
         .iter()
         .last()
         .filter(|(handle, f)| {
             f.name.as_deref() == Some(GLSL_ENTRY)
-                && span_start(module.functions.get_span(*handle)) >= PREFIX.len() + end
+                && span_start(module.functions.get_span(*handle)) >= bounds.start + bounds.end
         })
         .map(|(handle, _)| handle);
     let Some(generated) = generated else {
@@ -209,7 +284,7 @@ fn without_generated_entry(mut module: naga::Module, end: usize) -> Result<naga:
         .find(|(h, f)| *h != generated && f.name.as_deref() == Some(GLSL_ENTRY))
     {
         return Err((
-            user_offset(span_start(module.functions.get_span(handle)), end),
+            user_offset(span_start(module.functions.get_span(handle)), bounds),
             format!(
                 "a function '{GLSL_ENTRY}': that is a shader's entry point; a model file holds \
                  functions only, the tool writes the shaders around it"
@@ -217,7 +292,7 @@ fn without_generated_entry(mut module: naga::Module, end: usize) -> Result<naga:
         ));
     }
     if let Some(global) = module.entry_points.first().and_then(interface) {
-        return Err(interface_global(&module, global, end));
+        return Err(interface_global(&module, global, bounds));
     }
     module.entry_points.clear();
     let mut functions = naga::Arena::new();
@@ -267,7 +342,7 @@ fn interface(entry: &naga::EntryPoint) -> Option<naga::Handle<naga::GlobalVariab
 fn interface_global(
     module: &naga::Module,
     global: naga::Handle<naga::GlobalVariable>,
-    end: usize,
+    bounds: Bounds,
 ) -> Problem {
     let name = module.global_variables[global]
         .name
@@ -281,13 +356,13 @@ fn interface_global(
             .find(|(_, e)| matches!(e, naga::Expression::GlobalVariable(g) if *g == global))
             .map(|(handle, _)| span_start(function.expressions.get_span(handle)))
     });
-    let offset = if declared >= PREFIX.len() {
+    let offset = if declared >= bounds.start {
         declared
     } else {
         used.unwrap_or(declared)
     };
     (
-        user_offset(offset, end),
+        user_offset(offset, bounds),
         format!(
             "'{name}' is a shader input or output: a model file may not declare or read them; \
              its inputs are the function's arguments"
@@ -297,11 +372,14 @@ fn interface_global(
 
 /// A copy of `module` whose function, global and override spans are offsets in the user's
 /// text, for the rules (which place their problems by those spans).
-fn in_user_offsets(module: &naga::Module, end: usize) -> naga::Module {
+fn in_user_offsets(module: &naga::Module, bounds: Bounds) -> naga::Module {
     let shift = |span: naga::Span| {
         span.to_range().map_or(span, |range| {
-            let start = user_offset(range.start, end);
-            naga::Span::new(start as u32, user_offset(range.end, end).max(start) as u32)
+            let start = user_offset(range.start, bounds);
+            naga::Span::new(
+                start as u32,
+                user_offset(range.end, bounds).max(start) as u32,
+            )
         })
     };
     let mut copy = module.clone();

@@ -73,6 +73,23 @@ pub enum ParamScale {
     Log,
 }
 
+/// What a parameter is to the user: its control in the panel.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub enum ParamKind {
+    /// A number: a slider (every `@param`, a .brdf file's `float`).
+    #[default]
+    Float,
+    /// A .brdf file's `bool`: a checkbox, carried as 0 or 1.
+    Bool,
+    /// One channel of a .brdf file's `color`: three parameters in a row make one colour picker.
+    Color {
+        /// The colour's name in the file.
+        colour: String,
+        /// 0, 1, 2: red, green, blue.
+        channel: usize,
+    },
+}
+
 /// One declared parameter.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamDecl {
@@ -86,6 +103,8 @@ pub struct ParamDecl {
     pub default: f64,
     /// How its slider moves.
     pub scale: ParamScale,
+    /// Its control.
+    pub kind: ParamKind,
 }
 
 /// What the header says.
@@ -268,6 +287,7 @@ fn parse_param(text: &str) -> Result<ParamDecl, String> {
         max,
         default,
         scale,
+        kind: ParamKind::Float,
     })
 }
 
@@ -320,6 +340,7 @@ mod tests {
                 max: 4096.0,
                 default: 32.0,
                 scale: ParamScale::Log,
+                kind: ParamKind::Float,
             }
         );
     }

@@ -1,5 +1,6 @@
 //! The shading language a model file is written in, told by its file name: `.glsl` is GLSL,
-//! anything else WGSL (as every model file was before GLSL came).
+//! `.brdf` a BRDF Explorer file (GLSL in a container, [`super::brdf`]), anything else WGSL (as
+//! every model file was before GLSL came).
 
 use std::path::Path;
 
@@ -13,19 +14,28 @@ pub enum ModelLanguage {
     Wgsl,
     /// GLSL, translated to WGSL by naga's GLSL front end and WGSL back end.
     Glsl,
+    /// A BRDF Explorer `.brdf` file: its parameter block, and a GLSL `BRDF` function translated
+    /// as GLSL is.
+    Brdf,
 }
 
 /// The file extensions of model files, one per language: the file dialogs' filter and drops.
-pub const MODEL_EXTENSIONS: [&str; 2] = ["wgsl", "glsl"];
+pub const MODEL_EXTENSIONS: [&str; 3] = ["wgsl", "glsl", "brdf"];
 
 impl ModelLanguage {
-    /// The language of the file named `origin`: GLSL for a `.glsl` name (any case), else WGSL.
+    /// The language of the file named `origin`: GLSL for a `.glsl` name, a BRDF Explorer file
+    /// for a `.brdf` one (any case), else WGSL.
     #[must_use]
     pub fn of_origin(origin: &str) -> Self {
-        let glsl = Path::new(origin)
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("glsl"));
-        if glsl { Self::Glsl } else { Self::Wgsl }
+        let extension = Path::new(origin).extension();
+        let is = |name: &str| extension.is_some_and(|e| e.eq_ignore_ascii_case(name));
+        if is("glsl") {
+            Self::Glsl
+        } else if is("brdf") {
+            Self::Brdf
+        } else {
+            Self::Wgsl
+        }
     }
 
     /// Its name, as messages and the panel show it.
@@ -34,6 +44,7 @@ impl ModelLanguage {
         match self {
             Self::Wgsl => "WGSL",
             Self::Glsl => "GLSL",
+            Self::Brdf => "BRDF Explorer .brdf",
         }
     }
 
@@ -52,7 +63,7 @@ impl ModelLanguage {
         let arguments = arguments.join(", ");
         match self {
             Self::Wgsl => format!("fn {ENTRY_FUNCTION}({arguments}) -> {scalar}"),
-            Self::Glsl => format!("{scalar} {ENTRY_FUNCTION}({arguments})"),
+            Self::Glsl | Self::Brdf => format!("{scalar} {ENTRY_FUNCTION}({arguments})"),
         }
     }
 
@@ -61,7 +72,7 @@ impl ModelLanguage {
     pub fn vec3(self) -> &'static str {
         match self {
             Self::Wgsl => "vec3<f32>",
-            Self::Glsl => "vec3",
+            Self::Glsl | Self::Brdf => "vec3",
         }
     }
 
@@ -70,14 +81,14 @@ impl ModelLanguage {
     pub fn float(self) -> &'static str {
         match self {
             Self::Wgsl => "f32",
-            Self::Glsl => "float",
+            Self::Glsl | Self::Brdf => "float",
         }
     }
 
     fn argument(self, name: &str, ty: &str) -> String {
         match self {
             Self::Wgsl => format!("{name}: {ty}"),
-            Self::Glsl => format!("{ty} {name}"),
+            Self::Glsl | Self::Brdf => format!("{ty} {name}"),
         }
     }
 }
@@ -100,6 +111,8 @@ mod tests {
         assert_eq!(ModelLanguage::of_origin("LOBE.GLSL"), ModelLanguage::Glsl);
         assert_eq!(ModelLanguage::of_origin("lobe.wgsl"), ModelLanguage::Wgsl);
         assert_eq!(ModelLanguage::of_origin("fuzz-input"), ModelLanguage::Wgsl);
+        assert_eq!(ModelLanguage::of_origin("d/Ward.BRDF"), ModelLanguage::Brdf);
+        assert!(is_model_path(Path::new("ward.brdf")));
         assert!(is_model_path(Path::new("x/Lobe.GLSL")));
         assert!(is_model_path(Path::new("lobe.wgsl")));
         assert!(!is_model_path(Path::new("scene.toml")));

@@ -25,6 +25,9 @@ use std::path::Path;
 
 use crate::bounded_read::read_bounded;
 
+pub mod brdf;
+pub mod brdf_glsl;
+pub mod brdf_param;
 pub mod glsl;
 pub mod header;
 pub mod language;
@@ -33,7 +36,7 @@ pub mod rules;
 pub mod scene_ref;
 pub mod wgsl;
 
-pub use header::{Header, MAX_PARAMS, ParamDecl, ParamScale, Returns};
+pub use header::{Header, MAX_PARAMS, ParamDecl, ParamKind, ParamScale, Returns};
 pub use language::{MODEL_EXTENSIONS, ModelLanguage, is_model_path};
 pub use scene_ref::{SceneModelError, resolve_scene_model, scene_model_ref};
 
@@ -98,6 +101,15 @@ pub enum ModelFileError {
         /// What is wrong, in one line.
         message: String,
     },
+    /// A `.brdf` file's container is wrong: not `analytic`, a bad parameter line, a block left
+    /// open.
+    #[error("{at}: {message}")]
+    Brdf {
+        /// Where.
+        at: Place,
+        /// What is wrong and what is expected.
+        message: String,
+    },
     /// The GLSL does not parse, does not validate, breaks a rule of model files, or naga cannot
     /// translate it to WGSL.
     #[error("{at}: {message}")]
@@ -117,6 +129,7 @@ impl ModelFileError {
             Self::NotUtf8 { at, .. }
             | Self::Header { at, .. }
             | Self::Wgsl { at, .. }
+            | Self::Brdf { at, .. }
             | Self::Glsl { at, .. } => Some(at),
             Self::Read { .. } => None,
         }
@@ -160,11 +173,12 @@ impl ModelFile {
         self.header.params.iter().map(|p| p.default).collect()
     }
 
-    /// The largest value the model claims to return: its `@bound`, else 1 for a model that is
-    /// not normalized and none for one that is.
+    /// The largest value the model claims to return: its `@bound`, else 1 for a specular
+    /// factor that is not normalized and none for a normalized one or a BRDF (whose peak grows
+    /// without limit as it narrows).
     #[must_use]
     pub fn bound(&self) -> Option<f64> {
-        self.header.bound.or(if self.header.normalized {
+        self.header.bound.or(if self.header.value_is_brdf() {
             None
         } else {
             Some(1.0)
@@ -209,21 +223,26 @@ pub fn parse_model_bytes(bytes: &[u8], origin: &str) -> Result<ModelFile, ModelF
     }
 }
 
-/// Checks a model file's source: its header, then its WGSL or GLSL, as `origin`'s extension
-/// says ([`ModelLanguage::of_origin`]).
+/// Checks a model file's source: its header, then its WGSL or GLSL, or a `.brdf` file's
+/// container and shader ([`brdf`]), as `origin`'s extension says ([`ModelLanguage::of_origin`]).
 ///
 /// # Errors
-/// [`ModelFileError::Header`], [`ModelFileError::Wgsl`] or [`ModelFileError::Glsl`], at their
-/// place in the file.
+/// [`ModelFileError::Header`], [`ModelFileError::Wgsl`], [`ModelFileError::Brdf`] or
+/// [`ModelFileError::Glsl`], at their place in the file.
 pub fn parse_model(source: &str, origin: &str) -> Result<ModelFile, ModelFileError> {
-    let header = header::parse_header(source, origin)?;
     let language = ModelLanguage::of_origin(origin);
-    let wgsl = match language {
+    let (header, wgsl) = match language {
         ModelLanguage::Wgsl => {
+            let header = header::parse_header(source, origin)?;
             wgsl::check_wgsl(source, origin, &header)?;
-            source.to_owned()
+            (header, source.to_owned())
         }
-        ModelLanguage::Glsl => glsl::translate_glsl(source, origin, &header)?,
+        ModelLanguage::Glsl => {
+            let header = header::parse_header(source, origin)?;
+            let wgsl = glsl::translate_glsl(source, origin, &header)?;
+            (header, wgsl)
+        }
+        ModelLanguage::Brdf => brdf::parse_brdf(source, origin)?,
     };
     let mut hasher = std::collections::hash_map::DefaultHasher::new();
     language.hash(&mut hasher);

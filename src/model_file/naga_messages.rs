@@ -65,7 +65,7 @@ pub fn type_names(text: &str, language: ModelLanguage) -> String {
         for (size, n) in [("Bi", 2), ("Tri", 3), ("Quad", 4)] {
             let vector = match language {
                 ModelLanguage::Wgsl => format!("vec{n}<{wgsl}>"),
-                ModelLanguage::Glsl => format!("{prefix}vec{n}"),
+                ModelLanguage::Glsl | ModelLanguage::Brdf => format!("{prefix}vec{n}"),
             };
             text = text.replace(
                 &format!("Vector {{ size: {size}, scalar: {debug} }}"),
@@ -74,7 +74,7 @@ pub fn type_names(text: &str, language: ModelLanguage) -> String {
         }
         let scalar = match language {
             ModelLanguage::Wgsl => wgsl,
-            ModelLanguage::Glsl => glsl,
+            ModelLanguage::Glsl | ModelLanguage::Brdf => glsl,
         };
         text = text.replace(&format!("Scalar({debug})"), scalar);
     }

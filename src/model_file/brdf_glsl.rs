@@ -1,0 +1,161 @@
+//! The GLSL generated round a `.brdf` file's shader block ([`super::brdf`]): each parameter a
+//! private global behind a `#define` of its name (a `bool` carried as a float,
+//! `#define NAME (specular_lab_b_NAME != 0.0)`; a `color` a `vec3` set from three parameters
+//! `NAME_r`, `NAME_g`, `NAME_b`), then, after `#undef`s of those names, the generated `specular`
+//! that sets the globals from its arguments and returns the BRDF's luminance (Rec. 709 weights,
+//! [`LUMINANCE`]) in a fixed frame round N ([`frame_glsl`]). The file's text goes to naga with
+//! everything outside the shader block blanked, so every place naga reports is the user's.
+
+use std::fmt::Write as _;
+
+use wgpu::naga;
+
+use super::brdf_param::Declared;
+use super::glsl::{self, Problem, Wrapper};
+use super::header::Header;
+use super::rules::span_start;
+use super::{ENTRY_FUNCTION, RESERVED_PREFIX};
+
+/// The function a `.brdf` file's shader block defines.
+pub const BRDF_FUNCTION: &str = "BRDF";
+/// The signature BRDF Explorer calls it with.
+pub const BRDF_SIGNATURE: &str = "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)";
+
+/// Rec. 709 luminance weights: how an RGB BRDF becomes the one value the tool shades with.
+pub const LUMINANCE: [f64; 3] = [0.2126, 0.7152, 0.0722];
+
+/// Translates the shader block of `blanked` (the file, blanked outside the block, which starts
+/// at byte `shader_start`) with `params` into WGSL.
+///
+/// # Errors
+/// The first problem, at its byte offset in `blanked`, in the file's names.
+pub fn translate_brdf(
+    blanked: &str,
+    shader_start: usize,
+    header: &Header,
+    params: &[Declared],
+) -> Result<String, Problem> {
+    let declarations: String = params.iter().map(Declared::declaration).collect();
+    let wrapper = Wrapper::around(&declarations, &specular_glsl(header, params));
+    let result = glsl::parse_user(blanked, &wrapper.prefix)
+        .and_then(|module| check_brdf_signature(&module, shader_start))
+        .and_then(|()| glsl::translate(blanked, header, &wrapper));
+    result.map_err(|(offset, message)| (offset, without_generated_names(&message)))
+}
+
+/// The generated `specular`: `#undef`s of the parameters' names (its arguments carry them),
+/// the globals set, then the BRDF's luminance in the fixed frame.
+fn specular_glsl(header: &Header, params: &[Declared]) -> String {
+    let p = RESERVED_PREFIX;
+    let mut text = String::new();
+    for param in params {
+        let _ = writeln!(text, "#undef {}", param.name());
+    }
+    let mut arguments = format!("vec3 {p}n, vec3 {p}l, vec3 {p}v, vec3 {p}h");
+    for decl in &header.params {
+        let _ = write!(arguments, ", float {}", decl.name);
+    }
+    let _ = writeln!(text, "float {ENTRY_FUNCTION}({arguments}) {{");
+    for param in params {
+        text.push_str(&param.assignment());
+    }
+    text.push_str(&frame_glsl());
+    let [r, g, b] = LUMINANCE;
+    let _ = writeln!(
+        text,
+        "    return dot({BRDF_FUNCTION}({p}l, {p}v, {p}n, {p}x, {p}y), vec3({r}, {g}, {b}));\n}}"
+    );
+    text
+}
+
+/// The fixed tangent frame round `specular_lab_n` as GLSL statements defining `specular_lab_x`
+/// and `specular_lab_y`: Y = normalize(cross(a, N)) (zero for a zero N), X = cross(N, Y), with
+/// a = +x unless N lies within 2.6° of the x axis, then +y. On the floor (N = +y) that is
+/// X = +x, Y = +z; about N = +z (the check, the plots) X = +x, Y = -y.
+#[must_use]
+pub fn frame_glsl() -> String {
+    let p = RESERVED_PREFIX;
+    format!(
+        "    vec3 {p}a = abs({p}n.x) < 0.999 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);\n\
+         \x20   vec3 {p}c = cross({p}a, {p}n);\n\
+         \x20   vec3 {p}y = {p}c / max(length({p}c), 1e-30);\n\
+         \x20   vec3 {p}x = cross({p}n, {p}y);\n"
+    )
+}
+
+/// naga's words with the generated globals' names put back as the file's: `specular_lab_b_flag`
+/// is the user's `flag`.
+fn without_generated_names(message: &str) -> String {
+    let mut text = message.to_owned();
+    for kind in ["f", "b", "c"] {
+        text = text.replace(&format!("{RESERVED_PREFIX}{kind}_"), "");
+    }
+    text
+}
+
+/// The shader block's `BRDF` with BRDF Explorer's signature, where the block defines it.
+fn check_brdf_signature(module: &naga::Module, shader_start: usize) -> Result<(), Problem> {
+    let vec3 = naga::TypeInner::Vector {
+        size: naga::VectorSize::Tri,
+        scalar: naga::Scalar::F32,
+    };
+    let candidates: Vec<_> = module
+        .functions
+        .iter()
+        .filter(|(_, f)| f.name.as_deref() == Some(BRDF_FUNCTION))
+        .collect();
+    let Some((first, _)) = candidates.first() else {
+        return Err((
+            shader_start,
+            format!("no function '{BRDF_FUNCTION}' in the shader block: define `{BRDF_SIGNATURE}`"),
+        ));
+    };
+    let mut problem = None;
+    for (_, function) in &candidates {
+        let arguments: Vec<&naga::TypeInner> = function
+            .arguments
+            .iter()
+            .map(|a| &module.types[a.ty].inner)
+            .collect();
+        let returns_vec3 = function
+            .result
+            .as_ref()
+            .is_some_and(|r| module.types[r.ty].inner == vec3);
+        if arguments.len() == 5 && arguments.iter().all(|t| **t == vec3) && returns_vec3 {
+            return Ok(());
+        }
+        problem.get_or_insert(if arguments.len() != 5 {
+            format!(
+                "'{BRDF_FUNCTION}' takes {} arguments, not 5",
+                arguments.len()
+            )
+        } else if returns_vec3 {
+            format!("an argument of '{BRDF_FUNCTION}' is not a vec3")
+        } else {
+            format!("'{BRDF_FUNCTION}' does not return a vec3")
+        });
+    }
+    Err((
+        span_start(module.functions.get_span(*first)),
+        format!(
+            "{}; expected `{BRDF_SIGNATURE}`",
+            problem.unwrap_or_default()
+        ),
+    ))
+}
+
+/// `source` with every character outside `keep` a space (line breaks kept): the places naga
+/// reports in it are the file's.
+#[must_use]
+pub fn blank_outside(source: &str, keep: &std::ops::Range<usize>) -> String {
+    source
+        .char_indices()
+        .map(|(i, c)| {
+            if keep.contains(&i) || c == '\n' {
+                c
+            } else {
+                ' '
+            }
+        })
+        .collect()
+}
