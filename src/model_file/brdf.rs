@@ -420,7 +420,7 @@ mod tests {
         assert_eq!(names, ["albedo", "tint", "c_r", "c_g", "c_b"]);
         let defaults: Vec<f64> = header.params.iter().map(|p| p.default).collect();
         assert_eq!(format!("{defaults:?}"), "[0.5, 1.0, 1.0, 0.5, 0.25]");
-        assert_eq!(header.params[1].kind, ParamKind::Bool);
+        assert_eq!(header.params[1].kind, super::super::ParamKind::Bool);
         assert!(wgsl.contains("fn specular("), "{wgsl}");
         assert!(wgsl.contains("fn BRDF("), "{wgsl}");
     }

@@ -120,7 +120,7 @@ pub fn translate(source: &str, header: &Header, wrapper: &Wrapper) -> Result<Str
         }
         Err((_, message)) => return Err(explain_generated(source, header, wrapper, &message)),
     };
-    let module = without_generated_entry(module, bounds)?;
+    let module = with_entry_name_free(without_generated_entry(module, bounds)?);
     let user_module = in_user_offsets(&module, bounds);
     check_rules(&user_module, header, ModelLanguage::Glsl, 0)?;
     let info = validate(&module).map_err(|e| {
@@ -303,6 +303,36 @@ fn without_generated_entry(
     }
     module.functions = functions;
     Ok(module)
+}
+
+/// `module` with every local, argument and named value called `specular` in the other functions
+/// renamed: naga's WGSL writer gives each name once, in order, so a local `specular` of a
+/// function before it would otherwise leave the function itself renamed `specular_1`, which the
+/// tool's shaders do not call.
+fn with_entry_name_free(mut module: naga::Module) -> naga::Module {
+    let free = |name: &mut Option<String>| {
+        if name.as_deref() == Some(ENTRY_FUNCTION) {
+            *name = Some(format!("{ENTRY_FUNCTION}_value"));
+        }
+    };
+    for (_, function) in module.functions.iter_mut() {
+        // Its own arguments are named after it: they do not take its name.
+        if function.name.as_deref() == Some(ENTRY_FUNCTION) {
+            continue;
+        }
+        for (_, local) in function.local_variables.iter_mut() {
+            free(&mut local.name);
+        }
+        for argument in &mut function.arguments {
+            free(&mut argument.name);
+        }
+        for name in function.named_expressions.values_mut() {
+            let mut named = Some(std::mem::take(name));
+            free(&mut named);
+            *name = named.unwrap_or_default();
+        }
+    }
+    module
 }
 
 /// The first global the generated entry point reads into (an input) or writes out of (an
