@@ -26,16 +26,80 @@ fn every_shipped_model_loads_with_its_parameters() {
         let path = entry.expect("entry").path();
         let model = model_file::load_model_file(&path)
             .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        assert_eq!(model.header.params.len(), 1, "{}", path.display());
+        // Lambert + GGX: a colour (three channels), a bool and two floats; the others one.
+        let wanted = if path.ends_with("lambert-ggx.brdf") { 6 } else { 1 };
+        assert_eq!(model.header.params.len(), wanted, "{}", path.display());
         names.push(model.header.name);
     }
     names.sort();
-    // Seven in WGSL, the chapter's two in GLSL.
-    assert_eq!(names.len(), 9, "{names:?}");
+    // Seven in WGSL, the chapter's two in GLSL, three .brdf files.
+    assert_eq!(names.len(), 12, "{names:?}");
 }
 
 /// Each bad file, the place its error points at and what the message must say.
-const BAD_MODELS: [(&str, &str, &str); 38] = [
+const BAD_MODELS: [(&str, &str, &str); 52] = [
+    (
+        "bad-number.brdf",
+        "4:21",
+        "'roughness': expected a finite number, found '0.3x'",
+    ),
+    (
+        "bool-bad-default.brdf",
+        "3:16",
+        "'isotropic': a bool's default is 0 or 1, found 'yes'",
+    ),
+    (
+        "bool-used-as-float.brdf",
+        "6:1",
+        "can't work with float and bool (a `bool` parameter is a bool",
+    ),
+    (
+        "color-missing-channel.brdf",
+        "3:1",
+        "expected `color NAME R G B`, found 'color tint 1 0.5'",
+    ),
+    (
+        "loop.brdf",
+        "9:5",
+        "a loop in 'BRDF': model files may not loop",
+    ),
+    (
+        "missing-end-parameters.brdf",
+        "4:1",
+        "'::begin shader': the parameter block opened at line 2 is still open",
+    ),
+    (
+        "missing-end-shader.brdf",
+        "5:1",
+        "'::begin shader' has no '::end shader'",
+    ),
+    (
+        "no-brdf-function.brdf",
+        "6:1",
+        "no function 'BRDF' in the shader block",
+    ),
+    (
+        "not-analytic.brdf",
+        "1:1",
+        "not an analytic .brdf file: the first line is 'measured', not 'analytic'; supported: BRDF Explorer's analytic .brdf files",
+    ),
+    ("not-utf8.brdf", "3:23", "not UTF-8 text (byte 0xe9)"),
+    (
+        "syntax-error.brdf",
+        "9:5",
+        "Expected Comma or Semicolon, found Return",
+    ),
+    ("unknown-identifier.brdf", "8:32", "unknown identifier 'H'"),
+    (
+        "unknown-parameter-type.brdf",
+        "4:1",
+        "unknown parameter type 'int' (known: float, bool, color)",
+    ),
+    (
+        "wrong-signature.brdf",
+        "7:1",
+        "'BRDF' takes 3 arguments, not 5; expected `vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)`",
+    ),
     (
         "binding.wgsl",
         "4:23",
@@ -244,6 +308,18 @@ fn a_huge_file_a_folder_and_a_device_are_refused_unread() {
     let e = model_file::load_model_file(&huge).expect_err("huge");
     assert!(matches!(e, ModelFileError::Read { .. }), "{e}");
     assert!(e.to_string().contains("larger than 262144 bytes"), "{e}");
+    // A 60 MB .brdf file (sparse: no 60 MB written) is refused by its size, never read.
+    let huge_brdf = dir.path().join("huge.brdf");
+    std::fs::File::create(&huge_brdf)
+        .and_then(|f| f.set_len(60 << 20))
+        .expect("a sparse file");
+    let e = model_file::load_model_file(&huge_brdf).expect_err("60 MB");
+    assert!(matches!(e, ModelFileError::Read { .. }), "{e}");
+    assert!(
+        e.to_string()
+            .contains("larger than 262144 bytes (62914560 bytes)"),
+        "{e}"
+    );
     let e = model_file::load_model_file(dir.path()).expect_err("a folder");
     assert!(
         e.to_string().ends_with("not a regular file (a directory)"),

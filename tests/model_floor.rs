@@ -1,5 +1,5 @@
 //! The floor shaded by a model file (`shaders/floor_model.wgsl`): the chapter's Phong and
-//! Blinn-Phong as files (WGSL and GLSL) render as the built-in models do, a file whose names clash with the
+//! Blinn-Phong as files (WGSL, GLSL and .brdf) render as the built-in models do, a file whose names clash with the
 //! floor shader's renders, every shipped model shows its highlight, and pipelines are built
 //! once per file content, never per parameter value.
 
@@ -52,6 +52,8 @@ fn the_chapters_models_as_files_render_within_one_lsb_of_the_built_in_ones() {
         ("blinn-phong.wgsl", Model::BlinnPhong),
         ("phong.glsl", Model::Phong),
         ("blinn-phong.glsl", Model::BlinnPhong),
+        ("phong.brdf", Model::Phong),
+        ("blinn-phong.brdf", Model::BlinnPhong),
     ] {
         let model_file = load(file);
         for color_mode in [ColorMode::Legacy, ColorMode::Srgb] {
@@ -187,8 +189,8 @@ fn every_shipped_model_renders_with_its_highlight() {
         assert!(worst >= 20, "{}: no highlight ({worst})", path.display());
         count += 1;
     }
-    // Seven in WGSL, the chapter's two in GLSL.
-    assert_eq!(count, 9);
+    // Seven in WGSL, the chapter's two in GLSL, three .brdf files.
+    assert_eq!(count, 12);
 }
 
 /// Side by side, a model file takes the scene's model's side and the other side stays

@@ -90,6 +90,10 @@ fn without_generated_names(message: &str) -> String {
     for kind in ["f", "b", "c"] {
         text = text.replace(&format!("{RESERVED_PREFIX}{kind}_"), "");
     }
+    if text.contains("can't work with") && text.contains("bool") {
+        // BRDF Explorer's GLSL is not naga's: a bool does not turn into a number.
+        text.push_str(" (a `bool` parameter is a bool, not a number: write `NAME ? 1.0 : 0.0`)");
+    }
     text
 }
 
