@@ -29,6 +29,7 @@ mod hostile_inputs;
 mod inspector;
 mod logging;
 mod model_albedo;
+mod model_brdf;
 mod model_curves;
 mod model_difference;
 mod model_files;

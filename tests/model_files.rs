@@ -27,7 +27,11 @@ fn every_shipped_model_loads_with_its_parameters() {
         let model = model_file::load_model_file(&path)
             .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         // Lambert + GGX: a colour (three channels), a bool and two floats; the others one.
-        let wanted = if path.ends_with("lambert-ggx.brdf") { 6 } else { 1 };
+        let wanted = if path.ends_with("lambert-ggx.brdf") {
+            6
+        } else {
+            1
+        };
         assert_eq!(model.header.params.len(), wanted, "{}", path.display());
         names.push(model.header.name);
     }

@@ -122,32 +122,12 @@ fn the_cli_checks_and_renders_glsl_model_files() {
     assert!(stdout.contains("| default (shininess = 8) | "), "{stdout}");
 
     let blinn = data("assets/models/blinn-phong.glsl");
-    let render = run(&[
-        "render",
-        "--width",
-        "64",
-        "--height",
-        "48",
-        "--model-file",
-        blinn.to_str().expect("utf-8"),
-        "--param",
-        "shininess=64",
-        "--out",
-        "blinn.png",
-    ]);
-    let stdout = String::from_utf8_lossy(&render.stdout);
-    assert_eq!(
-        render.status.code(),
-        Some(0),
-        "{stdout}{}",
-        String::from_utf8_lossy(&render.stderr)
-    );
+    let stdout =
+        crate::common::render_small_with_model(dir.path(), &blinn, "shininess=64", "blinn.png");
     assert!(
         stdout.contains("Blinn-Phong (GLSL model file) shininess=64"),
         "{stdout}"
     );
-    let image = image::open(dir.path().join("blinn.png")).expect("a PNG");
-    assert_eq!((image.width(), image.height()), (64, 48));
 
     let bad = data("tests/data/bad_models/unknown-identifier.glsl");
     let refused = run(&["model", "check", bad.to_str().expect("utf-8")]);

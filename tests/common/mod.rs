@@ -354,6 +354,37 @@ pub fn specular_lab(args: &[&str], dir: &std::path::Path) -> std::process::Outpu
     cli_command(args, dir).output().expect("the binary runs")
 }
 
+/// `render --model-file MODEL --param PARAM` of a 64 × 48 image into `out` in `dir`: its
+/// standard output, after asserting it exited 0 and wrote a PNG of that size.
+pub fn render_small_with_model(
+    dir: &std::path::Path,
+    model: &std::path::Path,
+    param: &str,
+    out: &str,
+) -> String {
+    let render = specular_lab(
+        &[
+            "render",
+            "--width",
+            "64",
+            "--height",
+            "48",
+            "--model-file",
+            model.to_str().expect("utf-8"),
+            "--param",
+            param,
+            "--out",
+            out,
+        ],
+        dir,
+    );
+    let stdout = String::from_utf8_lossy(&render.stdout).into_owned();
+    assert_eq!(render.status.code(), Some(0), "{stdout}{}", stderr(&render));
+    let image = image::open(dir.join(out)).expect("a PNG");
+    assert_eq!((image.width(), image.height()), (64, 48));
+    stdout
+}
+
 /// A run's standard error, as text.
 pub fn stderr(out: &std::process::Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
