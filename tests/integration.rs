@@ -7,6 +7,7 @@
 mod common;
 
 mod app;
+mod app_brdf_models;
 mod app_camera;
 mod app_files;
 mod app_glsl_models;

@@ -18,7 +18,7 @@ use notify::Watcher as _;
 use super::choice_labels::{Resolved, file_color};
 use super::dialogs::{DialogPurpose, DialogRequest};
 use super::panel_env::{PanelEnv, PanelRequest, PanelSection};
-use crate::model_file::{self, ModelFile, ParamScale};
+use crate::model_file::{self, ModelFile, ParamKind, ParamScale};
 use crate::scene::{MAX_MODEL_FILES, ModelChoice, ModelFileRef, Scene, ViewMode};
 
 /// Whether `path` names a model file (`.wgsl` or `.glsl`), which a drop loads as a model, not
@@ -315,7 +315,8 @@ impl ModelFiles {
         }
     }
 
-    /// One slider per parameter of each model file the view shows (log rails for `log`).
+    /// The controls of each model file the view shows: a slider per number (log rails for
+    /// `log`), a checkbox per bool, a colour picker per colour (its three channels).
     fn param_sliders(&self, ui: &mut egui::Ui, scene: &mut Scene) {
         for choice in scene.choices_shown() {
             let ModelChoice::File(index) = choice else {
@@ -333,17 +334,65 @@ impl ModelFiles {
                     .entry(decl.name.clone())
                     .or_insert(decl.default);
                 *value = value.clamp(decl.min, decl.max);
-                let text = egui::RichText::new(format!("{}: {}", file.header.name, decl.name))
-                    .color(file_color(index));
-                ui.add(
-                    egui::Slider::new(value, decl.min..=decl.max)
-                        .logarithmic(decl.scale == ParamScale::Log)
-                        .text(text)
-                        .clamping(egui::SliderClamping::Always),
-                );
+            }
+            let params = &mut reference.params;
+            for decl in &file.header.params {
+                let label = |name: &str| {
+                    egui::RichText::new(format!("{}: {name}", file.header.name))
+                        .color(file_color(index))
+                };
+                match &decl.kind {
+                    ParamKind::Float => {
+                        let Some(value) = params.get_mut(&decl.name) else {
+                            continue;
+                        };
+                        ui.add(
+                            egui::Slider::new(value, decl.min..=decl.max)
+                                .logarithmic(decl.scale == ParamScale::Log)
+                                .text(label(&decl.name))
+                                .clamping(egui::SliderClamping::Always),
+                        );
+                    }
+                    ParamKind::Bool => {
+                        let Some(value) = params.get_mut(&decl.name) else {
+                            continue;
+                        };
+                        let mut on = *value != 0.0;
+                        if ui.checkbox(&mut on, label(&decl.name)).changed() {
+                            *value = f64::from(u8::from(on));
+                        }
+                    }
+                    // One picker for the three channels, shown at the first.
+                    ParamKind::Color { colour, channel: 0 } => {
+                        colour_picker(ui, params, colour, label(colour));
+                    }
+                    ParamKind::Color { .. } => {}
+                }
             }
         }
     }
+}
+
+/// The colour picker of the colour `colour` (its channels `colour_r`, `_g`, `_b` in `params`).
+fn colour_picker(
+    ui: &mut egui::Ui,
+    params: &mut std::collections::BTreeMap<String, f64>,
+    colour: &str,
+    label: egui::RichText,
+) {
+    let names = ["r", "g", "b"].map(|c| format!("{colour}_{c}"));
+    let mut rgb = names
+        .clone()
+        .map(|n| params.get(&n).copied().unwrap_or(0.0) as f32);
+    ui.horizontal(|ui| {
+        let changed = egui::color_picker::color_edit_button_rgb(ui, &mut rgb).changed();
+        ui.label(label);
+        if changed {
+            for (name, value) in names.into_iter().zip(rgb) {
+                params.insert(name, f64::from(value).clamp(0.0, 1.0));
+            }
+        }
+    });
 }
 
 impl PanelSection for ModelFiles {
