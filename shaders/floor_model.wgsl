@@ -2,7 +2,8 @@
 // placed before this file, then shared/vectors.wgsl, shared/srgb.wgsl, shared/floor_stage.wgsl
 // (floor.wgsl's uniform block, bindings and vertex stage) and shared/model_params.wgsl
 // (src/gpu/shader_source.rs) and the constant `specular_lab_RETURNS_BRDF` (what its header's
-// `@returns` says); `/*PARAMS*/` becomes its parameters, read from the uniform block
+// `@returns` says); `/*FRAME*/` becomes the tangent frame (+x, +z: shared/vectors.wgsl) for a model whose
+// function takes one, `/*PARAMS*/` its parameters, read from the uniform block
 // of group 1 in the order its header declares them (as lobe_eval.wgsl does).
 //
 // Why not floor.wgsl: floor.wgsl is built with shading.wgsl, which declares globals with plain
@@ -26,7 +27,8 @@ fn specular_lab_model_specular(world: vec3<f32>) -> f32 {
     let l = specular_lab_unit_or_zero(u.light.xyz - world);
     let v = specular_lab_unit_or_zero(u.eye.xyz - world);
     let h = specular_lab_unit_or_zero(l + v);
-    let value = specular(n, l, v, h/*PARAMS*/);
+    let frame = specular_lab_tangent_frame(n);
+    let value = specular(n, l, v, h/*FRAME*//*PARAMS*/);
     if (specular_lab_RETURNS_BRDF) {
         return value * max(dot(n, l), 0.0);
     }

@@ -1,7 +1,8 @@
 // lobe_eval.wgsl: a user's model file evaluated on a buffer of cases, for its plots and its
 // check. The model's source is placed before this file, then shared/vectors.wgsl,
-// shared/model_params.wgsl and shared/compute.wgsl (src/gpu/shader_source.rs); `/*PARAMS*/`
-// becomes its parameters, read from the uniform block in the order its header declares them.
+// shared/model_params.wgsl and shared/compute.wgsl (src/gpu/shader_source.rs); `/*FRAME*/`
+// becomes the fixed tangent frame round n (shared/vectors.wgsl) for a model whose function takes
+// one, `/*PARAMS*/` its parameters, read from the uniform block in the order its header declares them.
 // Every name here starts with `specular_lab_`, which model files may not use, so nothing
 // clashes.
 
@@ -26,5 +27,6 @@ fn specular_lab_eval(@builtin(global_invocation_id) id: vec3<u32>) {
     let l = specular_lab_unit_or_zero(c.l.xyz);
     let v = specular_lab_unit_or_zero(c.v.xyz);
     let h = specular_lab_unit_or_zero(l + v);
-    specular_lab_values[i] = specular(n, l, v, h/*PARAMS*/);
+    let frame = specular_lab_tangent_frame(n);
+    specular_lab_values[i] = specular(n, l, v, h/*FRAME*//*PARAMS*/);
 }

@@ -35,10 +35,10 @@ fn every_shipped_scene_preset_model_and_exported_png_is_accepted() {
             .map_or(0, |(_, n)| *n)
     };
     // Every target has seeds: the four shipped scenes and the presets (files, exports, names),
-    // the seven models, the docs' preset renders and the wood.
+    // the eight WGSL models, the docs' preset renders and the wood.
     assert!(count("scene_toml") >= 4 + presets, "{counts:?}");
     assert!(count("png_scene") >= presets, "{counts:?}");
     assert!(count("cli_args") >= 4 + presets, "{counts:?}");
     assert!(count("texture") >= 1, "{counts:?}");
-    assert_eq!(count("model_file"), 7, "{counts:?}");
+    assert_eq!(count("model_file"), 8, "{counts:?}");
 }

@@ -26,9 +26,12 @@ fn every_shipped_model_loads_with_its_parameters() {
         let path = entry.expect("entry").path();
         let model = model_file::load_model_file(&path)
             .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        // Lambert + GGX: a colour (three channels), a bool and two floats; the others one.
+        // Lambert + GGX: a colour (three channels), a bool and two floats; anisotropic Ward
+        // two roughnesses; the others one.
         let wanted = if path.ends_with("lambert-ggx.brdf") {
             6
+        } else if path.ends_with("anisotropic-ward.wgsl") {
+            2
         } else {
             1
         };
@@ -36,8 +39,8 @@ fn every_shipped_model_loads_with_its_parameters() {
         names.push(model.header.name);
     }
     names.sort();
-    // Seven in WGSL, the chapter's two in GLSL, three .brdf files.
-    assert_eq!(names.len(), 12, "{names:?}");
+    // Eight in WGSL, the chapter's two in GLSL, three .brdf files.
+    assert_eq!(names.len(), 13, "{names:?}");
 }
 
 /// Each bad file, the place its error points at and what the message must say.

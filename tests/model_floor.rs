@@ -189,8 +189,8 @@ fn every_shipped_model_renders_with_its_highlight() {
         assert!(worst >= 20, "{}: no highlight ({worst})", path.display());
         count += 1;
     }
-    // Seven in WGSL, the chapter's two in GLSL, three .brdf files.
-    assert_eq!(count, 12);
+    // Eight in WGSL, the chapter's two in GLSL, three .brdf files.
+    assert_eq!(count, 13);
 }
 
 /// Side by side, a model file takes the scene's model's side and the other side stays
@@ -750,4 +750,99 @@ fn thirty_two_parameters_reach_the_model() {
         (f64::from(centre[0]) - wanted).abs() <= 1.0,
         "{centre:?} vs {wanted}"
     );
+}
+
+/// The floor point at pixel centre (px + 0.5, py + 0.5) of a `W` × `H` image of `camera`, by
+/// unprojecting the pixel through the camera's f64 matrix onto the floor plane y = −0.5.
+fn floor_point_of(camera: &specular_lab::scene::Camera, px: f64, py: f64) -> Option<glam::DVec3> {
+    let inverse = camera
+        .view_projection_f64(f64::from(W) / f64::from(H))
+        .inverse();
+    let ndc_x = 2.0 * (px + 0.5) / f64::from(W) - 1.0;
+    let ndc_y = 1.0 - 2.0 * (py + 0.5) / f64::from(H);
+    let near = inverse.project_point3(glam::DVec3::new(ndc_x, ndc_y, 0.0));
+    let far = inverse.project_point3(glam::DVec3::new(ndc_x, ndc_y, 1.0));
+    let t = (-0.5 - near.y) / (far.y - near.y);
+    let p = near + t * (far - near);
+    (t > 0.0 && p.x.abs() <= 10.0 && p.z.abs() <= 10.0).then_some(p)
+}
+
+/// The highlight's second moments on the floor plane: each floor pixel's point (x, z) weighted
+/// by its brightness and by the floor area it covers; the angle of the principal axis from +x in
+/// degrees, and the ratio of the larger variance to the smaller.
+fn highlight_axis(image: &image::RgbaImage, camera: &specular_lab::scene::Camera) -> (f64, f64) {
+    let (mut sum, mut mx, mut mz) = (0.0, 0.0, 0.0);
+    let mut points = Vec::new();
+    for (px, py, pixel) in image.enumerate_pixels() {
+        let (x, y) = (f64::from(px), f64::from(py));
+        let (Some(p), Some(right), Some(below)) = (
+            floor_point_of(camera, x, y),
+            floor_point_of(camera, x + 1.0, y),
+            floor_point_of(camera, x, y + 1.0),
+        ) else {
+            continue;
+        };
+        let area = (right - p).cross(below - p).length();
+        let w = f64::from(pixel[0]) * area;
+        sum += w;
+        mx += w * p.x;
+        mz += w * p.z;
+        points.push((p, w));
+    }
+    let (mx, mz) = (mx / sum, mz / sum);
+    let (mut cxx, mut czz, mut cxz) = (0.0, 0.0, 0.0);
+    for (p, w) in points {
+        cxx += w * (p.x - mx).powi(2);
+        czz += w * (p.z - mz).powi(2);
+        cxz += w * (p.x - mx) * (p.z - mz);
+    }
+    let angle = 0.5 * (2.0 * cxz).atan2(cxx - czz);
+    let mean = 0.5 * (cxx + czz);
+    let spread = (0.25 * (cxx - czz).powi(2) + cxz * cxz).sqrt();
+    (angle.to_degrees(), (mean + spread) / (mean - spread))
+}
+
+/// Every model gets the tangent frame (+x, +z on the floor): the anisotropic Ward's highlight
+/// stretches along the tangent whose roughness is the larger, so swapping its two roughnesses
+/// turns the highlight's principal axis by 90°. Seen from above (a grazing view would stretch
+/// every highlight towards the viewer), the light beside the eye.
+#[test]
+fn the_anisotropic_highlight_turns_by_90_degrees_when_its_roughnesses_swap() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut scene = black_floor_scene(dir.path());
+    scene.camera.position = glam::Vec3::new(0.0, 1.5, 0.2);
+    scene.camera.pitch_deg = -89.0;
+    scene.light.position = glam::Vec3::new(0.0, 1.5, -0.2);
+    // Dim enough that the peak does not clip at 255.
+    scene.material.specular_strength = 0.05;
+    let file = load("anisotropic-ward.wgsl");
+    assert!(file.takes_frame, "its specular takes x and y");
+    assert!(
+        !load("phong.wgsl").takes_frame,
+        "a file of four vectors is called with four"
+    );
+    let mut renderer = FloorRenderer::new(gpu());
+    let mut axes = Vec::new();
+    for params in [[0.2, 0.06], [0.06, 0.2]] {
+        let image = render_custom(&mut renderer, &scene, &file, &params);
+        // Nothing bright at the image's edges: the moments see the whole highlight.
+        let peak = image.pixels().map(|p| p[0]).max().unwrap_or(0);
+        let edge = image
+            .enumerate_pixels()
+            .filter(|(x, y, _)| *x == 0 || *y == 0 || *x == W - 1 || *y == H - 1)
+            .map(|(_, _, p)| p[0])
+            .max()
+            .unwrap_or(0);
+        assert!(
+            (50..255).contains(&peak) && u32::from(edge) * 10 <= u32::from(peak),
+            "peak {peak}, edge {edge}"
+        );
+        let (angle, ratio) = highlight_axis(&image, &scene.camera);
+        eprintln!("alpha_x, alpha_y = {params:?}: axis {angle:.2}°, variance ratio {ratio:.2}");
+        assert!(ratio > 1.5, "{params:?}: elongated ({ratio})");
+        axes.push(angle);
+    }
+    // Along x (0°) when alpha_x is the larger, along z (±90°) when alpha_y is.
+    assert!(axes[0].abs() < 3.0, "{axes:?}");
+    assert!((axes[1].abs() - 90.0).abs() < 3.0, "{axes:?}");
 }

@@ -96,13 +96,17 @@ pub fn difference_compose() -> String {
     compose(&[&heat_map_colors(), HEAT_MAP, DIFFERENCE_COMPOSE])
 }
 
-/// `wrapper` with its `/*PARAMS*/` made the model's parameters, in header order.
-fn with_params(wrapper: &str, params: usize) -> String {
+/// `wrapper` with its `/*PARAMS*/` made the model's parameters, in header order, and its
+/// `/*FRAME*/` the tangent frame where the model's function takes one (`frame`).
+fn with_params(wrapper: &str, params: usize, frame: bool) -> String {
     let mut list = String::new();
     for i in 0..params {
         let _ = write!(list, ", specular_lab_param({i}u)");
     }
-    wrapper.replace("/*PARAMS*/", &list)
+    let frame = if frame { ", frame.x, frame.y" } else { "" };
+    wrapper
+        .replace("/*PARAMS*/", &list)
+        .replace("/*FRAME*/", frame)
 }
 
 /// The floor a model file shades: its WGSL first (so that naga's places in a WGSL file are the
@@ -110,12 +114,18 @@ fn with_params(wrapper: &str, params: usize) -> String {
 /// shading its value as its header's `@returns` says.
 #[must_use]
 pub fn floor_model(model: &ModelFile) -> String {
-    floor_model_of(&model.wgsl, model.header.params.len(), model.header.returns)
+    floor_model_of(
+        &model.wgsl,
+        model.header.params.len(),
+        model.takes_frame,
+        model.header.returns,
+    )
 }
 
-/// As [`floor_model`], for a source with `params` parameters that returns `returns`.
+/// As [`floor_model`], for a source with `params` parameters, taking the tangent frame or not
+/// (`frame`), that returns `returns`.
 #[must_use]
-pub fn floor_model_of(source: &str, params: usize, returns: Returns) -> String {
+pub fn floor_model_of(source: &str, params: usize, frame: bool, returns: Returns) -> String {
     let returns = format!(
         "const specular_lab_RETURNS_BRDF: bool = {};\n",
         returns == Returns::Brdf
@@ -127,25 +137,25 @@ pub fn floor_model_of(source: &str, params: usize, returns: Returns) -> String {
         FLOOR_STAGE,
         MODEL_PARAMS,
         &returns,
-        &with_params(FLOOR_MODEL, params),
+        &with_params(FLOOR_MODEL, params, frame),
     ])
 }
 
 /// The evaluator of a model file: its WGSL first, the shared files, then `lobe_eval.wgsl`.
 #[must_use]
 pub fn lobe_eval(model: &ModelFile) -> String {
-    lobe_eval_of(&model.wgsl, model.header.params.len())
+    lobe_eval_of(&model.wgsl, model.header.params.len(), model.takes_frame)
 }
 
-/// As [`lobe_eval`], for a source with `params` parameters.
+/// As [`lobe_eval`], for a source with `params` parameters, taking the tangent frame or not.
 #[must_use]
-pub fn lobe_eval_of(source: &str, params: usize) -> String {
+pub fn lobe_eval_of(source: &str, params: usize, frame: bool) -> String {
     compose(&[
         source,
         VECTORS,
         MODEL_PARAMS,
         COMPUTE,
-        &with_params(LOBE_EVAL, params),
+        &with_params(LOBE_EVAL, params, frame),
     ])
 }
 
@@ -158,6 +168,11 @@ mod tests {
     /// A stand-in model file of two parameters: what the model wrappers call.
     const STAND_IN: &str = "fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, \
                             h: vec3<f32>, a: f32, b: f32) -> f32 { return a * dot(n, h) + b; }";
+
+    /// A stand-in that takes the tangent frame after `h`.
+    const FRAMED_STAND_IN: &str = "fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, \
+                            h: vec3<f32>, x: vec3<f32>, y: vec3<f32>, a: f32) -> f32 \
+                            { return a * dot(x, h) * dot(y, h); }";
 
     /// The names of the functions `wgsl` defines.
     fn functions(wgsl: &str) -> Vec<String> {
@@ -248,12 +263,20 @@ mod tests {
         validate("floor", &floor());
         validate("stability", &stability());
         validate("difference_compose", &difference_compose());
-        validate("floor_model", &floor_model_of(STAND_IN, 2, Returns::Factor));
+        validate(
+            "floor_model",
+            &floor_model_of(STAND_IN, 2, false, Returns::Factor),
+        );
         validate(
             "floor_model brdf",
-            &floor_model_of(STAND_IN, 2, Returns::Brdf),
+            &floor_model_of(STAND_IN, 2, false, Returns::Brdf),
         );
-        validate("lobe_eval", &lobe_eval_of(STAND_IN, 2));
+        validate("lobe_eval", &lobe_eval_of(STAND_IN, 2, false));
+        validate(
+            "floor_model frame",
+            &floor_model_of(FRAMED_STAND_IN, 1, true, Returns::Brdf),
+        );
+        validate("lobe_eval frame", &lobe_eval_of(FRAMED_STAND_IN, 1, true));
     }
 
     #[test]

@@ -19,7 +19,8 @@
 //! parameter of 0 or 1), a `color` a colour picker (three parameters `NAME_r`, `NAME_g`,
 //! `NAME_b` in 0..1). The shader block goes through the GLSL path ([`super::brdf_glsl`]); the
 //! model returns a BRDF ([`Returns::Brdf`]: the floor lights it f · N·L), its RGB reduced to
-//! its luminance, in a fixed tangent frame round N. Every error names the place in the file.
+//! its luminance; X and Y are the tangent frame every model gets (`shared/vectors.wgsl`). Every
+//! error names the place in the file.
 
 use std::path::Path;
 

@@ -3,8 +3,9 @@
 //! `#define NAME (specular_lab_b_NAME != 0.0)`; a `color` a `vec3` set from three parameters
 //! `NAME_r`, `NAME_g`, `NAME_b`), then, after `#undef`s of those names, the generated `specular`
 //! that sets the globals from its arguments and returns the BRDF's luminance (Rec. 709 weights,
-//! [`LUMINANCE`]) in a fixed frame round N ([`frame_glsl`]). The file's text goes to naga with
-//! everything outside the shader block blanked, so every place naga reports is the user's.
+//! [`LUMINANCE`]), with the tangent frame the tool hands every model that takes one as X and
+//! Y. The file's text goes to naga with everything outside the shader block blanked, so every
+//! place naga reports is the user's.
 
 use std::fmt::Write as _;
 
@@ -44,14 +45,15 @@ pub fn translate_brdf(
 }
 
 /// The generated `specular`: `#undef`s of the parameters' names (its arguments carry them),
-/// the globals set, then the BRDF's luminance in the fixed frame.
+/// the globals set, then the BRDF's luminance, in the tangent frame the tool's shaders hand it
+/// (`x`, `y` after `h`: on the floor +x and +z, elsewhere a fixed frame round N).
 fn specular_glsl(header: &Header, params: &[Declared]) -> String {
     let p = RESERVED_PREFIX;
     let mut text = String::new();
     for param in params {
         let _ = writeln!(text, "#undef {}", param.name());
     }
-    let mut arguments = format!("vec3 {p}n, vec3 {p}l, vec3 {p}v, vec3 {p}h");
+    let mut arguments = format!("vec3 {p}n, vec3 {p}l, vec3 {p}v, vec3 {p}h, vec3 {p}x, vec3 {p}y");
     for decl in &header.params {
         let _ = write!(arguments, ", float {}", decl.name);
     }
@@ -59,28 +61,12 @@ fn specular_glsl(header: &Header, params: &[Declared]) -> String {
     for param in params {
         text.push_str(&param.assignment());
     }
-    text.push_str(&frame_glsl());
     let [r, g, b] = LUMINANCE;
     let _ = writeln!(
         text,
         "    return dot({BRDF_FUNCTION}({p}l, {p}v, {p}n, {p}x, {p}y), vec3({r}, {g}, {b}));\n}}"
     );
     text
-}
-
-/// The fixed tangent frame round `specular_lab_n` as GLSL statements defining `specular_lab_x`
-/// and `specular_lab_y`: Y = normalize(cross(a, N)) (zero for a zero N), X = cross(N, Y), with
-/// a = +x unless N lies within 2.6° of the x axis, then +y. On the floor (N = +y) that is
-/// X = +x, Y = +z; about N = +z (the check, the plots) X = +x, Y = -y.
-#[must_use]
-pub fn frame_glsl() -> String {
-    let p = RESERVED_PREFIX;
-    format!(
-        "    vec3 {p}a = abs({p}n.x) < 0.999 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);\n\
-         \x20   vec3 {p}c = cross({p}a, {p}n);\n\
-         \x20   vec3 {p}y = {p}c / max(length({p}c), 1e-30);\n\
-         \x20   vec3 {p}x = cross({p}n, {p}y);\n"
-    )
 }
 
 /// naga's words with the generated globals' names put back as the file's: `specular_lab_b_flag`

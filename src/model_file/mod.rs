@@ -9,7 +9,10 @@
 //! ```
 //!
 //! called with unit vectors towards the normal, the light and the viewer, `h` =
-//! normalize(l + v) (zero where l = -v), and the declared parameters in their order. It is called
+//! normalize(l + v) (zero where l = -v), and the declared parameters in their order; a function
+//! with two more vectors `x`, `y` after `h` gets the tangent frame (`shared/vectors.wgsl`: +x and
+//! +z on the floor), told by its argument count ([`rules::takes_frame`]). A BRDF Explorer
+//! `.brdf` file ([`brdf`]) is read into the same model. It is called
 //! for every point, the light or the viewer below the surface included: returning 0 there is the
 //! model's own job, as in an engine. It may call built-ins and its own helper functions; it may
 //! not declare bindings, entry points, pipeline overrides or loops (a loop that never ends would
@@ -152,6 +155,9 @@ pub struct ModelFile {
     pub wgsl: String,
     /// A hash of the language and the source: pipelines built from it are cached by this.
     pub content_hash: u64,
+    /// Whether its `specular` takes the tangent frame `x`, `y` after `h` (files written before
+    /// the frame came take four vectors, and are called so).
+    pub takes_frame: bool,
 }
 
 impl ModelFile {
@@ -244,6 +250,10 @@ pub fn parse_model(source: &str, origin: &str) -> Result<ModelFile, ModelFileErr
         }
         ModelLanguage::Brdf => brdf::parse_brdf(source, origin)?,
     };
+    // The WGSL the shaders are built of, parsed once more: whether its `specular` takes the
+    // frame (it parsed and validated above; a failure here would be the tool's own).
+    let takes_frame = wgpu::naga::front::wgsl::parse_str(&wgsl)
+        .is_ok_and(|module| rules::takes_frame(&module, &header));
     let mut hasher = std::collections::hash_map::DefaultHasher::new();
     language.hash(&mut hasher);
     source.hash(&mut hasher);
@@ -254,5 +264,6 @@ pub fn parse_model(source: &str, origin: &str) -> Result<ModelFile, ModelFileErr
         source: source.to_owned(),
         wgsl,
         content_hash: hasher.finish(),
+        takes_frame,
     })
 }

@@ -88,7 +88,16 @@ fn check_signature(
         ));
     };
     let at = span_start(module.functions.get_span(handle));
-    let wrong = |what: String| Err((at, format!("{what}; expected `{signature}`")));
+    let (vec3, float) = (language.vec3(), language.float());
+    let wrong = |what: String| {
+        Err((
+            at,
+            format!(
+                "{what}; expected `{signature}` (or with the tangent frame `x`, `y`, {vec3} \
+                 each, after `h`)"
+            ),
+        ))
+    };
     if let Some((other, _)) = found.next() {
         // GLSL overloads by argument types; the tool calls one function by its name.
         return Err((
@@ -96,9 +105,10 @@ fn check_signature(
             format!("a second '{ENTRY_FUNCTION}': a model file defines it once, as `{signature}`"),
         ));
     }
-    let (vec3, float) = (language.vec3(), language.float());
     let count = 4 + header.params.len();
-    if function.arguments.len() != count {
+    // Six vectors, the tangent frame after h, or the four every file had before it.
+    let vectors = if takes_frame(module, header) { 6 } else { 4 };
+    if vectors == 4 && function.arguments.len() != count {
         return wrong(format!(
             "'{ENTRY_FUNCTION}' takes {} arguments, not {count}",
             function.arguments.len()
@@ -107,7 +117,7 @@ fn check_signature(
     for (index, argument) in function.arguments.iter().enumerate() {
         let inner = &module.types[argument.ty].inner;
         let shown = argument.name.as_deref().unwrap_or("?");
-        if index < 4 {
+        if index < vectors {
             let vector = naga::TypeInner::Vector {
                 size: naga::VectorSize::Tri,
                 scalar: naga::Scalar::F32,
@@ -120,7 +130,7 @@ fn check_signature(
                 ));
             }
         } else {
-            let param = &header.params[index - 4];
+            let param = &header.params[index - vectors];
             if *inner != naga::TypeInner::Scalar(naga::Scalar::F32) {
                 return wrong(format!(
                     "argument {} ('{shown}') is not {}",
@@ -132,7 +142,7 @@ fn check_signature(
                 return wrong(format!(
                     "argument {} is '{shown}', but the header's parameter {} is '{}'",
                     index + 1,
-                    index - 3,
+                    index - vectors + 1,
                     param.name
                 ));
             }
@@ -148,6 +158,17 @@ fn check_signature(
         ));
     }
     Ok(())
+}
+
+/// Whether the module's `specular` takes the tangent frame: two arguments more than `n`, `l`,
+/// `v`, `h` and the header's parameters (their types are held to the signature by the rules).
+#[must_use]
+pub fn takes_frame(module: &naga::Module, header: &Header) -> bool {
+    module
+        .functions
+        .iter()
+        .find(|(_, f)| f.name.as_deref() == Some(ENTRY_FUNCTION))
+        .is_some_and(|(_, f)| f.arguments.len() == 6 + header.params.len())
 }
 
 /// "an f32" (read "ef"), "a float", "a vec3".

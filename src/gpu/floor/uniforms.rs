@@ -113,6 +113,7 @@ mod tests {
             "fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 \
              { return 0.0; }",
             0,
+            false,
             crate::model_file::Returns::Factor,
         );
         crate::gpu::wgsl_layout::assert_matches_wgsl(
