@@ -18,9 +18,25 @@ override specular_lab_SRGB_OUTPUT: bool = false;
 
 @group(1) @binding(0) var<uniform> specular_lab_params: specular_lab_Params;
 
-// The model's specular factor at a floor point: unit vectors by shading.wgsl's rule. A model
-// whose header says `@returns brdf` returns a BRDF f, whose light is f · N·L (none below the
-// surface); `specular_lab_RETURNS_BRDF` is written before this file by the composition.
+// The model's specular light at a floor point, in RGB (a model of one value is grey): unit
+// vectors by shading.wgsl's rule. A model whose header says `@returns brdf` returns a BRDF f,
+// whose light is f · N·L (none below the surface); `specular_lab_RETURNS_BRDF`,
+// `specular_lab_rgb` and `specular_lab_value` are written before this file by the composition.
+fn specular_lab_model_rgb(world: vec3<f32>) -> vec3<f32> {
+    let u = specular_lab_u;
+    let n = vec3<f32>(0.0, 1.0, 0.0);
+    let l = specular_lab_unit_or_zero(u.light.xyz - world);
+    let v = specular_lab_unit_or_zero(u.eye.xyz - world);
+    let h = specular_lab_unit_or_zero(l + v);
+    let frame = specular_lab_tangent_frame(n);
+    let value = specular_lab_rgb(specular(n, l, v, h/*FRAME*//*PARAMS*/));
+    if (specular_lab_RETURNS_BRDF) {
+        return value * max(dot(n, l), 0.0);
+    }
+    return value;
+}
+
+// As specular_lab_model_rgb, one value: the model's own, or the luminance of its RGB.
 fn specular_lab_model_specular(world: vec3<f32>) -> f32 {
     let u = specular_lab_u;
     let n = vec3<f32>(0.0, 1.0, 0.0);
@@ -28,7 +44,7 @@ fn specular_lab_model_specular(world: vec3<f32>) -> f32 {
     let v = specular_lab_unit_or_zero(u.eye.xyz - world);
     let h = specular_lab_unit_or_zero(l + v);
     let frame = specular_lab_tangent_frame(n);
-    let value = specular(n, l, v, h/*FRAME*//*PARAMS*/);
+    let value = specular_lab_value(specular(n, l, v, h/*FRAME*//*PARAMS*/));
     if (specular_lab_RETURNS_BRDF) {
         return value * max(dot(n, l), 0.0);
     }
@@ -42,8 +58,8 @@ fn specular_lab_shade(albedo: vec3<f32>, world: vec3<f32>) -> vec4<f32> {
     let n = vec3<f32>(0.0, 1.0, 0.0);
     let l = specular_lab_unit_or_zero(u.light.xyz - world);
     let diffuse = max(dot(n, l), 0.0);
-    let spec = specular_lab_model_specular(world);
-    let color = (u.ambient + diffuse) * albedo + vec3<f32>(u.specular_strength * spec);
+    let spec = specular_lab_model_rgb(world);
+    let color = (u.ambient + diffuse) * albedo + u.specular_strength * spec;
     if (specular_lab_SRGB_OUTPUT) {
         return vec4<f32>(specular_lab_linear_to_srgb(color), 1.0);
     }

@@ -2,7 +2,8 @@
 // check. The model's source is placed before this file, then shared/vectors.wgsl,
 // shared/model_params.wgsl and shared/compute.wgsl (src/gpu/shader_source.rs); `/*FRAME*/`
 // becomes the fixed tangent frame round n (shared/vectors.wgsl) for a model whose function takes
-// one, `/*PARAMS*/` its parameters, read from the uniform block in the order its header declares them.
+// one, `/*PARAMS*/` its parameters, read from the uniform block in the order its header declares
+// them; `specular_lab_value` (written by the composition) is its value, or its RGB's luminance.
 // Every name here starts with `specular_lab_`, which model files may not use, so nothing
 // clashes.
 
@@ -28,5 +29,5 @@ fn specular_lab_eval(@builtin(global_invocation_id) id: vec3<u32>) {
     let v = specular_lab_unit_or_zero(c.v.xyz);
     let h = specular_lab_unit_or_zero(l + v);
     let frame = specular_lab_tangent_frame(n);
-    specular_lab_values[i] = specular(n, l, v, h/*FRAME*//*PARAMS*/);
+    specular_lab_values[i] = specular_lab_value(specular(n, l, v, h/*FRAME*//*PARAMS*/));
 }

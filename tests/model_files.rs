@@ -207,7 +207,7 @@ const BAD_MODELS: [(&str, &str, &str); 52] = [
     (
         "wrong-return-type.wgsl",
         "4:1",
-        "'specular' does not return an f32",
+        "'specular' does not return an f32 (or a vec3<f32>: RGB)",
     ),
     // GLSL: every place in the user's file, never in the generated wrapper.
     (

@@ -846,3 +846,39 @@ fn the_anisotropic_highlight_turns_by_90_degrees_when_its_roughnesses_swap() {
     assert!(axes[0].abs() < 3.0, "{axes:?}");
     assert!((axes[1].abs() - 90.0).abs() < 3.0, "{axes:?}");
 }
+
+/// An RGB model (its `specular` returns a `vec3`) shades the floor in colour, channel by channel,
+/// while its evaluator (the plots, the fit, the check) gives its luminance, Rec. 709 weights.
+#[test]
+fn an_rgb_model_shades_in_colour_and_evaluates_to_its_luminance() {
+    use specular_lab::gpu::lobe_eval::{LobeCase, LobeEvaluator};
+    let rgb = [0.9, 0.5, 0.1];
+    let source = format!(
+        "// @model Coloured constant\n\
+         fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> vec3<f32> {{\n\
+         \x20   return vec3<f32>({:?}, {:?}, {:?});\n}}\n",
+        rgb[0], rgb[1], rgb[2]
+    );
+    let file = model_file::parse_model(&source, "coloured.wgsl").expect("valid");
+    assert!(file.returns_rgb);
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene = black_floor_scene(dir.path());
+    let strength = f64::from(scene.material.specular_strength);
+    let image = render_custom(&mut FloorRenderer::new(gpu()), &scene, &file, &[]);
+    let pixel = image.get_pixel(W / 2, H - 1);
+    for (channel, value) in rgb.iter().enumerate() {
+        let wanted = 255.0 * strength * value;
+        assert!(
+            (f64::from(pixel[channel]) - wanted).abs() <= 1.0,
+            "channel {channel}: {pixel:?} vs {wanted}"
+        );
+    }
+    let evaluator = LobeEvaluator::new(gpu(), &file).expect("builds");
+    let case = LobeCase::new([0.0, 0.0, 1.0], [0.0, 0.6, 0.8], [0.0, -0.6, 0.8]);
+    let got = evaluator.evaluate(gpu(), &[case], &[]).expect("runs");
+    let luminance = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+    assert!(
+        (f64::from(got[0]) - luminance).abs() < 1e-6,
+        "{got:?} vs {luminance}"
+    );
+}

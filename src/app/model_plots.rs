@@ -29,7 +29,8 @@ use crate::scene::{ModelChoice, Scene};
 pub struct FileCurves {
     /// The file's index in the scene's `model_files`.
     pub index: usize,
-    /// The curves' name in legends and hover text: the `@model` name and " (GPU f32)".
+    /// The curves' name in legends and hover text: the `@model` name and " (GPU f32)"
+    /// ([`curve_name`]).
     pub name: String,
     /// The file's colour.
     pub color: egui::Color32,
@@ -44,10 +45,15 @@ pub struct FileCurves {
     pub error: Option<String>,
 }
 
-/// The legend and hover name of a model file's curves.
+/// The legend and hover name of a model file's curves; an RGB model's curves are its luminance
+/// and say so: `Lambert + GGX (luminance, Rec. 709; GPU f32)`.
 #[must_use]
 pub fn curve_name(file: &ModelFile) -> String {
-    format!("{} (GPU f32)", file.header.name)
+    if file.returns_rgb {
+        format!("{} (luminance, Rec. 709; GPU f32)", file.header.name)
+    } else {
+        format!("{} (GPU f32)", file.header.name)
+    }
 }
 
 /// A model file's content and values, as the curves' keys hold them.

@@ -198,7 +198,7 @@ fn run_fit(command: &ModelCommand) -> Result<(), Failure> {
     super::check_gpu_faults(&gpu)?;
     println!(
         "{} {} = {:.4} matches {} {exponent} {place} \
-             (rms of the peak-normalized residual {:.2e}{}; GPU f32 for the model, f64 \
+             (rms of the peak-normalized residual {:.2e}{}; GPU f32 for the {}model, f64 \
              mirror for {})",
         model.header.name,
         fit.name,
@@ -210,6 +210,7 @@ fn run_fit(command: &ModelCommand) -> Result<(), Failure> {
         } else {
             ""
         },
+        model.value_meaning(),
         target.name()
     );
     Ok(())

@@ -76,6 +76,8 @@ pub struct ModelCheck {
     /// What its function returns: a BRDF's albedo is its own, a factor's is the factor taken
     /// as a BRDF.
     pub returns: Returns,
+    /// Whether it returns RGB: every value here is its luminance (Rec. 709).
+    pub returns_rgb: bool,
     /// The bound its values are held to.
     pub bound: Option<f64>,
     /// The parameter names, for the table's first column.
@@ -135,6 +137,13 @@ impl ModelCheck {
             }
         );
         let _ = writeln!(out, "{}\n", self.albedo_meaning());
+        if self.returns_rgb {
+            let _ = writeln!(
+                out,
+                "It returns RGB: every value here is its luminance (Rec. 709: 0.2126 R + 0.7152 G + \
+                 0.0722 B).\n"
+            );
+        }
         let incidences: Vec<String> = ALBEDO_INCIDENCES.iter().map(|a| format!("{a}°")).collect();
         let _ = writeln!(
             out,
@@ -262,6 +271,7 @@ pub fn check_model(gpu: &GpuContext, model: &ModelFile) -> Result<ModelCheck, Lo
         name: model.header.name.clone(),
         normalized: model.header.normalized,
         returns: model.header.returns,
+        returns_rgb: model.returns_rgb,
         bound,
         param_names: model.header.params.iter().map(|p| p.name.clone()).collect(),
         rows,

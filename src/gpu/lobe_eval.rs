@@ -223,8 +223,12 @@ mod tests {
         let source = crate::gpu::shader_source::lobe_eval_of(
             "fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 \
              { return 0.0; }",
-            0,
-            false,
+            crate::gpu::shader_source::ModelShape {
+                params: 0,
+                frame: false,
+                rgb: false,
+                returns: crate::model_file::Returns::Factor,
+            },
         );
         crate::gpu::wgsl_layout::assert_matches_wgsl(
             &source,

@@ -5,6 +5,7 @@
 
 use std::fmt::Write as _;
 
+use crate::model_file::brdf_glsl::LUMINANCE;
 use crate::model_file::{ModelFile, Returns};
 use crate::scene::model_colors::{BLINN_PHONG_RGB, PHONG_RGB};
 
@@ -109,53 +110,94 @@ fn with_params(wrapper: &str, params: usize, frame: bool) -> String {
         .replace("/*FRAME*/", frame)
 }
 
-/// The floor a model file shades: its WGSL first (so that naga's places in a WGSL file are the
-/// user's lines), the shared files, then `floor_model.wgsl` calling it with its parameters and
-/// shading its value as its header's `@returns` says.
-#[must_use]
-pub fn floor_model(model: &ModelFile) -> String {
-    floor_model_of(
-        &model.wgsl,
-        model.header.params.len(),
-        model.takes_frame,
-        model.header.returns,
-    )
+/// What the wrappers need of a model's function beside its code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ModelShape {
+    /// Its parameters' count.
+    pub params: usize,
+    /// Whether it takes the tangent frame after `h`.
+    pub frame: bool,
+    /// Whether it returns RGB.
+    pub rgb: bool,
+    /// What its value is.
+    pub returns: Returns,
 }
 
-/// As [`floor_model`], for a source with `params` parameters, taking the tangent frame or not
-/// (`frame`), that returns `returns`.
+impl ModelShape {
+    /// `model`'s shape.
+    #[must_use]
+    pub fn of(model: &ModelFile) -> Self {
+        Self {
+            params: model.header.params.len(),
+            frame: model.takes_frame,
+            rgb: model.returns_rgb,
+            returns: model.header.returns,
+        }
+    }
+
+    /// The generated constant and helpers the wrappers call: `specular_lab_RETURNS_BRDF`,
+    /// `specular_lab_rgb` (the value as RGB: a single value grey) and `specular_lab_value` (one
+    /// value: its own, or the luminance of RGB, Rec. 709 weights).
+    fn helpers(self) -> String {
+        let brdf = self.returns == Returns::Brdf;
+        let mut text = format!("const specular_lab_RETURNS_BRDF: bool = {brdf};\n");
+        if self.rgb {
+            let [r, g, b] = LUMINANCE;
+            let _ = write!(
+                text,
+                "fn specular_lab_rgb(value: vec3<f32>) -> vec3<f32> {{ return value; }}\n\
+                 fn specular_lab_value(value: vec3<f32>) -> f32 {{ \
+                 return dot(value, vec3<f32>({r}, {g}, {b})); }}\n"
+            );
+        } else {
+            text.push_str(
+                "fn specular_lab_rgb(value: f32) -> vec3<f32> { return vec3<f32>(value); }\n\
+                 fn specular_lab_value(value: f32) -> f32 { return value; }\n",
+            );
+        }
+        text
+    }
+}
+
+/// The floor a model file shades: its WGSL first (so that naga's places in a WGSL file are the
+/// user's lines), the shared files, then `floor_model.wgsl` calling it with its parameters and
+/// shading its value as its header's `@returns` says, in colour for an RGB model.
 #[must_use]
-pub fn floor_model_of(source: &str, params: usize, frame: bool, returns: Returns) -> String {
-    let returns = format!(
-        "const specular_lab_RETURNS_BRDF: bool = {};\n",
-        returns == Returns::Brdf
-    );
+pub fn floor_model(model: &ModelFile) -> String {
+    floor_model_of(&model.wgsl, ModelShape::of(model))
+}
+
+/// As [`floor_model`], for a source of the given shape.
+#[must_use]
+pub fn floor_model_of(source: &str, shape: ModelShape) -> String {
     compose(&[
         source,
         VECTORS,
         SRGB,
         FLOOR_STAGE,
         MODEL_PARAMS,
-        &returns,
-        &with_params(FLOOR_MODEL, params, frame),
+        &shape.helpers(),
+        &with_params(FLOOR_MODEL, shape.params, shape.frame),
     ])
 }
 
-/// The evaluator of a model file: its WGSL first, the shared files, then `lobe_eval.wgsl`.
+/// The evaluator of a model file: its WGSL first, the shared files, then `lobe_eval.wgsl`; an
+/// RGB model's values are its luminance.
 #[must_use]
 pub fn lobe_eval(model: &ModelFile) -> String {
-    lobe_eval_of(&model.wgsl, model.header.params.len(), model.takes_frame)
+    lobe_eval_of(&model.wgsl, ModelShape::of(model))
 }
 
-/// As [`lobe_eval`], for a source with `params` parameters, taking the tangent frame or not.
+/// As [`lobe_eval`], for a source of the given shape.
 #[must_use]
-pub fn lobe_eval_of(source: &str, params: usize, frame: bool) -> String {
+pub fn lobe_eval_of(source: &str, shape: ModelShape) -> String {
     compose(&[
         source,
         VECTORS,
         MODEL_PARAMS,
         COMPUTE,
-        &with_params(LOBE_EVAL, params, frame),
+        &shape.helpers(),
+        &with_params(LOBE_EVAL, shape.params, shape.frame),
     ])
 }
 
@@ -173,6 +215,10 @@ mod tests {
     const FRAMED_STAND_IN: &str = "fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, \
                             h: vec3<f32>, x: vec3<f32>, y: vec3<f32>, a: f32) -> f32 \
                             { return a * dot(x, h) * dot(y, h); }";
+
+    /// A stand-in returning RGB.
+    const RGB_STAND_IN: &str = "fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, \
+                            h: vec3<f32>) -> vec3<f32> { return h; }";
 
     /// The names of the functions `wgsl` defines.
     fn functions(wgsl: &str) -> Vec<String> {
@@ -263,20 +309,26 @@ mod tests {
         validate("floor", &floor());
         validate("stability", &stability());
         validate("difference_compose", &difference_compose());
-        validate(
-            "floor_model",
-            &floor_model_of(STAND_IN, 2, false, Returns::Factor),
-        );
-        validate(
-            "floor_model brdf",
-            &floor_model_of(STAND_IN, 2, false, Returns::Brdf),
-        );
-        validate("lobe_eval", &lobe_eval_of(STAND_IN, 2, false));
-        validate(
-            "floor_model frame",
-            &floor_model_of(FRAMED_STAND_IN, 1, true, Returns::Brdf),
-        );
-        validate("lobe_eval frame", &lobe_eval_of(FRAMED_STAND_IN, 1, true));
+        let shape = |params, frame, rgb, returns| ModelShape {
+            params,
+            frame,
+            rgb,
+            returns,
+        };
+        for returns in [Returns::Factor, Returns::Brdf] {
+            let plain = shape(2, false, false, returns);
+            validate("floor_model", &floor_model_of(STAND_IN, plain));
+            validate("lobe_eval", &lobe_eval_of(STAND_IN, plain));
+            let framed = shape(1, true, false, returns);
+            validate(
+                "floor_model frame",
+                &floor_model_of(FRAMED_STAND_IN, framed),
+            );
+            validate("lobe_eval frame", &lobe_eval_of(FRAMED_STAND_IN, framed));
+            let rgb = shape(0, false, true, returns);
+            validate("floor_model rgb", &floor_model_of(RGB_STAND_IN, rgb));
+            validate("lobe_eval rgb", &lobe_eval_of(RGB_STAND_IN, rgb));
+        }
     }
 
     #[test]

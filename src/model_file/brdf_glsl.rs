@@ -2,8 +2,9 @@
 //! private global behind a `#define` of its name (a `bool` carried as a float,
 //! `#define NAME (specular_lab_b_NAME != 0.0)`; a `color` a `vec3` set from three parameters
 //! `NAME_r`, `NAME_g`, `NAME_b`), then, after `#undef`s of those names, the generated `specular`
-//! that sets the globals from its arguments and returns the BRDF's luminance (Rec. 709 weights,
-//! [`LUMINANCE`]), with the tangent frame the tool hands every model that takes one as X and
+//! that sets the globals from its arguments and returns the BRDF's RGB (the floor shows it; the
+//! plots, the fit and the check take its luminance, Rec. 709 weights [`LUMINANCE`]), with the
+//! tangent frame the tool hands every model that takes one as X and
 //! Y. The file's text goes to naga with everything outside the shader block blanked, so every
 //! place naga reports is the user's.
 
@@ -22,7 +23,8 @@ pub const BRDF_FUNCTION: &str = "BRDF";
 /// The signature BRDF Explorer calls it with.
 pub const BRDF_SIGNATURE: &str = "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)";
 
-/// Rec. 709 luminance weights: how an RGB BRDF becomes the one value the tool shades with.
+/// Rec. 709 luminance weights: how an RGB model becomes the one value the plots, the fit and the
+/// check use.
 pub const LUMINANCE: [f64; 3] = [0.2126, 0.7152, 0.0722];
 
 /// Translates the shader block of `blanked` (the file, blanked outside the block, which starts
@@ -45,7 +47,7 @@ pub fn translate_brdf(
 }
 
 /// The generated `specular`: `#undef`s of the parameters' names (its arguments carry them),
-/// the globals set, then the BRDF's luminance, in the tangent frame the tool's shaders hand it
+/// the globals set, then the BRDF's RGB, in the tangent frame the tool's shaders hand it
 /// (`x`, `y` after `h`: on the floor +x and +z, elsewhere a fixed frame round N).
 fn specular_glsl(header: &Header, params: &[Declared]) -> String {
     let p = RESERVED_PREFIX;
@@ -57,14 +59,13 @@ fn specular_glsl(header: &Header, params: &[Declared]) -> String {
     for decl in &header.params {
         let _ = write!(arguments, ", float {}", decl.name);
     }
-    let _ = writeln!(text, "float {ENTRY_FUNCTION}({arguments}) {{");
+    let _ = writeln!(text, "vec3 {ENTRY_FUNCTION}({arguments}) {{");
     for param in params {
         text.push_str(&param.assignment());
     }
-    let [r, g, b] = LUMINANCE;
     let _ = writeln!(
         text,
-        "    return dot({BRDF_FUNCTION}({p}l, {p}v, {p}n, {p}x, {p}y), vec3({r}, {g}, {b}));\n}}"
+        "    return {BRDF_FUNCTION}({p}l, {p}v, {p}n, {p}x, {p}y);\n}}"
     );
     text
 }

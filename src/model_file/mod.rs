@@ -158,6 +158,9 @@ pub struct ModelFile {
     /// Whether its `specular` takes the tangent frame `x`, `y` after `h` (files written before
     /// the frame came take four vectors, and are called so).
     pub takes_frame: bool,
+    /// Whether its `specular` returns RGB (a `vec3`): the floor shows the colour, the plots, the
+    /// fit and the check its luminance (Rec. 709, [`brdf_glsl::LUMINANCE`]).
+    pub returns_rgb: bool,
 }
 
 impl ModelFile {
@@ -171,6 +174,17 @@ impl ModelFile {
             let _ = write!(text, " {}={value}", decl.name);
         }
         text
+    }
+
+    /// What its values are in the plots, the fit and the check: "" for one value, or
+    /// "luminance (Rec. 709) of " for an RGB model.
+    #[must_use]
+    pub fn value_meaning(&self) -> &'static str {
+        if self.returns_rgb {
+            "luminance (Rec. 709) of "
+        } else {
+            ""
+        }
     }
 
     /// The parameters' default values, in order.
@@ -252,8 +266,11 @@ pub fn parse_model(source: &str, origin: &str) -> Result<ModelFile, ModelFileErr
     };
     // The WGSL the shaders are built of, parsed once more: whether its `specular` takes the
     // frame (it parsed and validated above; a failure here would be the tool's own).
-    let takes_frame = wgpu::naga::front::wgsl::parse_str(&wgsl)
-        .is_ok_and(|module| rules::takes_frame(&module, &header));
+    let translated = wgpu::naga::front::wgsl::parse_str(&wgsl).ok();
+    let takes_frame = translated
+        .as_ref()
+        .is_some_and(|module| rules::takes_frame(module, &header));
+    let returns_rgb = translated.as_ref().is_some_and(rules::returns_rgb);
     let mut hasher = std::collections::hash_map::DefaultHasher::new();
     language.hash(&mut hasher);
     source.hash(&mut hasher);
@@ -265,5 +282,6 @@ pub fn parse_model(source: &str, origin: &str) -> Result<ModelFile, ModelFileErr
         wgsl,
         content_hash: hasher.finish(),
         takes_frame,
+        returns_rgb,
     })
 }

@@ -151,13 +151,29 @@ fn check_signature(
     let returns_float = function.result.as_ref().is_some_and(|result| {
         module.types[result.ty].inner == naga::TypeInner::Scalar(naga::Scalar::F32)
     });
-    if !returns_float {
+    if !returns_float && !returns_rgb(module) {
         return wrong(format!(
-            "'{ENTRY_FUNCTION}' does not return {}",
-            with_article(float)
+            "'{ENTRY_FUNCTION}' does not return {} (or {}: RGB)",
+            with_article(float),
+            with_article(vec3)
         ));
     }
     Ok(())
+}
+
+/// Whether the module's `specular` returns RGB (a three-float vector) rather than one value.
+#[must_use]
+pub fn returns_rgb(module: &naga::Module) -> bool {
+    let rgb = naga::TypeInner::Vector {
+        size: naga::VectorSize::Tri,
+        scalar: naga::Scalar::F32,
+    };
+    module
+        .functions
+        .iter()
+        .find(|(_, f)| f.name.as_deref() == Some(ENTRY_FUNCTION))
+        .and_then(|(_, f)| f.result.as_ref())
+        .is_some_and(|result| module.types[result.ty].inner == rgb)
 }
 
 /// Whether the module's `specular` takes the tangent frame: two arguments more than `n`, `l`,
