@@ -18,37 +18,30 @@ override specular_lab_SRGB_OUTPUT: bool = false;
 
 @group(1) @binding(0) var<uniform> specular_lab_params: specular_lab_Params;
 
-// The model's specular light at a floor point, in RGB (a model of one value is grey): unit
-// vectors by shading.wgsl's rule. A model whose header says `@returns brdf` returns a BRDF f,
-// whose light is f · N·L (none below the surface); `specular_lab_RETURNS_BRDF`,
-// `specular_lab_rgb` and `specular_lab_value` are written before this file by the composition.
-fn specular_lab_model_rgb(world: vec3<f32>) -> vec3<f32> {
-    let u = specular_lab_u;
-    let n = vec3<f32>(0.0, 1.0, 0.0);
-    let l = specular_lab_unit_or_zero(u.light.xyz - world);
-    let v = specular_lab_unit_or_zero(u.eye.xyz - world);
-    let h = specular_lab_unit_or_zero(l + v);
-    let frame = specular_lab_tangent_frame(n);
-    let value = specular_lab_rgb(specular(n, l, v, h/*FRAME*//*PARAMS*/));
-    if (specular_lab_RETURNS_BRDF) {
-        return value * max(dot(n, l), 0.0);
-    }
-    return value;
+// The model's specular light at a floor point, in RGB (a model of one value is grey) and as one
+// value (its own, or the luminance of its RGB): unit vectors by shading.wgsl's rule. A model
+// whose header says `@returns brdf` returns a BRDF f, whose light is f · N·L (none below the
+// surface); `specular_lab_RETURNS_BRDF`, `specular_lab_rgb` and `specular_lab_value` are
+// written before this file by the composition.
+struct specular_lab_Light {
+    rgb: vec3<f32>,
+    value: f32,
 }
 
-// As specular_lab_model_rgb, one value: the model's own, or the luminance of its RGB.
-fn specular_lab_model_specular(world: vec3<f32>) -> f32 {
+fn specular_lab_model_light(world: vec3<f32>) -> specular_lab_Light {
     let u = specular_lab_u;
     let n = vec3<f32>(0.0, 1.0, 0.0);
     let l = specular_lab_unit_or_zero(u.light.xyz - world);
     let v = specular_lab_unit_or_zero(u.eye.xyz - world);
     let h = specular_lab_unit_or_zero(l + v);
     let frame = specular_lab_tangent_frame(n);
-    let value = specular_lab_value(specular(n, l, v, h/*FRAME*//*PARAMS*/));
+    let raw = specular(n, l, v, h/*FRAME*//*PARAMS*/);
+    // A factor's light is the factor itself: times 1, exactly.
+    var lit = 1.0;
     if (specular_lab_RETURNS_BRDF) {
-        return value * max(dot(n, l), 0.0);
+        lit = max(dot(n, l), 0.0);
     }
-    return value;
+    return specular_lab_Light(specular_lab_rgb(raw) * lit, specular_lab_value(raw) * lit);
 }
 
 // floor.wgsl's shade and combine: the diffuse factor max(N.L, 0) (zero for L = 0), the model's
@@ -58,7 +51,7 @@ fn specular_lab_shade(albedo: vec3<f32>, world: vec3<f32>) -> vec4<f32> {
     let n = vec3<f32>(0.0, 1.0, 0.0);
     let l = specular_lab_unit_or_zero(u.light.xyz - world);
     let diffuse = max(dot(n, l), 0.0);
-    let spec = specular_lab_model_rgb(world);
+    let spec = specular_lab_model_light(world).rgb;
     let color = (u.ambient + diffuse) * albedo + u.specular_strength * spec;
     if (specular_lab_SRGB_OUTPUT) {
         return vec4<f32>(specular_lab_linear_to_srgb(color), 1.0);
@@ -82,5 +75,5 @@ fn specular_lab_fs_plain(in: specular_lab_FloorVertex) -> @location(0) vec4<f32>
 @fragment
 fn specular_lab_fs_specular_value(in: specular_lab_FloorVertex) -> @location(0) vec4<f32> {
     let world = specular_lab_on_floor(in.world);
-    return vec4<f32>(specular_lab_model_specular(world), 1.0, 0.0, 0.0);
+    return vec4<f32>(specular_lab_model_light(world).value, 1.0, 0.0, 0.0);
 }

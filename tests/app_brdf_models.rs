@@ -47,14 +47,7 @@ fn a_typed_brdf_file_shades_with_its_checkbox_and_colour_and_reloads() {
     // The colour's channels are parameters: a darker green darkens the base.
     harness.get_by_label("lambert-ggx.brdf: diffuse").click();
     harness.run();
-    harness
-        .state_mut()
-        .scene
-        .model_files
-        .first_mut()
-        .expect("loaded")
-        .params
-        .insert("diffuse_color_g".to_owned(), 0.0);
+    common::set_first_file_param(&mut harness, "diffuse_color_g", 0.0);
     let darker = common::settled_frame(&mut harness);
     assert_ne!(lit, darker, "the colour changes the view");
 
@@ -83,21 +76,7 @@ fn a_typed_brdf_file_shades_with_its_checkbox_and_colour_and_reloads() {
 
 #[test]
 fn a_dropped_phong_brdf_loads_and_its_difference_from_built_in_phong_is_black() {
-    let mut harness = common::app_harness(egui::vec2(1400.0, 1500.0));
-    common::drop_file(&mut harness, &common::shipped_model("phong.brdf"));
-    assert_eq!(
-        harness.state().scene.model_files.len(),
-        1,
-        "a drop loads it"
-    );
-    common::show_file_against_builtin_phong(&mut harness);
-    let image = common::settled_frame(&mut harness);
-    let floor = common::floor_brightness(&image);
-    let brightest = floor.iter().copied().max().unwrap_or(0);
-    println!(
-        "difference phong.brdf − built-in Phong: {} floor pixels, brightest {brightest}",
-        floor.len()
-    );
-    assert!(floor.len() > image.pixels().len() / 4);
+    let (floor, brightest, pixels) = common::dropped_phong_twin_difference("phong.brdf");
+    assert!(floor.len() > pixels / 4);
     assert!(brightest <= 1, "brightest floor pixel {brightest}");
 }

@@ -42,14 +42,7 @@ fn a_typed_glsl_model_file_shades_plots_and_reloads() {
     assert_ne!(before, custom, "the GLSL file shades the floor");
     // Its legend row in each of the three plots: its curves came from the GPU.
     assert_eq!(harness.query_all_by_label("GLSL lobe (GPU f32)").count(), 3);
-    harness
-        .state_mut()
-        .scene
-        .model_files
-        .first_mut()
-        .expect("loaded")
-        .params
-        .insert("shininess".to_owned(), 200.0);
+    common::set_first_file_param(&mut harness, "shininess", 200.0);
     let sharper = common::settled_frame(&mut harness);
     assert_ne!(custom, sharper, "the parameter changes the view");
 
@@ -85,25 +78,7 @@ fn a_typed_glsl_model_file_shades_plots_and_reloads() {
 
 #[test]
 fn a_dropped_glsl_phong_loads_and_its_difference_from_built_in_phong_is_black() {
-    let mut harness = common::app_harness(egui::vec2(1400.0, 1500.0));
-    common::drop_file(&mut harness, &common::shipped_model("phong.glsl"));
-    assert_eq!(
-        harness.state().scene.model_files.len(),
-        1,
-        "a drop loads it"
-    );
-    assert!(
-        harness.state().files.current.is_none(),
-        "not opened as a scene"
-    );
-    common::show_file_against_builtin_phong(&mut harness);
-    let image = common::settled_frame(&mut harness);
-    let floor = common::floor_brightness(&image);
-    let brightest = floor.iter().copied().max().unwrap_or(0);
-    println!(
-        "difference phong.glsl − built-in Phong: {} floor pixels, brightest {brightest}",
-        floor.len()
-    );
-    assert!(floor.len() > image.pixels().len() / 4);
+    let (floor, brightest, pixels) = common::dropped_phong_twin_difference("phong.glsl");
+    assert!(floor.len() > pixels / 4);
     assert!(brightest <= 1, "brightest floor pixel {brightest}");
 }

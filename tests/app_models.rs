@@ -58,14 +58,7 @@ fn a_typed_model_file_joins_the_picker_and_its_slider_changes_the_view() {
     let custom = common::settled_frame(&mut harness);
     assert_ne!(before, custom, "the model file shades the floor");
     // The slider's value lives in the scene; a new value shows in the viewport.
-    harness
-        .state_mut()
-        .scene
-        .model_files
-        .first_mut()
-        .expect("loaded")
-        .params
-        .insert("shininess".to_owned(), 200.0);
+    common::set_first_file_param(&mut harness, "shininess", 200.0);
     let sharper = common::settled_frame(&mut harness);
     assert_ne!(custom, sharper, "the parameter changes the view");
     // Back to a built-in model: the slider goes (no shown model uses it).

@@ -349,6 +349,49 @@ pub fn show_file_against_builtin_phong(
     scene.model_files[0].params.insert("shininess".into(), 8.0);
 }
 
+/// Drops the shipped model `file` (a Phong twin) on a fresh window, checks it loads as a model
+/// file (not as a scene), and shows its difference from built-in Phong: the floor pixels'
+/// brightness, the brightest, and the image's pixel count.
+pub fn dropped_phong_twin_difference(file: &str) -> (Vec<u8>, u8, usize) {
+    let mut harness = app_harness(eframe::egui::vec2(1400.0, 1500.0));
+    drop_file(&mut harness, &shipped_model(file));
+    assert_eq!(
+        harness.state().scene.model_files.len(),
+        1,
+        "a drop loads it"
+    );
+    assert!(
+        harness.state().files.current.is_none(),
+        "not opened as a scene"
+    );
+    show_file_against_builtin_phong(&mut harness);
+    let image = settled_frame(&mut harness);
+    let floor = floor_brightness(&image);
+    let brightest = floor.iter().copied().max().unwrap_or(0);
+    println!(
+        "difference {file} − built-in Phong: {} floor pixels, brightest {brightest}",
+        floor.len()
+    );
+    let pixels = image.pixels().len();
+    (floor, brightest, pixels)
+}
+
+/// Sets the first model file's parameter `name` to `value` in the scene, as its slider does.
+pub fn set_first_file_param(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    name: &str,
+    value: f64,
+) {
+    harness
+        .state_mut()
+        .scene
+        .model_files
+        .first_mut()
+        .expect("a model file is loaded")
+        .params
+        .insert(name.to_owned(), value);
+}
+
 /// Runs the binary with `args` in `dir` and waits for it.
 pub fn specular_lab(args: &[&str], dir: &std::path::Path) -> std::process::Output {
     cli_command(args, dir).output().expect("the binary runs")
