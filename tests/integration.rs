@@ -33,6 +33,7 @@ mod model_albedo;
 mod model_brdf;
 mod model_curves;
 mod model_difference;
+mod model_examples;
 mod model_files;
 mod model_fit_table;
 mod model_floor;

@@ -7,21 +7,13 @@ use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
 use glam::DVec3;
-use specular_lab::gpu::lobe_eval::{LobeCase, LobeEvaluator};
+use specular_lab::gpu::lobe_eval::LobeEvaluator;
 use specular_lab::model_file::{self, ModelLanguage, ParamKind, Returns};
 
 use crate::common;
 
 fn data(path: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
-}
-
-/// A unit vector of the upper hemisphere about +Z from two numbers in [0, 1).
-fn above(u: f64, w: f64) -> DVec3 {
-    let z = 0.02 + 0.98 * u;
-    let r = (1.0 - z * z).sqrt();
-    let phi = 2.0 * PI * w;
-    DVec3::new(r * phi.cos(), r * phi.sin(), z)
 }
 
 /// Lambert + GGX by its file's comment: `diffuse_color` / π (when `diffuse`) + D G F / (4 N·L N·V),
@@ -57,27 +49,7 @@ fn lambert_ggx_matches_its_formula_in_f64() {
     );
     assert_eq!(kinds[3], &ParamKind::Bool);
     let evaluator = LobeEvaluator::new(common::gpu(), &file).expect("builds");
-    // A small linear congruential generator: the same pairs every run.
-    let mut state = 0x2545_f491_u64;
-    let mut next = || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let pairs: Vec<[DVec3; 2]> = (0..1000)
-        .map(|_| [above(next(), next()), above(next(), next())])
-        .collect();
-    let cases: Vec<LobeCase> = pairs
-        .iter()
-        .map(|[l, v]| {
-            LobeCase::new(
-                [0.0, 0.0, 1.0],
-                l.as_vec3().to_array(),
-                v.as_vec3().to_array(),
-            )
-        })
-        .collect();
+    let (pairs, cases) = common::random_pairs_above(1000);
     let mut compared = 0;
     for (rgb, diffuse, roughness, f0) in [
         ([0.8, 0.3, 0.2], true, 0.3, 0.04),

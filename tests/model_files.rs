@@ -39,8 +39,8 @@ fn every_shipped_model_loads_with_its_parameters() {
         names.push(model.header.name);
     }
     names.sort();
-    // Eight in WGSL, the chapter's two in GLSL, three .brdf files.
-    assert_eq!(names.len(), 13, "{names:?}");
+    // Eight in WGSL, three in GLSL, three .brdf files.
+    assert_eq!(names.len(), 14, "{names:?}");
 }
 
 /// Each bad file, the place its error points at and what the message must say.

@@ -189,8 +189,8 @@ fn every_shipped_model_renders_with_its_highlight() {
         assert!(worst >= 20, "{}: no highlight ({worst})", path.display());
         count += 1;
     }
-    // Eight in WGSL, the chapter's two in GLSL, three .brdf files.
-    assert_eq!(count, 13);
+    // Eight in WGSL, three in GLSL, three .brdf files.
+    assert_eq!(count, 14);
 }
 
 /// Side by side, a model file takes the scene's model's side and the other side stays

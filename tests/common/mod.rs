@@ -490,3 +490,39 @@ pub fn until_model_error(
         .unwrap_or_default()
         .to_owned()
 }
+
+/// `count` (L, V) pairs of unit vectors above the surface about N = +Z (elevations from about
+/// 1° up, every azimuth), the same every run (a linear congruential generator), and the
+/// evaluator's cases for them.
+pub fn random_pairs_above(
+    count: usize,
+) -> (
+    Vec<[glam::DVec3; 2]>,
+    Vec<specular_lab::gpu::lobe_eval::LobeCase>,
+) {
+    let mut state = 0x2545_f491_u64;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut above = || {
+        let z = 0.02 + 0.98 * next();
+        let r = (1.0 - z * z).sqrt();
+        let phi = 2.0 * std::f64::consts::PI * next();
+        glam::DVec3::new(r * phi.cos(), r * phi.sin(), z)
+    };
+    let pairs: Vec<[glam::DVec3; 2]> = (0..count).map(|_| [above(), above()]).collect();
+    let cases = pairs
+        .iter()
+        .map(|[l, v]| {
+            specular_lab::gpu::lobe_eval::LobeCase::new(
+                [0.0, 0.0, 1.0],
+                l.as_vec3().to_array(),
+                v.as_vec3().to_array(),
+            )
+        })
+        .collect();
+    (pairs, cases)
+}
