@@ -144,3 +144,32 @@ fn the_cli_checks_renders_and_refuses_brdf_files() {
     }
     assert!(refused >= 10, "{refused} bad .brdf files");
 }
+
+/// A PNG's scene carries the .brdf file's source as written, and the lobe comes back from it
+/// with the file gone: the same language, parameters and translation.
+#[test]
+fn a_png_carries_a_brdf_files_source() {
+    use specular_lab::scene::{ModelFileRef, Scene};
+    use specular_lab::scene_io::png_scene;
+    let path = data("assets/models/lambert-ggx.brdf");
+    let file = model_file::load_model_file(&path).expect("loads");
+    let values = [0.1, 0.2, 0.3, 0.0, 0.5, 0.04];
+    let carried = Scene {
+        model_files: vec![model_file::scene_model_ref(&file, &path, &values)],
+        ..Scene::default()
+    };
+    let png =
+        png_scene::encode_png_with_scene(&image::RgbaImage::new(4, 4), &carried).expect("encodes");
+    let back = png_scene::read_scene_from_png(&png, "x.png").expect("reads");
+    let reference = back.model_files.first().cloned().expect("kept");
+    assert_eq!(reference.source.as_deref(), Some(file.source.as_str()));
+    let gone = ModelFileRef {
+        path: PathBuf::from("/no/such/folder/lambert-ggx.brdf"),
+        ..reference
+    };
+    let (again, restored) = model_file::resolve_scene_model(&gone, 0).expect("from the source");
+    assert_eq!(again.language, ModelLanguage::Brdf);
+    assert_eq!(again.wgsl, file.wgsl);
+    assert_eq!(again.header.params, file.header.params);
+    assert_eq!(restored, values.to_vec());
+}

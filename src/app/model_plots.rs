@@ -232,6 +232,23 @@ mod tests {
     use super::*;
 
     #[test]
+    fn an_rgb_models_curves_say_they_are_its_luminance() {
+        let body = "fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> ";
+        let grey = crate::model_file::parse_model(
+            &format!("// @model Grey\n{body}f32 {{ return 1.0; }}\n"),
+            "grey.wgsl",
+        )
+        .expect("valid");
+        let rgb = crate::model_file::parse_model(
+            &format!("// @model Tinted\n{body}vec3<f32> {{ return vec3<f32>(1.0, 0.5, 0.0); }}\n"),
+            "tinted.wgsl",
+        )
+        .expect("valid");
+        assert_eq!(curve_name(&grey), "Grey (GPU f32)");
+        assert_eq!(curve_name(&rgb), "Tinted (luminance, Rec. 709; GPU f32)");
+    }
+
+    #[test]
     fn value_at_interpolates_between_points() {
         let curve = Curve {
             points: vec![[0.0, 1.0], [2.0, 3.0], [4.0, 3.0]],
