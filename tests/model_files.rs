@@ -1,4 +1,4 @@
-//! Model files (a user's lobe in WGSL or GLSL): every shipped example loads, and every bad file gets
+//! Model files (a user's lobe in WGSL, GLSL or a .brdf file): every shipped example loads, and every bad file gets
 //! its own named error at its place in the file, never a panic.
 
 use std::path::{Path, PathBuf};

@@ -1,8 +1,9 @@
-//! The "Model files" section: users' lobes in WGSL or GLSL loaded by dialog, typed path or drop (at most
-//! [`MAX_MODEL_FILES`]), their parameters as sliders while a shown model uses them, and hot
-//! reload: each loaded file's folder is watched (`notify`, not recursive: editors replace a file
-//! on save), a changed file is read again, and a broken save keeps the last good version with
-//! its message (`file:line:col: ...`) shown.
+//! The "Model files" section: users' lobes in WGSL, GLSL or BRDF Explorer .brdf files loaded by
+//! dialog, typed path or drop (at most [`MAX_MODEL_FILES`]), each with its language and what it
+//! returns, their parameters as sliders (a .brdf bool a checkbox, a colour a colour picker)
+//! while a shown model uses them, and hot reload: each loaded file's folder is watched
+//! (`notify`, not recursive: editors replace a file on save), a changed file is read again, and
+//! a broken save keeps the last good version with its message (`file:line:col: ...`) shown.
 //!
 //! The scene holds what is loaded (`Scene::model_files`: paths and values), so undo, scene
 //! files and PNG exports carry it; this section keeps the checked files themselves, keyed by

@@ -108,7 +108,8 @@ pub enum Command {
     /// Scene files: check one, list the presets.
     #[command(subcommand)]
     Scene(SceneCommand),
-    /// Model files (your own lobe in WGSL or GLSL): check one on the GPU.
+    /// Model files (your own lobe in WGSL or GLSL, or a BRDF Explorer .brdf file): check one on
+    /// the GPU.
     #[command(subcommand)]
     Model(model::ModelCommand),
     /// The BRDF views headless: the θh/θd image slice or the albedo against incidence of a

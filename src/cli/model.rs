@@ -14,8 +14,8 @@ use crate::shading::Model;
 /// Model file commands.
 #[derive(Subcommand)]
 pub enum ModelCommand {
-    /// Check a model file (WGSL or GLSL with a `// @model` header) on the GPU: NaN/Inf and negative
-    /// values over hard cases, values above its bound, reciprocity, directional albedo against
+    /// Check a model file (WGSL or GLSL with a `// @model` header, or a BRDF Explorer .brdf file)
+    /// on the GPU: NaN/Inf and negative values over hard cases, values above its bound, reciprocity, directional albedo against
     /// incidence and the falloff's shape, at each parameter's range ends and default. Exits 0
     /// when clean, 1 when NaN/Inf or negative values are found, 2 for a bad file.
     Check {

@@ -52,7 +52,7 @@ pub struct LobeArgs {
     /// returns all energy at normal incidence) instead of the chapter's bare factor.
     #[arg(long, conflicts_with = "model_file")]
     pub normalized: bool,
-    /// A model file (WGSL or GLSL with a `// @model` header), evaluated on the GPU.
+    /// A model file (WGSL or GLSL with a `// @model` header, or a BRDF Explorer .brdf file), evaluated on the GPU.
     #[arg(long, value_name = "FILE.wgsl")]
     pub model_file: Option<PathBuf>,
     /// A parameter of the model file as NAME=VALUE, within its declared range; repeat for

@@ -61,8 +61,8 @@ pub struct RenderArgs {
     /// Specular model (default: the scene's, Phong for the chapter).
     #[arg(long, value_enum)]
     pub model: Option<ModelArg>,
-    /// A model file (WGSL or GLSL with a `// @model` header, see `model check`) shading the floor in
-    /// place of the scene's model (in single view, or that model's side of side by side and
+    /// A model file (WGSL or GLSL with a `// @model` header, or a .brdf file, see `model check`)
+    /// shading the floor in place of the scene's model (in single view, or that model's side of side by side and
     /// wipe); it joins the scene's model files, at most 4.
     #[arg(long, value_name = "FILE.wgsl")]
     pub model_file: Option<PathBuf>,
