@@ -1,7 +1,9 @@
 // floor_model.wgsl: the chapter's floor shaded by a user's model file. The model's source is
 // placed before this file, then shared/vectors.wgsl, shared/srgb.wgsl, shared/floor_stage.wgsl
 // (floor.wgsl's uniform block, bindings and vertex stage) and shared/model_params.wgsl
-// (src/gpu/shader_source.rs); `/*PARAMS*/` becomes its parameters, read from the uniform block
+// (src/gpu/shader_source.rs) and the constant `specular_lab_RETURNS_BRDF` (what its header's
+// `@returns` says); `/*FRAME*/` becomes the tangent frame (+x, +z: shared/vectors.wgsl) for a model whose
+// function takes one, `/*PARAMS*/` its parameters, read from the uniform block
 // of group 1 in the order its header declares them (as lobe_eval.wgsl does).
 //
 // Why not floor.wgsl: floor.wgsl is built with shading.wgsl, which declares globals with plain
@@ -16,14 +18,30 @@ override specular_lab_SRGB_OUTPUT: bool = false;
 
 @group(1) @binding(0) var<uniform> specular_lab_params: specular_lab_Params;
 
-// The model's specular factor at a floor point: unit vectors by shading.wgsl's rule.
-fn specular_lab_model_specular(world: vec3<f32>) -> f32 {
+// The model's specular light at a floor point, in RGB (a model of one value is grey) and as one
+// value (its own, or the luminance of its RGB): unit vectors by shading.wgsl's rule. A model
+// whose header says `@returns brdf` returns a BRDF f, whose light is f · N·L (none below the
+// surface); `specular_lab_RETURNS_BRDF`, `specular_lab_rgb` and `specular_lab_value` are
+// written before this file by the composition.
+struct specular_lab_Light {
+    rgb: vec3<f32>,
+    value: f32,
+}
+
+fn specular_lab_model_light(world: vec3<f32>) -> specular_lab_Light {
     let u = specular_lab_u;
     let n = vec3<f32>(0.0, 1.0, 0.0);
     let l = specular_lab_unit_or_zero(u.light.xyz - world);
     let v = specular_lab_unit_or_zero(u.eye.xyz - world);
     let h = specular_lab_unit_or_zero(l + v);
-    return specular(n, l, v, h/*PARAMS*/);
+    let frame = specular_lab_tangent_frame(n);
+    let raw = specular(n, l, v, h/*FRAME*//*PARAMS*/);
+    // A factor's light is the factor itself: times 1, exactly.
+    var lit = 1.0;
+    if (specular_lab_RETURNS_BRDF) {
+        lit = max(dot(n, l), 0.0);
+    }
+    return specular_lab_Light(specular_lab_rgb(raw) * lit, specular_lab_value(raw) * lit);
 }
 
 // floor.wgsl's shade and combine: the diffuse factor max(N.L, 0) (zero for L = 0), the model's
@@ -33,8 +51,9 @@ fn specular_lab_shade(albedo: vec3<f32>, world: vec3<f32>) -> vec4<f32> {
     let n = vec3<f32>(0.0, 1.0, 0.0);
     let l = specular_lab_unit_or_zero(u.light.xyz - world);
     let diffuse = max(dot(n, l), 0.0);
-    let spec = u.model_scale * specular_lab_model_specular(world);
-    let color = (u.ambient + diffuse) * albedo + vec3<f32>(u.specular_strength * spec);
+    // model_scale: the file's specular scale (a fit's "also match the peak"; 1 otherwise).
+    let spec = u.model_scale * specular_lab_model_light(world).rgb;
+    let color = (u.ambient + diffuse) * albedo + u.specular_strength * spec;
     if (specular_lab_SRGB_OUTPUT) {
         return vec4<f32>(specular_lab_linear_to_srgb(color), 1.0);
     }
@@ -57,5 +76,5 @@ fn specular_lab_fs_plain(in: specular_lab_FloorVertex) -> @location(0) vec4<f32>
 @fragment
 fn specular_lab_fs_specular_value(in: specular_lab_FloorVertex) -> @location(0) vec4<f32> {
     let world = specular_lab_on_floor(in.world);
-    return vec4<f32>(specular_lab_u.model_scale * specular_lab_model_specular(world), 1.0, 0.0, 0.0);
+    return vec4<f32>(specular_lab_u.model_scale * specular_lab_model_light(world).value, 1.0, 0.0, 0.0);
 }

@@ -7,6 +7,7 @@
 mod common;
 
 mod app;
+mod app_brdf_models;
 mod app_camera;
 mod app_files;
 mod app_glsl_models;
@@ -30,8 +31,10 @@ mod hostile_inputs;
 mod inspector;
 mod logging;
 mod model_albedo;
+mod model_brdf;
 mod model_curves;
 mod model_difference;
+mod model_examples;
 mod model_files;
 mod model_fit_table;
 mod model_floor;

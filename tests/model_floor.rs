@@ -1,5 +1,5 @@
 //! The floor shaded by a model file (`shaders/floor_model.wgsl`): the chapter's Phong and
-//! Blinn-Phong as files (WGSL and GLSL) render as the built-in models do, a file whose names clash with the
+//! Blinn-Phong as files (WGSL, GLSL and .brdf) render as the built-in models do, a file whose names clash with the
 //! floor shader's renders, every shipped model shows its highlight, and pipelines are built
 //! once per file content, never per parameter value.
 
@@ -67,6 +67,8 @@ fn the_chapters_models_as_files_render_within_one_lsb_of_the_built_in_ones() {
         ("blinn-phong.wgsl", Model::BlinnPhong),
         ("phong.glsl", Model::Phong),
         ("blinn-phong.glsl", Model::BlinnPhong),
+        ("phong.brdf", Model::Phong),
+        ("blinn-phong.brdf", Model::BlinnPhong),
     ] {
         let model_file = load(file);
         for color_mode in [ColorMode::Legacy, ColorMode::Srgb] {
@@ -188,8 +190,8 @@ fn every_shipped_model_renders_with_its_highlight() {
         assert!(worst >= 20, "{}: no highlight ({worst})", path.display());
         count += 1;
     }
-    // Seven in WGSL, the chapter's two in GLSL.
-    assert_eq!(count, 9);
+    // Eight in WGSL, three in GLSL, three .brdf files.
+    assert_eq!(count, 14);
 }
 
 /// Side by side, a model file takes the scene's model's side and the other side stays
@@ -595,13 +597,7 @@ fn hand_floor_point(px: u32, py: u32) -> Option<glam::DVec3> {
 #[test]
 fn a_lobe_of_l_alone_or_v_alone_renders_its_own_direction() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let black = dir.path().join("black.png");
-    image::RgbaImage::from_pixel(4, 4, image::Rgba([0, 0, 0, 255]))
-        .save(&black)
-        .expect("write the texture");
-    let mut scene = chapter_scene();
-    scene.floor.texture_path = Some(black);
-    assert_eq!(scene.color_mode, ColorMode::Legacy, "linear output");
+    let scene = black_floor_scene(dir.path());
     let light = scene.light.position.as_dvec3();
     let eye = scene.camera.position.as_dvec3();
     let mut renderer = FloorRenderer::new(gpu());
@@ -652,4 +648,265 @@ fn a_specular_scale_renders_as_that_much_specular_strength() {
         let full = render_custom(&mut renderer, &scene, &file, &params);
         assert!(common::max_channel_difference(&scaled, &full) > 10);
     }
+}
+
+/// The chapter's scene on a black texture in linear output: a pixel of the floor is its
+/// specular light alone (ambient and diffuse times a black albedo are 0).
+fn black_floor_scene(dir: &Path) -> Scene {
+    let black = dir.join("black.png");
+    image::RgbaImage::from_pixel(4, 4, image::Rgba([0, 0, 0, 255]))
+        .save(&black)
+        .expect("write the texture");
+    let mut scene = chapter_scene();
+    scene.floor.texture_path = Some(black);
+    assert_eq!(scene.color_mode, ColorMode::Legacy, "linear output");
+    scene
+}
+
+/// The chapter's Phong of exponent `n` by hand, in f64, with the tool's contract (nothing with
+/// the light or the viewer at or below the surface, nothing past the cut-off).
+fn hand_phong(n_vec: glam::DVec3, l: glam::DVec3, v: glam::DVec3, n: f64) -> f64 {
+    let (nl, nv) = (n_vec.dot(l), n_vec.dot(v));
+    let c = (2.0 * nl * n_vec - l).dot(v);
+    if nl <= 0.0 || nv <= 0.0 || c <= 0.0 {
+        0.0
+    } else {
+        c.min(1.0).powf(n)
+    }
+}
+
+/// `@returns brdf`: the floor lights the same Phong lobe as strength · f · N·L, where the
+/// default (a factor) is strength · f, each against the f64 formula at every floor pixel.
+#[test]
+fn a_brdf_model_is_lit_by_n_dot_l_and_a_factor_is_not() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene = black_floor_scene(dir.path());
+    let strength = f64::from(scene.material.specular_strength);
+    let light = scene.light.position.as_dvec3();
+    let eye = scene.camera.position.as_dvec3();
+    let shininess = 8.0;
+    let body = "// @param shininess 0.1..1000 = 8 log\n\
+        fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>, shininess: f32) \
+        -> f32 {\n\
+            if (dot(n, l) <= 0.0 || dot(n, v) <= 0.0) { return 0.0; }\n\
+            let c = dot(reflect(-l, n), v);\n\
+            if (c <= 0.0) { return 0.0; }\n\
+            return pow(min(c, 1.0), shininess);\n\
+        }\n";
+    let mut renderer = FloorRenderer::new(gpu());
+    let mut images = Vec::new();
+    for (returns, brdf) in [("", false), ("// @returns brdf\n", true)] {
+        let source = format!("// @model Phong\n{returns}{body}");
+        let file = model_file::parse_model(&source, "phong-variant.wgsl").expect("valid");
+        assert_eq!(file.header.returns == model_file::Returns::Brdf, brdf);
+        let image = render_custom(&mut renderer, &scene, &file, &[shininess]);
+        let (mut floor, mut within, mut lit) = (0_usize, 0_usize, 0_usize);
+        for (px, py, pixel) in image.enumerate_pixels() {
+            let Some(p) = hand_floor_point(px, py) else {
+                continue;
+            };
+            let (l, v) = ((light - p).normalize(), (eye - p).normalize());
+            let n_dot_l = glam::DVec3::Y.dot(l).max(0.0);
+            let f = hand_phong(glam::DVec3::Y, l, v, shininess);
+            let expected = strength * f * if brdf { n_dot_l } else { 1.0 };
+            floor += 1;
+            lit += usize::from(expected > 0.05);
+            within += usize::from((f64::from(pixel[0]) - 255.0 * expected).abs() <= 1.5);
+        }
+        let share = within as f64 / floor as f64;
+        assert!(lit > 500, "{lit} lit pixels: the highlight is in view");
+        assert!(
+            share >= 0.999,
+            "brdf {brdf}: {within} of {floor} floor pixels match by hand"
+        );
+        images.push(image);
+    }
+    // The two differ where N·L is well below 1 (the light is 0.5 above the floor).
+    assert!(common::max_channel_difference(&images[0], &images[1]) >= 20);
+}
+
+/// The parameter block carries 32 values (BRDF Explorer's Disney file needs 13 floats): a model
+/// of 32 parameters returning a weighted sum of them gives that sum on the GPU evaluator, and
+/// the floor lights a model returning the last one alone as strength · p31.
+#[test]
+fn thirty_two_parameters_reach_the_model() {
+    use std::fmt::Write as _;
+
+    use specular_lab::gpu::lobe_eval::{LobeCase, LobeEvaluator};
+    let names: Vec<String> = (0..32).map(|i| format!("p{i}")).collect();
+    let (mut header, mut arguments) = (String::new(), String::new());
+    for name in &names {
+        let _ = writeln!(header, "// @param {name} 0..100 = 1 linear");
+        let _ = write!(arguments, ", {name}: f32");
+    }
+    let terms: Vec<String> = names
+        .iter()
+        .enumerate()
+        .map(|(i, name)| format!("{name} * {}.0", i + 1))
+        .collect();
+    let model = |name: &str, value: &str| {
+        let source = format!(
+            "// @model {name}\n{header}fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, \
+             h: vec3<f32>{arguments}) -> f32 {{\n    return {value};\n}}\n"
+        );
+        model_file::parse_model(&source, "many.wgsl").expect("valid")
+    };
+    let sum = model("Sum", &terms.join(" + "));
+    let values: Vec<f32> = (0..32).map(|i| 0.25 * (32 - i) as f32).collect();
+    let expected: f64 = values
+        .iter()
+        .enumerate()
+        .map(|(i, v)| f64::from(*v) * (i + 1) as f64)
+        .sum();
+    let evaluator = LobeEvaluator::new(gpu(), &sum).expect("builds");
+    let case = LobeCase::new([0.0, 0.0, 1.0], [0.0, 0.6, 0.8], [0.0, -0.6, 0.8]);
+    let got = evaluator.evaluate(gpu(), &[case], &values).expect("runs");
+    assert!(
+        (f64::from(got[0]) - expected).abs() < 1e-3,
+        "{got:?} vs {expected}"
+    );
+
+    let last = model("Last", "p31 * 0.01");
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene = black_floor_scene(dir.path());
+    let mut params = vec![0.0; 32];
+    params[31] = 50.0;
+    let image = render_custom(&mut FloorRenderer::new(gpu()), &scene, &last, &params);
+    let wanted = 255.0 * f64::from(scene.material.specular_strength) * 0.5;
+    let centre = image.get_pixel(W / 2, H - 1);
+    assert!(
+        (f64::from(centre[0]) - wanted).abs() <= 1.0,
+        "{centre:?} vs {wanted}"
+    );
+}
+
+/// The floor point at pixel centre (px + 0.5, py + 0.5) of a `W` × `H` image of `camera`, by
+/// unprojecting the pixel through the camera's f64 matrix onto the floor plane y = −0.5.
+fn floor_point_of(camera: &specular_lab::scene::Camera, px: f64, py: f64) -> Option<glam::DVec3> {
+    let inverse = camera
+        .view_projection_f64(f64::from(W) / f64::from(H))
+        .inverse();
+    let ndc_x = 2.0 * (px + 0.5) / f64::from(W) - 1.0;
+    let ndc_y = 1.0 - 2.0 * (py + 0.5) / f64::from(H);
+    let near = inverse.project_point3(glam::DVec3::new(ndc_x, ndc_y, 0.0));
+    let far = inverse.project_point3(glam::DVec3::new(ndc_x, ndc_y, 1.0));
+    let t = (-0.5 - near.y) / (far.y - near.y);
+    let p = near + t * (far - near);
+    (t > 0.0 && p.x.abs() <= 10.0 && p.z.abs() <= 10.0).then_some(p)
+}
+
+/// The highlight's second moments on the floor plane: each floor pixel's point (x, z) weighted
+/// by its brightness and by the floor area it covers; the angle of the principal axis from +x in
+/// degrees, and the ratio of the larger variance to the smaller.
+fn highlight_axis(image: &image::RgbaImage, camera: &specular_lab::scene::Camera) -> (f64, f64) {
+    let (mut sum, mut mx, mut mz) = (0.0, 0.0, 0.0);
+    let mut points = Vec::new();
+    for (px, py, pixel) in image.enumerate_pixels() {
+        let (x, y) = (f64::from(px), f64::from(py));
+        let (Some(p), Some(right), Some(below)) = (
+            floor_point_of(camera, x, y),
+            floor_point_of(camera, x + 1.0, y),
+            floor_point_of(camera, x, y + 1.0),
+        ) else {
+            continue;
+        };
+        let area = (right - p).cross(below - p).length();
+        let w = f64::from(pixel[0]) * area;
+        sum += w;
+        mx += w * p.x;
+        mz += w * p.z;
+        points.push((p, w));
+    }
+    let (mx, mz) = (mx / sum, mz / sum);
+    let (mut cxx, mut czz, mut cxz) = (0.0, 0.0, 0.0);
+    for (p, w) in points {
+        cxx += w * (p.x - mx).powi(2);
+        czz += w * (p.z - mz).powi(2);
+        cxz += w * (p.x - mx) * (p.z - mz);
+    }
+    let angle = 0.5 * (2.0 * cxz).atan2(cxx - czz);
+    let mean = 0.5 * (cxx + czz);
+    let spread = (0.25 * (cxx - czz).powi(2) + cxz * cxz).sqrt();
+    (angle.to_degrees(), (mean + spread) / (mean - spread))
+}
+
+/// Every model gets the tangent frame (+x, +z on the floor): the anisotropic Ward's highlight
+/// stretches along the tangent whose roughness is the larger, so swapping its two roughnesses
+/// turns the highlight's principal axis by 90°. Seen from above (a grazing view would stretch
+/// every highlight towards the viewer), the light beside the eye.
+#[test]
+fn the_anisotropic_highlight_turns_by_90_degrees_when_its_roughnesses_swap() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut scene = black_floor_scene(dir.path());
+    scene.camera.position = glam::Vec3::new(0.0, 1.5, 0.2);
+    scene.camera.pitch_deg = -89.0;
+    scene.light.position = glam::Vec3::new(0.0, 1.5, -0.2);
+    // Dim enough that the peak does not clip at 255.
+    scene.material.specular_strength = 0.05;
+    let file = load("anisotropic-ward.wgsl");
+    assert!(file.takes_frame, "its specular takes x and y");
+    assert!(
+        !load("phong.wgsl").takes_frame,
+        "a file of four vectors is called with four"
+    );
+    let mut renderer = FloorRenderer::new(gpu());
+    let mut axes = Vec::new();
+    for params in [[0.2, 0.06], [0.06, 0.2]] {
+        let image = render_custom(&mut renderer, &scene, &file, &params);
+        // Nothing bright at the image's edges: the moments see the whole highlight.
+        let peak = image.pixels().map(|p| p[0]).max().unwrap_or(0);
+        let edge = image
+            .enumerate_pixels()
+            .filter(|(x, y, _)| *x == 0 || *y == 0 || *x == W - 1 || *y == H - 1)
+            .map(|(_, _, p)| p[0])
+            .max()
+            .unwrap_or(0);
+        assert!(
+            (50..255).contains(&peak) && u32::from(edge) * 10 <= u32::from(peak),
+            "peak {peak}, edge {edge}"
+        );
+        let (angle, ratio) = highlight_axis(&image, &scene.camera);
+        eprintln!("alpha_x, alpha_y = {params:?}: axis {angle:.2}°, variance ratio {ratio:.2}");
+        assert!(ratio > 1.5, "{params:?}: elongated ({ratio})");
+        axes.push(angle);
+    }
+    // Along x (0°) when alpha_x is the larger, along z (±90°) when alpha_y is.
+    assert!(axes[0].abs() < 3.0, "{axes:?}");
+    assert!((axes[1].abs() - 90.0).abs() < 3.0, "{axes:?}");
+}
+
+/// An RGB model (its `specular` returns a `vec3`) shades the floor in colour, channel by channel,
+/// while its evaluator (the plots, the fit, the check) gives its luminance, Rec. 709 weights.
+#[test]
+fn an_rgb_model_shades_in_colour_and_evaluates_to_its_luminance() {
+    use specular_lab::gpu::lobe_eval::{LobeCase, LobeEvaluator};
+    let rgb = [0.9, 0.5, 0.1];
+    let source = format!(
+        "// @model Coloured constant\n\
+         fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> vec3<f32> {{\n\
+         \x20   return vec3<f32>({:?}, {:?}, {:?});\n}}\n",
+        rgb[0], rgb[1], rgb[2]
+    );
+    let file = model_file::parse_model(&source, "coloured.wgsl").expect("valid");
+    assert!(file.returns_rgb);
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene = black_floor_scene(dir.path());
+    let strength = f64::from(scene.material.specular_strength);
+    let image = render_custom(&mut FloorRenderer::new(gpu()), &scene, &file, &[]);
+    let pixel = image.get_pixel(W / 2, H - 1);
+    for (channel, value) in rgb.iter().enumerate() {
+        let wanted = 255.0 * strength * value;
+        assert!(
+            (f64::from(pixel[channel]) - wanted).abs() <= 1.0,
+            "channel {channel}: {pixel:?} vs {wanted}"
+        );
+    }
+    let evaluator = LobeEvaluator::new(gpu(), &file).expect("builds");
+    let case = LobeCase::new([0.0, 0.0, 1.0], [0.0, 0.6, 0.8], [0.0, -0.6, 0.8]);
+    let got = evaluator.evaluate(gpu(), &[case], &[]).expect("runs");
+    let luminance = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+    assert!(
+        (f64::from(got[0]) - luminance).abs() < 1e-6,
+        "{got:?} vs {luminance}"
+    );
 }

@@ -1,8 +1,9 @@
-//! The "Model files" section: users' lobes in WGSL or GLSL loaded by dialog, typed path or drop (at most
-//! [`MAX_MODEL_FILES`]), their parameters as sliders while a shown model uses them, and hot
-//! reload: each loaded file's folder is watched (`notify`, not recursive: editors replace a file
-//! on save), a changed file is read again, and a broken save keeps the last good version with
-//! its message (`file:line:col: ...`) shown.
+//! The "Model files" section: users' lobes in WGSL, GLSL or BRDF Explorer .brdf files loaded by
+//! dialog, typed path or drop (at most [`MAX_MODEL_FILES`]), each with its language and what it
+//! returns, their parameters as sliders (a .brdf bool a checkbox, a colour a colour picker)
+//! while a shown model uses them, and hot reload: each loaded file's folder is watched
+//! (`notify`, not recursive: editors replace a file on save), a changed file is read again, and
+//! a broken save keeps the last good version with its message (`file:line:col: ...`) shown.
 //!
 //! The scene holds what is loaded (`Scene::model_files`: paths and values), so undo, scene
 //! files and PNG exports carry it; this section keeps the checked files themselves, keyed by
@@ -18,7 +19,7 @@ use notify::Watcher as _;
 use super::choice_labels::{Resolved, file_color};
 use super::dialogs::{DialogPurpose, DialogRequest};
 use super::panel_env::{PanelEnv, PanelRequest, PanelSection};
-use crate::model_file::{self, ModelFile, ParamScale};
+use crate::model_file::{self, ModelFile, ParamKind, ParamScale};
 use crate::scene::{MAX_MODEL_FILES, ModelChoice, ModelFileRef, Scene, ViewMode};
 
 /// Whether `path` names a model file (`.wgsl` or `.glsl`), which a drop loads as a model, not
@@ -316,7 +317,8 @@ impl ModelFiles {
         }
     }
 
-    /// One slider per parameter of each model file the view shows (log rails for `log`).
+    /// The controls of each model file the view shows: a slider per number (log rails for
+    /// `log`), a checkbox per bool, a colour picker per colour (its three channels).
     fn param_sliders(&self, ui: &mut egui::Ui, scene: &mut Scene) {
         for choice in scene.choices_shown() {
             let ModelChoice::File(index) = choice else {
@@ -334,17 +336,43 @@ impl ModelFiles {
                     .entry(decl.name.clone())
                     .or_insert(decl.default);
                 *value = value.clamp(decl.min, decl.max);
-                let text = egui::RichText::new(format!("{}: {}", file.header.name, decl.name))
-                    .color(file_color(index));
-                // The name on its own row, wrapped: beside the slider a long model name would
-                // push the slider's number past the panel's edge.
-                let label = ui.label(text);
-                ui.add(
-                    egui::Slider::new(value, decl.min..=decl.max)
-                        .logarithmic(decl.scale == ParamScale::Log)
-                        .clamping(egui::SliderClamping::Always),
-                )
-                .labelled_by(label.id);
+            }
+            let params = &mut reference.params;
+            for decl in &file.header.params {
+                let label = |name: &str| {
+                    egui::RichText::new(format!("{}: {name}", file.header.name))
+                        .color(file_color(index))
+                };
+                match &decl.kind {
+                    ParamKind::Float => {
+                        let Some(value) = params.get_mut(&decl.name) else {
+                            continue;
+                        };
+                        // The name on its own row, wrapped: beside the slider a long model name
+                        // would push the slider's number past the panel's edge.
+                        let name = ui.label(label(&decl.name));
+                        ui.add(
+                            egui::Slider::new(value, decl.min..=decl.max)
+                                .logarithmic(decl.scale == ParamScale::Log)
+                                .clamping(egui::SliderClamping::Always),
+                        )
+                        .labelled_by(name.id);
+                    }
+                    ParamKind::Bool => {
+                        let Some(value) = params.get_mut(&decl.name) else {
+                            continue;
+                        };
+                        let mut on = *value != 0.0;
+                        if ui.checkbox(&mut on, label(&decl.name)).changed() {
+                            *value = f64::from(u8::from(on));
+                        }
+                    }
+                    // One picker for the three channels, shown at the first.
+                    ParamKind::Color { colour, channel: 0 } => {
+                        colour_picker(ui, params, colour, label(colour));
+                    }
+                    ParamKind::Color { .. } => {}
+                }
             }
             // Set by a fit's "also match the peak"; shown while it scales the floor.
             if (reference.specular_scale - 1.0).abs() > f64::EPSILON {
@@ -368,6 +396,28 @@ impl ModelFiles {
             }
         }
     }
+}
+
+/// The colour picker of the colour `colour` (its channels `colour_r`, `_g`, `_b` in `params`).
+fn colour_picker(
+    ui: &mut egui::Ui,
+    params: &mut std::collections::BTreeMap<String, f64>,
+    colour: &str,
+    label: egui::RichText,
+) {
+    let names = ["r", "g", "b"].map(|c| format!("{colour}_{c}"));
+    let mut rgb = names
+        .clone()
+        .map(|n| params.get(&n).copied().unwrap_or(0.0) as f32);
+    ui.horizontal_wrapped(|ui| {
+        let changed = egui::color_picker::color_edit_button_rgb(ui, &mut rgb).changed();
+        ui.label(label);
+        if changed {
+            for (name, value) in names.into_iter().zip(rgb) {
+                params.insert(name, f64::from(value).clamp(0.0, 1.0));
+            }
+        }
+    });
 }
 
 impl PanelSection for ModelFiles {
@@ -418,6 +468,10 @@ impl PanelSection for ModelFiles {
                     )
                     .on_hover_text(reference.path.display().to_string());
                 });
+                if let Some(file) = entry.and_then(|e| e.good.as_ref()) {
+                    // What the value is decides how the floor lights it: say it.
+                    ui.weak(details(file));
+                }
                 if let Some(error) = entry.and_then(|e| e.error.as_deref()) {
                     ui.colored_label(egui::Color32::LIGHT_RED, error);
                 }
@@ -473,6 +527,17 @@ impl PanelSection for ModelFiles {
             env.say(said);
         }
     }
+}
+
+/// A loaded file's details under its name: its language and what it returns,
+/// `GLSL · returns a BRDF (the floor adds f · N·L · light)`.
+#[must_use]
+pub fn details(file: &ModelFile) -> String {
+    format!(
+        "{} · returns {}",
+        file.language.name(),
+        file.header.returns.description()
+    )
 }
 
 /// Reads `reference` (its carried source, or its file) into an entry.

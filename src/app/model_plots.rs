@@ -33,7 +33,8 @@ use crate::scene::{ModelChoice, Scene};
 pub struct FileCurves {
     /// The file's index in the scene's `model_files`.
     pub index: usize,
-    /// The curves' name in legends and hover text: the `@model` name and " (GPU f32)".
+    /// The curves' name in legends and hover text: the `@model` name and " (GPU f32)"
+    /// ([`curve_name`]).
     pub name: String,
     /// The file's colour.
     pub color: egui::Color32,
@@ -48,10 +49,15 @@ pub struct FileCurves {
     pub error: Option<String>,
 }
 
-/// The legend and hover name of a model file's curves.
+/// The legend and hover name of a model file's curves; an RGB model's curves are its luminance
+/// and say so: `Lambert + GGX (luminance, Rec. 709; GPU f32)`.
 #[must_use]
 pub fn curve_name(file: &ModelFile) -> String {
-    format!("{} (GPU f32)", file.header.name)
+    if file.returns_rgb {
+        format!("{} (luminance, Rec. 709; GPU f32)", file.header.name)
+    } else {
+        format!("{} (GPU f32)", file.header.name)
+    }
 }
 
 /// A model file's content and values, as the curves' keys hold them.
@@ -367,6 +373,23 @@ pub fn value_at(curve: &Curve, x: f64) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_rgb_models_curves_say_they_are_its_luminance() {
+        let body = "fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> ";
+        let grey = crate::model_file::parse_model(
+            &format!("// @model Grey\n{body}f32 {{ return 1.0; }}\n"),
+            "grey.wgsl",
+        )
+        .expect("valid");
+        let rgb = crate::model_file::parse_model(
+            &format!("// @model Tinted\n{body}vec3<f32> {{ return vec3<f32>(1.0, 0.5, 0.0); }}\n"),
+            "tinted.wgsl",
+        )
+        .expect("valid");
+        assert_eq!(curve_name(&grey), "Grey (GPU f32)");
+        assert_eq!(curve_name(&rgb), "Tinted (luminance, Rec. 709; GPU f32)");
+    }
 
     #[test]
     fn value_at_interpolates_between_points() {

@@ -14,8 +14,8 @@ use crate::shading::Model;
 /// Model file commands.
 #[derive(Subcommand)]
 pub enum ModelCommand {
-    /// Check a model file (WGSL or GLSL with a `// @model` header) on the GPU: NaN/Inf and negative
-    /// values over hard cases, values above its bound, reciprocity, directional albedo against
+    /// Check a model file (WGSL or GLSL with a `// @model` header, or a BRDF Explorer .brdf file)
+    /// on the GPU: NaN/Inf and negative values over hard cases, values above its bound, reciprocity, directional albedo against
     /// incidence and the falloff's shape, at each parameter's range ends and default. Exits 0
     /// when clean, 1 when NaN/Inf or negative values are found, 2 for a bad file.
     Check {
@@ -198,7 +198,7 @@ fn run_fit(command: &ModelCommand) -> Result<(), Failure> {
     super::check_gpu_faults(&gpu)?;
     println!(
         "{} {} = {:.4} matches {} {exponent} {place} \
-             (rms of the peak-normalized residual {:.2e}{}; GPU f32 for the model, f64 \
+             (rms of the peak-normalized residual {:.2e}{}; GPU f32 for the {}model, f64 \
              mirror for {})",
         model.header.name,
         fit.name,
@@ -210,6 +210,7 @@ fn run_fit(command: &ModelCommand) -> Result<(), Failure> {
         } else {
             ""
         },
+        model.value_meaning(),
         target.name()
     );
     if fit.peak_scale.is_finite() {

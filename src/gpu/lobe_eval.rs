@@ -5,7 +5,8 @@
 use wgpu::util::DeviceExt as _;
 
 use super::GpuContext;
-use crate::model_file::{MAX_PARAMS, ModelFile};
+use super::floor::ModelParams;
+use crate::model_file::ModelFile;
 
 /// One input of the model: normal, towards the light, towards the viewer (normalized on the
 /// GPU, as the floor does; zero stays zero). Padded to `vec4`s as WGSL lays them out.
@@ -135,13 +136,12 @@ impl LobeEvaluator {
                 self.params
             )));
         }
-        let mut block = [0.0_f32; MAX_PARAMS];
-        block[..params.len()].copy_from_slice(params);
+        let block = ModelParams::from_f32(params);
         let uniform = gpu
             .device
             .create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("lobe params"),
-                contents: bytemuck::cast_slice(&block),
+                contents: bytemuck::bytes_of(&block),
                 usage: wgpu::BufferUsages::UNIFORM,
             });
         let mut values = Vec::with_capacity(cases.len());
@@ -223,7 +223,12 @@ mod tests {
         let source = crate::gpu::shader_source::lobe_eval_of(
             "fn specular(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>, h: vec3<f32>) -> f32 \
              { return 0.0; }",
-            0,
+            crate::gpu::shader_source::ModelShape {
+                params: 0,
+                frame: false,
+                rgb: false,
+                returns: crate::model_file::Returns::Factor,
+            },
         );
         crate::gpu::wgsl_layout::assert_matches_wgsl(
             &source,

@@ -9,7 +9,10 @@
 //! ```
 //!
 //! called with unit vectors towards the normal, the light and the viewer, `h` =
-//! normalize(l + v) (zero where l = -v), and the declared parameters in their order. It is called
+//! normalize(l + v) (zero where l = -v), and the declared parameters in their order; a function
+//! with two more vectors `x`, `y` after `h` gets the tangent frame (`shared/vectors.wgsl`: +x and
+//! +z on the floor), told by its argument count ([`rules::takes_frame`]). A BRDF Explorer
+//! `.brdf` file ([`brdf`]) is read into the same model. It is called
 //! for every point, the light or the viewer below the surface included: returning 0 there is the
 //! model's own job, as in an engine. It may call built-ins and its own helper functions; it may
 //! not declare bindings, entry points, pipeline overrides or loops (a loop that never ends would
@@ -25,6 +28,9 @@ use std::path::Path;
 
 use crate::bounded_read::read_bounded;
 
+pub mod brdf;
+pub mod brdf_glsl;
+pub mod brdf_param;
 pub mod glsl;
 pub mod header;
 pub mod language;
@@ -33,7 +39,7 @@ pub mod rules;
 pub mod scene_ref;
 pub mod wgsl;
 
-pub use header::{Header, MAX_PARAMS, ParamDecl, ParamScale};
+pub use header::{Header, MAX_PARAMS, ParamDecl, ParamKind, ParamScale, Returns};
 pub use language::{MODEL_EXTENSIONS, ModelLanguage, is_model_path};
 pub use scene_ref::{SceneModelError, resolve_scene_model, scene_model_ref};
 
@@ -98,6 +104,15 @@ pub enum ModelFileError {
         /// What is wrong, in one line.
         message: String,
     },
+    /// A `.brdf` file's container is wrong: not `analytic`, a bad parameter line, a block left
+    /// open.
+    #[error("{at}: {message}")]
+    Brdf {
+        /// Where.
+        at: Place,
+        /// What is wrong and what is expected.
+        message: String,
+    },
     /// The GLSL does not parse, does not validate, breaks a rule of model files, or naga cannot
     /// translate it to WGSL.
     #[error("{at}: {message}")]
@@ -117,6 +132,7 @@ impl ModelFileError {
             Self::NotUtf8 { at, .. }
             | Self::Header { at, .. }
             | Self::Wgsl { at, .. }
+            | Self::Brdf { at, .. }
             | Self::Glsl { at, .. } => Some(at),
             Self::Read { .. } => None,
         }
@@ -139,6 +155,12 @@ pub struct ModelFile {
     pub wgsl: String,
     /// A hash of the language and the source: pipelines built from it are cached by this.
     pub content_hash: u64,
+    /// Whether its `specular` takes the tangent frame `x`, `y` after `h` (files written before
+    /// the frame came take four vectors, and are called so).
+    pub takes_frame: bool,
+    /// Whether its `specular` returns RGB (a `vec3`): the floor shows the colour, the plots, the
+    /// fit and the check its luminance (Rec. 709, [`brdf_glsl::LUMINANCE`]).
+    pub returns_rgb: bool,
 }
 
 impl ModelFile {
@@ -154,17 +176,29 @@ impl ModelFile {
         text
     }
 
+    /// What its values are in the plots, the fit and the check: "" for one value, or
+    /// "luminance (Rec. 709) of " for an RGB model.
+    #[must_use]
+    pub fn value_meaning(&self) -> &'static str {
+        if self.returns_rgb {
+            "luminance (Rec. 709) of "
+        } else {
+            ""
+        }
+    }
+
     /// The parameters' default values, in order.
     #[must_use]
     pub fn default_params(&self) -> Vec<f64> {
         self.header.params.iter().map(|p| p.default).collect()
     }
 
-    /// The largest value the model claims to return: its `@bound`, else 1 for a model that is
-    /// not normalized and none for one that is.
+    /// The largest value the model claims to return: its `@bound`, else 1 for a specular
+    /// factor that is not normalized and none for a normalized one or a BRDF (whose peak grows
+    /// without limit as it narrows).
     #[must_use]
     pub fn bound(&self) -> Option<f64> {
-        self.header.bound.or(if self.header.normalized {
+        self.header.bound.or(if self.header.value_is_brdf() {
             None
         } else {
             Some(1.0)
@@ -209,22 +243,34 @@ pub fn parse_model_bytes(bytes: &[u8], origin: &str) -> Result<ModelFile, ModelF
     }
 }
 
-/// Checks a model file's source: its header, then its WGSL or GLSL, as `origin`'s extension
-/// says ([`ModelLanguage::of_origin`]).
+/// Checks a model file's source: its header, then its WGSL or GLSL, or a `.brdf` file's
+/// container and shader ([`brdf`]), as `origin`'s extension says ([`ModelLanguage::of_origin`]).
 ///
 /// # Errors
-/// [`ModelFileError::Header`], [`ModelFileError::Wgsl`] or [`ModelFileError::Glsl`], at their
-/// place in the file.
+/// [`ModelFileError::Header`], [`ModelFileError::Wgsl`], [`ModelFileError::Brdf`] or
+/// [`ModelFileError::Glsl`], at their place in the file.
 pub fn parse_model(source: &str, origin: &str) -> Result<ModelFile, ModelFileError> {
-    let header = header::parse_header(source, origin)?;
     let language = ModelLanguage::of_origin(origin);
-    let wgsl = match language {
+    let (header, wgsl) = match language {
         ModelLanguage::Wgsl => {
+            let header = header::parse_header(source, origin)?;
             wgsl::check_wgsl(source, origin, &header)?;
-            source.to_owned()
+            (header, source.to_owned())
         }
-        ModelLanguage::Glsl => glsl::translate_glsl(source, origin, &header)?,
+        ModelLanguage::Glsl => {
+            let header = header::parse_header(source, origin)?;
+            let wgsl = glsl::translate_glsl(source, origin, &header)?;
+            (header, wgsl)
+        }
+        ModelLanguage::Brdf => brdf::parse_brdf(source, origin)?,
     };
+    // The WGSL the shaders are built of, parsed once more: whether its `specular` takes the
+    // frame (it parsed and validated above; a failure here would be the tool's own).
+    let translated = wgpu::naga::front::wgsl::parse_str(&wgsl).ok();
+    let takes_frame = translated
+        .as_ref()
+        .is_some_and(|module| rules::takes_frame(module, &header));
+    let returns_rgb = translated.as_ref().is_some_and(rules::returns_rgb);
     let mut hasher = std::collections::hash_map::DefaultHasher::new();
     language.hash(&mut hasher);
     source.hash(&mut hasher);
@@ -235,5 +281,7 @@ pub fn parse_model(source: &str, origin: &str) -> Result<ModelFile, ModelFileErr
         source: source.to_owned(),
         wgsl,
         content_hash: hasher.finish(),
+        takes_frame,
+        returns_rgb,
     })
 }

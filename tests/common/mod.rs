@@ -352,9 +352,83 @@ pub fn show_file_against_builtin_phong(
     scene.model_files[0].params.insert("shininess".into(), 8.0);
 }
 
+/// Drops the shipped model `file` (a Phong twin) on a fresh window, checks it loads as a model
+/// file (not as a scene), and shows its difference from built-in Phong: the floor pixels'
+/// brightness, the brightest, and the image's pixel count.
+pub fn dropped_phong_twin_difference(file: &str) -> (Vec<u8>, u8, usize) {
+    let mut harness = app_harness(eframe::egui::vec2(1400.0, 1500.0));
+    drop_file(&mut harness, &shipped_model(file));
+    assert_eq!(
+        harness.state().scene.model_files.len(),
+        1,
+        "a drop loads it"
+    );
+    assert!(
+        harness.state().files.current.is_none(),
+        "not opened as a scene"
+    );
+    show_file_against_builtin_phong(&mut harness);
+    let image = settled_frame(&mut harness);
+    let floor = floor_brightness(&image);
+    let brightest = floor.iter().copied().max().unwrap_or(0);
+    println!(
+        "difference {file} − built-in Phong: {} floor pixels, brightest {brightest}",
+        floor.len()
+    );
+    let pixels = image.pixels().len();
+    (floor, brightest, pixels)
+}
+
+/// Sets the first model file's parameter `name` to `value` in the scene, as its slider does.
+pub fn set_first_file_param(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    name: &str,
+    value: f64,
+) {
+    harness
+        .state_mut()
+        .scene
+        .model_files
+        .first_mut()
+        .expect("a model file is loaded")
+        .params
+        .insert(name.to_owned(), value);
+}
+
 /// Runs the binary with `args` in `dir` and waits for it.
 pub fn specular_lab(args: &[&str], dir: &std::path::Path) -> std::process::Output {
     cli_command(args, dir).output().expect("the binary runs")
+}
+
+/// `render --model-file MODEL --param PARAM` of a 64 × 48 image into `out` in `dir`: its
+/// standard output, after asserting it exited 0 and wrote a PNG of that size.
+pub fn render_small_with_model(
+    dir: &std::path::Path,
+    model: &std::path::Path,
+    param: &str,
+    out: &str,
+) -> String {
+    let render = specular_lab(
+        &[
+            "render",
+            "--width",
+            "64",
+            "--height",
+            "48",
+            "--model-file",
+            model.to_str().expect("utf-8"),
+            "--param",
+            param,
+            "--out",
+            out,
+        ],
+        dir,
+    );
+    let stdout = String::from_utf8_lossy(&render.stdout).into_owned();
+    assert_eq!(render.status.code(), Some(0), "{stdout}{}", stderr(&render));
+    let image = image::open(dir.join(out)).expect("a PNG");
+    assert_eq!((image.width(), image.height()), (64, 48));
+    stdout
 }
 
 /// A run's standard error, as text.
@@ -557,4 +631,40 @@ pub fn max_abs_difference(a: &[f64], b: &[f64]) -> f64 {
         .zip(b)
         .map(|(x, y)| (x - y).abs())
         .fold(0.0, f64::max)
+}
+
+/// `count` (L, V) pairs of unit vectors above the surface about N = +Z (elevations from about
+/// 1° up, every azimuth), the same every run (a linear congruential generator), and the
+/// evaluator's cases for them.
+pub fn random_pairs_above(
+    count: usize,
+) -> (
+    Vec<[glam::DVec3; 2]>,
+    Vec<specular_lab::gpu::lobe_eval::LobeCase>,
+) {
+    let mut state = 0x2545_f491_u64;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut above = || {
+        let z = 0.02 + 0.98 * next();
+        let r = (1.0 - z * z).sqrt();
+        let phi = 2.0 * std::f64::consts::PI * next();
+        glam::DVec3::new(r * phi.cos(), r * phi.sin(), z)
+    };
+    let pairs: Vec<[glam::DVec3; 2]> = (0..count).map(|_| [above(), above()]).collect();
+    let cases = pairs
+        .iter()
+        .map(|[l, v]| {
+            specular_lab::gpu::lobe_eval::LobeCase::new(
+                [0.0, 0.0, 1.0],
+                l.as_vec3().to_array(),
+                v.as_vec3().to_array(),
+            )
+        })
+        .collect();
+    (pairs, cases)
 }
