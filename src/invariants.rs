@@ -28,14 +28,19 @@ pub const ORIGIN: &str = "fuzz-input";
 pub type Check = fn(&[u8]) -> Result<(), String>;
 
 /// The fuzz targets, by the name of their folder in `fuzz/corpus/` and `fuzz/fuzz_targets/`.
-pub const TARGETS: [(&str, Check); 6] = [
+pub const TARGETS: [(&str, Check); 7] = [
     ("scene_toml", scene_toml),
     ("png_scene", png_scene),
     ("texture", texture),
     ("cli_args", cli_args),
     ("model_file", model_file),
     ("glsl_model_file", glsl_model_file),
+    ("brdf_model_file", brdf_model_file),
 ];
+
+/// The name the .brdf model-file check gives its input: a `.brdf` name, which is what reads a
+/// model file as a BRDF Explorer file.
+pub const BRDF_ORIGIN: &str = "fuzz-input.brdf";
 
 /// The name the GLSL model-file check gives its input: a `.glsl` name, which is what sends a
 /// model file through the GLSL path.
@@ -233,6 +238,16 @@ pub fn glsl_model_file(bytes: &[u8]) -> Result<(), String> {
     model_file_named(bytes, GLSL_ORIGIN)
 }
 
+/// A BRDF Explorer `.brdf` file's bytes ([`BRDF_ORIGIN`]): the properties of [`model_file`],
+/// through the container's reader (its parameter block, its shader block) and the GLSL path: an
+/// accepted file builds into the tool's shaders, and a refusal points inside the file.
+///
+/// # Errors
+/// The broken property.
+pub fn brdf_model_file(bytes: &[u8]) -> Result<(), String> {
+    model_file_named(bytes, BRDF_ORIGIN)
+}
+
 /// The model-file properties for `bytes` read as a file named `origin`.
 fn model_file_named(bytes: &[u8], origin: &str) -> Result<(), String> {
     match model_file::parse_model_bytes(bytes, origin) {
@@ -380,8 +395,8 @@ pub struct Seed {
 /// (`assets/scenes/`) and each preset's file text for `scene_toml`; each exported PNG in
 /// `docs/presets/` and each preset exported here for `png_scene`; the embedded wood and those
 /// PNGs for `texture`; `--scene` with each preset's name and each shipped scene's path for
-/// `cli_args`; each shipped WGSL model (`assets/models/`) for `model_file` and each GLSL one for
-/// `glsl_model_file`. A property that holds
+/// `cli_args`; each shipped WGSL model (`assets/models/`) for `model_file`, each GLSL one for
+/// `glsl_model_file` and each .brdf one for `brdf_model_file`. A property that holds
 /// because everything is refused fails on these.
 ///
 /// # Errors
@@ -450,6 +465,13 @@ pub fn must_accept(root: &Path) -> Result<Vec<Seed>, String> {
             read(&path)?,
         ));
     }
+    for path in files("assets/models", "brdf")? {
+        seeds.push(seed(
+            "brdf_model_file",
+            path.display().to_string(),
+            read(&path)?,
+        ));
+    }
     Ok(seeds)
 }
 
@@ -474,6 +496,7 @@ pub fn accepts(target: &str, bytes: &[u8]) -> bool {
         }
         "model_file" => model_file::parse_model_bytes(bytes, ORIGIN).is_ok(),
         "glsl_model_file" => model_file::parse_model_bytes(bytes, GLSL_ORIGIN).is_ok(),
+        "brdf_model_file" => model_file::parse_model_bytes(bytes, BRDF_ORIGIN).is_ok(),
         _ => false,
     }
 }

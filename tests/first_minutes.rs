@@ -95,11 +95,11 @@ fn load_with_enter(harness: &mut Harness<'_, SpecularApp>, path: &std::path::Pat
     harness.state_mut().models.path_text.clear();
     harness.run();
     let field =
-        harness.get_by_role_and_label(egui::accesskit::Role::TextInput, "WGSL or GLSL file");
+        harness.get_by_role_and_label(egui::accesskit::Role::TextInput, "WGSL, GLSL or .brdf file");
     field.focus();
     harness.run();
     harness
-        .get_by_role_and_label(egui::accesskit::Role::TextInput, "WGSL or GLSL file")
+        .get_by_role_and_label(egui::accesskit::Role::TextInput, "WGSL, GLSL or .brdf file")
         .type_text(&path.display().to_string());
     harness.run();
     harness.key_press(egui::Key::Enter);

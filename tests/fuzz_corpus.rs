@@ -41,11 +41,18 @@ fn every_shipped_scene_preset_model_and_exported_png_is_accepted() {
     assert!(count("cli_args") >= 4 + presets, "{counts:?}");
     assert!(count("texture") >= 1, "{counts:?}");
     assert_eq!(count("model_file"), 8, "{counts:?}");
-    let glsl = std::fs::read_dir(root.join("assets/models"))
-        .expect("assets/models")
-        .filter_map(Result::ok)
-        .filter(|e| e.path().extension().is_some_and(|x| x == "glsl"))
-        .count();
-    assert!(glsl >= 2, "{glsl} shipped GLSL models");
+    let shipped = |extension: &str| {
+        std::fs::read_dir(root.join("assets/models"))
+            .expect("assets/models")
+            .filter_map(Result::ok)
+            .filter(|e| e.path().extension().is_some_and(|x| x == extension))
+            .count()
+    };
+    let (glsl, brdf) = (shipped("glsl"), shipped("brdf"));
+    assert!(
+        glsl >= 2 && brdf >= 3,
+        "{glsl} GLSL and {brdf} .brdf models shipped"
+    );
     assert_eq!(count("glsl_model_file"), glsl, "{counts:?}");
+    assert_eq!(count("brdf_model_file"), brdf, "{counts:?}");
 }

@@ -362,7 +362,7 @@ fn load_a_model_file(trial: &mut Trial) {
     let ggx = common::shipped_model("ggx.wgsl");
     trial.type_into(
         Role::TextInput,
-        "WGSL or GLSL file",
+        "WGSL, GLSL or .brdf file",
         &ggx.display().to_string(),
     );
     assert_eq!(trial.scene().model_files.len(), 1, "loaded");

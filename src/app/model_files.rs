@@ -484,7 +484,7 @@ impl PanelSection for ModelFiles {
             // Wrapped: in the panel's width Browse… goes to the next row instead of under the
             // scroll bar.
             ui.horizontal_wrapped(|ui| {
-                let label = ui.label("WGSL or GLSL file");
+                let label = ui.label("WGSL, GLSL or .brdf file");
                 let field = ui
                     .add(
                         egui::TextEdit::singleline(&mut self.path_text)
