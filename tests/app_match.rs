@@ -192,6 +192,8 @@ fn a_model_files_parameter_is_fitted_in_the_background_as_fit_param_fits_it_and_
     );
     harness.get_by_label_contains("roughness of GGX (Trowbridge-Reitz) = ");
     harness.get_by_label_contains("residual (peak-normalized): RMS ");
+    harness.get_by_label("Use").scroll_to_me();
+    harness.run();
     harness.get_by_label("Use").click();
     harness.run();
     assert_eq!(
@@ -309,6 +311,8 @@ fn also_matching_the_peak_sets_the_specular_scale_that_makes_the_fitted_lobe_pea
         "peak scale {scale}, expected {expected}"
     );
     harness.get_by_label_contains("peak matched by a specular scale of ×");
+    harness.get_by_label("Use").scroll_to_me();
+    harness.run();
     harness.get_by_label("Use").click();
     harness.run();
     let reference = &harness.state().scene.model_files[0];
@@ -327,6 +331,8 @@ fn also_matching_the_peak_sets_the_specular_scale_that_makes_the_fitted_lobe_pea
     let (scaled_profile, scaled_falloff) = profile_peak(&mut harness);
     // The panel says the floor is scaled, and ×1 takes it back.
     harness.get_by_label_contains("specular ×");
+    harness.get_by_label("×1").scroll_to_me();
+    harness.run();
     harness.get_by_label("×1").click();
     harness.run();
     assert_eq!(harness.state().scene.model_files[0].specular_scale, 1.0);

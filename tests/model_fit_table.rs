@@ -191,3 +191,30 @@ fn model_fit_over_the_floor_pixels_from_the_command_line() {
         String::from_utf8_lossy(&bad.stderr).contains("--scene: only with --over floor-pixels")
     );
 }
+
+#[test]
+fn a_brdf_copy_of_blinn_phong_fits_back_its_exponent_with_a_peak_scale_of_one() {
+    // blinn-phong.brdf returns the chapter's factor over N·L: lit by N·L on the floor it is the
+    // built-in lobe, so over the plane (N·L fixed) and over the floor pixels (N·L varying) the
+    // fit gives 32 back and nothing to scale.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = data("assets/models/blinn-phong.brdf");
+    let file = file.to_str().expect("utf-8 path");
+    for over in [&["--incidence", "30"][..], &["--over", "floor-pixels"][..]] {
+        let mut args = vec!["model", "fit", file, "--to", "blinn-phong:32"];
+        args.extend_from_slice(over);
+        let out = crate::common::cli_command(&args, dir.path())
+            .output()
+            .expect("runs");
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert_eq!(out.status.code(), Some(0), "{over:?}: {stdout}");
+        assert!(
+            stdout.contains("shininess = 32.0000 matches Blinn-Phong 32"),
+            "{over:?}: {stdout}"
+        );
+        assert!(
+            stdout.contains("a specular scale of ×1.0000"),
+            "{over:?}: {stdout}"
+        );
+    }
+}

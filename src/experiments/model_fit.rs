@@ -12,6 +12,10 @@
 //!
 //! [`fit_param_floor`] fits over the floor pixels of a scene's camera instead: the same least
 //! squares of peak-normalized lobes, at each pixel's (N, L, V), one dispatch per value tried.
+//!
+//! What is compared is what the floor shows: a model that returns a BRDF (`@returns brdf`, every
+//! `.brdf` file) as f · N·L, a factor as it is; so a `.brdf` copy of a chapter's lobe fits back
+//! its exponent with a peak scale of 1, over the plane and over the floor pixels alike.
 
 use glam::DVec3;
 
@@ -19,7 +23,7 @@ use crate::analysis::matching::floor_configs;
 use crate::analysis::numeric::golden_section;
 use crate::gpu::GpuContext;
 use crate::gpu::lobe_eval::{LobeCase, LobeEvalError, LobeEvaluator};
-use crate::model_file::{ModelFile, ParamScale};
+use crate::model_file::{ModelFile, ParamScale, Returns};
 use crate::scene::Scene;
 use crate::shading::{self, Model};
 
@@ -126,6 +130,7 @@ fn fit_over(
         .collect();
     let wanted_peak = peak_of(&wanted);
     let wanted = peak_normalized(wanted);
+    let lit = floor_weights(model, configs);
     let cases: Vec<LobeCase> = configs
         .iter()
         .map(|(n, l, v)| {
@@ -149,7 +154,14 @@ fn fit_over(
         params[param] = value_at(t) as f32;
         match evaluator.evaluate(gpu, &cases, &params) {
             Ok(values) => {
-                let got: Vec<f64> = values.iter().map(|v| f64::from(*v)).collect();
+                // What the floor shows of the model: a BRDF's f · N·L, a factor as it is (for a
+                // BRDF the light's N·L varies over the floor's pixels, and the peak to match is
+                // the floor's).
+                let got: Vec<f64> = values
+                    .iter()
+                    .zip(&lit)
+                    .map(|(v, w)| f64::from(*v) * w)
+                    .collect();
                 let peak = peak_of(&got);
                 let got = peak_normalized(got);
                 let sum: f64 = got.iter().zip(&wanted).map(|(a, b)| (a - b).powi(2)).sum();
@@ -208,6 +220,22 @@ fn fit_over(
             f64::NAN
         },
     })
+}
+
+/// What the floor multiplies `model`'s value by at each of `configs` (N, L, V; L and V need
+/// not be unit): N·L for a model that returns a BRDF (`@returns brdf`), 1 for a factor.
+fn floor_weights(model: &ModelFile, configs: &[(DVec3, DVec3, DVec3)]) -> Vec<f64> {
+    configs
+        .iter()
+        .map(|(n, l, _)| {
+            // The floor configurations carry L unnormalized (light − point).
+            if model.header.returns == Returns::Brdf {
+                n.dot(l.normalize_or_zero()).max(0.0)
+            } else {
+                1.0
+            }
+        })
+        .collect()
 }
 
 /// The largest finite value of `values` (0 when there is none above 0).
