@@ -435,7 +435,9 @@ fn the_measured_error_goes_when_the_scene_changes() {
         harness.step();
         std::thread::sleep(std::time::Duration::from_millis(20));
         assert!(
-            start.elapsed() < std::time::Duration::from_mins(1),
+            // A loaded machine's full run shares its cores with the other tests: a bound for a
+            // hang, not a timing.
+            start.elapsed() < std::time::Duration::from_mins(5),
             "no figure"
         );
     }

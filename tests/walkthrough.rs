@@ -330,12 +330,18 @@ fn cut_numbers(harness: &Harness<'_, SpecularApp>) -> Vec<String> {
         })
         .filter_map(|node| {
             let ak = node.accesskit_node();
+            // A text field's content scrolls inside the field: that is not a cut.
+            if std::iter::successors(ak.parent(), accesskit_consumer_parent)
+                .any(|p| p.role() == Role::TextInput)
+            {
+                return None;
+            }
             let text = ak.label().or_else(|| ak.value())?;
             if !text.chars().any(|c| c.is_ascii_digit()) || ak.bounding_box().is_none() {
                 return None;
             }
             let rect = node.rect();
-            let in_panel = rect.min.x < panel.center().x && rect.min.y < panel.max.y;
+            let in_panel = rect.min.x < panel.center().x && rect.center().y < panel.max.y;
             let limit = if in_panel {
                 panel.center().x - MARGIN
             } else {
@@ -345,6 +351,13 @@ fn cut_numbers(harness: &Harness<'_, SpecularApp>) -> Vec<String> {
                 .then(|| format!("{text:?} ends at x = {:.1}, past {limit:.1}", rect.max.x))
         })
         .collect()
+}
+
+/// The parent of `node` in the accessibility tree.
+fn accesskit_consumer_parent<'a>(
+    node: &egui_kittest::kittest::AccessKitNode<'a>,
+) -> Option<egui_kittest::kittest::AccessKitNode<'a>> {
+    node.parent()
 }
 
 /// Checks that no number is cut after `task`.

@@ -775,7 +775,10 @@ impl SpecularApp {
                 .show(ui, self.gpu.viewport.as_mut(), &self.scene);
             if let Some(message) = &self.message {
                 ui.separator();
-                ui.label(message);
+                // One row, so the viewport's size never depends on a message: a long one (a
+                // file's whole path) ends in "…" at the window's edge and shows whole on hover.
+                ui.add(egui::Label::new(message.as_str()).truncate())
+                    .on_hover_text(message.as_str());
             }
         });
     }
