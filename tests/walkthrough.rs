@@ -331,7 +331,7 @@ fn cut_numbers(harness: &Harness<'_, SpecularApp>) -> Vec<String> {
         .filter_map(|node| {
             let ak = node.accesskit_node();
             // A text field's content scrolls inside the field: that is not a cut.
-            if std::iter::successors(ak.parent(), accesskit_consumer_parent)
+            if std::iter::successors(ak.parent(), egui_kittest::kittest::AccessKitNode::parent)
                 .any(|p| p.role() == Role::TextInput)
             {
                 return None;
@@ -351,13 +351,6 @@ fn cut_numbers(harness: &Harness<'_, SpecularApp>) -> Vec<String> {
                 .then(|| format!("{text:?} ends at x = {:.1}, past {limit:.1}", rect.max.x))
         })
         .collect()
-}
-
-/// The parent of `node` in the accessibility tree.
-fn accesskit_consumer_parent<'a>(
-    node: &egui_kittest::kittest::AccessKitNode<'a>,
-) -> Option<egui_kittest::kittest::AccessKitNode<'a>> {
-    node.parent()
 }
 
 /// Checks that no number is cut after `task`.

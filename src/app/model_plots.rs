@@ -131,25 +131,6 @@ fn evaluate<T>(
     }
 }
 
-/// The background jobs of one shown model file's three curves, each under the key of what it
-/// depends on.
-#[derive(Default)]
-struct FileJobs {
-    falloff: KeyedJob<LobeKey, Result<Curve, String>>,
-    profile: KeyedJob<(LobeKey, ProfileInputs), Result<Curve, String>>,
-    polar: KeyedJob<(LobeKey, u64), Result<Polar, String>>,
-}
-
-impl FileJobs {
-    fn runs(&self) -> u64 {
-        self.falloff.runs() + self.profile.runs() + self.polar.runs()
-    }
-
-    fn is_running(&self) -> bool {
-        self.falloff.is_running() || self.profile.is_running() || self.polar.is_running()
-    }
-}
-
 /// What a curve's background job evaluates: the file at its values on the viewport's device.
 struct CurveJob<'a> {
     ctx: &'a egui::Context,
@@ -182,7 +163,24 @@ impl CurveJob<'_> {
     }
 }
 
+/// The background jobs of one shown model file's three curves, each under the key of what it
+/// depends on.
+#[derive(Default)]
+struct FileJobs {
+    falloff: KeyedJob<LobeKey, Result<Curve, String>>,
+    profile: KeyedJob<(LobeKey, ProfileInputs), Result<Curve, String>>,
+    polar: KeyedJob<(LobeKey, u64), Result<Polar, String>>,
+}
+
 impl FileJobs {
+    fn runs(&self) -> u64 {
+        self.falloff.runs() + self.profile.runs() + self.polar.runs()
+    }
+
+    fn is_running(&self) -> bool {
+        self.falloff.is_running() || self.profile.is_running() || self.polar.is_running()
+    }
+
     /// Starts a job for each curve whose inputs differ from its last job's.
     fn start_changed(
         &mut self,
@@ -336,9 +334,10 @@ impl ModelCurves {
         let profile_inputs = ProfileInputs::of(scene);
         let incidence = incidence_deg(scene);
         let mut curves = Vec::new();
+        // The polar lobe exists only for a light above the horizon.
+        let lit = incidence.is_finite() && incidence < 90.0;
         for (index, file, params) in shown {
             let jobs = self.files.entry(index).or_default();
-            let lit = incidence.is_finite() && incidence < 90.0;
             let job = CurveJob {
                 ctx,
                 evaluators: &self.evaluators,

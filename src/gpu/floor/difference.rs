@@ -371,12 +371,10 @@ impl FloorRenderer {
             gpu.queue.write_buffer(
                 &pass.floor_uniforms[i],
                 0,
-                bytemuck::bytes_of(&match side {
-                    SideModel::Custom(c) => {
-                        FloorUniforms::new(scene, aspect, model).with_model_scale(c.specular_scale)
-                    }
-                    SideModel::Builtin(_) => FloorUniforms::new(scene, aspect, model),
-                }),
+                bytemuck::bytes_of(
+                    &FloorUniforms::new(scene, aspect, model)
+                        .with_model_scale(side.specular_scale()),
+                ),
             );
             if let SideModel::Custom(c) = side {
                 self.ensure_params_slot(device, i);

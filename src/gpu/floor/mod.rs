@@ -243,10 +243,8 @@ impl FloorRenderer {
             self.ensure_slot(&gpu.device, draw.slot, draw.key.textured);
             let [_, _, w, h] = draw.viewport;
             let aspect = f64::from(w.max(1)) / f64::from(h.max(1));
-            let mut uniforms = FloorUniforms::new(scene, aspect, draw.model);
-            if let SideModel::Custom(c) = sides[draw.slot] {
-                uniforms = uniforms.with_model_scale(c.specular_scale);
-            }
+            let uniforms = FloorUniforms::new(scene, aspect, draw.model)
+                .with_model_scale(sides[draw.slot].specular_scale());
             gpu.queue.write_buffer(
                 &self.slots[draw.slot].uniforms,
                 0,

@@ -30,6 +30,18 @@ pub enum SideModel<'a> {
     Custom(CustomModel<'a>),
 }
 
+impl SideModel<'_> {
+    /// What the floor multiplies this side's specular value by: a model file's
+    /// `specular_scale`, 1 for a built-in model.
+    #[must_use]
+    pub fn specular_scale(&self) -> f32 {
+        match self {
+            Self::Builtin(_) => 1.0,
+            Self::Custom(c) => c.specular_scale,
+        }
+    }
+}
+
 /// The built-in model of each place: `model` (twice) in single view, Phong on the left and
 /// Blinn-Phong on the right otherwise.
 fn place_models(scene: &Scene) -> [Model; 2] {
