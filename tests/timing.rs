@@ -54,11 +54,13 @@ fn a_batch_of_passes_is_divided_into_one_pass_time() {
                       ts: Option<wgpu::RenderPassTimestampWrites<'_>>| {
         fill.record(encoder, &target, ts);
     };
-    // Three rounds, a lone pass and a batch of eight in turns. The rasterizer shares the
-    // machine's cores with whatever else runs (the other tests, a build): that only ever adds
-    // time, so each figure below is the least disturbed round's.
+    // Rounds of a lone pass and a batch of eight in turns. The rasterizer shares the machine's
+    // cores with whatever else runs (the other tests, a build): that only ever adds time, so
+    // each figure below is the least disturbed round's, and rounds go on (up to ten) until
+    // one undisturbed enough has been seen. More rounds only lower a least figure; a missing
+    // or wrong division stays 2× to 8× off however many rounds run.
     let (mut one, mut per_pass, mut clocks) = (f64::INFINITY, f64::INFINITY, 0.0_f64);
-    for _ in 0..3 {
+    for _ in 0..10 {
         let single = time_passes_batched(gpu, 2, 9, 1, &mut record);
         let batched = time_passes_batched(gpu, 2, 9, 8, &mut record);
         assert_eq!(batched.batch, 8);
@@ -66,6 +68,9 @@ fn a_batch_of_passes_is_divided_into_one_pass_time() {
         one = one.min(single.gpu.expect("timestamps").median_ms);
         per_pass = per_pass.min(batched_gpu);
         clocks = clocks.max(batched_gpu / batched.wall.median_ms);
+        if clocks > 0.6 && per_pass < one * 3.0 {
+            break;
+        }
     }
     eprintln!(
         "one pass {one} ms, batched per pass {per_pass} ms, GPU / wall clock per batched pass \
@@ -82,7 +87,8 @@ fn a_batch_of_passes_is_divided_into_one_pass_time() {
         "GPU time / wall clock of a batched pass: {clocks}"
     );
     // Across batch sizes: under load a lone pass's frames carry the scheduler's delays
-    // undivided (measured 6.5 ms against 2.6 ms batched in a full parallel test run; 1.9 against
+    // undivided (measured 6.5 ms against 2.6 ms batched in a full parallel test run, and on CI once a
+    // batched 6.9 against a lone 1.8 over three rounds; 1.9 against
     // 1.8 idle), so the two agree only to a few times; a missing division reads 8×.
     assert!(
         per_pass < one * 3.0,
