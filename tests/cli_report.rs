@@ -208,7 +208,18 @@ fn bench_prints_every_section_and_each_ratio_is_its_two_medians() {
     let dir = tempfile::tempdir().expect("tempdir");
     let out = specular_lab(
         &[
-            "bench", "--width", "64", "--height", "36", "--frames", "3", "--rounds", "1",
+            "bench",
+            "--width",
+            "64",
+            "--height",
+            "36",
+            "--frames",
+            "3",
+            "--rounds",
+            "1",
+            // Section 6 has its own test (tests/drag_bench.rs).
+            "--drag-seconds",
+            "0",
         ],
         dir.path(),
     );
@@ -221,13 +232,13 @@ fn bench_prints_every_section_and_each_ratio_is_its_two_medians() {
         "3. floor frame without vs with a depth buffer",
         "4. Phong vs Blinn-Phong at 64×36, 1 interleaved rounds",
         "5. start to first rendered frame",
-        "6. interactive frame rate",
+        "6. interactive frame rate: skipped (--drag-seconds 0)",
         "7. 4K export",
     ] {
         assert!(text.contains(section), "no section {section:?}");
     }
-    // Without a display the two windowed sections say why instead of timing nothing.
-    assert_eq!(text.matches("skipped: no DISPLAY").count(), 2);
+    // Without a display the start-up section says why instead of timing nothing.
+    assert_eq!(text.matches("skipped: no DISPLAY").count(), 1);
     // Sections 1-3 print two timings each (3 repeats section 1's floor frame), and the frame
     // times at 800×600 and 1920×1080 one each: eight, every one of 3 frames.
     let stats = frame_stats(&text);

@@ -24,6 +24,7 @@ mod cli_plot;
 mod cli_report;
 mod dialogs;
 mod docs;
+mod drag_bench;
 mod first_minutes;
 mod fuzz_corpus;
 mod gpu_reference;

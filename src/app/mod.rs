@@ -6,6 +6,8 @@ mod camera_control;
 mod choice_labels;
 mod clamp_note;
 mod dialogs;
+pub mod drag_probe;
+mod empty_window;
 mod error_readout;
 mod export_labels;
 mod files;
@@ -25,7 +27,6 @@ mod plot_legend;
 mod plots;
 pub mod preview;
 mod shininess_slider;
-mod sweep;
 mod viewport;
 mod windows;
 
@@ -42,6 +43,7 @@ use crate::shading::Model;
 
 pub use choice_labels::{Resolved, choice_label};
 pub use dialogs::{DialogPurpose, DialogRequest, FileChooser, FileDialogs, native_chooser};
+pub use empty_window::run_empty_window;
 pub use files::{FileState, plot_csv};
 pub use gpu_slot::GpuSlot;
 pub use matching::{FitOver, MatchState, ModelFitResult, ModelFitState};
@@ -49,7 +51,6 @@ pub use model_files::ModelFiles;
 pub use model_plots::FileCurves;
 pub use panel_env::{PanelEnv, PanelRequest, PanelSection};
 pub use plots::{ANGULAR_PLOT, POLAR_PLOT, PROFILE_PLOT, PlotSettings};
-pub use sweep::SWEEP_VAR;
 pub use viewport::{Pick, Viewport, pick};
 pub use windows::albedo::{ALBEDO_EXPORT, ALBEDO_PLOT};
 pub use windows::brdf_settings::{BRDF_WINDOWS_KEY, BrdfWindowSettings};
@@ -196,8 +197,8 @@ pub struct SpecularApp {
     pub undoer: egui::util::undoer::Undoer<Scene>,
     ui_ms: f64,
     first_frame_reported: bool,
-    /// The scripted sweep of the frame-rate benchmark, when asked for.
-    sweep: Option<sweep::ShininessSweep>,
+    /// The drag benchmark's probe (prints only when asked for).
+    drag_probe: drag_probe::DragProbe,
     /// The window was asked to close with unsaved changes: the prompt is up.
     pub close_prompt: bool,
     /// The user chose to close (after saving or discarding): the next close goes through.
@@ -217,7 +218,14 @@ impl SpecularApp {
     /// in the status line and the bad bytes kept beside the file (see [`persistence`]).
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
-        Self::with_storage(cc, cc.storage, persistence::storage_file().as_deref())
+        let mut app = Self::with_storage(cc, cc.storage, persistence::storage_file().as_deref());
+        // The drag benchmark's scene, opened as a user would open it.
+        if let Some(path) = drag_probe::scene_file() {
+            app.message = Some(match app.files.open(&path, &mut app.scene) {
+                Ok(message) | Err(message) => message,
+            });
+        }
+        app
     }
 
     /// As [`SpecularApp::new`], restoring from `storage`, which eframe read from `storage_file`.
@@ -271,7 +279,7 @@ impl SpecularApp {
             undoer: new_undoer(),
             ui_ms: 0.0,
             first_frame_reported: false,
-            sweep: sweep::ShininessSweep::from_env(),
+            drag_probe: drag_probe::DragProbe::default(),
             close_prompt: false,
             close_confirmed: false,
             shown_title: String::new(),
@@ -346,13 +354,6 @@ impl SpecularApp {
     #[must_use]
     pub fn window_title(&self) -> &str {
         &self.shown_title
-    }
-
-    /// The frame-rate benchmark's scripted sweep, when it runs.
-    fn step_sweep(&mut self, ctx: &egui::Context) {
-        if let Some(sweep) = &mut self.sweep {
-            sweep.step(ctx, &mut self.scene, self.gpu.viewport.as_ref(), self.ui_ms);
-        }
     }
 
     /// An Open over unsaved changes to the open document asks first, as a close does: save
@@ -532,6 +533,7 @@ impl SpecularApp {
                 if let Err(e) = viewport.show(ui, &mut self.scene, self.models.resolved()) {
                     self.message = Some(format!("render failed: {e}"));
                 }
+                drag_probe::note(ui.ctx(), || "viewport".to_owned(), viewport.rect());
             }
             (None, problem) => {
                 ui.label(problem.as_deref().unwrap_or("no GPU"));
@@ -787,7 +789,7 @@ impl SpecularApp {
 impl eframe::App for SpecularApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let start = Instant::now();
-        self.step_sweep(ui.ctx());
+        let renders_before = self.gpu.viewport.as_ref().map(Viewport::render_count);
         self.handle_keys(ui);
         egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
         self.route_dialog_answer();
@@ -851,6 +853,16 @@ impl eframe::App for SpecularApp {
             ui.ctx().request_repaint();
         }
         self.ui_ms = start.elapsed().as_secs_f64() * 1000.0;
+        if let Some(v) = &self.gpu.viewport {
+            let cost = drag_probe::FrameCost {
+                ui_ms: self.ui_ms,
+                rendered: renders_before != Some(v.render_count()),
+                viewport_gpu_ms: v.last_render_ms(),
+                viewport_pixels: v.size(),
+            };
+            self.drag_probe
+                .end_frame(ui.ctx(), v.render_count() > 0, cost);
+        }
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
@@ -890,6 +902,10 @@ pub fn native_options() -> Result<eframe::NativeOptions, GpuError> {
         persistence_path: persistence::storage_file(),
         ..Default::default()
     };
+    if drag_probe::enabled() {
+        // The drag benchmark drags at the screen's pixels: the window at its corner.
+        options.viewport = options.viewport.with_position([0.0, 0.0]);
+    }
     options.wgpu_options.wgpu_setup =
         with_app_device(eframe::egui_wgpu::WgpuSetup::CreateNew(setup));
     Ok(options)

@@ -351,12 +351,20 @@ impl ModelFiles {
                         // The name on its own row, wrapped: beside the slider a long model name
                         // would push the slider's number past the panel's edge.
                         let name = ui.label(label(&decl.name));
-                        ui.add(
-                            egui::Slider::new(value, decl.min..=decl.max)
-                                .logarithmic(decl.scale == ParamScale::Log)
-                                .clamping(egui::SliderClamping::Always),
-                        )
-                        .labelled_by(name.id);
+                        let slider = ui
+                            .add(
+                                egui::Slider::new(value, decl.min..=decl.max)
+                                    .logarithmic(decl.scale == ParamScale::Log)
+                                    .clamping(egui::SliderClamping::Always),
+                            )
+                            .labelled_by(name.id);
+                        // The first shown model file's first slider: what the drag benchmark
+                        // drags.
+                        super::drag_probe::note(
+                            ui.ctx(),
+                            || "model parameter".to_owned(),
+                            slider.rect,
+                        );
                     }
                     ParamKind::Bool => {
                         let Some(value) = params.get_mut(&decl.name) else {

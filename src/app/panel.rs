@@ -264,6 +264,7 @@ fn light_controls(ui: &mut egui::Ui, light: &mut Light) {
                 .drag_value_speed(0.01)
                 .clamping(egui::SliderClamping::Never),
         );
+        super::drag_probe::note(ui.ctx(), || name.to_owned(), response.rect);
         clamp_note::enforce(
             ui,
             &response,

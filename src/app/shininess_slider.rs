@@ -94,6 +94,7 @@ pub fn show(ui: &mut egui::Ui, value: &mut f32, label: egui::RichText, name: &st
         egui::vec2(ui.available_width(), height),
         egui::Sense::click_and_drag(),
     );
+    super::drag_probe::note(ui.ctx(), || format!("{name} rail"), rect);
     let mut current = f64::from(*value);
     let radius = 0.5 * height - 2.0;
     let rail = rect.shrink2(egui::vec2(radius, 0.0));

@@ -31,6 +31,39 @@ pub struct BenchArgs {
     /// Interleaved rounds of the Phong against Blinn-Phong comparison.
     #[arg(long, default_value_t = 5)]
     pub rounds: usize,
+    /// Each drag of section 6 (the interactive frame rate), in seconds; 0 skips the section.
+    #[arg(long, default_value_t = 4.0, value_parser = parse_drag_seconds)]
+    pub drag_seconds: f64,
+    /// The drags of section 6 to run, comma-separated (`single/shininess-rail`,
+    /// `side-by-side/orbit`, …); all when left out. The empty window always runs.
+    #[arg(long, value_delimiter = ',', value_parser = parse_drag_case)]
+    pub drag_cases: Vec<String>,
+    /// Run section 6 alone (the drags need no headless GPU of the benchmark's own).
+    #[arg(long)]
+    pub drag_only: bool,
+}
+
+fn parse_drag_seconds(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(s) if s == 0.0 || (0.5..=60.0).contains(&s) => Ok(s),
+        Ok(_) => Err("must be 0 (skip) or from 0.5 to 60 seconds".to_owned()),
+        Err(e) => Err(format!("not a number: {e}")),
+    }
+}
+
+fn parse_drag_case(text: &str) -> Result<String, String> {
+    let ids: Vec<String> = super::drag_bench::app_cases()
+        .into_iter()
+        .map(super::drag_bench::DragCase::id)
+        .collect();
+    if ids.iter().any(|id| id == text) {
+        Ok(text.to_owned())
+    } else {
+        Err(format!(
+            "no drag case {text:?}; the cases: {}",
+            ids.join(", ")
+        ))
+    }
 }
 
 /// Checks the arguments and runs the benchmarks on the headless GPU.
@@ -38,6 +71,14 @@ pub struct BenchArgs {
 /// # Errors
 /// [`Failure::Usage`] for a size beyond the adapter or zero frames, else as the benchmarks.
 pub fn run(args: &BenchArgs) -> Result<(), Failure> {
+    if args.drag_only {
+        if args.drag_seconds == 0.0 {
+            return Err(Failure::Usage(
+                "--drag-only: section 6 does not run with --drag-seconds 0".to_owned(),
+            ));
+        }
+        return drag_section(args).map_err(Failure::Runtime);
+    }
     let gpu = super::headless_gpu()?;
     let max = gpu.max_texture_size();
     if args.width > max || args.height > max {
@@ -144,6 +185,18 @@ pub fn peak_memory_mib() -> Option<f64> {
     let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
     let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
     Some(kib / 1024.0)
+}
+
+/// Section 6: the drags of this binary's app and of the empty window.
+fn drag_section(options: &BenchArgs) -> anyhow::Result<()> {
+    let exe = std::env::current_exe().context("locating this binary")?;
+    super::drag_bench::run_section(
+        &exe,
+        &super::drag_bench::DragOptions {
+            seconds: options.drag_seconds,
+            cases: options.drag_cases.clone(),
+        },
+    )
 }
 
 /// Runs the GPU benchmarks and prints their figures.
@@ -254,27 +307,11 @@ pub fn run_benchmarks(gpu: &GpuContext, options: &BenchArgs) -> anyhow::Result<(
     }
     println!();
 
-    // 6. The interactive frame rate in a real window.
-    println!(
-        "6. interactive frame rate: a 2 s scripted shininess sweep in the app's window (1400×820)"
-    );
-    if std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some() {
-        let exe = std::env::current_exe().context("locating this binary")?;
-        let out = Command::new(&exe)
-            .env(crate::app::SWEEP_VAR, "2")
-            .output()
-            .context("starting the app")?;
-        let text = String::from_utf8_lossy(&out.stdout);
-        match text.lines().find_map(|l| l.strip_prefix("sweep: ")) {
-            Some(line) => println!("   {line}"),
-            None => println!(
-                "   the app printed no result (exit {}): {}",
-                out.status,
-                String::from_utf8_lossy(&out.stderr).trim()
-            ),
-        }
+    // 6. The interactive frame rate, from outside the app, against the empty window.
+    if options.drag_seconds > 0.0 {
+        drag_section(options)?;
     } else {
-        println!("   skipped: no DISPLAY (run under Xvfb: xvfb-run -a specular-lab bench)");
+        println!("6. interactive frame rate: skipped (--drag-seconds 0)");
     }
     println!();
 

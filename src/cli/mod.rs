@@ -13,6 +13,7 @@ use scene::SceneCommand;
 
 pub mod args;
 pub mod bench;
+pub mod drag_bench;
 pub mod model;
 pub mod plot;
 pub mod progress;
@@ -20,6 +21,7 @@ pub mod render;
 pub mod report;
 pub mod scene;
 pub mod stability;
+pub mod xvfb;
 
 /// How a command failed: bad input (exit 2, one line naming the flag) or a runtime failure
 /// (exit 1).
@@ -122,6 +124,10 @@ pub enum Command {
     /// Run the shading functions on the GPU for over a million cases and hold them against the
     /// f64 mirror. Exits 1 when any case breaks the contract.
     Stability(stability::StabilityArgs),
+    /// The drag benchmark's baseline: a plain eframe window of the app's size (started by
+    /// `bench`).
+    #[command(hide = true)]
+    BenchEmptyWindow,
 }
 
 /// The command line: parses it, runs the app or the subcommand, and turns the outcome into the
@@ -156,6 +162,7 @@ pub fn main() -> ExitCode {
         Some(Command::Report(args)) => report::run(&args, headless_gpu),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Stability(args)) => stability::run(&args),
+        Some(Command::BenchEmptyWindow) => crate::app::run_empty_window().map_err(Failure::Runtime),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

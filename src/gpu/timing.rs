@@ -52,7 +52,8 @@ impl FrameStats {
 /// The `q` quantile of sorted, non-empty `samples`, interpolating linearly between the order
 /// statistics at positions `q (n - 1)` (so the median of an even count is the mean of the middle
 /// two).
-fn quantile(samples: &[f64], q: f64) -> f64 {
+#[must_use]
+pub fn quantile(samples: &[f64], q: f64) -> f64 {
     let position = q * (samples.len() - 1) as f64;
     let below = position.floor() as usize;
     let above = (below + 1).min(samples.len() - 1);
