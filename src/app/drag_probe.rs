@@ -3,8 +3,11 @@
 //! opens that scene, and once its view has shown frames it prints where its draggable controls
 //! are, in the window's pixels, so that the benchmark can drag them with a real pointer and
 //! watch their pixels from outside the process. Afterwards it prints one line per frame with
-//! what that frame cost inside the process, for the benchmark's "where the time goes" table.
-//! Without the variable every call here returns at once.
+//! what that frame cost inside the process (from an egui plugin that sees each frame's output),
+//! for the benchmark's "where the time goes" table. With `SPECULAR_LAB_DRAG_PROBE_TESSELLATE`
+//! set too, the plugin also tessellates each frame's shapes once more to count its vertices and
+//! indices and time the tessellation: a cost of its own, so the benchmark asks for it only in a
+//! run it does not time. Without the variables every call here returns at once.
 
 use std::io::Write as _;
 use std::sync::OnceLock;
@@ -14,6 +17,9 @@ use eframe::egui;
 /// The environment variable that turns the probe on; for the app, its value is the scene file
 /// to open.
 pub const DRAG_PROBE_VAR: &str = "SPECULAR_LAB_DRAG_PROBE";
+
+/// The variable that adds the tessellation counts to the per-frame lines.
+pub const TESSELLATE_VAR: &str = "SPECULAR_LAB_DRAG_PROBE_TESSELLATE";
 
 /// Frames shown after the first one before the controls are printed: the panels' layout
 /// settles over the first frames (a scroll area's content size, wrapped rows).
@@ -43,6 +49,20 @@ fn controls_id() -> egui::Id {
     egui::Id::unique("specular-lab.drag-probe")
 }
 
+fn cost_id() -> egui::Id {
+    egui::Id::unique("specular-lab.drag-probe.cost")
+}
+
+/// Installs the per-frame plugin on `ctx`, when the probe is on.
+pub fn install(ctx: &egui::Context) {
+    if enabled() {
+        ctx.add_plugin(OutputProbe {
+            tessellate: std::env::var_os(TESSELLATE_VAR).is_some(),
+            last: None,
+        });
+    }
+}
+
 /// Notes where the control `name` is this frame (the first one of that name wins), when the
 /// probe is on. `name` is built only then.
 pub fn note(ctx: &egui::Context, name: impl FnOnce() -> String, rect: egui::Rect) {
@@ -66,7 +86,7 @@ pub fn note(ctx: &egui::Context, name: impl FnOnce() -> String, rect: egui::Rect
 }
 
 /// What one frame cost inside the process, printed per frame once the controls are.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FrameCost {
     /// CPU time of the frame's UI code (layout, plots, input), in ms.
     pub ui_ms: f64,
@@ -89,26 +109,16 @@ impl DragProbe {
     /// Called at the end of each frame: once `ready` (the view has shown a frame) has held for
     /// a few frames, prints the window's place on the screen and every noted control as
     /// `control NAME X Y W H` (pixels from the window's top left), then `probe ready`; on later
-    /// frames prints `frame T_MS UI_MS RENDERED GPU_MS W H`, `T_MS` since the process started.
+    /// frames hands `cost` to the plugin, which prints `frame T_MS INTERVAL_MS UI_MS RENDERED
+    /// GPU_MS W H UPLOAD_BYTES VERTICES INDICES TESSELLATE_MS` (`T_MS` since the process
+    /// started; NaN for what was not measured).
     pub fn end_frame(&mut self, ctx: &egui::Context, ready: bool, cost: FrameCost) {
         if !enabled() || !ready {
             return;
         }
-        let mut out = std::io::stdout().lock();
         if self.printed {
-            let t = super::PROCESS_START
-                .get()
-                .map_or(0.0, |s| s.elapsed().as_secs_f64() * 1000.0);
-            let _ = writeln!(
-                out,
-                "frame {t:.1} {:.3} {} {:.3} {} {}",
-                cost.ui_ms,
-                u8::from(cost.rendered),
-                cost.viewport_gpu_ms.unwrap_or(f64::NAN),
-                cost.viewport_pixels[0],
-                cost.viewport_pixels[1],
-            );
-            let _ = out.flush();
+            // The plugin prints it with what it sees of the frame's output.
+            ctx.data_mut(|d| d.insert_temp(cost_id(), cost));
             return;
         }
         self.ready_frames += 1;
@@ -118,6 +128,7 @@ impl DragProbe {
             return;
         }
         self.printed = true;
+        let mut out = std::io::stdout().lock();
         let ppp = ctx.pixels_per_point();
         let noted = ctx.data(|d| d.get_temp::<NotedControls>(controls_id()));
         for (name, rect) in noted.map(|n| n.controls).unwrap_or_default() {
@@ -132,6 +143,68 @@ impl DragProbe {
             );
         }
         let _ = writeln!(out, "probe ready");
+        let _ = out.flush();
+    }
+}
+
+/// The egui plugin that prints each frame's line: the UI's figures (from [`DragProbe`]) with
+/// the frame's interval, its texture uploads and, when asked for, its tessellation.
+struct OutputProbe {
+    tessellate: bool,
+    last: Option<std::time::Instant>,
+}
+
+impl egui::Plugin for OutputProbe {
+    fn debug_name(&self) -> &'static str {
+        "specular-lab drag probe"
+    }
+
+    fn output_hook(&mut self, ctx: &egui::Context, output: &mut egui::FullOutput) {
+        let now = std::time::Instant::now();
+        let interval = self
+            .last
+            .replace(now)
+            .map_or(f64::NAN, |last| (now - last).as_secs_f64() * 1000.0);
+        let Some(cost) = ctx.data_mut(|d| d.remove_temp::<FrameCost>(cost_id())) else {
+            return;
+        };
+        // Every texture this frame sends to the GPU, whole or in part: the viewport's frames,
+        // the font atlas, the plots' images.
+        let upload: usize = output
+            .textures_delta
+            .set
+            .values()
+            .flatten()
+            .map(|delta| delta.image.width() * delta.image.height() * delta.image.bytes_per_pixel())
+            .sum();
+        let (mut vertices, mut indices, mut tessellate_ms) = (f64::NAN, f64::NAN, f64::NAN);
+        if self.tessellate {
+            let start = std::time::Instant::now();
+            let primitives = ctx.tessellate(output.shapes.clone(), output.pixels_per_point);
+            tessellate_ms = start.elapsed().as_secs_f64() * 1000.0;
+            let (mut v, mut i) = (0_usize, 0_usize);
+            for primitive in &primitives {
+                if let egui::epaint::Primitive::Mesh(mesh) = &primitive.primitive {
+                    v += mesh.vertices.len();
+                    i += mesh.indices.len();
+                }
+            }
+            (vertices, indices) = (v as f64, i as f64);
+        }
+        let t = super::PROCESS_START
+            .get()
+            .map_or(0.0, |s| s.elapsed().as_secs_f64() * 1000.0);
+        let mut out = std::io::stdout().lock();
+        let _ = writeln!(
+            out,
+            "frame {t:.1} {interval:.2} {:.3} {} {:.3} {} {} {upload} {vertices} {indices} \
+             {tessellate_ms:.3}",
+            cost.ui_ms,
+            u8::from(cost.rendered),
+            cost.viewport_gpu_ms.unwrap_or(f64::NAN),
+            cost.viewport_pixels[0],
+            cost.viewport_pixels[1],
+        );
         let _ = out.flush();
     }
 }

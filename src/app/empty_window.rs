@@ -51,7 +51,10 @@ pub fn run_empty_window() -> anyhow::Result<()> {
     eframe::run_native(
         "specular-lab-empty-window",
         options,
-        Box::new(|_| Ok(Box::<EmptyWindow>::default())),
+        Box::new(|cc| {
+            drag_probe::install(&cc.egui_ctx);
+            Ok(Box::<EmptyWindow>::default())
+        }),
     )
     .map_err(|e| anyhow::anyhow!("cannot open the baseline window: {e}"))
 }

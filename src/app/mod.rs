@@ -218,6 +218,7 @@ impl SpecularApp {
     /// in the status line and the bad bytes kept beside the file (see [`persistence`]).
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        drag_probe::install(&cc.egui_ctx);
         let mut app = Self::with_storage(cc, cc.storage, persistence::storage_file().as_deref());
         // The drag benchmark's scene, opened as a user would open it.
         if let Some(path) = drag_probe::scene_file() {

@@ -14,7 +14,7 @@ use std::time::{Duration, Instant};
 use anyhow::Context as _;
 
 use super::xvfb::{Framebuffer, PixelRect, VirtualDisplay};
-use crate::app::drag_probe::DRAG_PROBE_VAR;
+use crate::app::drag_probe::{DRAG_PROBE_VAR, TESSELLATE_VAR};
 use crate::gpu::timing::{FrameStats, quantile};
 use crate::scene::{ModelChoice, ModelFileRef, Scene, ViewMode};
 use crate::shading::Model;
@@ -122,8 +122,21 @@ pub struct DragResult {
     pub gaps_ms: Vec<f64>,
     /// Frames the app's UI ran during the drag (its probe's lines).
     pub ui_frames: usize,
+    /// The time from one frame's output to the next, inside the window, in ms.
+    pub interval_ms: FrameStats,
     /// The UI's CPU time per frame, in ms.
     pub ui_ms: FrameStats,
+    /// The interval less the UI's time: egui's end of the pass, tessellation, the paint and
+    /// the present (wall clock), in ms.
+    pub rest_ms: FrameStats,
+    /// Bytes of texture uploads per frame.
+    pub upload_bytes: FrameStats,
+    /// Tessellated vertices per frame (a breakdown run only).
+    pub vertices: FrameStats,
+    /// Tessellated indices per frame (a breakdown run only).
+    pub indices: FrameStats,
+    /// The tessellation's CPU time per frame, in ms (a breakdown run only).
+    pub tessellate_ms: FrameStats,
     /// Viewport renders submitted during the drag.
     pub renders: usize,
     /// The viewport's GPU time per render (timestamps), in ms.
@@ -203,8 +216,19 @@ struct Window {
 }
 
 impl Window {
-    fn start(exe: &Path, display: &str, case: DragCase, folder: &Path) -> anyhow::Result<Self> {
+    fn start(
+        exe: &Path,
+        display: &str,
+        case: DragCase,
+        folder: &Path,
+        breakdown: bool,
+    ) -> anyhow::Result<Self> {
         let mut command = Command::new(exe);
+        if breakdown {
+            command.env(TESSELLATE_VAR, "1");
+        } else {
+            command.env_remove(TESSELLATE_VAR);
+        }
         command
             .env("DISPLAY", display)
             .env_remove("WAYLAND_DISPLAY")
@@ -310,37 +334,45 @@ fn drag_arguments(from: [u32; 2], to: [u32; 2], seconds: f64) -> Vec<String> {
     args
 }
 
+/// Rows of the viewport watched: every fourth. An orbit moves the whole floor, so a change shows
+/// in any of them, and a quarter of a large view is cheap to compare every 2 ms.
+const VIEWPORT_ROW_STEP: u32 = 4;
+
 /// Where a control is pressed and how far it is dragged: along a slider's rail (egui's rails
 /// start at the control's left edge and are 100 points long), across the middle of the
-/// viewport; and the part of the screen watched: the control, or the viewport's middle.
-fn drag_geometry(control: DragControl, rect: PixelRect) -> ([u32; 2], [u32; 2], PixelRect) {
+/// viewport; and the part of the screen watched, with its row step: the control, or the
+/// whole viewport (in the difference view most of it may stay black where a small patch
+/// would show no change).
+fn drag_geometry(control: DragControl, rect: PixelRect) -> ([u32; 2], [u32; 2], (PixelRect, u32)) {
     let y = rect.y + rect.height / 2;
     if control == DragControl::Orbit {
         let x = rect.x + rect.width / 2;
-        let watched = PixelRect {
-            x: x.saturating_sub(160),
-            y: y.saturating_sub(60),
-            width: 320,
-            height: 120,
-        };
-        return ([x.saturating_sub(150), y], [x + 150, y], watched);
+        return (
+            [x.saturating_sub(150), y],
+            [x + 150, y],
+            (rect, VIEWPORT_ROW_STEP),
+        );
     }
     let span = rect.width.min(100);
-    ([rect.x + span / 10, y], [rect.x + span * 85 / 100, y], rect)
+    (
+        [rect.x + span / 10, y],
+        [rect.x + span * 85 / 100, y],
+        (rect, 1),
+    )
 }
 
 /// Counts the changes of `watched` in `framebuffer` until `stop`, with their times.
 fn count_changes(
     framebuffer: &Framebuffer,
-    watched: PixelRect,
+    (watched, row_step): (PixelRect, u32),
     stop: &AtomicBool,
 ) -> std::io::Result<Vec<Instant>> {
     let (mut last, mut now) = (Vec::new(), Vec::new());
-    framebuffer.read(watched, &mut last)?;
+    framebuffer.read(watched, row_step, &mut last)?;
     let mut changes = Vec::new();
     while !stop.load(Ordering::Relaxed) {
         std::thread::sleep(SAMPLE_EVERY);
-        framebuffer.read(watched, &mut now)?;
+        framebuffer.read(watched, row_step, &mut now)?;
         if now != last {
             changes.push(Instant::now());
             std::mem::swap(&mut last, &mut now);
@@ -349,7 +381,8 @@ fn count_changes(
     Ok(changes)
 }
 
-/// Runs one case on `display`: starts the window, drags, counts, stops the window.
+/// Runs one case on `display`: starts the window, drags, counts, stops the window. A
+/// `breakdown` run also has the window count and time its tessellation.
 ///
 /// # Errors
 /// When the window or the pointer cannot be run, or the control is not where the probe says.
@@ -358,9 +391,10 @@ pub fn run_case(
     display: &VirtualDisplay,
     case: &DragCase,
     seconds: f64,
+    breakdown: bool,
 ) -> anyhow::Result<DragResult> {
     let folder = tempfile::tempdir().context("creating the case's folder")?;
-    let window = Window::start(exe, display.display(), *case, folder.path())?;
+    let window = Window::start(exe, display.display(), *case, folder.path(), breakdown)?;
     let controls = match window.controls() {
         Ok(controls) => controls,
         Err(e) => {
@@ -429,14 +463,16 @@ pub fn run_case(
     Ok(result)
 }
 
-/// The probe's per-frame lines (`frame T UI RENDERED GPU W H`) of the frames that ran within
-/// `during` (ms since the window started) into `result`.
+/// The probe's per-frame lines (`frame T INTERVAL UI RENDERED GPU W H UPLOAD VERTICES INDICES
+/// TESSELLATE`) of the frames that ran within `during` (ms since the window started) into
+/// `result`.
 fn inside_figures(
     result: &mut DragResult,
     lines: &[String],
     during: std::ops::RangeInclusive<f64>,
 ) {
-    let (mut ui, mut gpu, mut sizes) = (Vec::new(), Vec::new(), Vec::new());
+    let mut columns: [Vec<f64>; 7] = Default::default();
+    let (mut gpu, mut sizes) = (Vec::new(), Vec::new());
     for line in lines {
         let Some(rest) = line.strip_prefix("frame ") else {
             continue;
@@ -445,14 +481,34 @@ fn inside_figures(
             .split_whitespace()
             .map(|f| f.parse().unwrap_or(f64::NAN))
             .collect();
-        let [t, ui_ms, rendered, gpu_ms, w, h] = fields[..] else {
+        let [
+            t,
+            interval,
+            ui_ms,
+            rendered,
+            gpu_ms,
+            w,
+            h,
+            upload,
+            vertices,
+            indices,
+            tessellate,
+        ] = fields[..]
+        else {
             continue;
         };
         if !during.contains(&t) {
             continue;
         }
         result.ui_frames += 1;
-        ui.push(ui_ms);
+        let rest_ms = interval - ui_ms;
+        for (column, value) in columns.iter_mut().zip([
+            interval, ui_ms, rest_ms, upload, vertices, indices, tessellate,
+        ]) {
+            if value.is_finite() {
+                column.push(value);
+            }
+        }
         if rendered > 0.5 {
             result.renders += 1;
             if gpu_ms.is_finite() {
@@ -461,7 +517,15 @@ fn inside_figures(
             sizes.push([w as u32, h as u32]);
         }
     }
-    result.ui_ms = FrameStats::from_samples(&mut ui);
+    let [interval, ui, rest, upload, vertices, indices, tessellate] =
+        columns.map(|mut c| FrameStats::from_samples(&mut c));
+    result.interval_ms = interval;
+    result.ui_ms = ui;
+    result.rest_ms = rest;
+    result.upload_bytes = upload;
+    result.vertices = vertices;
+    result.indices = indices;
+    result.tessellate_ms = tessellate;
     result.viewport_gpu_ms = FrameStats::from_samples(&mut gpu);
     sizes.sort_by_key(|[w, h]| u64::from(*w) * u64::from(*h));
     result.render_pixels = sizes.get(sizes.len() / 2).copied();
@@ -505,36 +569,30 @@ pub fn run_section(exe: &Path, options: &DragOptions) -> anyhow::Result<()> {
         control: DragControl::Baseline,
         view: None,
     };
-    let first = run_case(exe, &display, &baseline, options.seconds)?;
+    let first = run_case(exe, &display, &baseline, options.seconds, false)?;
     let mut rows = Vec::new();
     for case in &wanted {
-        rows.push((case.id(), run_case(exe, &display, case, options.seconds)?));
+        rows.push((
+            case.id(),
+            run_case(exe, &display, case, options.seconds, false)?,
+        ));
     }
-    let last = run_case(exe, &display, &baseline, options.seconds)?;
+    let last = run_case(exe, &display, &baseline, options.seconds, false)?;
     // The baseline's gap: the mean of its two runs' medians.
     let empty_gap = 0.5 * (first.median_gap_ms() + last.median_gap_ms());
     println!(
         "   | case | frames/s | median gap ms | p90 gap ms | ours / empty (median gap) | UI frames | \
-         UI CPU median ms | viewport renders | viewport GPU median ms | render size |"
+         viewport renders |"
     );
-    println!("   |---|---:|---:|---:|---:|---:|---:|---:|---:|---|");
+    println!("   |---|---:|---:|---:|---:|---:|---:|");
     let print = |id: &str, r: &DragResult| {
-        let size = r
-            .render_pixels
-            .map_or_else(|| "–".to_owned(), |[w, h]| format!("{w}×{h}"));
-        let gpu = if r.viewport_gpu_ms.frames == 0 {
-            "–".to_owned()
-        } else {
-            format!("{:.1}", r.viewport_gpu_ms.median_ms)
-        };
         println!(
-            "   | {id} | {:.2} | {:.0} | {:.0} | {:.2} | {} | {:.1} | {} | {gpu} | {size} |",
+            "   | {id} | {:.2} | {:.0} | {:.0} | {:.2} | {} | {} |",
             r.frames_per_second(),
             r.median_gap_ms(),
             r.p90_gap_ms(),
             r.median_gap_ms() / empty_gap,
             r.ui_frames,
-            r.ui_ms.median_ms,
             r.renders,
         );
     };
@@ -547,6 +605,41 @@ pub fn run_section(exe: &Path, options: &DragOptions) -> anyhow::Result<()> {
         "   ours / empty: a case's median gap over the mean of the two baseline runs' ({empty_gap:.0} \
          ms); target ≤ 1.25"
     );
+    println!();
+    // The same drags again, each window also tessellating every frame once more to count it:
+    // its own cost, so these runs are not the ones timed above.
+    println!(
+        "   where the time goes, per frame (medians over the frames of a second run of each drag, \
+         inside the window; the rest is the interval less the UI's CPU time: egui's end of pass, \
+         tessellation, paint and present, wall clock)"
+    );
+    println!(
+        "   | case | frame interval ms | UI CPU ms | rest ms | tessellated vertices | indices | \
+         tessellation ms | uploads KiB | viewport GPU ms | render size |"
+    );
+    println!("   |---|---:|---:|---:|---:|---:|---:|---:|---:|---|");
+    for case in std::iter::once(&baseline).chain(&wanted) {
+        let r = run_case(exe, &display, case, options.seconds, true)?;
+        let size = r
+            .render_pixels
+            .map_or_else(|| "–".to_owned(), |[w, h]| format!("{w}×{h}"));
+        let gpu = if r.viewport_gpu_ms.frames == 0 {
+            "–".to_owned()
+        } else {
+            format!("{:.1}", r.viewport_gpu_ms.median_ms)
+        };
+        println!(
+            "   | {} | {:.0} | {:.1} | {:.0} | {:.0} | {:.0} | {:.1} | {:.0} | {gpu} | {size} |",
+            case.id(),
+            r.interval_ms.median_ms,
+            r.ui_ms.median_ms,
+            r.rest_ms.median_ms,
+            r.vertices.median_ms,
+            r.indices.median_ms,
+            r.tessellate_ms.median_ms,
+            r.upload_bytes.median_ms / 1024.0,
+        );
+    }
     Ok(())
 }
 
@@ -592,7 +685,7 @@ mod tests {
         };
         let (from, to, watched) = drag_geometry(DragControl::LightX, slider);
         // Within egui's 100-point rail at the control's left, at its middle height.
-        assert_eq!((from, to, watched), ([18, 109], [93, 109], slider));
+        assert_eq!((from, to, watched), ([18, 109], [93, 109], (slider, 1)));
         let view = PixelRect {
             x: 300,
             y: 0,

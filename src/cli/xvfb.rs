@@ -155,18 +155,20 @@ impl Framebuffer {
         [self.width, self.height]
     }
 
-    /// Reads the pixels of `rect` (clipped to the screen) into `into`, row after row.
+    /// Reads the pixels of every `row_step`-th row of `rect` (clipped to the screen) into
+    /// `into`, row after row.
     ///
     /// # Errors
     /// When the file cannot be read.
-    pub fn read(&self, rect: PixelRect, into: &mut Vec<u8>) -> std::io::Result<()> {
+    pub fn read(&self, rect: PixelRect, row_step: u32, into: &mut Vec<u8>) -> std::io::Result<()> {
         let x0 = rect.x.min(self.width);
         let x1 = rect.x.saturating_add(rect.width).min(self.width);
         let y0 = rect.y.min(self.height);
         let y1 = rect.y.saturating_add(rect.height).min(self.height);
         let row = 4 * (x1 - x0) as usize;
-        into.resize(row * (y1 - y0) as usize, 0);
-        for (i, y) in (y0..y1).enumerate() {
+        let rows = (y0..y1).step_by(row_step.max(1) as usize);
+        into.resize(row * rows.len(), 0);
+        for (i, y) in rows.enumerate() {
             let at = self.pixels_at + u64::from(y) * self.bytes_per_line + 4 * u64::from(x0);
             self.file
                 .read_exact_at(&mut into[i * row..(i + 1) * row], at)?;
