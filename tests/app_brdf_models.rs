@@ -1,8 +1,9 @@
 //! BRDF Explorer `.brdf` files in the app, as a user meets them: typed into the Model files
 //! section, the Lambert + GGX joins the picker and shades the floor, the section says it is a
 //! BRDF, its bool is a checkbox and its colour a colour picker, each changing the view, and it
-//! reloads on save; dropped on the window, phong.brdf loads, and its difference from built-in
-//! Phong is black on the floor.
+//! reloads on save; chosen in the file dialog, it loads with a slider per float, a checkbox and a
+//! colour picker showing the file's values, and lights the floor; dropped on the window,
+//! phong.brdf loads, and its difference from built-in Phong is black on the floor.
 
 use std::time::Instant;
 
@@ -79,4 +80,119 @@ fn a_dropped_phong_brdf_loads_and_its_difference_from_built_in_phong_is_black() 
     let (floor, brightest, pixels) = common::dropped_phong_twin_difference("phong.brdf");
     assert!(floor.len() > pixels / 4);
     assert!(brightest <= 1, "brightest floor pixel {brightest}");
+}
+
+/// The `float NAME MIN MAX DEFAULT` lines of a .brdf file's parameter block, read here apart
+/// from the app's parser: each name with its range and default.
+fn float_params(source: &str) -> Vec<(String, f64, f64, f64)> {
+    source
+        .lines()
+        .filter_map(|line| {
+            let words: Vec<&str> = line.split('#').next()?.split_whitespace().collect();
+            match words.as_slice() {
+                ["float", name, min, max, default] => Some((
+                    (*name).to_owned(),
+                    min.parse().ok()?,
+                    max.parse().ok()?,
+                    default.parse().ok()?,
+                )),
+                _ => None,
+            }
+        })
+        .collect()
+}
+
+/// The sRGB encoding of a linear channel, as a byte (IEC 61966-2-1).
+fn srgb_byte(linear: f64) -> u8 {
+    let encoded = if linear <= 0.003_130_8 {
+        12.92 * linear
+    } else {
+        1.055 * linear.powf(1.0 / 2.4) - 0.055
+    };
+    (encoded * 255.0).round() as u8
+}
+
+#[test]
+fn a_brdf_file_chosen_in_the_dialog_loads_with_its_controls_and_shades_the_floor() {
+    use egui::accesskit::{Role, Toggled};
+    use egui_kittest::kittest::NodeT as _;
+    use specular_lab::app::{DialogPurpose, FileDialogs};
+    let shipped = common::shipped_model("lambert-ggx.brdf");
+    let source = std::fs::read_to_string(&shipped).expect("reads");
+    let mut harness = common::app_harness(egui::vec2(1400.0, 1500.0));
+    let built_in = common::settled_frame(&mut harness);
+    // The person at the dialog picks the shipped file.
+    let (requests, asked) = std::sync::mpsc::channel();
+    let answer = shipped.clone();
+    harness.state_mut().dialogs = FileDialogs::with_chooser(std::sync::Arc::new(move |request| {
+        let _ = requests.send(request.purpose);
+        Some(answer.clone())
+    }));
+    harness.get_by_label_contains("Model files (").click();
+    harness.run();
+    harness.get_by_label("Browse…").click();
+    harness.step();
+    common::until_dialog_answered(&mut harness);
+    assert_eq!(asked.try_recv(), Ok(DialogPurpose::ModelFile));
+    let scene = &harness.state().scene;
+    assert_eq!(scene.model_files.len(), 1, "the chosen file is loaded");
+    assert_eq!(scene.model_files[0].path, shipped);
+    assert_eq!(scene.shown_model_file, Some(0));
+
+    // Its name in the section's list and, chosen, in the picker.
+    harness.get_by_label("1. lambert-ggx.brdf");
+    assert!(
+        harness
+            .query_all_by_label("lambert-ggx.brdf")
+            .any(|n| n.accesskit_node().toggled() == Some(Toggled::True)),
+        "the picker shows it chosen"
+    );
+    harness.get_by_label("BRDF Explorer .brdf · returns a BRDF (the floor adds f · N·L · light)");
+    // A slider per float, over the file's range from its default.
+    let floats = float_params(&source);
+    assert_eq!(floats.len(), 2, "{floats:?}");
+    for (name, min, max, default) in &floats {
+        let label = format!("lambert-ggx.brdf: {name}");
+        let slider = harness.get_by_role_and_label(Role::Slider, &label);
+        let node = slider.accesskit_node();
+        assert_eq!(node.min_numeric_value(), Some(*min), "{name}");
+        assert_eq!(node.max_numeric_value(), Some(*max), "{name}");
+        assert_eq!(node.numeric_value(), Some(*default), "{name}");
+    }
+    // The bool a checkbox, ticked as `bool diffuse 1` says.
+    let checkbox = harness.get_by_role_and_label(Role::CheckBox, "lambert-ggx.brdf: diffuse");
+    assert_eq!(checkbox.accesskit_node().toggled(), Some(Toggled::True));
+    // The colour a colour picker on its name's row, showing `color diffuse_color 0.8 0.3 0.2`
+    // (linear channels) in sRGB bytes.
+    let well = harness.get_by_role(Role::ColorWell);
+    let name = harness.get_by_label("lambert-ggx.brdf: diffuse_color");
+    assert!(
+        well.rect().y_range().intersects(name.rect().y_range()),
+        "the picker {:?} beside its name {:?}",
+        well.rect(),
+        name.rect()
+    );
+    let shown = well.value().expect("the picker shows its colour");
+    let bytes: Vec<u8> = (0..3)
+        .map(|k| u8::from_str_radix(&shown[1 + 2 * k..3 + 2 * k], 16).expect("hex"))
+        .collect();
+    for (k, linear) in [0.8, 0.3, 0.2].into_iter().enumerate() {
+        assert!(
+            bytes[k].abs_diff(srgb_byte(linear)) <= 1,
+            "channel {k}: {shown} against {}",
+            srgb_byte(linear)
+        );
+    }
+
+    // The floor renders it: not the built-in's image, and lit.
+    let lit = common::settled_frame(&mut harness);
+    assert_ne!(built_in, lit, "the .brdf file shades the floor");
+    let floor = common::floor_brightness(&lit);
+    let mean = floor.iter().map(|&b| f64::from(b)).sum::<f64>() / floor.len().max(1) as f64;
+    println!("lambert-ggx.brdf from the dialog: floor mean brightness {mean:.1} of 255");
+    assert!(floor.len() > lit.pixels().len() / 4, "the floor is in view");
+    assert!(
+        mean > 20.0,
+        "the floor is not black: mean brightness {mean}"
+    );
 }

@@ -36,27 +36,6 @@ fn harness() -> Harness<'static, SpecularApp> {
     harness
 }
 
-/// Steps frames until the open dialog's answer was taken (the UI keeps drawing meanwhile);
-/// returns how many frames that took.
-fn until_answered(harness: &mut Harness<'_, SpecularApp>) -> usize {
-    let start = Instant::now();
-    let mut frames = 0;
-    while harness.state().dialogs.is_open() {
-        assert!(
-            start.elapsed() < Duration::from_secs(20),
-            "the dialog did not return"
-        );
-        harness.step();
-        frames += 1;
-        std::thread::sleep(Duration::from_millis(2));
-    }
-    // The answer brings new widgets (the hint, enabled buttons), each a repaint of its own:
-    // more than one run's budget of steps.
-    let _ = harness.run_ok();
-    harness.run();
-    frames
-}
-
 /// Types `text` into the text field labelled `label` (emptied first) and presses Enter.
 fn type_into(harness: &mut Harness<'_, SpecularApp>, label: &str, text: &str) {
     harness
@@ -197,7 +176,7 @@ fn the_real_dialog_without_a_portal_in_this_process() {
     let took = |harness: &mut Harness<'_, SpecularApp>, button: &str| {
         harness.get_by_label(button).click();
         harness.step();
-        let frames = until_answered(harness);
+        let frames = common::until_dialog_answered(harness);
         let time = timed.recv().expect("the dialog ran");
         println!("{button} returned nothing in {time:?}; frames drawn meanwhile: {frames}");
         assert!(time < Duration::from_secs(5), "{button} took {time:?}");
@@ -285,7 +264,7 @@ impl Person {
             .expect("a dialog");
         assert_eq!(request.purpose, purpose);
         self.answers.send(answer).expect("answered");
-        until_answered(harness);
+        common::until_dialog_answered(harness);
         request
     }
 }

@@ -668,3 +668,27 @@ pub fn random_pairs_above(
         .collect();
     (pairs, cases)
 }
+
+/// Steps frames until the open file dialog's answer was taken (the UI keeps drawing meanwhile;
+/// failing after 20 s); returns how many frames that took.
+pub fn until_dialog_answered(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+) -> usize {
+    use std::time::{Duration, Instant};
+    let start = Instant::now();
+    let mut frames = 0;
+    while harness.state().dialogs.is_open() {
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "the dialog did not return"
+        );
+        harness.step();
+        frames += 1;
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    // The answer brings new widgets (the hint, enabled buttons), each a repaint of its own:
+    // more than one run's budget of steps.
+    let _ = harness.run_ok();
+    harness.run();
+    frames
+}
