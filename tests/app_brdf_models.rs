@@ -2,7 +2,8 @@
 //! section, the Lambert + GGX joins the picker and shades the floor, the section says it is a
 //! BRDF, its bool is a checkbox and its colour a colour picker, each changing the view, and it
 //! reloads on save; chosen in the file dialog, it loads with a slider per float, a checkbox and a
-//! colour picker showing the file's values, and lights the floor; dropped on the window,
+//! colour picker showing the file's values, and lights the floor; a colour typed into the
+//! picker's R, G, B fields sets its channels and tints the floor; dropped on the window,
 //! phong.brdf loads, and its difference from built-in Phong is black on the floor.
 
 use std::time::Instant;
@@ -194,5 +195,93 @@ fn a_brdf_file_chosen_in_the_dialog_loads_with_its_controls_and_shades_the_floor
     assert!(
         mean > 20.0,
         "the floor is not black: mean brightness {mean}"
+    );
+}
+
+/// The linear value of an sRGB byte (IEC 61966-2-1).
+fn linear_of_srgb_byte(byte: u8) -> f64 {
+    let encoded = f64::from(byte) / 255.0;
+    if encoded <= 0.040_45 {
+        encoded / 12.92
+    } else {
+        ((encoded + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// The mean of each channel over the floor pixels of `image` (every pixel but the clear grey).
+fn floor_channel_means(image: &image::RgbaImage) -> [f64; 3] {
+    let grey = (specular_lab::scene::CLEAR_GREY * 255.0).round() as u8;
+    let mut sums = [0.0; 3];
+    let mut count = 0.0;
+    for pixel in image.pixels().filter(|p| p.0[..3] != [grey, grey, grey]) {
+        for (sum, &channel) in sums.iter_mut().zip(&pixel.0[..3]) {
+            *sum += f64::from(channel);
+        }
+        count += 1.0;
+    }
+    sums.map(|s| s / count)
+}
+
+#[test]
+fn the_colour_picked_in_the_colour_picker_sets_the_channels_and_tints_the_floor() {
+    use egui::accesskit::Role;
+    // egui's picker has a copy button labelled "📋", a glyph none of egui's bundled fonts has:
+    // for users eframe finds it in the desktop's fonts (its system font fallback), kittest has
+    // none and would panic on the box drawn instead.
+    let mut harness = common::app_harness_from(
+        egui_kittest::Harness::builder()
+            .with_size(egui::vec2(1400.0, 1500.0))
+            .allow_missing_glyphs(),
+    );
+    common::load_model_typed(&mut harness, &common::shipped_model("lambert-ggx.brdf"));
+    let before = common::settled_frame(&mut harness);
+    let old = ["r", "g", "b"]
+        .map(|c| harness.state().scene.model_files[0].params[&format!("diffuse_color_{c}")]);
+    // A user opens the picker and types a green into its R, G and B fields (sRGB bytes).
+    let picked: [u8; 3] = [40, 200, 90];
+    harness.get_by_role(Role::ColorWell).click();
+    harness.run();
+    for (label, byte) in ["R", "G", "B"].into_iter().zip(picked) {
+        harness
+            .get_by_role_and_label(Role::SpinButton, label)
+            .click();
+        harness.run();
+        harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        harness.event(egui::Event::Text(byte.to_string()));
+        harness.key_press(egui::Key::Enter);
+        harness.run();
+    }
+    let new = picked.map(linear_of_srgb_byte);
+    let params = &harness.state().scene.model_files[0].params;
+    for (c, expected) in ["r", "g", "b"].into_iter().zip(new) {
+        let value = params[&format!("diffuse_color_{c}")];
+        // The picker holds the colour in f32 through HSV: a few 1e-4 off.
+        assert!(
+            (value - expected).abs() <= 1e-3,
+            "diffuse_color_{c} = {value}, the picked byte's linear value {expected}"
+        );
+    }
+    // The floor's colour moves toward the picked one. The base adds colour · N·L / π · light to
+    // every floor pixel, the same factor for each channel: each channel's mean goes the way the
+    // colour's channel went, and the floor's green-to-red ratio rises with the colour's.
+    let after = common::settled_frame(&mut harness);
+    let (was, now) = (floor_channel_means(&before), floor_channel_means(&after));
+    println!("floor channel means {was:.1?} -> {now:.1?}; colour {old:.3?} -> {new:.3?}");
+    for k in 0..3 {
+        assert!(
+            (now[k] - was[k]) * (new[k] - old[k]) > 0.0,
+            "channel {k}: floor mean {} -> {}, colour {} -> {}",
+            was[k],
+            now[k],
+            old[k],
+            new[k]
+        );
+    }
+    assert!(new[1] / new[0] > old[1] / old[0]);
+    assert!(
+        now[1] / now[0] > was[1] / was[0],
+        "the floor's G/R {} -> {}",
+        was[1] / was[0],
+        now[1] / now[0]
     );
 }

@@ -69,8 +69,15 @@ pub fn share_within(values: &[u8], limit: u8) -> f64 {
 pub fn app_harness(
     size: eframe::egui::Vec2,
 ) -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
-    egui_kittest::Harness::builder()
-        .with_size(size)
+    app_harness_from(egui_kittest::Harness::builder().with_size(size))
+}
+
+/// The app in a kittest harness from `builder` (its size and whatever else the test sets), on
+/// kittest's wgpu renderer, as [`app_harness`] builds it.
+pub fn app_harness_from(
+    builder: egui_kittest::HarnessBuilder<specular_lab::app::SpecularApp>,
+) -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
+    builder
         .wgpu_setup(app_wgpu_setup())
         // A shown model file's three curves come from background jobs, each asking for a frame
         // when it is done: `run` may take a few frames more than kittest's 4 to settle.
