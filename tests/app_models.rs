@@ -374,41 +374,13 @@ fn a_saved_change_replots_the_file_and_its_slider_replots_it() {
     assert!(narrow < wide, "n 16 {wide} vs n 256 {narrow}");
 }
 
-/// Presses the Check… button of the first model file and steps the app until the check window
-/// shows a verdict (bounded); returns the verdict's text and how long the check took.
-fn check_first(harness: &mut Harness<'_, SpecularApp>) -> (String, Duration) {
-    harness.get_by_label("Check…").click();
-    harness.step();
-    assert!(harness.state().model_check.open, "Check… opens the window");
-    let start = Instant::now();
-    // The press starts the job in the same frame; a verdict shown before is the last file's.
-    while harness.state().model_check.is_running()
-        || harness.query_by_label_contains("Verdict: ").is_none()
-    {
-        let window = &harness.state().model_check;
-        assert!(
-            start.elapsed() < Duration::from_mins(2),
-            "the check did not finish: running {}, open {}, outcome {}",
-            window.is_running(),
-            window.open,
-            window.outcome().is_some()
-        );
-        std::thread::sleep(Duration::from_millis(50));
-        harness.step();
-    }
-    harness.run();
-    let outcome = harness.state().model_check.outcome().expect("an outcome");
-    let (check, took) = outcome.expect("the check ran");
-    (specular_lab::app::model_check_verdict(&check), took)
-}
-
 #[test]
 fn the_check_window_flags_unsafe_phong_with_nan_and_passes_phong() {
     let assets = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models");
     let mut harness = harness();
     harness.run();
     common::load_model_typed(&mut harness, &assets.join("unsafe-phong.wgsl"));
-    let (verdict, took) = check_first(&mut harness);
+    let (verdict, took) = common::check_first_model_file(&mut harness);
     eprintln!(
         "unsafe-phong checked in {:.2} s: {verdict}",
         took.as_secs_f64()
@@ -428,7 +400,7 @@ fn the_check_window_flags_unsafe_phong_with_nan_and_passes_phong() {
     harness.state_mut().scene.remove_model_file(0);
     harness.run();
     common::load_model_typed(&mut harness, &assets.join("phong.wgsl"));
-    let (verdict, took) = check_first(&mut harness);
+    let (verdict, took) = common::check_first_model_file(&mut harness);
     eprintln!("phong checked in {:.2} s: {verdict}", took.as_secs_f64());
     assert!(verdict.starts_with("Verdict: clean"), "{verdict}");
     harness.get_by_label(&verdict);

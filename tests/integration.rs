@@ -7,6 +7,7 @@
 mod common;
 
 mod app;
+mod app_brdf_fit_check;
 mod app_brdf_models;
 mod app_camera;
 mod app_files;

@@ -119,6 +119,15 @@ impl ModelCheck {
         }
     }
 
+    /// For a model that returns RGB, that every value is its luminance; None otherwise.
+    #[must_use]
+    pub fn luminance_note(&self) -> Option<&'static str> {
+        self.returns_rgb.then_some(
+            "It returns RGB: every value here is its luminance (Rec. 709: 0.2126 R + 0.7152 G + \
+             0.0722 B).",
+        )
+    }
+
     /// The report as Markdown: a table, then the findings in words.
     #[must_use]
     pub fn to_markdown(&self) -> String {
@@ -137,12 +146,8 @@ impl ModelCheck {
             }
         );
         let _ = writeln!(out, "{}\n", self.albedo_meaning());
-        if self.returns_rgb {
-            let _ = writeln!(
-                out,
-                "It returns RGB: every value here is its luminance (Rec. 709: 0.2126 R + 0.7152 G + \
-                 0.0722 B).\n"
-            );
+        if let Some(note) = self.luminance_note() {
+            let _ = writeln!(out, "{note}\n");
         }
         let incidences: Vec<String> = ALBEDO_INCIDENCES.iter().map(|a| format!("{a}°")).collect();
         let _ = writeln!(

@@ -699,3 +699,35 @@ pub fn until_dialog_answered(
     harness.run();
     frames
 }
+
+/// Presses the Check… button of the first model file and steps the app until the check window
+/// shows a verdict (bounded); returns the verdict's text and how long the check took.
+pub fn check_first_model_file(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+) -> (String, std::time::Duration) {
+    use egui_kittest::kittest::Queryable as _;
+    use std::time::{Duration, Instant};
+    harness.get_by_label("Check…").click();
+    harness.step();
+    assert!(harness.state().model_check.open, "Check… opens the window");
+    let start = Instant::now();
+    // The press starts the job in the same frame; a verdict shown before is the last file's.
+    while harness.state().model_check.is_running()
+        || harness.query_by_label_contains("Verdict: ").is_none()
+    {
+        let window = &harness.state().model_check;
+        assert!(
+            start.elapsed() < Duration::from_mins(2),
+            "the check did not finish: running {}, open {}, outcome {}",
+            window.is_running(),
+            window.open,
+            window.outcome().is_some()
+        );
+        std::thread::sleep(Duration::from_millis(50));
+        harness.step();
+    }
+    harness.run();
+    let outcome = harness.state().model_check.outcome().expect("an outcome");
+    let (check, took) = outcome.expect("the check ran");
+    (specular_lab::app::model_check_verdict(&check), took)
+}

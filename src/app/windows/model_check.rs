@@ -158,6 +158,12 @@ fn show_check(ui: &mut egui::Ui, label: &str, check: &ModelCheck, took: Duration
         },
         took.as_secs_f64()
     ));
+    // What the albedo column integrates, as `model check` says it: a BRDF's own, or a factor
+    // taken as a BRDF.
+    ui.label(check.albedo_meaning());
+    if let Some(note) = check.luminance_note() {
+        ui.label(note);
+    }
     for row in &check.rows {
         for example in &row.examples {
             ui.colored_label(
