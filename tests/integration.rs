@@ -9,6 +9,7 @@ mod common;
 mod app;
 mod app_brdf_fit_check;
 mod app_brdf_models;
+mod app_brdf_plots;
 mod app_camera;
 mod app_files;
 mod app_glsl_models;
