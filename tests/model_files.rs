@@ -44,7 +44,7 @@ fn every_shipped_model_loads_with_its_parameters() {
 }
 
 /// Each bad file, the place its error points at and what the message must say.
-const BAD_MODELS: [(&str, &str, &str); 52] = [
+const BAD_MODELS: [(&str, &str, &str); 53] = [
     (
         "bad-number.brdf",
         "4:21",
@@ -55,10 +55,18 @@ const BAD_MODELS: [(&str, &str, &str); 52] = [
         "3:16",
         "'isotropic': a bool's default is 0 or 1, found 'yes'",
     ),
+    // naga places a parameter's use at its `#define`: the error goes to the nearest use.
     (
         "bool-used-as-float.brdf",
-        "6:1",
-        "can't work with float and bool (a `bool` parameter is a bool",
+        "8:25",
+        "can't work with float and bool (a `bool` parameter is a bool, not a number: write \
+         `bright ? 1.0 : 0.0`); placed at the use of `bright` nearest the expression naga names",
+    ),
+    (
+        "bool-used-as-float-beside-a-float.brdf",
+        "11:17",
+        "can't work with bool and float (a `bool` parameter is a bool, not a number: write \
+         `bright ? 1.0 : 0.0`); placed at the use of `bright` nearest",
     ),
     (
         "color-missing-channel.brdf",

@@ -78,8 +78,19 @@ fn without_generated_names(message: &str) -> String {
         text = text.replace(&format!("{RESERVED_PREFIX}{kind}_"), "");
     }
     if text.contains("can't work with") && text.contains("bool") {
-        // BRDF Explorer's GLSL is not naga's: a bool does not turn into a number.
-        text.push_str(" (a `bool` parameter is a bool, not a number: write `NAME ? 1.0 : 0.0`)");
+        // BRDF Explorer's GLSL is not naga's: a bool does not turn into a number. The hint
+        // goes after naga's words, before where the error was placed (`; placed at the use of
+        // `NAME` ...`, which names the parameter).
+        const PLACED: &str = "; placed at the use of `";
+        let (naga_words, placed) = text.split_at(text.find(PLACED).unwrap_or(text.len()));
+        let name = placed
+            .strip_prefix(PLACED)
+            .and_then(|rest| rest.split('`').next())
+            .unwrap_or("NAME");
+        text = format!(
+            "{naga_words} (a `bool` parameter is a bool, not a number: write `{name} ? 1.0 : \
+             0.0`){placed}"
+        );
     }
     text
 }

@@ -13,6 +13,7 @@
 
 use wgpu::naga;
 
+use super::defined_use;
 use super::header::Header;
 use super::language::ModelLanguage;
 use super::naga_messages::{error_chain, place_at, type_names};
@@ -124,10 +125,17 @@ pub fn translate(source: &str, header: &Header, wrapper: &Wrapper) -> Result<Str
     let user_module = in_user_offsets(&module, bounds);
     check_rules(&user_module, header, ModelLanguage::Glsl, 0)?;
     let info = validate(&module).map_err(|e| {
-        (
-            user_offset(narrowest_span(&e), bounds),
-            with_hint(&type_names(&error_chain(e.as_inner()), ModelLanguage::Glsl)),
-        )
+        let message = with_hint(&type_names(&error_chain(e.as_inner()), ModelLanguage::Glsl));
+        match defined_name_problem(&e, source, wrapper, bounds) {
+            Some((offset, name)) => (
+                offset,
+                format!(
+                    "{message}; placed at the use of `{name}` nearest the expression naga names \
+                     (naga gives a parameter's use no place of its own)"
+                ),
+            ),
+            None => (user_offset(narrowest_span(&e), bounds), message),
+        }
     })?;
     let specular_at = specular_offset(&user_module);
     let wgsl =
@@ -186,6 +194,27 @@ fn parse(wrapped: &str) -> Result<naga::Module, Problem> {
                 },
             )
         })
+}
+
+/// Where a validation error that comes from a name the wrapper's prefix `#define`s lies in the
+/// user's text (see [`defined_use`]): an error span that starts in the prefix (the definition,
+/// where naga places an expanded macro) and ends in the user's text; the use of a defined name
+/// nearest its end, and the name. None for any other error.
+fn defined_name_problem(
+    e: &naga::WithSpan<naga::valid::ValidationError>,
+    source: &str,
+    wrapper: &Wrapper,
+    bounds: Bounds,
+) -> Option<(usize, String)> {
+    let names = defined_use::defined_names(&wrapper.prefix);
+    let end = e
+        .spans()
+        .filter_map(|(span, _)| span.to_range())
+        .filter(|range| range.start < bounds.start && range.end > bounds.start)
+        .min_by_key(|range| range.end - range.start)?
+        .end;
+    defined_use::nearest_use(source, &names, user_offset(end, bounds))
+        .map(|(offset, name)| (offset, name.to_owned()))
 }
 
 fn validate(

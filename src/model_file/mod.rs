@@ -31,6 +31,7 @@ use crate::bounded_read::read_bounded;
 pub mod brdf;
 pub mod brdf_glsl;
 pub mod brdf_param;
+pub mod defined_use;
 pub mod glsl;
 pub mod header;
 pub mod language;
