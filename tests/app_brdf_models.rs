@@ -103,14 +103,9 @@ fn float_params(source: &str) -> Vec<(String, f64, f64, f64)> {
         .collect()
 }
 
-/// The sRGB encoding of a linear channel, as a byte (IEC 61966-2-1).
+/// The sRGB encoding of a linear channel, as a byte.
 fn srgb_byte(linear: f64) -> u8 {
-    let encoded = if linear <= 0.003_130_8 {
-        12.92 * linear
-    } else {
-        1.055 * linear.powf(1.0 / 2.4) - 0.055
-    };
-    (encoded * 255.0).round() as u8
+    (common::encode_srgb(linear) * 255.0).round() as u8
 }
 
 #[test]

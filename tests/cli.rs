@@ -1,6 +1,6 @@
 //! The headless CLI as a user runs it: real process, real files.
 
-use crate::common::{files_in, specular_lab, stderr};
+use crate::common::{self, files_in, specular_lab, stderr};
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -136,15 +136,6 @@ fn hand_specular(light: [f64; 3], blinn_phong: bool, n: f64) -> Vec<Option<f64>>
         .collect()
 }
 
-/// The sRGB encoding (IEC 61966-2-1), written out.
-fn encode_srgb(c: f64) -> f64 {
-    if c <= 0.003_130_8 {
-        12.92 * c
-    } else {
-        1.055 * c.powf(1.0 / 2.4) - 0.055
-    }
-}
-
 /// The floor pixels whose red byte is within 1 of `expected` (a linear value, encoded first
 /// when `srgb`), and the floor pixels.
 fn matching(image: &image::RgbaImage, expected: &[Option<f64>], srgb: bool) -> (usize, usize) {
@@ -152,7 +143,7 @@ fn matching(image: &image::RgbaImage, expected: &[Option<f64>], srgb: bool) -> (
     let mut within = 0usize;
     for (pixel, e) in image.pixels().zip(expected) {
         let Some(e) = e else { continue };
-        let e = if srgb { encode_srgb(*e) } else { *e };
+        let e = if srgb { common::encode_srgb(*e) } else { *e };
         floor += 1;
         within += usize::from((f64::from(pixel[0]) - 255.0 * e).abs() <= 1.5);
     }
@@ -286,7 +277,7 @@ fn gamma_srgb_encodes_the_output() {
     // (the clear colour 0.1 off the floor), to half an LSB, as rounding averages out.
     let hand_mean = expected
         .iter()
-        .map(|e| 255.0 * encode_srgb(e.unwrap_or(0.1)))
+        .map(|e| 255.0 * common::encode_srgb(e.unwrap_or(0.1)))
         .sum::<f64>()
         / expected.len() as f64;
     let mean = |image: &image::RgbaImage| {

@@ -731,3 +731,12 @@ pub fn check_first_model_file(
     let (check, took) = outcome.expect("the check ran");
     (specular_lab::app::model_check_verdict(&check), took)
 }
+
+/// The sRGB encoding (IEC 61966-2-1), written out.
+pub fn encode_srgb(c: f64) -> f64 {
+    if c <= 0.003_130_8 {
+        12.92 * c
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
