@@ -69,8 +69,15 @@ pub fn share_within(values: &[u8], limit: u8) -> f64 {
 pub fn app_harness(
     size: eframe::egui::Vec2,
 ) -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
-    egui_kittest::Harness::builder()
-        .with_size(size)
+    app_harness_from(egui_kittest::Harness::builder().with_size(size))
+}
+
+/// The app in a kittest harness from `builder` (its size and whatever else the test sets), on
+/// kittest's wgpu renderer, as [`app_harness`] builds it.
+pub fn app_harness_from(
+    builder: egui_kittest::HarnessBuilder<specular_lab::app::SpecularApp>,
+) -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
+    builder
         .wgpu_setup(app_wgpu_setup())
         // A shown model file's three curves come from background jobs, each asking for a frame
         // when it is done: `run` may take a few frames more than kittest's 4 to settle.
@@ -667,4 +674,69 @@ pub fn random_pairs_above(
         })
         .collect();
     (pairs, cases)
+}
+
+/// Steps frames until the open file dialog's answer was taken (the UI keeps drawing meanwhile;
+/// failing after 20 s); returns how many frames that took.
+pub fn until_dialog_answered(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+) -> usize {
+    use std::time::{Duration, Instant};
+    let start = Instant::now();
+    let mut frames = 0;
+    while harness.state().dialogs.is_open() {
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "the dialog did not return"
+        );
+        harness.step();
+        frames += 1;
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    // The answer brings new widgets (the hint, enabled buttons), each a repaint of its own:
+    // more than one run's budget of steps.
+    let _ = harness.run_ok();
+    harness.run();
+    frames
+}
+
+/// Presses the Check… button of the first model file and steps the app until the check window
+/// shows a verdict (bounded); returns the verdict's text and how long the check took.
+pub fn check_first_model_file(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+) -> (String, std::time::Duration) {
+    use egui_kittest::kittest::Queryable as _;
+    use std::time::{Duration, Instant};
+    harness.get_by_label("Check…").click();
+    harness.step();
+    assert!(harness.state().model_check.open, "Check… opens the window");
+    let start = Instant::now();
+    // The press starts the job in the same frame; a verdict shown before is the last file's.
+    while harness.state().model_check.is_running()
+        || harness.query_by_label_contains("Verdict: ").is_none()
+    {
+        let window = &harness.state().model_check;
+        assert!(
+            start.elapsed() < Duration::from_mins(2),
+            "the check did not finish: running {}, open {}, outcome {}",
+            window.is_running(),
+            window.open,
+            window.outcome().is_some()
+        );
+        std::thread::sleep(Duration::from_millis(50));
+        harness.step();
+    }
+    harness.run();
+    let outcome = harness.state().model_check.outcome().expect("an outcome");
+    let (check, took) = outcome.expect("the check ran");
+    (specular_lab::app::model_check_verdict(&check), took)
+}
+
+/// The sRGB encoding (IEC 61966-2-1), written out.
+pub fn encode_srgb(c: f64) -> f64 {
+    if c <= 0.003_130_8 {
+        12.92 * c
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
 }
