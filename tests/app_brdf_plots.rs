@@ -1,16 +1,14 @@
 //! The plots of phong.brdf and blinn-phong.brdf as the app draws them (the curves the plots hand
 //! to `egui_plot`, from `common::settled_model_curves`) against the built-in Phong and Blinn-Phong
-//! curves of the f64 mirror, at several exponents and light positions: within 1/1024 once each
-//! plotted value is lit by its N·L. The deviations are printed (`--nocapture`).
+//! curves of the f64 mirror, at several exponents and light positions: within 1/1024. The
+//! deviations are printed (`--nocapture`).
 //!
-//! What a plotted value is: the plots draw what the model file's function returns, f itself
-//! (the luminance of its RGB; `analysis::model_curves` evaluates `specular(...)` through the
-//! lobe evaluator and multiplies by nothing but the floor profile's specular strength), not the
-//! f · N·L that the floor adds. These two files return f = factor / max(N·L, 1e-7), so a plotted
-//! value times the N·L of its own light direction is the chapter's factor: that product is what
-//! is held to the mirror here. The N·L of each curve's points: the falloff's L = V at α/2 from
-//! the normal (cos(α/2)), the polar lobe's L at the incidence θi (cos θi), the profile's L from
-//! its floor point to the light.
+//! What a plotted value is: the plots draw a model as the floor shows it, so a BRDF (every
+//! .brdf file) as f · N·L (`analysis::model_curves`). These two files return f = factor /
+//! max(N·L, 1e-7), so the plotted value is the chapter's factor again. The test also divides
+//! each plotted value by its N·L to hold that the plots did multiply (f alone is far off): the
+//! falloff's L = V at α/2 from the normal (cos(α/2)), the polar lobe's L at the incidence θi
+//! (cos θi), the profile's L from its floor point to the light.
 
 use eframe::egui;
 use glam::DVec3;
@@ -27,7 +25,8 @@ const TOLERANCE: f64 = 1.0 / 1024.0;
 /// The light where the chapter puts it, then higher and off to the side: three incidences.
 const LIGHTS: [[f32; 3]; 3] = [[0.0, 0.0, 0.0], [0.0, 1.5, -1.0], [1.0, 3.0, -2.0]];
 
-/// The largest |plotted · N·L − mirror| and |plotted − mirror| over one curve's points.
+/// The largest |plotted − mirror| and |plotted / N·L − mirror| (f itself) over one curve's
+/// points.
 #[derive(Default)]
 struct Worst {
     lit: f64,
@@ -37,13 +36,13 @@ struct Worst {
 impl Worst {
     fn add(&mut self, plotted: f64, n_dot_l: f64, mirror: f64) {
         assert!(plotted.is_finite(), "a plotted value {plotted}");
-        self.lit = self.lit.max((plotted * n_dot_l - mirror).abs());
-        self.raw = self.raw.max((plotted - mirror).abs());
+        self.lit = self.lit.max((plotted - mirror).abs());
+        self.raw = self.raw.max((plotted / n_dot_l.max(1e-7) - mirror).abs());
     }
 }
 
 #[test]
-fn brdf_phong_twins_plot_within_1_1024_of_the_mirror_once_lit_by_n_dot_l() {
+fn brdf_phong_twins_plot_within_1_1024_of_the_mirror_as_the_floor_shows_them() {
     let mut report = Vec::new();
     for (file, model) in [
         ("phong.brdf", Model::Phong),
@@ -100,8 +99,8 @@ fn brdf_phong_twins_plot_within_1_1024_of_the_mirror_once_lit_by_n_dot_l() {
             }
         }
         report.push(format!(
-            "{file}: max |plotted · N·L − f64 mirror| falloff {:.2e}, profile {:.2e}, polar \
-             {:.2e}; the plotted f alone is off by up to {:.2e}, {:.2e}, {:.2e} (exponents \
+            "{file}: max |plotted (f · N·L) − f64 mirror| falloff {:.2e}, profile {:.2e}, polar \
+             {:.2e}; f alone would be off by up to {:.2e}, {:.2e}, {:.2e} (exponents \
              {EXPONENTS:?}, incidences {})",
             falloff.lit,
             profile.lit,
@@ -113,6 +112,13 @@ fn brdf_phong_twins_plot_within_1_1024_of_the_mirror_once_lit_by_n_dot_l() {
         ));
         assert!(
             falloff.lit <= TOLERANCE && profile.lit <= TOLERANCE && polar.lit <= TOLERANCE,
+            "{}",
+            report.join("\n")
+        );
+        // The plots multiplied by N·L: f itself differs from the factor by far more than the
+        // tolerance away from normal incidence.
+        assert!(
+            falloff.raw > 0.05 && polar.raw > 0.05,
             "{}",
             report.join("\n")
         );

@@ -15,6 +15,11 @@
 //! one path on which the chapter's two lobes are exactly their α functions at every α in
 //! [0°, 180°] with both L and V above the surface is retro-reflection: L = V at α/2 from the
 //! normal (then V·R = cos α and N·H = cos(α/2)). The falloff of a model file is taken on it.
+//!
+//! The three curves show a model as the floor shows it, per unit of light: a specular factor
+//! as it is, a BRDF (`@returns brdf`, every .brdf file) times N·L, so that a lobe written
+//! either way is drawn on the built-in models' scale. The BRDF views take f itself
+//! ([`ModelLobe::pair_values`]).
 
 use glam::DVec3;
 
@@ -23,6 +28,7 @@ use super::polar::{clamp_incidence, plane_direction};
 use super::profile::profile_line;
 use crate::gpu::GpuContext;
 use crate::gpu::lobe_eval::{LobeCase, LobeEvalError, LobeEvaluator};
+use crate::model_file::Returns;
 use crate::scene::Scene;
 
 /// The smallest angular offset from the peak that the geometric share of samples reaches, in
@@ -48,6 +54,25 @@ impl ModelLobe<'_> {
             .evaluate(gpu, cases, &params)?
             .into_iter()
             .map(f64::from)
+            .collect())
+    }
+
+    /// The model's values as the floor shows them at the (N, L, V) `geometry` (L need not be
+    /// unit): the value times N·L for a BRDF, the value itself for a factor.
+    fn shown_values(
+        &self,
+        gpu: &GpuContext,
+        geometry: &[(DVec3, DVec3, DVec3)],
+    ) -> Result<Vec<f64>, LobeEvalError> {
+        let cases: Vec<LobeCase> = geometry.iter().map(|(n, l, v)| case(*n, *l, *v)).collect();
+        let values = self.values(gpu, &cases)?;
+        if self.evaluator.returns == Returns::Factor {
+            return Ok(values);
+        }
+        Ok(values
+            .into_iter()
+            .zip(geometry)
+            .map(|(f, (n, l, _))| f * n.dot(l.normalize_or_zero()).max(0.0))
             .collect())
     }
 
@@ -105,14 +130,14 @@ pub fn model_falloff_at(
     lobe: ModelLobe<'_>,
     alphas_deg: &[f64],
 ) -> Result<Curve, LobeEvalError> {
-    let cases: Vec<LobeCase> = alphas_deg
+    let geometry: Vec<_> = alphas_deg
         .iter()
         .map(|a| {
             let l = plane_direction(-0.5 * a.clamp(0.0, 180.0));
-            case(DVec3::Y, l, l)
+            (DVec3::Y, l, l)
         })
         .collect();
-    let values = lobe.values(gpu, &cases)?;
+    let values = lobe.shown_values(gpu, &geometry)?;
     Ok(Curve {
         points: alphas_deg
             .iter()
@@ -161,15 +186,15 @@ pub fn model_profile_at(
     };
     let light = scene.light.position.as_dvec3();
     let eye = scene.camera.position.as_dvec3();
-    let cases: Vec<LobeCase> = positions
+    let geometry: Vec<_> = positions
         .iter()
         .map(|s| {
             let p = foot + dir * *s;
-            case(DVec3::Y, light - p, eye - p)
+            (DVec3::Y, light - p, eye - p)
         })
         .collect();
     let strength = f64::from(scene.material.specular_strength);
-    let values = lobe.values(gpu, &cases)?;
+    let values = lobe.shown_values(gpu, &geometry)?;
     Ok(Curve {
         points: positions
             .iter()
@@ -242,8 +267,8 @@ pub fn model_polar_at(
         .iter()
         .map(|phi| plane_direction(phi.clamp(-90.0, 90.0)))
         .collect();
-    let cases: Vec<LobeCase> = views.iter().map(|v| case(DVec3::Y, l, *v)).collect();
-    let values = lobe.values(gpu, &cases)?;
+    let geometry: Vec<_> = views.iter().map(|v| (DVec3::Y, l, *v)).collect();
+    let values = lobe.shown_values(gpu, &geometry)?;
     Ok(views
         .iter()
         .zip(values)

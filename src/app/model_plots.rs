@@ -49,14 +49,20 @@ pub struct FileCurves {
     pub error: Option<String>,
 }
 
-/// The legend and hover name of a model file's curves; an RGB model's curves are its luminance
-/// and say so: `Lambert + GGX (luminance, Rec. 709; GPU f32)`.
+/// The legend and hover name of a model file's curves: a BRDF's curves are f · N·L (what the
+/// floor shows) and an RGB model's its luminance, and they say so: `Lambert + GGX (f · N·L,
+/// luminance, Rec. 709; GPU f32)`.
 #[must_use]
 pub fn curve_name(file: &ModelFile) -> String {
-    if file.returns_rgb {
-        format!("{} (luminance, Rec. 709; GPU f32)", file.header.name)
+    let lit = if file.header.returns == crate::model_file::Returns::Brdf {
+        "f · N·L, "
     } else {
-        format!("{} (GPU f32)", file.header.name)
+        ""
+    };
+    if file.returns_rgb {
+        format!("{} ({lit}luminance, Rec. 709; GPU f32)", file.header.name)
+    } else {
+        format!("{} ({lit}GPU f32)", file.header.name)
     }
 }
 

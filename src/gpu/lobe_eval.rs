@@ -54,6 +54,8 @@ pub struct LobeEvaluator {
     params: usize,
     /// The content hash of the source it was built from.
     pub content_hash: u64,
+    /// What the model returns: a BRDF the floor lights by N·L, or a specular factor.
+    pub returns: crate::model_file::Returns,
 }
 
 impl LobeEvaluator {
@@ -116,6 +118,7 @@ impl LobeEvaluator {
             origin: model.origin.clone(),
             params: model.header.params.len(),
             content_hash: model.content_hash,
+            returns: model.header.returns,
         })
     }
 
