@@ -21,6 +21,45 @@ pub const DRAG_PROBE_VAR: &str = "SPECULAR_LAB_DRAG_PROBE";
 /// The variable that adds the tessellation counts to the per-frame lines.
 pub const TESSELLATE_VAR: &str = "SPECULAR_LAB_DRAG_PROBE_TESSELLATE";
 
+/// The variable that leaves parts of the window unpainted, for the benchmark's attribution of
+/// a frame's cost: `plots`, `viewport-image`, or both, comma-separated.
+pub const LEAVE_OUT_VAR: &str = "SPECULAR_LAB_DRAG_PROBE_LEAVE_OUT";
+
+/// A part of the window the benchmark can leave out, to see what it costs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Part {
+    /// The plots panel's contents (the panel stays, empty, so the layout does not move).
+    Plots,
+    /// The viewport's image (it is still rendered and uploaded, only not painted).
+    ViewportImage,
+}
+
+impl Part {
+    /// The part's name in [`LEAVE_OUT_VAR`].
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Plots => "plots",
+            Self::ViewportImage => "viewport-image",
+        }
+    }
+}
+
+/// Whether the benchmark asked to leave `part` out (only ever with the probe on).
+#[must_use]
+pub fn left_out(part: Part) -> bool {
+    static LEFT_OUT: OnceLock<Vec<String>> = OnceLock::new();
+    enabled()
+        && LEFT_OUT
+            .get_or_init(|| {
+                std::env::var(LEAVE_OUT_VAR)
+                    .map(|v| v.split(',').map(|p| p.trim().to_owned()).collect())
+                    .unwrap_or_default()
+            })
+            .iter()
+            .any(|p| p == part.name())
+}
+
 /// Frames shown after the first one before the controls are printed: the panels' layout
 /// settles over the first frames (a scroll area's content size, wrapped rows).
 const SETTLE_FRAMES: u32 = 5;

@@ -502,7 +502,11 @@ impl SpecularApp {
             // row, must not move the viewport under the point it marks.
             .resizable(false)
             .exact_size(layout::PLOTS_WIDTH)
-            .show(ui, |ui| self.plots_contents(ui));
+            .show(ui, |ui| {
+                if !drag_probe::left_out(drag_probe::Part::Plots) {
+                    self.plots_contents(ui);
+                }
+            });
     }
 
     /// The three plots, with the shown model files' curves, into `ui`.

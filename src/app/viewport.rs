@@ -407,7 +407,9 @@ impl Viewport {
     /// legend, the inspected point, and why a dark view is dark.
     fn overlay(&mut self, ui: &mut egui::Ui, area: &ViewArea, scene: &Scene, models: &Resolved) {
         let rect = area.rect;
-        if let Some(texture) = &self.texture {
+        if let Some(texture) = &self.texture
+            && !super::drag_probe::left_out(super::drag_probe::Part::ViewportImage)
+        {
             let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
             ui.painter()
                 .image(texture.id(), rect, uv, egui::Color32::WHITE);

@@ -14,7 +14,7 @@ use std::time::{Duration, Instant};
 use anyhow::Context as _;
 
 use super::xvfb::{Framebuffer, PixelRect, VirtualDisplay};
-use crate::app::drag_probe::{DRAG_PROBE_VAR, TESSELLATE_VAR};
+use crate::app::drag_probe::{DRAG_PROBE_VAR, LEAVE_OUT_VAR, TESSELLATE_VAR};
 use crate::gpu::timing::{FrameStats, quantile};
 use crate::scene::{ModelChoice, ModelFileRef, Scene, ViewMode};
 use crate::shading::Model;
@@ -208,6 +208,16 @@ pub fn missing_tools() -> Vec<&'static str> {
         .collect()
 }
 
+/// How a window is probed beyond its timing: whether it tessellates each frame once more to
+/// count it, and which parts it leaves unpainted (`plots`, `viewport-image`, comma-separated).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ProbeRun {
+    /// Count and time the tessellation (a cost of its own: never in a timed run).
+    pub tessellate: bool,
+    /// The parts left out, as [`LEAVE_OUT_VAR`] takes them; empty for none.
+    pub leave_out: &'static str,
+}
+
 /// A running window under test and what it prints.
 struct Window {
     child: Child,
@@ -221,14 +231,15 @@ impl Window {
         display: &str,
         case: DragCase,
         folder: &Path,
-        breakdown: bool,
+        probe: ProbeRun,
     ) -> anyhow::Result<Self> {
         let mut command = Command::new(exe);
-        if breakdown {
+        if probe.tessellate {
             command.env(TESSELLATE_VAR, "1");
         } else {
             command.env_remove(TESSELLATE_VAR);
         }
+        command.env(LEAVE_OUT_VAR, probe.leave_out);
         command
             .env("DISPLAY", display)
             .env_remove("WAYLAND_DISPLAY")
@@ -381,8 +392,8 @@ fn count_changes(
     Ok(changes)
 }
 
-/// Runs one case on `display`: starts the window, drags, counts, stops the window. A
-/// `breakdown` run also has the window count and time its tessellation.
+/// Runs one case on `display`: starts the window, drags, counts, stops the window, probed as
+/// `probe` says.
 ///
 /// # Errors
 /// When the window or the pointer cannot be run, or the control is not where the probe says.
@@ -391,10 +402,10 @@ pub fn run_case(
     display: &VirtualDisplay,
     case: &DragCase,
     seconds: f64,
-    breakdown: bool,
+    probe: ProbeRun,
 ) -> anyhow::Result<DragResult> {
     let folder = tempfile::tempdir().context("creating the case's folder")?;
-    let window = Window::start(exe, display.display(), *case, folder.path(), breakdown)?;
+    let window = Window::start(exe, display.display(), *case, folder.path(), probe)?;
     let controls = match window.controls() {
         Ok(controls) => controls,
         Err(e) => {
@@ -569,15 +580,27 @@ pub fn run_section(exe: &Path, options: &DragOptions) -> anyhow::Result<()> {
         control: DragControl::Baseline,
         view: None,
     };
-    let first = run_case(exe, &display, &baseline, options.seconds, false)?;
+    let first = run_case(
+        exe,
+        &display,
+        &baseline,
+        options.seconds,
+        ProbeRun::default(),
+    )?;
     let mut rows = Vec::new();
     for case in &wanted {
         rows.push((
             case.id(),
-            run_case(exe, &display, case, options.seconds, false)?,
+            run_case(exe, &display, case, options.seconds, ProbeRun::default())?,
         ));
     }
-    let last = run_case(exe, &display, &baseline, options.seconds, false)?;
+    let last = run_case(
+        exe,
+        &display,
+        &baseline,
+        options.seconds,
+        ProbeRun::default(),
+    )?;
     // The baseline's gap: the mean of its two runs' medians.
     let empty_gap = 0.5 * (first.median_gap_ms() + last.median_gap_ms());
     println!(
@@ -606,6 +629,20 @@ pub fn run_section(exe: &Path, options: &DragOptions) -> anyhow::Result<()> {
          ms); target ≤ 1.25"
     );
     println!();
+    breakdown(exe, &display, baseline, &wanted, options.seconds)?;
+    println!();
+    attribution(exe, &display, &wanted, options.seconds, empty_gap)
+}
+
+/// The drags again, each window also tessellating every frame once more to count it: where
+/// each frame's time goes, inside the window.
+fn breakdown(
+    exe: &Path,
+    display: &VirtualDisplay,
+    baseline: DragCase,
+    wanted: &[DragCase],
+    seconds: f64,
+) -> anyhow::Result<()> {
     // The same drags again, each window also tessellating every frame once more to count it:
     // its own cost, so these runs are not the ones timed above.
     println!(
@@ -618,8 +655,12 @@ pub fn run_section(exe: &Path, options: &DragOptions) -> anyhow::Result<()> {
          tessellation ms | uploads KiB | viewport GPU ms | render size |"
     );
     println!("   |---|---:|---:|---:|---:|---:|---:|---:|---:|---|");
-    for case in std::iter::once(&baseline).chain(&wanted) {
-        let r = run_case(exe, &display, case, options.seconds, true)?;
+    for case in std::iter::once(&baseline).chain(wanted) {
+        let tessellate = ProbeRun {
+            tessellate: true,
+            leave_out: "",
+        };
+        let r = run_case(exe, display, case, seconds, tessellate)?;
         let size = r
             .render_pixels
             .map_or_else(|| "–".to_owned(), |[w, h]| format!("{w}×{h}"));
@@ -639,6 +680,46 @@ pub fn run_section(exe: &Path, options: &DragOptions) -> anyhow::Result<()> {
             r.tessellate_ms.median_ms,
             r.upload_bytes.median_ms / 1024.0,
         );
+    }
+    Ok(())
+}
+
+/// The shininess-rail drags again with the plots, the viewport's image, or both left
+/// unpainted: what each part costs the presented frame, measured from outside as above.
+fn attribution(
+    exe: &Path,
+    display: &VirtualDisplay,
+    wanted: &[DragCase],
+    seconds: f64,
+    empty_gap: f64,
+) -> anyhow::Result<()> {
+    let cases: Vec<&DragCase> = wanted
+        .iter()
+        .filter(|c| c.control == DragControl::ShininessRail)
+        .collect();
+    if cases.is_empty() {
+        return Ok(());
+    }
+    println!(
+        "   what each part costs: the shininess-rail drags with parts left unpainted (median gap \
+         ms, and over the empty window's {empty_gap:.0} ms)"
+    );
+    let variants = ["", "plots", "viewport-image", "plots,viewport-image"];
+    println!(
+        "   | case | as shipped | without the plots | without the viewport image | without both |"
+    );
+    println!("   |---|---:|---:|---:|---:|");
+    for case in cases {
+        let mut cells = Vec::new();
+        for leave_out in variants {
+            let probe = ProbeRun {
+                tessellate: false,
+                leave_out,
+            };
+            let gap = run_case(exe, display, case, seconds, probe)?.median_gap_ms();
+            cells.push(format!("{gap:.0} ({:.2})", gap / empty_gap));
+        }
+        println!("   | {} | {} |", case.id(), cells.join(" | "));
     }
     Ok(())
 }
