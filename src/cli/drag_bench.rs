@@ -775,15 +775,8 @@ mod tests {
         };
         let (from, to, watched) = drag_geometry(DragControl::Orbit, view);
         assert_eq!((from, to), ([550, 300], [850, 300]));
-        assert_eq!(
-            watched,
-            PixelRect {
-                x: 540,
-                y: 240,
-                width: 320,
-                height: 120
-            }
-        );
+        // The whole view, every fourth row.
+        assert_eq!(watched, (view, VIEWPORT_ROW_STEP));
     }
 
     #[test]
