@@ -1,6 +1,7 @@
 //! The comparison view modes: each is the same `FloorRenderer` and `Scene`, composed per mode.
 
 use crate::common::{chapter_scene, gpu};
+use egui_kittest::kittest::Queryable as _;
 use glam::DVec3;
 use specular_lab::cpu::reference::specular_difference;
 use specular_lab::gpu::FloorRenderer;
@@ -279,4 +280,65 @@ fn the_difference_figures_are_computed_in_the_background_and_marked_while_out_of
     let moved = specular_difference(&harness.state().scene, w, h);
     assert_eq!(figures(harness.state()).expect("figures").0, moved);
     assert_ne!(moved, expected);
+}
+
+/// A drag in the difference view starts no difference-figure job (the f64 reference would take
+/// the cores the drag's frames need): the figures shown are marked out of date until the
+/// release, and the release computes the drag's last scene.
+#[test]
+fn a_drag_in_the_difference_view_defers_its_figures_to_the_release() {
+    let mut harness = crate::common::app_harness(eframe::egui::vec2(1280.0, 800.0));
+    harness.state_mut().scene.view.mode = ViewMode::Difference;
+    harness.step();
+    let figures = |app: &specular_lab::app::SpecularApp| {
+        app.viewport()
+            .and_then(|v| v.difference_figures(&app.scene))
+    };
+    crate::common::run_until(&mut harness, "the difference figures", |app| {
+        figures(app).is_some_and(|(_, current)| current)
+    });
+    let runs = |h: &egui_kittest::Harness<'_, specular_lab::app::SpecularApp>| {
+        h.state().viewport().expect("viewport").difference_runs()
+    };
+    let before = runs(&harness);
+    let x_before = harness.state().scene.light.position.x;
+    // Drag the light's x slider by hand, holding the button over several frames.
+    let rail = harness
+        .get_by_role_and_label(eframe::egui::accesskit::Role::Slider, "light x")
+        .rect();
+    let from = eframe::egui::pos2(rail.left() + 20.0, rail.center().y);
+    harness.hover_at(from);
+    harness.step();
+    harness.drag_at(from);
+    harness.step();
+    for i in 1..=6u8 {
+        harness.hover_at(from + eframe::egui::vec2(8.0 * f32::from(i), 0.0));
+        harness.step();
+        assert_eq!(
+            runs(&harness),
+            before,
+            "a job started during the drag (frame {i})"
+        );
+    }
+    let moved = harness.state().scene.light.position.x;
+    assert!(
+        moved > x_before,
+        "the drag moved the light: {x_before} → {moved}"
+    );
+    let (_, current) = figures(harness.state()).expect("figures");
+    assert!(
+        !current,
+        "the figures of the light before the drag must be marked"
+    );
+    harness.drop_at(from + eframe::egui::vec2(48.0, 0.0));
+    crate::common::run_until(
+        &mut harness,
+        "the figures of the drag's last scene",
+        |app| figures(app).is_some_and(|(_, current)| current),
+    );
+    assert_eq!(
+        runs(&harness),
+        before + 1,
+        "one job, for the scene the drag ended on"
+    );
 }

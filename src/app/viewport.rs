@@ -496,13 +496,23 @@ impl Viewport {
         scene: &Scene,
     ) -> Option<(DifferenceStats, bool)> {
         let key = (scene.clone(), self.full_pixels);
-        if self.difference.wants(&key) {
+        // Not during a drag: the f64 reference takes both cores for a while, which a software
+        // rasterizer needs for the frames of the drag itself (measured: 2.3× the empty
+        // window's frame gap with it, 1.8× without). The last figures stay shown, marked as
+        // out of date, and the drag's last scene is computed when it ends.
+        if self.difference.wants(&key) && ctx.dragged_id().is_none() {
             let (scene, [w, h]) = key.clone();
             self.difference.start(ctx, key.clone(), move |_| {
                 reference::specular_difference(&scene, w.max(1), h.max(1))
             });
         }
         self.difference_figures(scene)
+    }
+
+    /// How many difference-figure jobs have started.
+    #[must_use]
+    pub fn difference_runs(&self) -> u64 {
+        self.difference.runs()
     }
 
     /// The difference figures shown last, and whether they are for `scene` at the view's own
