@@ -3,7 +3,7 @@
 use crate::common::{chapter_scene, gpu};
 use egui_kittest::kittest::Queryable as _;
 use glam::DVec3;
-use specular_lab::cpu::reference::specular_difference;
+use specular_lab::cpu::reference::{DifferenceStats, specular_difference};
 use specular_lab::gpu::FloorRenderer;
 use specular_lab::gpu::floor::builtin_sides;
 use specular_lab::scene::{Scene, ViewMode};
@@ -249,21 +249,30 @@ fn switching_view_modes_builds_each_pipeline_once() {
     assert_eq!(first.pipelines_built, 3, "{:?}", first.pipeline_keys);
 }
 
+/// The difference figures shown and whether they are for the app's scene.
+fn figures(app: &specular_lab::app::SpecularApp) -> Option<(DifferenceStats, bool)> {
+    app.viewport()
+        .and_then(|v| v.difference_figures(&app.scene))
+}
+
+/// The app in the difference view at 1280×800, once its first figures are in.
+fn difference_view_with_figures() -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp>
+{
+    let mut harness = crate::common::app_harness(eframe::egui::vec2(1280.0, 800.0));
+    harness.state_mut().scene.view.mode = ViewMode::Difference;
+    harness.step();
+    crate::common::run_until(&mut harness, "the difference figures", |app| {
+        figures(app).is_some_and(|(_, current)| current)
+    });
+    harness
+}
+
 /// The difference view's figures come from a background job, never from the frame that
 /// shows them: the first frame has none, they arrive equal to the f64 reference at the view's
 /// own size, and a moved light marks them as out of date until the new ones are in.
 #[test]
 fn the_difference_figures_are_computed_in_the_background_and_marked_while_out_of_date() {
-    let mut harness = crate::common::app_harness(eframe::egui::vec2(1280.0, 800.0));
-    harness.state_mut().scene.view.mode = ViewMode::Difference;
-    harness.step();
-    let figures = |app: &specular_lab::app::SpecularApp| {
-        app.viewport()
-            .and_then(|v| v.difference_figures(&app.scene))
-    };
-    crate::common::run_until(&mut harness, "the difference figures", |app| {
-        figures(app).is_some_and(|(_, current)| current)
-    });
+    let mut harness = difference_view_with_figures();
     let [w, h] = harness.state().viewport().expect("viewport").full_size();
     let expected = specular_difference(&harness.state().scene, w, h);
     let (stats, current) = figures(harness.state()).expect("figures");
@@ -287,16 +296,7 @@ fn the_difference_figures_are_computed_in_the_background_and_marked_while_out_of
 /// release, and the release computes the drag's last scene.
 #[test]
 fn a_drag_in_the_difference_view_defers_its_figures_to_the_release() {
-    let mut harness = crate::common::app_harness(eframe::egui::vec2(1280.0, 800.0));
-    harness.state_mut().scene.view.mode = ViewMode::Difference;
-    harness.step();
-    let figures = |app: &specular_lab::app::SpecularApp| {
-        app.viewport()
-            .and_then(|v| v.difference_figures(&app.scene))
-    };
-    crate::common::run_until(&mut harness, "the difference figures", |app| {
-        figures(app).is_some_and(|(_, current)| current)
-    });
+    let mut harness = difference_view_with_figures();
     let runs = |h: &egui_kittest::Harness<'_, specular_lab::app::SpecularApp>| {
         h.state().viewport().expect("viewport").difference_runs()
     };
