@@ -342,3 +342,25 @@ fn a_drag_in_the_difference_view_defers_its_figures_to_the_release() {
         "one job, for the scene the drag ended on"
     );
 }
+
+/// The view's image is opaque in every mode, so the central panel's background need not be
+/// painted under it (`app::central_fill`): every pixel's alpha is 255.
+#[test]
+fn the_views_image_is_opaque_in_every_mode() {
+    for mode in ViewMode::ALL {
+        let mut harness = crate::common::app_harness(eframe::egui::vec2(1000.0, 640.0));
+        harness.state_mut().scene.view.mode = mode;
+        crate::common::run_until(&mut harness, "a rendered view", |app| {
+            app.viewport().is_some_and(|v| v.render_count() > 0)
+        });
+        harness.run();
+        let image = harness
+            .state_mut()
+            .viewport_mut()
+            .expect("viewport")
+            .read_image()
+            .expect("the view's image");
+        let translucent = image.pixels().filter(|p| p.0[3] != 255).count();
+        assert_eq!(translucent, 0, "{mode:?}: {translucent} pixels not opaque");
+    }
+}

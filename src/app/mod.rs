@@ -3,6 +3,7 @@
 
 mod brdf_lobes;
 mod camera_control;
+mod central_fill;
 mod choice_labels;
 mod clamp_note;
 mod dialogs;
@@ -528,8 +529,30 @@ impl SpecularApp {
         );
     }
 
-    /// The viewport (or why there is none) into `ui`.
-    fn viewport_contents(&mut self, ui: &mut egui::Ui) {
+    /// The central panel's contents: the viewport, or where the window is too narrow for the
+    /// plots beside it, the viewport and the plots as tabs. Returns the rect of the opaque
+    /// viewport image painted, if one was.
+    fn central_contents(&mut self, ui: &mut egui::Ui, narrow: bool) -> Option<egui::Rect> {
+        if !narrow {
+            return self.viewport_contents(ui);
+        }
+        // Too narrow for the plots beside the viewport: the two share the room as tabs.
+        ui.horizontal(|ui| {
+            ui.selectable_value(&mut self.central_tab, CentralTab::Viewport, "Viewport");
+            ui.selectable_value(&mut self.central_tab, CentralTab::Plots, "Plots")
+                .on_hover_text("The plots sit beside the viewport in a wider window");
+        });
+        match self.central_tab {
+            CentralTab::Viewport => self.viewport_contents(ui),
+            CentralTab::Plots => {
+                egui::ScrollArea::vertical().show(ui, |ui| self.plots_contents(ui));
+                None
+            }
+        }
+    }
+
+    /// The viewport (or why there is none) into `ui`; the rect of its opaque image, if painted.
+    fn viewport_contents(&mut self, ui: &mut egui::Ui) -> Option<egui::Rect> {
         let problem = self.gpu.problem().map(str::to_owned);
         match (&mut self.gpu.viewport, problem) {
             (Some(viewport), _) => {
@@ -539,9 +562,11 @@ impl SpecularApp {
                     self.message = Some(format!("render failed: {e}"));
                 }
                 drag_probe::note(ui.ctx(), || "viewport".to_owned(), viewport.rect());
+                viewport.image_painted().then(|| viewport.rect())
             }
             (None, problem) => {
                 ui.label(problem.as_deref().unwrap_or("no GPU"));
+                None
             }
         }
     }
@@ -817,24 +842,13 @@ impl eframe::App for SpecularApp {
             self.message = Some(news);
         }
         let before_viewport = self.scene.clone();
-        egui::CentralPanel::default().show(ui, |ui| {
-            if !narrow {
-                self.viewport_contents(ui);
-                return;
-            }
-            // Too narrow for the plots beside the viewport: the two share the room as tabs.
-            ui.horizontal(|ui| {
-                ui.selectable_value(&mut self.central_tab, CentralTab::Viewport, "Viewport");
-                ui.selectable_value(&mut self.central_tab, CentralTab::Plots, "Plots")
-                    .on_hover_text("The plots sit beside the viewport in a wider window");
+        egui::CentralPanel::default()
+            .frame(central_fill::frame(ui.style()))
+            .show(ui, |ui| {
+                let fill = central_fill::CentralFill::reserve(ui);
+                let image = self.central_contents(ui, narrow);
+                fill.paint(ui, image);
             });
-            match self.central_tab {
-                CentralTab::Viewport => self.viewport_contents(ui),
-                CentralTab::Plots => {
-                    egui::ScrollArea::vertical().show(ui, |ui| self.plots_contents(ui));
-                }
-            }
-        });
         self.confirm_open(ui.ctx());
         self.confirm_close(ui.ctx());
         let title = self.files.window_title(&self.scene);

@@ -509,6 +509,14 @@ impl Viewport {
         self.difference_figures(scene)
     }
 
+    /// Whether this frame painted the view's image over the whole of [`Self::rect`] (opaque:
+    /// the floor renderer clears to an opaque sky).
+    #[must_use]
+    pub fn image_painted(&self) -> bool {
+        self.texture.is_some()
+            && !super::drag_probe::left_out(super::drag_probe::Part::ViewportImage)
+    }
+
     /// How many difference-figure jobs have started.
     #[must_use]
     pub fn difference_runs(&self) -> u64 {
