@@ -3,20 +3,38 @@
 
 use crate::common::{cli_command, stderr};
 
-/// A row of section 6's table: its case id and its numbers (a "–" is NaN).
-fn rows(text: &str) -> Vec<(String, Vec<f64>)> {
-    text.lines()
-        .filter_map(|l| l.trim().strip_prefix("| "))
-        .filter(|l| !l.starts_with("case ") && !l.starts_with("---"))
-        .map(|l| {
-            let cells: Vec<&str> = l.trim_end_matches(" |").split(" | ").collect();
-            let numbers = cells[1..cells.len() - 1]
-                .iter()
-                .map(|c| c.parse().unwrap_or(f64::NAN))
-                .collect();
-            (cells[0].to_owned(), numbers)
-        })
-        .collect()
+/// Section 6's tables, each a list of rows: a case id and the row's cells.
+fn tables(text: &str) -> Vec<Vec<(String, Vec<String>)>> {
+    let mut tables: Vec<Vec<(String, Vec<String>)>> = Vec::new();
+    for line in text.lines().map(str::trim) {
+        let Some(row) = line.strip_prefix("| ") else {
+            continue;
+        };
+        if row.starts_with("case ") {
+            tables.push(Vec::new());
+            continue;
+        }
+        if row.starts_with("---") {
+            continue;
+        }
+        let cells: Vec<String> = row
+            .trim_end_matches(" |")
+            .split(" | ")
+            .map(str::to_owned)
+            .collect();
+        if let Some(table) = tables.last_mut() {
+            table.push((cells[0].clone(), cells[1..].to_vec()));
+        }
+    }
+    tables
+}
+
+/// A cell's number (a "–" is NaN; "91 (1.83)" is 91).
+fn number(cell: &str) -> f64 {
+    cell.split_whitespace()
+        .next()
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(f64::NAN)
 }
 
 /// Two short drags (the shininess rail in single view, a model file's parameter in the
@@ -43,7 +61,16 @@ fn section_6_drags_the_apps_controls_and_the_empty_window_and_divides_their_gaps
     eprintln!("{text}");
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(!text.contains("skipped"), "{text}");
-    let rows = rows(&text);
+    let tables = tables(&text);
+    assert_eq!(
+        tables.len(),
+        3,
+        "the timed drags, the breakdown, the attribution: {text}"
+    );
+    let rows: Vec<(String, Vec<f64>)> = tables[0]
+        .iter()
+        .map(|(id, cells)| (id.clone(), cells.iter().map(|c| number(c)).collect()))
+        .collect();
     let ids: Vec<&str> = rows.iter().map(|(id, _)| id.as_str()).collect();
     assert_eq!(
         ids,
@@ -54,11 +81,10 @@ fn section_6_drags_the_apps_controls_and_the_empty_window_and_divides_their_gaps
             "baseline/empty-window (last)"
         ]
     );
-    // Columns: frames/s, median gap, p90 gap, ours / empty, UI frames, UI CPU, renders,
-    // viewport GPU.
+    // Columns: frames/s, median gap, p90 gap, ours / empty, UI frames, renders.
     let baseline_gap = 0.5 * (rows[0].1[1] + rows[3].1[1]);
     for (id, n) in &rows {
-        let (fps, median, p90, ratio, ui_frames, renders) = (n[0], n[1], n[2], n[3], n[4], n[6]);
+        let (fps, median, p90, ratio, ui_frames, renders) = (n[0], n[1], n[2], n[3], n[4], n[5]);
         // At least two presented frames in the 1.5 s drag (a gap to measure), even on a loaded
         // machine with a debug build; the figures themselves are the benchmark's, not a test's.
         let presented = (fps * 1.5).round();
@@ -82,6 +108,37 @@ fn section_6_drags_the_apps_controls_and_the_empty_window_and_divides_their_gaps
             assert!(renders >= 1.0, "{id}: {renders} renders");
         }
     }
+    // The breakdown: the empty window and each case, with their tessellated meshes (a
+    // triangle list: at least as many indices as vertices), and the app's viewport frames
+    // uploaded as textures (the readback path on lavapipe).
+    let breakdown = &tables[1];
+    let ids: Vec<&str> = breakdown.iter().map(|(id, _)| id.as_str()).collect();
+    assert_eq!(
+        ids,
+        [
+            "baseline/empty-window-slider",
+            "single/shininess-rail",
+            "difference/model-parameter"
+        ]
+    );
+    for (id, cells) in breakdown {
+        let n: Vec<f64> = cells.iter().map(|c| number(c)).collect();
+        let (interval, ui, rest, vertices, indices, uploads) = (n[0], n[1], n[2], n[3], n[4], n[6]);
+        assert!(interval > 0.0 && ui >= 0.0 && rest > 0.0, "{id}: {cells:?}");
+        // The rest is the interval less the UI's time (each a median: to a few ms).
+        assert!(rest <= interval + 1.0, "{id}: {cells:?}");
+        assert!(vertices > 0.0 && indices >= vertices, "{id}: {cells:?}");
+        if !id.starts_with("baseline") {
+            assert!(uploads > 0.0, "{id}: {cells:?}");
+        }
+    }
+    // What each part costs: the shininess-rail drag, as shipped and with three parts left out.
+    let attribution = &tables[2];
+    assert_eq!(attribution.len(), 1, "{attribution:?}");
+    let (id, cells) = &attribution[0];
+    assert_eq!(id, "single/shininess-rail");
+    assert_eq!(cells.len(), 4);
+    assert!(cells.iter().all(|c| number(c) > 0.0), "{cells:?}");
 }
 
 #[test]
