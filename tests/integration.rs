@@ -54,4 +54,5 @@ mod stability;
 mod stability_window;
 mod timing;
 mod view_modes;
+mod viewport_path;
 mod walkthrough;

@@ -1,11 +1,16 @@
-//! `GpuSlot`: the app's GPU in one place: the viewport on its own device (when there is one),
-//! the adapter it names in the status line, why there is no viewport, and the recovery from
-//! device faults ([`GpuSlot::check_fault`]): a faulted device is let go and the viewport starts
-//! again on a new one, while the window and the scene go on.
+//! `GpuSlot`: the app's GPU in one place: the viewport on the path its adapter takes
+//! ([`ViewportPath`]: a device of its own, or eframe's), the adapter it names in the status
+//! line, why there is no viewport, and the recovery from device faults
+//! ([`GpuSlot::check_fault`]): a faulted device is let go and the viewport starts again on a new
+//! one of its own, while the window and the scene go on.
+
+use eframe::egui_wgpu::RenderState;
 
 use crate::gpu::GpuContext;
 
+use super::shown_frame::ShownFrame;
 use super::viewport::Viewport;
+use super::viewport_path::ViewportPath;
 
 /// How many faulted viewport devices are replaced before the viewport stays off: a device that
 /// fails again and again (a driver that keeps resetting) is not retried forever.
@@ -19,19 +24,17 @@ pub struct GpuSlot {
     problem: Option<String>,
     /// The adapter in words, for the status line.
     adapter: String,
-    /// Where a new viewport device comes from after a fault: eframe's adapter, unless the
-    /// viewport had to share eframe's device (then a fault cannot be survived).
+    /// Where a new viewport device comes from after a fault: eframe's adapter.
     recovery_adapter: Option<wgpu::Adapter>,
     /// How many times the viewport's device was replaced after a fault.
     recoveries: u32,
 }
 
 impl GpuSlot {
-    /// The viewport on a device of its own on eframe's adapter (see viewport.rs), or on
-    /// eframe's device where the adapter allows only one (then without recovery from faults);
-    /// none without eframe's wgpu renderer.
+    /// The viewport on the path eframe's adapter takes ([`ViewportPath::from_env`]); none
+    /// without eframe's wgpu renderer.
     #[must_use]
-    pub fn new(render_state: Option<&eframe::egui_wgpu::RenderState>) -> Self {
+    pub fn new(render_state: Option<&RenderState>) -> Self {
         let Some(state) = render_state else {
             return Self {
                 viewport: None,
@@ -41,18 +44,30 @@ impl GpuSlot {
                 recoveries: 0,
             };
         };
-        let (gpu, own) = match GpuContext::new_device(&state.adapter) {
-            Ok(gpu) => (gpu, Some(state.adapter.clone())),
-            Err(e) => {
-                log::warn!("the viewport shares egui's device ({e})");
-                (GpuContext::from_render_state(state), None)
-            }
+        Self::with_path(state, ViewportPath::from_env(&state.adapter))
+    }
+
+    /// The viewport on `path`: Readback on a device of its own on eframe's adapter (on eframe's
+    /// device, shown natively, where the adapter gives only one: a copy within one device buys
+    /// nothing), Native on eframe's device.
+    #[must_use]
+    pub fn with_path(state: &RenderState, path: ViewportPath) -> Self {
+        let viewport = match path {
+            ViewportPath::Readback => match GpuContext::new_device(&state.adapter) {
+                Ok(gpu) => Viewport::new(gpu, ShownFrame::readback()),
+                Err(e) => {
+                    log::warn!("the viewport shares egui's device, shown natively ({e})");
+                    native_viewport(state)
+                }
+            },
+            ViewportPath::Native => native_viewport(state),
         };
+        log::info!("viewport path: {}", viewport.path().name());
         Self {
-            adapter: gpu.adapter_summary(),
-            viewport: Some(Viewport::new(gpu)),
+            adapter: viewport.gpu().adapter_summary(),
+            viewport: Some(viewport),
             problem: None,
-            recovery_adapter: own,
+            recovery_adapter: Some(state.adapter.clone()),
             recoveries: 0,
         }
     }
@@ -83,9 +98,14 @@ impl GpuSlot {
 
     /// After the viewport's device reported a fault (lost, or a validation error), the viewport
     /// is let go (nothing drawn on that device can be trusted, and every further call only adds
-    /// errors) and a new one starts on a new device: the scene and everything else stay. A
-    /// device that keeps failing is not replaced forever. Returns what happened, for the status
-    /// line.
+    /// errors) and a new one starts on a new device of its own, on the readback path: the scene
+    /// and everything else stay. A device that keeps failing is not replaced forever. Returns
+    /// what happened, for the status line.
+    ///
+    /// On the native path the faulted device is eframe's own: the viewport still moves to a
+    /// device of its own (enough after a validation error), but eframe 0.37 does not replace a
+    /// lost device of its own, so after a real loss the window itself stops painting and only a
+    /// restart brings it back.
     pub fn check_fault(&mut self) -> Option<String> {
         let viewport = self.viewport.as_ref()?;
         // A lost device's callback runs on a poll; this one never waits.
@@ -110,13 +130,13 @@ impl GpuSlot {
                 "the viewport's device failed {} times",
                 MAX_DEVICE_RECOVERIES + 1
             )),
-            None => Err("the viewport shares the window's device".to_owned()),
+            None => Err("there is no adapter to ask for a new device".to_owned()),
         };
         Some(match replacement {
             Ok(gpu) => {
                 self.recoveries += 1;
                 self.adapter = gpu.adapter_summary();
-                self.viewport = Some(Viewport::new(gpu));
+                self.viewport = Some(Viewport::new(gpu, ShownFrame::readback()));
                 format!("{fault}: the viewport restarted on a new GPU device; the scene is kept")
             }
             Err(why) => {
@@ -129,4 +149,12 @@ impl GpuSlot {
             }
         })
     }
+}
+
+/// A viewport on eframe's own device, its frames painted from the texture they render into.
+fn native_viewport(state: &RenderState) -> Viewport {
+    Viewport::new(
+        GpuContext::from_render_state(state),
+        ShownFrame::native(state),
+    )
 }

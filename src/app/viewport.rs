@@ -1,13 +1,14 @@
 //! The viewport: the floor rendered by [`FloorRenderer`] into an offscreen target at the panel's
 //! pixel size, with orbit, zoom and WASD camera controls.
 //!
-//! It renders on a device of its own, not egui's: each frame is copied back without waiting and
-//! shown as an egui texture. A fault of the viewport's device (a lost device, a validation
-//! error) therefore leaves the window working, and the app replaces the viewport with one on a
-//! new device, scene kept. The copy costs a few megabytes of transfer per changed frame, and a
-//! frame or two of latency; a frame that does not change is neither rendered nor copied.
+//! Its frames reach the screen by one of two paths ([`ViewportPath`], held by [`ShownFrame`]).
+//! `Readback`: on a device of its own, not egui's, each frame copied back without waiting and
+//! shown as an egui texture; a fault of the viewport's device (a lost device, a validation
+//! error) then leaves the window working, and the app replaces the viewport with one on a new
+//! device, scene kept. The copy costs a few megabytes of transfer per changed frame, and a frame
+//! or more of latency. `Native`: on eframe's device, into a texture egui paints in the same
+//! frame, with no copy. Either way a frame that does not change is not rendered.
 
-use std::collections::VecDeque;
 use std::sync::mpsc;
 use std::time::Instant;
 
@@ -19,13 +20,15 @@ use super::choice_labels::{Resolved, choice_label};
 use super::keyed_job::KeyedJob;
 use super::model_plots::{FileCurves, ModelCurves};
 use super::preview;
+use super::shown_frame::{RoundTrip, ShownFrame};
+use super::viewport_path::ViewportPath;
 use super::windows::inspector;
 use crate::analysis::inspector::{Inspection, pick_floor, project_to_pixel};
 use crate::analysis::setup::LightSetup;
 use crate::cpu::reference::{self, DifferenceStats};
 use crate::gpu::floor::{RenderVariant, scene_sides};
 use crate::gpu::timing::{PassTimer, TimingMethod};
-use crate::gpu::{FloorRenderer, GpuContext, Readback, RenderError, RenderTarget};
+use crate::gpu::{FloorRenderer, GpuContext, RenderError, RenderTarget};
 use crate::scene::model_colors::difference_color;
 use crate::scene::wipe_divider;
 use crate::scene::{ModelChoice, Scene, ViewMode};
@@ -59,10 +62,8 @@ pub struct Viewport {
     gpu: GpuContext,
     renderer: FloorRenderer,
     target: Option<RenderTarget>,
-    // The last frame that came back, as egui shows it.
-    texture: Option<egui::TextureHandle>,
-    // Copies of submitted frames on their way back, oldest first.
-    readbacks: VecDeque<Readback>,
+    // How the target's frames become what egui paints.
+    shown: ShownFrame,
     // What the last render showed: the scene, the size, and each model file's content hash.
     rendered: Option<(Scene, [u32; 2], Vec<Option<u64>>)>,
     renders: u64,
@@ -96,18 +97,18 @@ pub struct Viewport {
 }
 
 impl Viewport {
-    /// A viewport rendering on `gpu` (its own device: see the module's note).
+    /// A viewport rendering on `gpu`, shown by `shown`'s path: a device of its own for
+    /// [`ShownFrame::readback`], eframe's for [`ShownFrame::native`] (see the module's note).
     #[must_use]
-    pub fn new(gpu: GpuContext) -> Self {
+    pub fn new(gpu: GpuContext, shown: ShownFrame) -> Self {
         Self {
+            shown,
             renderer: FloorRenderer::new(&gpu),
             timer: PassTimer::new(&gpu),
             done: mpsc::channel(),
             in_flight: 0,
             gpu,
             target: None,
-            texture: None,
-            readbacks: VecDeque::new(),
             rendered: None,
             renders: 0,
             last_gpu_ms: None,
@@ -148,6 +149,19 @@ impl Viewport {
     #[must_use]
     pub fn model_curve_evaluations(&self) -> u64 {
         self.curves.evaluations()
+    }
+
+    /// How the viewport's frames reach the screen.
+    #[must_use]
+    pub fn path(&self) -> ViewportPath {
+        self.shown.path()
+    }
+
+    /// What copying frames back and uploading them has cost so far (nothing on the native
+    /// path).
+    #[must_use]
+    pub fn round_trip(&self) -> RoundTrip {
+        self.shown.round_trip()
     }
 
     /// How many times the floor has been rendered (it renders only when something changed).
@@ -385,7 +399,7 @@ impl Viewport {
                         .render(&self.gpu, scene, sides, target, Some(&mut self.timer))
                         .map(|_| ());
                     if result.is_ok() {
-                        self.readbacks.push_back(target.start_readback(&self.gpu));
+                        self.shown.rendered(&self.gpu, target, self.full_pixels);
                     }
                     let sender = self.done.0.clone();
                     let size = [target.width(), target.height()];
@@ -399,7 +413,7 @@ impl Viewport {
             }
         }
         self.collect_times(ctx);
-        self.collect_frames(ctx);
+        self.shown.collect(ctx, self.full_pixels);
         result
     }
 
@@ -407,10 +421,9 @@ impl Viewport {
     /// legend, the inspected point, and why a dark view is dark.
     fn overlay(&mut self, ui: &mut egui::Ui, area: &ViewArea, scene: &Scene, models: &Resolved) {
         let rect = area.rect;
-        if let Some(texture) = &self.texture {
+        if let Some(texture) = self.shown.texture_id() {
             let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
-            ui.painter()
-                .image(texture.id(), rect, uv, egui::Color32::WHITE);
+            ui.painter().image(texture, rect, uv, egui::Color32::WHITE);
         }
         self.paint_overlay(ui, rect, scene, models, area.pixels);
         if LightSetup::of(scene) == Some(LightSetup::BelowFloor) {
@@ -447,39 +460,6 @@ impl Viewport {
         if self.in_flight > 0 || self.timer.pending() {
             // Look again shortly, without spinning: the GPU needs a few milliseconds.
             ctx.request_repaint_after(std::time::Duration::from_millis(10));
-        }
-    }
-
-    /// Shows the newest frame whose copy has come back, without waiting; asks for another frame
-    /// while one is still on its way.
-    fn collect_frames(&mut self, ctx: &egui::Context) {
-        let mut newest = None;
-        while let Some(taken) = self.readbacks.front().and_then(Readback::try_take) {
-            self.readbacks.pop_front();
-            match taken {
-                Ok(image) => newest = Some(image),
-                // The device failed: the app's fault check replaces the viewport.
-                Err(e) => log::warn!("viewport frame lost: {e}"),
-            }
-        }
-        if let Some(image) = newest {
-            let size = [image.width() as usize, image.height() as usize];
-            // A preview frame is stretched over the view: filtered, not blocky.
-            let filter = if [image.width(), image.height()] == self.full_pixels {
-                egui::TextureOptions::NEAREST
-            } else {
-                egui::TextureOptions::LINEAR
-            };
-            let frame = egui::ColorImage::from_rgba_unmultiplied(size, image.as_raw());
-            match &mut self.texture {
-                Some(texture) => texture.set(frame, filter),
-                None => {
-                    self.texture = Some(ctx.load_texture("viewport", frame, filter));
-                }
-            }
-        }
-        if !self.readbacks.is_empty() {
-            ctx.request_repaint_after(std::time::Duration::from_millis(5));
         }
     }
 

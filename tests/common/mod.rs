@@ -69,6 +69,22 @@ pub fn share_within(values: &[u8], limit: u8) -> f64 {
 pub fn app_harness(
     size: eframe::egui::Vec2,
 ) -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
+    app_harness_with(size, None)
+}
+
+/// [`app_harness`] with the viewport on `path` whatever the adapter (its GPU slot made again:
+/// the environment variable is the process's, shared by every test thread).
+pub fn app_harness_on_path(
+    size: eframe::egui::Vec2,
+    path: specular_lab::app::ViewportPath,
+) -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
+    app_harness_with(size, Some(path))
+}
+
+fn app_harness_with(
+    size: eframe::egui::Vec2,
+    path: Option<specular_lab::app::ViewportPath>,
+) -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
     egui_kittest::Harness::builder()
         .with_size(size)
         .wgpu_setup(app_wgpu_setup())
@@ -82,6 +98,13 @@ pub fn app_harness(
             // tests/dialogs.rs runs the real one, in a process with no session bus.
             app.dialogs =
                 specular_lab::app::FileDialogs::with_chooser(std::sync::Arc::new(|_| None));
+            if let Some(path) = path {
+                let state = cc
+                    .wgpu_render_state
+                    .as_ref()
+                    .expect("kittest's wgpu renderer");
+                app.gpu = specular_lab::app::GpuSlot::with_path(state, path);
+            }
             app
         })
 }
