@@ -6,7 +6,7 @@ use crate::common;
 use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use specular_lab::app::SpecularApp;
+use specular_lab::app::{SpecularApp, ViewportPath};
 use specular_lab::gpu::floor::{RenderVariant, builtin_sides};
 use specular_lab::gpu::timing::TimingMethod;
 use specular_lab::gpu::{FloorRenderer, GpuContext};
@@ -15,6 +15,10 @@ use specular_lab::shading::Model;
 
 fn harness() -> Harness<'static, SpecularApp> {
     common::app_harness(egui::vec2(1280.0, 800.0))
+}
+
+fn readback_harness() -> Harness<'static, SpecularApp> {
+    common::app_harness_on_path(egui::vec2(1280.0, 800.0), ViewportPath::Readback)
 }
 
 fn viewport_image(harness: &mut Harness<'_, SpecularApp>) -> image::RgbaImage {
@@ -350,7 +354,8 @@ fn lose_the_viewport_device(harness: &mut Harness<'_, SpecularApp>) -> String {
 
 #[test]
 fn a_lost_viewport_device_is_replaced_and_the_scene_is_kept() {
-    let mut harness = harness();
+    // The readback path, whatever the adapter: its device is the viewport's own to lose.
+    let mut harness = readback_harness();
     harness.run();
     let first_device = harness
         .state()
@@ -408,7 +413,8 @@ fn a_lost_viewport_device_is_replaced_and_the_scene_is_kept() {
 
 #[test]
 fn a_viewport_device_that_keeps_failing_is_given_up_after_three_replacements() {
-    let mut harness = harness();
+    // The readback path, whatever the adapter: its device is the viewport's own to lose.
+    let mut harness = readback_harness();
     harness.run();
     for n in 1..=3 {
         let message = lose_the_viewport_device(&mut harness);

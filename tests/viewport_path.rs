@@ -108,13 +108,7 @@ fn drag_light_x(harness: &mut Harness<'_, SpecularApp>, moves: usize) -> DragFig
     let figures = DragFigures {
         frames: moves,
         renders: after.render_count() - renders,
-        round_trip: specular_lab::app::RoundTrip {
-            readbacks: now.readbacks - round_trip.readbacks,
-            uploads: now.uploads - round_trip.uploads,
-            upload_bytes: now.upload_bytes - round_trip.upload_bytes,
-            copy_ms: now.copy_ms - round_trip.copy_ms,
-            upload_ms: now.upload_ms - round_trip.upload_ms,
-        },
+        round_trip: now.since(&round_trip),
         frame_ms,
         sizes,
     };
@@ -132,8 +126,8 @@ fn a_drag_on_the_native_path_copies_nothing_back_and_uploads_nothing_and_readbac
         let trip = figures.round_trip;
         eprintln!(
             "{}: {} drag frames, {} renders, {:.1} ms a frame (step + paint); readbacks {}, \
-             uploads {} ({:.2} MB a frame), copy {:.2} ms a frame, upload {:.2} ms a frame; \
-             target sizes {:?}",
+             uploads {} ({:.2} MB a frame), copy {:.2} ms a frame, upload {:.2} ms a frame, \
+             {} frames from render to egui in all (at most {}); target size {:?}",
             path.name(),
             figures.frames,
             figures.renders,
@@ -143,6 +137,8 @@ fn a_drag_on_the_native_path_copies_nothing_back_and_uploads_nothing_and_readbac
             trip.upload_bytes as f64 / 1e6 / moves as f64,
             trip.copy_ms / moves as f64,
             trip.upload_ms / moves as f64,
+            trip.latency_frames,
+            trip.max_latency_frames,
             figures.sizes.first()
         );
         // Every move changes light x; a frame renders it unless two renders are still out (then
@@ -215,11 +211,13 @@ fn native_shows_a_change_in_the_frame_of_its_input_and_readback_within_a_few_fra
         readback_final,
         "readback: the frame shown is the new scene's"
     );
-    // Measured on lavapipe (debug and release, 2 cores): 1 frame, the copy taken on the frame
-    // after the render. The bound leaves room for a loaded machine, where the copy may miss a
-    // frame or two; more than 5 would mean frames pile up behind the copies.
+    // Measured on lavapipe (test build, 2 cores, 1400×820, a preview-sized target): 0 or 1
+    // frame, about half each over eight runs: 1 when the copy is taken on the next frame, 0 when
+    // lavapipe had it back already by the poll that ends the render's own frame. The bound
+    // leaves room for a loaded machine, where the copy may miss a frame or two; more than 5
+    // would mean frames pile up behind the copies.
     assert!(
-        (1..=5).contains(&readback),
+        readback <= 5,
         "readback: {readback} frames from input to screen"
     );
 }

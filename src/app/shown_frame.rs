@@ -26,6 +26,28 @@ pub struct RoundTrip {
     /// Wall clock on the UI thread making the images egui's and handing them over, in
     /// milliseconds (egui's own upload to the GPU happens later, in its paint).
     pub upload_ms: f64,
+    /// Frames from a render's submit to the frame that handed its copy to egui, summed over
+    /// the renders shown (a copy overtaken by a newer one is never shown).
+    pub latency_frames: u64,
+    /// The most frames one shown render took to reach egui.
+    pub max_latency_frames: u64,
+}
+
+impl RoundTrip {
+    /// What changed from `earlier` to this (the maximum stays this one's: it cannot be taken
+    /// apart).
+    #[must_use]
+    pub fn since(&self, earlier: &Self) -> Self {
+        Self {
+            readbacks: self.readbacks - earlier.readbacks,
+            uploads: self.uploads - earlier.uploads,
+            upload_bytes: self.upload_bytes - earlier.upload_bytes,
+            copy_ms: self.copy_ms - earlier.copy_ms,
+            upload_ms: self.upload_ms - earlier.upload_ms,
+            latency_frames: self.latency_frames - earlier.latency_frames,
+            max_latency_frames: self.max_latency_frames,
+        }
+    }
 }
 
 /// The egui texture of a target registered natively, and what it was registered with.
@@ -44,8 +66,9 @@ enum ShownBy {
     Readback {
         /// The last frame that came back, as egui shows it.
         texture: Option<egui::TextureHandle>,
-        /// Copies of submitted frames on their way back, oldest first.
-        readbacks: VecDeque<Readback>,
+        /// Copies of submitted frames on their way back, oldest first, each with the frame
+        /// number of its render.
+        readbacks: VecDeque<(Readback, u64)>,
         /// What it cost.
         round_trip: RoundTrip,
     },
@@ -127,17 +150,24 @@ impl ShownFrame {
         }
     }
 
-    /// After a render into `target` was submitted on `gpu` in a view of `full` pixels: the
-    /// readback path starts its copy; the native path registers the target with egui (only when
-    /// it is a new target or needs another filter), so this frame's paint shows it.
-    pub fn rendered(&mut self, gpu: &GpuContext, target: &RenderTarget, full: [u32; 2]) {
+    /// After a render into `target` was submitted on `gpu` in a view of `full` pixels, in frame
+    /// `frame` (egui's frame number): the readback path starts its copy; the native path
+    /// registers the target with egui (only when it is a new target or needs another filter),
+    /// so this frame's paint shows it.
+    pub fn rendered(
+        &mut self,
+        gpu: &GpuContext,
+        target: &RenderTarget,
+        full: [u32; 2],
+        frame: u64,
+    ) {
         match &mut self.0 {
             ShownBy::Readback {
                 readbacks,
                 round_trip,
                 ..
             } => {
-                readbacks.push_back(target.start_readback(gpu));
+                readbacks.push_back((target.start_readback(gpu), frame));
                 round_trip.readbacks += 1;
             }
             ShownBy::Native {
@@ -189,16 +219,19 @@ impl ShownFrame {
         };
         let mut newest = None;
         let copying = Instant::now();
-        while let Some(taken) = readbacks.front().and_then(Readback::try_take) {
-            readbacks.pop_front();
+        while let Some(taken) = readbacks.front().and_then(|(copy, _)| copy.try_take()) {
+            let rendered_in = readbacks.pop_front().map_or(0, |(_, frame)| frame);
             match taken {
-                Ok(image) => newest = Some(image),
+                Ok(image) => newest = Some((image, rendered_in)),
                 // The device failed: the app's fault check replaces the viewport.
                 Err(e) => log::warn!("viewport frame lost: {e}"),
             }
         }
         round_trip.copy_ms += copying.elapsed().as_secs_f64() * 1000.0;
-        if let Some(image) = newest {
+        if let Some((image, rendered_in)) = newest {
+            let latency = ctx.cumulative_frame_nr().saturating_sub(rendered_in);
+            round_trip.latency_frames += latency;
+            round_trip.max_latency_frames = round_trip.max_latency_frames.max(latency);
             let uploading = Instant::now();
             let size = [image.width() as usize, image.height() as usize];
             let filter = match filter_for([image.width(), image.height()], full) {
@@ -222,6 +255,24 @@ impl ShownFrame {
 
 impl Drop for ShownFrame {
     fn drop(&mut self) {
+        if let ShownBy::Readback { round_trip: r, .. } = &self.0
+            && r.uploads > 0
+        {
+            // What the copies cost, for whoever measures the two paths (RUST_LOG=info).
+            let per = |total: f64| total / r.uploads as f64;
+            log::info!(
+                "viewport round trip (readback): {} copies back, {} uploads of {:.2} MB each, \
+                 copy {:.2} ms and upload {:.2} ms each on the UI thread, {:.2} frames from \
+                 render to egui on average (at most {})",
+                r.readbacks,
+                r.uploads,
+                per(r.upload_bytes as f64) / 1e6,
+                per(r.copy_ms),
+                per(r.upload_ms),
+                per(r.latency_frames as f64),
+                r.max_latency_frames
+            );
+        }
         // A native registration is eframe's renderer's entry, not ours to keep past the viewport.
         if let ShownBy::Native {
             renderer,

@@ -399,7 +399,9 @@ impl Viewport {
                         .render(&self.gpu, scene, sides, target, Some(&mut self.timer))
                         .map(|_| ());
                     if result.is_ok() {
-                        self.shown.rendered(&self.gpu, target, self.full_pixels);
+                        let frame = ctx.cumulative_frame_nr();
+                        self.shown
+                            .rendered(&self.gpu, target, self.full_pixels, frame);
                     }
                     let sender = self.done.0.clone();
                     let size = [target.width(), target.height()];
