@@ -335,13 +335,7 @@ fn the_report_window_runs_in_the_background_and_the_viewport_shows_a_variant() {
 /// frames would). Returns the message it showed.
 fn lose_the_viewport_device(harness: &mut Harness<'_, SpecularApp>) -> String {
     harness.state_mut().message = None;
-    harness
-        .state()
-        .viewport()
-        .expect("a viewport")
-        .gpu()
-        .device
-        .destroy();
+    common::viewport_device(harness).destroy();
     for _ in 0..400 {
         if let Some(message) = harness.state().message.clone() {
             return message;
@@ -357,13 +351,7 @@ fn a_lost_viewport_device_is_replaced_and_the_scene_is_kept() {
     // The readback path, whatever the adapter: its device is the viewport's own to lose.
     let mut harness = readback_harness();
     harness.run();
-    let first_device = harness
-        .state()
-        .viewport()
-        .expect("a viewport")
-        .gpu()
-        .device
-        .clone();
+    let first_device = common::viewport_device(&harness);
     let mut scene = harness.state().scene.clone();
     // Edits go on while the device is gone: the scene is the app's, not the device's.
     scene.light.position.x = 1.5;

@@ -71,6 +71,19 @@ fn both_paths_show_the_same_scene_with_the_same_pixels_on_screen() {
     assert!(hi > lo + 100, "a lit floor: brightness {lo}..{hi}");
 }
 
+/// Presses the light x slider (the drag's start, its preview size chosen) once the app has
+/// settled; the slider's rectangle.
+fn press_light_x(harness: &mut Harness<'_, SpecularApp>) -> egui::Rect {
+    harness.run();
+    settled_screen(harness);
+    let slider = harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "light x")
+        .rect();
+    harness.drag_at(slider.center());
+    harness.step();
+    slider
+}
+
 /// What one path did over a drag of the light x slider.
 struct DragFigures {
     frames: usize,
@@ -83,13 +96,7 @@ struct DragFigures {
 /// Drags the light x slider over `moves` frames (each one step and one paint), after a press
 /// and a settle; the figures of the moves alone.
 fn drag_light_x(harness: &mut Harness<'_, SpecularApp>, moves: usize) -> DragFigures {
-    harness.run();
-    settled_screen(harness);
-    let slider = harness
-        .get_by_role_and_label(egui::accesskit::Role::Slider, "light x")
-        .rect();
-    harness.drag_at(slider.center());
-    harness.step();
+    let slider = press_light_x(harness);
     settled_screen(harness);
     let before = harness.state().viewport().expect("a viewport");
     let (renders, round_trip) = (before.render_count(), before.round_trip());
@@ -169,12 +176,7 @@ fn a_drag_on_the_native_path_copies_nothing_back_and_uploads_nothing_and_readbac
 /// that image is the one the app settles on (the new scene's frame, not another).
 fn frames_to_screen(path: ViewportPath) -> (usize, bool) {
     let mut harness = common::app_harness_on_path(WINDOW, path);
-    harness.run();
-    let slider = harness
-        .get_by_role_and_label(egui::accesskit::Role::Slider, "light x")
-        .rect();
-    harness.drag_at(slider.center());
-    harness.step();
+    let slider = press_light_x(&mut harness);
     let before = settled_screen(&mut harness);
     let x_before = harness.state().scene.light.position.x;
     harness.hover_at(slider.center() + egui::vec2(40.0, 0.0));
@@ -226,16 +228,8 @@ fn native_shows_a_change_in_the_frame_of_its_input_and_readback_within_a_few_fra
 fn a_fault_of_eframes_device_moves_a_native_viewport_to_a_device_of_its_own() {
     let mut harness = common::app_harness_on_path(WINDOW, ViewportPath::Native);
     harness.run();
-    let eframes_device = harness
-        .state()
-        .viewport()
-        .expect("a viewport")
-        .gpu()
-        .device
-        .clone();
-    let mut scene = harness.state().scene.clone();
-    scene.light.position.x = 1.5;
-    harness.state_mut().scene = scene.clone();
+    let eframes_device = common::viewport_device(&harness);
+    let scene = harness.state().scene.clone();
     // A validation error on eframe's device (it survives one; a lost device it would not).
     // MAP_READ may only go with COPY_DST: wgpu refuses this buffer.
     let _ = eframes_device.create_buffer(&wgpu::BufferDescriptor {

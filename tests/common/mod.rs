@@ -691,3 +691,16 @@ pub fn random_pairs_above(
         .collect();
     (pairs, cases)
 }
+
+/// The viewport's device (eframe's on the native path, its own on the readback path).
+pub fn viewport_device(
+    harness: &egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+) -> wgpu::Device {
+    harness
+        .state()
+        .viewport()
+        .expect("a viewport")
+        .gpu()
+        .device
+        .clone()
+}
