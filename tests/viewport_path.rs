@@ -61,6 +61,11 @@ fn both_paths_show_the_same_scene_with_the_same_pixels_on_screen() {
     // was handed the texture: the only room left is egui's own sampling and dithering, which are
     // the same for both. So the pixels must agree exactly but for rounding (1 in 255).
     let worst = common::max_channel_difference(readback, native);
+    eprintln!(
+        "viewport on screen, {}×{} px: the paths differ by up to {worst}",
+        native.width(),
+        native.height()
+    );
     assert!(worst <= 1, "the paths differ by up to {worst} in a channel");
     // And it is the floor, not an empty view: the image has light and shade.
     let brightness = common::floor_brightness(native);
