@@ -59,7 +59,8 @@ fn both_paths_show_the_same_scene_with_the_same_pixels_on_screen() {
     // The same renderer on the same adapter writes the same bytes into either target, and egui
     // paints an Rgba8Unorm texture's bytes as gamma-encoded colour whether it uploaded them or
     // was handed the texture: the only room left is egui's own sampling and dithering, which are
-    // the same for both. So the pixels must agree exactly but for rounding (1 in 255).
+    // the same for both. So the pixels must agree exactly but for rounding (1 in 255); measured
+    // on lavapipe: 0.
     let worst = common::max_channel_difference(readback, native);
     eprintln!(
         "viewport on screen, {}×{} px: the paths differ by up to {worst}",

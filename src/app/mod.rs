@@ -51,7 +51,7 @@ pub use model_files::ModelFiles;
 pub use model_plots::FileCurves;
 pub use panel_env::{PanelEnv, PanelRequest, PanelSection};
 pub use plots::{ANGULAR_PLOT, POLAR_PLOT, PROFILE_PLOT, PlotSettings};
-pub use shown_frame::RoundTrip;
+pub use shown_frame::{RoundTrip, ShownFrame};
 pub use sweep::SWEEP_VAR;
 pub use viewport::{Pick, Viewport, pick};
 pub use viewport_path::{VIEWPORT_PATH_VARIABLE, ViewportPath};
