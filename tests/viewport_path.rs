@@ -273,12 +273,46 @@ fn a_fault_of_eframes_device_moves_a_native_viewport_to_a_device_of_its_own() {
         .expect("a viewport")
         .read_image()
         .expect("the new device's frame");
-    let worst = common::max_channel_difference(
-        &image::imageops::crop_imm(&screen, 0, 32, expected.width(), expected.height() - 32)
-            .to_image(),
-        &image::imageops::crop_imm(&expected, 0, 32, expected.width(), expected.height() - 32)
-            .to_image(),
-    );
-    // Rows under the model label (top 32 px) are left out; the rest is the frame's own bytes.
+    let worst = below_the_label_difference(&screen, &expected);
     assert!(worst <= 1, "the screen differs by up to {worst}");
+}
+
+/// The largest channel difference of two images of one size below the model label's rows (the
+/// top 32 px, drawn over the frame): the rest of the viewport on screen is the frame's bytes.
+fn below_the_label_difference(screen: &image::RgbaImage, frame: &image::RgbaImage) -> u8 {
+    assert_eq!(screen.dimensions(), frame.dimensions());
+    let (w, h) = frame.dimensions();
+    let below =
+        |image: &image::RgbaImage| image::imageops::crop_imm(image, 0, 32, w, h - 32).to_image();
+    common::max_channel_difference(&below(screen), &below(frame))
+}
+
+#[test]
+fn after_a_resize_either_path_shows_the_frame_of_the_new_size() {
+    for path in ViewportPath::ALL {
+        let mut harness = common::app_harness_on_path(WINDOW, path);
+        harness.run();
+        settled_screen(&mut harness);
+        let first = harness.state().viewport().expect("a viewport").size();
+        // A new size is a new target: the native path registers it again with egui.
+        harness.set_size(egui::vec2(1200.0, 700.0));
+        harness.run();
+        let screen = settled_screen(&mut harness);
+        let viewport = harness.state_mut().viewport_mut().expect("a viewport");
+        let size = viewport.size();
+        assert_ne!(size, first, "{}: the view changed size", path.name());
+        let frame = viewport.read_image().expect("the last frame");
+        assert_eq!(
+            [screen.width(), screen.height()],
+            size,
+            "{}: the whole view",
+            path.name()
+        );
+        let worst = below_the_label_difference(&screen, &frame);
+        assert!(
+            worst <= 1,
+            "{}: the screen differs from the new frame by up to {worst}",
+            path.name()
+        );
+    }
 }
