@@ -39,12 +39,12 @@ impl ViewportPath {
     pub fn auto(device_type: wgpu::DeviceType) -> Self {
         // On a software rasterizer (lavapipe, llvmpipe) the GPU is the same few CPU cores that
         // run the UI, and egui's own paint is most of a frame. Measured on lavapipe (release,
-        // 2 cores, the 1400×820 window's 754×779 px viewport, the scripted shininess sweep):
-        // the copy out of the mapped buffer took 0.4 ms and the hand-over to egui 0.8–0.9 ms a
-        // frame (2.35 MB), the UI's CPU 10.7 ms a frame against 3.1 native, yet the frame
-        // interval was 167–170 ms on readback against 174–176 native (the floor drawn in line
-        // with egui's pass on eframe's queue). Leaving the copy out buys nothing there, and a
-        // device of its own keeps the viewport's faults apart from the window.
+        // 2 shared cores, the 1400×820 window, the scripted shininess sweep, two runs of each):
+        // the copy out of the mapped buffer took 0.3–0.4 ms and the hand-over to egui 0.8–0.9
+        // ms a frame (about 2 MB), and the frame interval was 156–170 ms on readback against
+        // 154–176 native: within the runs' noise, as the floor is then drawn in line with
+        // egui's pass on eframe's queue. Leaving the copy out buys nothing there, and a device
+        // of its own keeps the viewport's faults apart from the window.
         if device_type == wgpu::DeviceType::Cpu {
             Self::Readback
         } else {
