@@ -141,15 +141,6 @@ impl ShownFrame {
         }
     }
 
-    /// Whether a frame is still on its way to the screen.
-    #[must_use]
-    pub fn pending(&self) -> bool {
-        match &self.0 {
-            ShownBy::Readback { readbacks, .. } => !readbacks.is_empty(),
-            ShownBy::Native { .. } => false,
-        }
-    }
-
     /// After a render into `target` was submitted on `gpu` in a view of `full` pixels, in frame
     /// `frame` (egui's frame number): the readback path starts its copy; the native path
     /// registers the target with egui (only when it is a new target or needs another filter),

@@ -277,7 +277,8 @@ impl Viewport {
         &self.gpu
     }
 
-    /// Reads the last rendered frame back (the one shown once its copy is back).
+    /// Reads the last rendered frame back (the one shown: at once on the native path, once its
+    /// copy is back on the readback path).
     ///
     /// # Errors
     /// When nothing was rendered yet or the readback failed.
