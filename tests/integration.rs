@@ -7,7 +7,9 @@
 mod common;
 
 mod app;
+mod app_brdf_fit_check;
 mod app_brdf_models;
+mod app_brdf_plots;
 mod app_camera;
 mod app_files;
 mod app_glsl_models;
@@ -24,6 +26,7 @@ mod cli_plot;
 mod cli_report;
 mod dialogs;
 mod docs;
+mod drag_bench;
 mod first_minutes;
 mod fuzz_corpus;
 mod gpu_reference;

@@ -1,8 +1,9 @@
 //! The comparison view modes: each is the same `FloorRenderer` and `Scene`, composed per mode.
 
 use crate::common::{chapter_scene, gpu};
+use egui_kittest::kittest::Queryable as _;
 use glam::DVec3;
-use specular_lab::cpu::reference::specular_difference;
+use specular_lab::cpu::reference::{DifferenceStats, specular_difference};
 use specular_lab::gpu::FloorRenderer;
 use specular_lab::gpu::floor::builtin_sides;
 use specular_lab::scene::{Scene, ViewMode};
@@ -248,21 +249,30 @@ fn switching_view_modes_builds_each_pipeline_once() {
     assert_eq!(first.pipelines_built, 3, "{:?}", first.pipeline_keys);
 }
 
+/// The difference figures shown and whether they are for the app's scene.
+fn figures(app: &specular_lab::app::SpecularApp) -> Option<(DifferenceStats, bool)> {
+    app.viewport()
+        .and_then(|v| v.difference_figures(&app.scene))
+}
+
+/// The app in the difference view at 1280×800, once its first figures are in.
+fn difference_view_with_figures() -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp>
+{
+    let mut harness = crate::common::app_harness(eframe::egui::vec2(1280.0, 800.0));
+    harness.state_mut().scene.view.mode = ViewMode::Difference;
+    harness.step();
+    crate::common::run_until(&mut harness, "the difference figures", |app| {
+        figures(app).is_some_and(|(_, current)| current)
+    });
+    harness
+}
+
 /// The difference view's figures come from a background job, never from the frame that
 /// shows them: the first frame has none, they arrive equal to the f64 reference at the view's
 /// own size, and a moved light marks them as out of date until the new ones are in.
 #[test]
 fn the_difference_figures_are_computed_in_the_background_and_marked_while_out_of_date() {
-    let mut harness = crate::common::app_harness(eframe::egui::vec2(1280.0, 800.0));
-    harness.state_mut().scene.view.mode = ViewMode::Difference;
-    harness.step();
-    let figures = |app: &specular_lab::app::SpecularApp| {
-        app.viewport()
-            .and_then(|v| v.difference_figures(&app.scene))
-    };
-    crate::common::run_until(&mut harness, "the difference figures", |app| {
-        figures(app).is_some_and(|(_, current)| current)
-    });
+    let mut harness = difference_view_with_figures();
     let [w, h] = harness.state().viewport().expect("viewport").full_size();
     let expected = specular_difference(&harness.state().scene, w, h);
     let (stats, current) = figures(harness.state()).expect("figures");
@@ -279,4 +289,78 @@ fn the_difference_figures_are_computed_in_the_background_and_marked_while_out_of
     let moved = specular_difference(&harness.state().scene, w, h);
     assert_eq!(figures(harness.state()).expect("figures").0, moved);
     assert_ne!(moved, expected);
+}
+
+/// A drag in the difference view starts no difference-figure job (the f64 reference would take
+/// the cores the drag's frames need): the figures shown are marked out of date until the
+/// release, and the release computes the drag's last scene.
+#[test]
+fn a_drag_in_the_difference_view_defers_its_figures_to_the_release() {
+    let mut harness = difference_view_with_figures();
+    let runs = |h: &egui_kittest::Harness<'_, specular_lab::app::SpecularApp>| {
+        h.state().viewport().expect("viewport").difference_runs()
+    };
+    let before = runs(&harness);
+    let x_before = harness.state().scene.light.position.x;
+    // Drag the light's x slider by hand, holding the button over several frames.
+    let rail = harness
+        .get_by_role_and_label(eframe::egui::accesskit::Role::Slider, "light x")
+        .rect();
+    let from = eframe::egui::pos2(rail.left() + 20.0, rail.center().y);
+    harness.hover_at(from);
+    harness.step();
+    harness.drag_at(from);
+    harness.step();
+    for i in 1..=6u8 {
+        harness.hover_at(from + eframe::egui::vec2(8.0 * f32::from(i), 0.0));
+        harness.step();
+        assert_eq!(
+            runs(&harness),
+            before,
+            "a job started during the drag (frame {i})"
+        );
+    }
+    let moved = harness.state().scene.light.position.x;
+    assert!(
+        moved > x_before,
+        "the drag moved the light: {x_before} → {moved}"
+    );
+    let (_, current) = figures(harness.state()).expect("figures");
+    assert!(
+        !current,
+        "the figures of the light before the drag must be marked"
+    );
+    harness.drop_at(from + eframe::egui::vec2(48.0, 0.0));
+    crate::common::run_until(
+        &mut harness,
+        "the figures of the drag's last scene",
+        |app| figures(app).is_some_and(|(_, current)| current),
+    );
+    assert_eq!(
+        runs(&harness),
+        before + 1,
+        "one job, for the scene the drag ended on"
+    );
+}
+
+/// The view's image is opaque in every mode, so the central panel's background need not be
+/// painted under it (`app::central_fill`): every pixel's alpha is 255.
+#[test]
+fn the_views_image_is_opaque_in_every_mode() {
+    for mode in ViewMode::ALL {
+        let mut harness = crate::common::app_harness(eframe::egui::vec2(1000.0, 640.0));
+        harness.state_mut().scene.view.mode = mode;
+        crate::common::run_until(&mut harness, "a rendered view", |app| {
+            app.viewport().is_some_and(|v| v.render_count() > 0)
+        });
+        harness.run();
+        let image = harness
+            .state_mut()
+            .viewport_mut()
+            .expect("viewport")
+            .read_image()
+            .expect("the view's image");
+        let translucent = image.pixels().filter(|p| p.0[3] != 255).count();
+        assert_eq!(translucent, 0, "{mode:?}: {translucent} pixels not opaque");
+    }
 }

@@ -3,9 +3,12 @@
 
 mod brdf_lobes;
 mod camera_control;
+mod central_fill;
 mod choice_labels;
 mod clamp_note;
 mod dialogs;
+pub mod drag_probe;
+mod empty_window;
 mod error_readout;
 mod export_labels;
 mod files;
@@ -26,7 +29,6 @@ mod plots;
 pub mod preview;
 mod shininess_slider;
 mod shown_frame;
-mod sweep;
 mod viewport;
 mod viewport_path;
 mod windows;
@@ -44,6 +46,7 @@ use crate::shading::Model;
 
 pub use choice_labels::{Resolved, choice_label};
 pub use dialogs::{DialogPurpose, DialogRequest, FileChooser, FileDialogs, native_chooser};
+pub use empty_window::run_empty_window;
 pub use files::{FileState, plot_csv};
 pub use gpu_slot::GpuSlot;
 pub use matching::{FitOver, MatchState, ModelFitResult, ModelFitState};
@@ -52,7 +55,6 @@ pub use model_plots::FileCurves;
 pub use panel_env::{PanelEnv, PanelRequest, PanelSection};
 pub use plots::{ANGULAR_PLOT, POLAR_PLOT, PROFILE_PLOT, PlotSettings};
 pub use shown_frame::{RoundTrip, ShownFrame};
-pub use sweep::SWEEP_VAR;
 pub use viewport::{Pick, Viewport, pick};
 pub use viewport_path::{VIEWPORT_PATH_VARIABLE, ViewportPath};
 pub use windows::albedo::{ALBEDO_EXPORT, ALBEDO_PLOT};
@@ -200,8 +202,8 @@ pub struct SpecularApp {
     pub undoer: egui::util::undoer::Undoer<Scene>,
     ui_ms: f64,
     first_frame_reported: bool,
-    /// The scripted sweep of the frame-rate benchmark, when asked for.
-    sweep: Option<sweep::ShininessSweep>,
+    /// The drag benchmark's probe (prints only when asked for).
+    drag_probe: drag_probe::DragProbe,
     /// The window was asked to close with unsaved changes: the prompt is up.
     pub close_prompt: bool,
     /// The user chose to close (after saving or discarding): the next close goes through.
@@ -221,7 +223,15 @@ impl SpecularApp {
     /// in the status line and the bad bytes kept beside the file (see [`persistence`]).
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
-        Self::with_storage(cc, cc.storage, persistence::storage_file().as_deref())
+        drag_probe::install(&cc.egui_ctx);
+        let mut app = Self::with_storage(cc, cc.storage, persistence::storage_file().as_deref());
+        // The drag benchmark's scene, opened as a user would open it.
+        if let Some(path) = drag_probe::scene_file() {
+            app.message = Some(match app.files.open(&path, &mut app.scene) {
+                Ok(message) | Err(message) => message,
+            });
+        }
+        app
     }
 
     /// As [`SpecularApp::new`], restoring from `storage`, which eframe read from `storage_file`.
@@ -275,7 +285,7 @@ impl SpecularApp {
             undoer: new_undoer(),
             ui_ms: 0.0,
             first_frame_reported: false,
-            sweep: sweep::ShininessSweep::from_env(),
+            drag_probe: drag_probe::DragProbe::default(),
             close_prompt: false,
             close_confirmed: false,
             shown_title: String::new(),
@@ -350,13 +360,6 @@ impl SpecularApp {
     #[must_use]
     pub fn window_title(&self) -> &str {
         &self.shown_title
-    }
-
-    /// The frame-rate benchmark's scripted sweep, when it runs.
-    fn step_sweep(&mut self, ctx: &egui::Context) {
-        if let Some(sweep) = &mut self.sweep {
-            sweep.step(ctx, &mut self.scene, self.gpu.viewport.as_ref(), self.ui_ms);
-        }
     }
 
     /// An Open over unsaved changes to the open document asks first, as a close does: save
@@ -504,7 +507,11 @@ impl SpecularApp {
             // row, must not move the viewport under the point it marks.
             .resizable(false)
             .exact_size(layout::PLOTS_WIDTH)
-            .show(ui, |ui| self.plots_contents(ui));
+            .show(ui, |ui| {
+                if !drag_probe::left_out(drag_probe::Part::Plots) {
+                    self.plots_contents(ui);
+                }
+            });
     }
 
     /// The three plots, with the shown model files' curves, into `ui`.
@@ -526,8 +533,30 @@ impl SpecularApp {
         );
     }
 
-    /// The viewport (or why there is none) into `ui`.
-    fn viewport_contents(&mut self, ui: &mut egui::Ui) {
+    /// The central panel's contents: the viewport, or where the window is too narrow for the
+    /// plots beside it, the viewport and the plots as tabs. Returns the rect of the opaque
+    /// viewport image painted, if one was.
+    fn central_contents(&mut self, ui: &mut egui::Ui, narrow: bool) -> Option<egui::Rect> {
+        if !narrow {
+            return self.viewport_contents(ui);
+        }
+        // Too narrow for the plots beside the viewport: the two share the room as tabs.
+        ui.horizontal(|ui| {
+            ui.selectable_value(&mut self.central_tab, CentralTab::Viewport, "Viewport");
+            ui.selectable_value(&mut self.central_tab, CentralTab::Plots, "Plots")
+                .on_hover_text("The plots sit beside the viewport in a wider window");
+        });
+        match self.central_tab {
+            CentralTab::Viewport => self.viewport_contents(ui),
+            CentralTab::Plots => {
+                egui::ScrollArea::vertical().show(ui, |ui| self.plots_contents(ui));
+                None
+            }
+        }
+    }
+
+    /// The viewport (or why there is none) into `ui`; the rect of its opaque image, if painted.
+    fn viewport_contents(&mut self, ui: &mut egui::Ui) -> Option<egui::Rect> {
         let problem = self.gpu.problem().map(str::to_owned);
         match (&mut self.gpu.viewport, problem) {
             (Some(viewport), _) => {
@@ -536,9 +565,12 @@ impl SpecularApp {
                 if let Err(e) = viewport.show(ui, &mut self.scene, self.models.resolved()) {
                     self.message = Some(format!("render failed: {e}"));
                 }
+                drag_probe::note(ui.ctx(), || "viewport".to_owned(), viewport.rect());
+                viewport.image_painted().then(|| viewport.rect())
             }
             (None, problem) => {
                 ui.label(problem.as_deref().unwrap_or("no GPU"));
+                None
             }
         }
     }
@@ -791,7 +823,7 @@ impl SpecularApp {
 impl eframe::App for SpecularApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let start = Instant::now();
-        self.step_sweep(ui.ctx());
+        let renders_before = self.gpu.viewport.as_ref().map(Viewport::render_count);
         self.handle_keys(ui);
         egui::Panel::bottom("status").show(ui, |ui| self.status_line(ui));
         self.route_dialog_answer();
@@ -814,24 +846,13 @@ impl eframe::App for SpecularApp {
             self.message = Some(news);
         }
         let before_viewport = self.scene.clone();
-        egui::CentralPanel::default().show(ui, |ui| {
-            if !narrow {
-                self.viewport_contents(ui);
-                return;
-            }
-            // Too narrow for the plots beside the viewport: the two share the room as tabs.
-            ui.horizontal(|ui| {
-                ui.selectable_value(&mut self.central_tab, CentralTab::Viewport, "Viewport");
-                ui.selectable_value(&mut self.central_tab, CentralTab::Plots, "Plots")
-                    .on_hover_text("The plots sit beside the viewport in a wider window");
+        egui::CentralPanel::default()
+            .frame(central_fill::frame(ui.style()))
+            .show(ui, |ui| {
+                let fill = central_fill::CentralFill::reserve(ui);
+                let image = self.central_contents(ui, narrow);
+                fill.paint(ui, image);
             });
-            match self.central_tab {
-                CentralTab::Viewport => self.viewport_contents(ui),
-                CentralTab::Plots => {
-                    egui::ScrollArea::vertical().show(ui, |ui| self.plots_contents(ui));
-                }
-            }
-        });
         self.confirm_open(ui.ctx());
         self.confirm_close(ui.ctx());
         let title = self.files.window_title(&self.scene);
@@ -855,6 +876,16 @@ impl eframe::App for SpecularApp {
             ui.ctx().request_repaint();
         }
         self.ui_ms = start.elapsed().as_secs_f64() * 1000.0;
+        if let Some(v) = &self.gpu.viewport {
+            let cost = drag_probe::FrameCost {
+                ui_ms: self.ui_ms,
+                rendered: renders_before != Some(v.render_count()),
+                viewport_gpu_ms: v.last_render_ms(),
+                viewport_pixels: v.size(),
+            };
+            self.drag_probe
+                .end_frame(ui.ctx(), v.render_count() > 0, cost);
+        }
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
@@ -894,6 +925,10 @@ pub fn native_options() -> Result<eframe::NativeOptions, GpuError> {
         persistence_path: persistence::storage_file(),
         ..Default::default()
     };
+    if drag_probe::enabled() {
+        // The drag benchmark drags at the screen's pixels: the window at its corner.
+        options.viewport = options.viewport.with_position([0.0, 0.0]);
+    }
     options.wgpu_options.wgpu_setup =
         with_app_device(eframe::egui_wgpu::WgpuSetup::CreateNew(setup));
     Ok(options)

@@ -424,7 +424,9 @@ impl Viewport {
     /// legend, the inspected point, and why a dark view is dark.
     fn overlay(&mut self, ui: &mut egui::Ui, area: &ViewArea, scene: &Scene, models: &Resolved) {
         let rect = area.rect;
-        if let Some(texture) = self.shown.texture_id() {
+        if let Some(texture) = self.shown.texture_id()
+            && !super::drag_probe::left_out(super::drag_probe::Part::ViewportImage)
+        {
             let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
             ui.painter().image(texture, rect, uv, egui::Color32::WHITE);
         }
@@ -477,13 +479,31 @@ impl Viewport {
         scene: &Scene,
     ) -> Option<(DifferenceStats, bool)> {
         let key = (scene.clone(), self.full_pixels);
-        if self.difference.wants(&key) {
+        // Not during a drag: the f64 reference takes both cores for a while, which a software
+        // rasterizer needs for the frames of the drag itself (measured: 2.3× the empty
+        // window's frame gap with it, 1.8× without). The last figures stay shown, marked as
+        // out of date, and the drag's last scene is computed when it ends.
+        if self.difference.wants(&key) && ctx.dragged_id().is_none() {
             let (scene, [w, h]) = key.clone();
             self.difference.start(ctx, key.clone(), move |_| {
                 reference::specular_difference(&scene, w.max(1), h.max(1))
             });
         }
         self.difference_figures(scene)
+    }
+
+    /// Whether this frame painted the view's image over the whole of [`Self::rect`] (opaque:
+    /// the floor renderer clears to an opaque sky).
+    #[must_use]
+    pub fn image_painted(&self) -> bool {
+        self.shown.texture_id().is_some()
+            && !super::drag_probe::left_out(super::drag_probe::Part::ViewportImage)
+    }
+
+    /// How many difference-figure jobs have started.
+    #[must_use]
+    pub fn difference_runs(&self) -> u64 {
+        self.difference.runs()
     }
 
     /// The difference figures shown last, and whether they are for `scene` at the view's own
