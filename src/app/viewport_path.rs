@@ -37,14 +37,14 @@ impl ViewportPath {
     /// Readback on a software rasterizer.
     #[must_use]
     pub fn auto(device_type: wgpu::DeviceType) -> Self {
-        // On a software rasterizer (lavapipe, llvmpipe) the GPU is the same few CPU cores that
-        // run the UI, and egui's own paint is most of a frame. Measured on lavapipe (release,
-        // 2 shared cores, the 1400×820 window, the scripted shininess sweep, two runs of each):
-        // the copy out of the mapped buffer took 0.3–0.4 ms and the hand-over to egui 0.8–0.9
-        // ms a frame (about 2 MB), and the frame interval was 156–170 ms on readback against
-        // 154–176 native: within the runs' noise, as the floor is then drawn in line with
-        // egui's pass on eframe's queue. Leaving the copy out buys nothing there, and a device
-        // of its own keeps the viewport's faults apart from the window.
+        // On a software rasterizer (lavapipe, llvmpipe) the GPU is the same two cores that run
+        // the UI, and egui's own paint is most of a frame, so leaving the copy out buys little.
+        // Measured on lavapipe (release, 2 shared cores, `bench` section 6, 3 s drags in the
+        // 1400×820 window, two alternating runs of each path): readback uploaded 896–1291 KiB a
+        // frame and took 4.1–5.5 ms of UI CPU on the rail and orbit drags against 2.0–2.1
+        // native; the median frame gap was 74–80 ms readback against 68–77 native (the empty
+        // window's 42–48). A few per cent of a frame, against the readback path's device of its
+        // own, which keeps the viewport's faults apart from the window.
         if device_type == wgpu::DeviceType::Cpu {
             Self::Readback
         } else {
