@@ -6,7 +6,7 @@ use crate::common;
 use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use specular_lab::app::SpecularApp;
+use specular_lab::app::{SpecularApp, ViewportPath};
 use specular_lab::gpu::floor::{RenderVariant, builtin_sides};
 use specular_lab::gpu::timing::TimingMethod;
 use specular_lab::gpu::{FloorRenderer, GpuContext};
@@ -15,6 +15,10 @@ use specular_lab::shading::Model;
 
 fn harness() -> Harness<'static, SpecularApp> {
     common::app_harness(egui::vec2(1280.0, 800.0))
+}
+
+fn readback_harness() -> Harness<'static, SpecularApp> {
+    common::app_harness_on_path(egui::vec2(1280.0, 800.0), ViewportPath::Readback)
 }
 
 fn viewport_image(harness: &mut Harness<'_, SpecularApp>) -> image::RgbaImage {
@@ -331,13 +335,7 @@ fn the_report_window_runs_in_the_background_and_the_viewport_shows_a_variant() {
 /// frames would). Returns the message it showed.
 fn lose_the_viewport_device(harness: &mut Harness<'_, SpecularApp>) -> String {
     harness.state_mut().message = None;
-    harness
-        .state()
-        .viewport()
-        .expect("a viewport")
-        .gpu()
-        .device
-        .destroy();
+    common::viewport_device(harness).destroy();
     for _ in 0..400 {
         if let Some(message) = harness.state().message.clone() {
             return message;
@@ -350,15 +348,10 @@ fn lose_the_viewport_device(harness: &mut Harness<'_, SpecularApp>) -> String {
 
 #[test]
 fn a_lost_viewport_device_is_replaced_and_the_scene_is_kept() {
-    let mut harness = harness();
+    // The readback path, whatever the adapter: its device is the viewport's own to lose.
+    let mut harness = readback_harness();
     harness.run();
-    let first_device = harness
-        .state()
-        .viewport()
-        .expect("a viewport")
-        .gpu()
-        .device
-        .clone();
+    let first_device = common::viewport_device(&harness);
     let mut scene = harness.state().scene.clone();
     // Edits go on while the device is gone: the scene is the app's, not the device's.
     scene.light.position.x = 1.5;
@@ -408,7 +401,8 @@ fn a_lost_viewport_device_is_replaced_and_the_scene_is_kept() {
 
 #[test]
 fn a_viewport_device_that_keeps_failing_is_given_up_after_three_replacements() {
-    let mut harness = harness();
+    // The readback path, whatever the adapter: its device is the viewport's own to lose.
+    let mut harness = readback_harness();
     harness.run();
     for n in 1..=3 {
         let message = lose_the_viewport_device(&mut harness);

@@ -72,10 +72,26 @@ pub fn app_harness(
     app_harness_from(egui_kittest::Harness::builder().with_size(size))
 }
 
+/// [`app_harness`] with the viewport on `path` whatever the adapter (its GPU slot made again:
+/// the environment variable is the process's, shared by every test thread).
+pub fn app_harness_on_path(
+    size: eframe::egui::Vec2,
+    path: specular_lab::app::ViewportPath,
+) -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
+    app_harness_with(egui_kittest::Harness::builder().with_size(size), Some(path))
+}
+
 /// The app in a kittest harness from `builder` (its size and whatever else the test sets), on
 /// kittest's wgpu renderer, as [`app_harness`] builds it.
 pub fn app_harness_from(
     builder: egui_kittest::HarnessBuilder<specular_lab::app::SpecularApp>,
+) -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
+    app_harness_with(builder, None)
+}
+
+fn app_harness_with(
+    builder: egui_kittest::HarnessBuilder<specular_lab::app::SpecularApp>,
+    path: Option<specular_lab::app::ViewportPath>,
 ) -> egui_kittest::Harness<'static, specular_lab::app::SpecularApp> {
     builder
         .wgpu_setup(app_wgpu_setup())
@@ -89,6 +105,13 @@ pub fn app_harness_from(
             // tests/dialogs.rs runs the real one, in a process with no session bus.
             app.dialogs =
                 specular_lab::app::FileDialogs::with_chooser(std::sync::Arc::new(|_| None));
+            if let Some(path) = path {
+                let state = cc
+                    .wgpu_render_state
+                    .as_ref()
+                    .expect("kittest's wgpu renderer");
+                app.gpu = specular_lab::app::GpuSlot::with_path(state, path);
+            }
             app
         })
 }
@@ -739,4 +762,17 @@ pub fn encode_srgb(c: f64) -> f64 {
     } else {
         1.055 * c.powf(1.0 / 2.4) - 0.055
     }
+}
+
+/// The viewport's device (eframe's on the native path, its own on the readback path).
+pub fn viewport_device(
+    harness: &egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+) -> wgpu::Device {
+    harness
+        .state()
+        .viewport()
+        .expect("a viewport")
+        .gpu()
+        .device
+        .clone()
 }
