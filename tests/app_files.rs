@@ -358,7 +358,9 @@ fn started_on(storage: &common::MemoryStorage, file: &Path) -> Harness<'static, 
         .with_size(egui::vec2(1280.0, 800.0))
         .wgpu()
         .build_eframe(|cc| SpecularApp::with_storage(cc, Some(storage), Some(file)));
-    harness.run();
+    // A few frames, not "until settled": restored BRDF windows start their jobs, whose
+    // spinners repaint until they are done, longer than `run`'s steps on a loaded machine.
+    harness.run_steps(4);
     harness
 }
 

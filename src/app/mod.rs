@@ -3,7 +3,6 @@
 
 mod brdf_lobes;
 mod camera_control;
-mod central_fill;
 mod choice_labels;
 mod clamp_note;
 mod dialogs;
@@ -23,6 +22,7 @@ mod model_files;
 mod model_plots;
 mod panel;
 mod panel_env;
+mod panel_fill;
 pub mod persistence;
 mod plot_legend;
 mod plots;
@@ -534,11 +534,11 @@ impl SpecularApp {
     }
 
     /// The central panel's contents: the viewport, or where the window is too narrow for the
-    /// plots beside it, the viewport and the plots as tabs. Returns the rect of the opaque
-    /// viewport image painted, if one was.
-    fn central_contents(&mut self, ui: &mut egui::Ui, narrow: bool) -> Option<egui::Rect> {
+    /// plots beside it, the viewport and the plots as tabs. Returns the rects painted opaque:
+    /// the viewport's image, when it was painted.
+    fn central_contents(&mut self, ui: &mut egui::Ui, narrow: bool) -> Vec<egui::Rect> {
         if !narrow {
-            return self.viewport_contents(ui);
+            return self.viewport_contents(ui).into_iter().collect();
         }
         // Too narrow for the plots beside the viewport: the two share the room as tabs.
         ui.horizontal(|ui| {
@@ -547,10 +547,10 @@ impl SpecularApp {
                 .on_hover_text("The plots sit beside the viewport in a wider window");
         });
         match self.central_tab {
-            CentralTab::Viewport => self.viewport_contents(ui),
+            CentralTab::Viewport => self.viewport_contents(ui).into_iter().collect(),
             CentralTab::Plots => {
                 egui::ScrollArea::vertical().show(ui, |ui| self.plots_contents(ui));
-                None
+                Vec::new()
             }
         }
     }
@@ -846,12 +846,13 @@ impl eframe::App for SpecularApp {
             self.message = Some(news);
         }
         let before_viewport = self.scene.clone();
+        let central = egui::Frame::central_panel(ui.style());
         egui::CentralPanel::default()
-            .frame(central_fill::frame(ui.style()))
+            .frame(panel_fill::unfilled(central))
             .show(ui, |ui| {
-                let fill = central_fill::CentralFill::reserve(ui);
-                let image = self.central_contents(ui, narrow);
-                fill.paint(ui, image);
+                let fill = panel_fill::PanelFill::reserve(ui, central);
+                let opaque = self.central_contents(ui, narrow);
+                fill.paint(ui, &opaque);
             });
         self.confirm_open(ui.ctx());
         self.confirm_close(ui.ctx());
