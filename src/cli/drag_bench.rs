@@ -15,7 +15,7 @@ use anyhow::Context as _;
 
 use super::xvfb::{Framebuffer, PixelRect, VirtualDisplay};
 use crate::app::drag_probe::{DRAG_PROBE_VAR, LEAVE_OUT_VAR, TESSELLATE_VAR};
-use crate::gpu::timing::{FrameStats, quantile};
+use crate::gpu::timing::quantile;
 use crate::scene::{ModelChoice, ModelFileRef, Scene, ViewMode};
 use crate::shading::Model;
 
@@ -122,27 +122,51 @@ pub struct DragResult {
     pub gaps_ms: Vec<f64>,
     /// Frames the app's UI ran during the drag (its probe's lines).
     pub ui_frames: usize,
-    /// The time from one frame's output to the next, inside the window, in ms.
-    pub interval_ms: FrameStats,
-    /// The UI's CPU time per frame, in ms.
-    pub ui_ms: FrameStats,
-    /// The interval less the UI's time: egui's end of the pass, tessellation, the paint and
-    /// the present (wall clock), in ms.
-    pub rest_ms: FrameStats,
-    /// Bytes of texture uploads per frame.
-    pub upload_bytes: FrameStats,
-    /// Tessellated vertices per frame (a breakdown run only).
-    pub vertices: FrameStats,
-    /// Tessellated indices per frame (a breakdown run only).
-    pub indices: FrameStats,
-    /// The tessellation's CPU time per frame, in ms (a breakdown run only).
-    pub tessellate_ms: FrameStats,
     /// Viewport renders submitted during the drag.
     pub renders: usize,
-    /// The viewport's GPU time per render (timestamps), in ms.
-    pub viewport_gpu_ms: FrameStats,
+    /// Medians over those frames, from the window's own lines.
+    pub inside: InsideMedians,
     /// The median render size during the drag (pixels).
     pub render_pixels: Option<[u32; 2]>,
+}
+
+/// Medians over the frames a window ran during a drag, from its probe's lines (NaN where none
+/// was measured: the tessellation outside a breakdown run, the viewport's GPU time without
+/// renders).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct InsideMedians {
+    /// The time from one frame's output to the next, in ms.
+    pub interval_ms: f64,
+    /// The UI's CPU time, in ms.
+    pub ui_ms: f64,
+    /// The interval less the UI's time: egui's end of the pass, tessellation, the paint and
+    /// the present (wall clock), in ms.
+    pub rest_ms: f64,
+    /// Bytes of texture uploads.
+    pub upload_bytes: f64,
+    /// Tessellated vertices (a breakdown run only).
+    pub vertices: f64,
+    /// Tessellated indices (a breakdown run only).
+    pub indices: f64,
+    /// The tessellation's CPU time, in ms (a breakdown run only).
+    pub tessellate_ms: f64,
+    /// The viewport's GPU time per render (timestamps), in ms.
+    pub viewport_gpu_ms: f64,
+}
+
+/// The `q` quantile of `sorted`, NaN when it is empty.
+fn quantile_or_nan(sorted: &[f64], q: f64) -> f64 {
+    if sorted.is_empty() {
+        f64::NAN
+    } else {
+        quantile(sorted, q)
+    }
+}
+
+/// The median of `values`, NaN when there are none.
+fn median(mut values: Vec<f64>) -> f64 {
+    values.sort_by(f64::total_cmp);
+    quantile_or_nan(&values, 0.5)
 }
 
 impl DragResult {
@@ -165,11 +189,7 @@ impl DragResult {
     }
 
     fn gap_quantile(&self, q: f64) -> f64 {
-        if self.gaps_ms.is_empty() {
-            f64::NAN
-        } else {
-            quantile(&self.gaps_ms, q)
-        }
+        quantile_or_nan(&self.gaps_ms, q)
     }
 }
 
@@ -252,7 +272,9 @@ impl Window {
             .stderr(Stdio::null());
         if case.view.is_some() {
             let ggx = folder.join("ggx.wgsl");
-            std::fs::write(&ggx, GGX_SOURCE).context("writing the GGX model file")?;
+            if case.control == DragControl::ModelParameter {
+                std::fs::write(&ggx, GGX_SOURCE).context("writing the GGX model file")?;
+            }
             let scene_path = folder.join(format!("{}.toml", case.id().replace('/', "-")));
             let text = crate::scene_io::scene_file::to_toml(&case_scene(case, &ggx))?;
             std::fs::write(&scene_path, text).context("writing the case's scene")?;
@@ -528,16 +550,25 @@ fn inside_figures(
             sizes.push([w as u32, h as u32]);
         }
     }
-    let [interval, ui, rest, upload, vertices, indices, tessellate] =
-        columns.map(|mut c| FrameStats::from_samples(&mut c));
-    result.interval_ms = interval;
-    result.ui_ms = ui;
-    result.rest_ms = rest;
-    result.upload_bytes = upload;
-    result.vertices = vertices;
-    result.indices = indices;
-    result.tessellate_ms = tessellate;
-    result.viewport_gpu_ms = FrameStats::from_samples(&mut gpu);
+    let [
+        interval_ms,
+        ui_ms,
+        rest_ms,
+        upload_bytes,
+        vertices,
+        indices,
+        tessellate_ms,
+    ] = columns.map(median);
+    result.inside = InsideMedians {
+        interval_ms,
+        ui_ms,
+        rest_ms,
+        upload_bytes,
+        vertices,
+        indices,
+        tessellate_ms,
+        viewport_gpu_ms: median(gpu),
+    };
     sizes.sort_by_key(|[w, h]| u64::from(*w) * u64::from(*h));
     result.render_pixels = sizes.get(sizes.len() / 2).copied();
 }
@@ -664,21 +695,22 @@ fn breakdown(
         let size = r
             .render_pixels
             .map_or_else(|| "–".to_owned(), |[w, h]| format!("{w}×{h}"));
-        let gpu = if r.viewport_gpu_ms.frames == 0 {
-            "–".to_owned()
+        let m = r.inside;
+        let gpu = if m.viewport_gpu_ms.is_finite() {
+            format!("{:.1}", m.viewport_gpu_ms)
         } else {
-            format!("{:.1}", r.viewport_gpu_ms.median_ms)
+            "–".to_owned()
         };
         println!(
             "   | {} | {:.0} | {:.1} | {:.0} | {:.0} | {:.0} | {:.1} | {:.0} | {gpu} | {size} |",
             case.id(),
-            r.interval_ms.median_ms,
-            r.ui_ms.median_ms,
-            r.rest_ms.median_ms,
-            r.vertices.median_ms,
-            r.indices.median_ms,
-            r.tessellate_ms.median_ms,
-            r.upload_bytes.median_ms / 1024.0,
+            m.interval_ms,
+            m.ui_ms,
+            m.rest_ms,
+            m.vertices,
+            m.indices,
+            m.tessellate_ms,
+            m.upload_bytes / 1024.0,
         );
     }
     Ok(())
