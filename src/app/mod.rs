@@ -534,11 +534,11 @@ impl SpecularApp {
     }
 
     /// The central panel's contents: the viewport, or where the window is too narrow for the
-    /// plots beside it, the viewport and the plots as tabs. Returns the rects painted opaque:
-    /// the viewport's image, when it was painted.
-    fn central_contents(&mut self, ui: &mut egui::Ui, narrow: bool) -> Vec<egui::Rect> {
+    /// plots beside it, the viewport and the plots as tabs. Returns the rect of the opaque
+    /// viewport image, when one was painted.
+    fn central_contents(&mut self, ui: &mut egui::Ui, narrow: bool) -> Option<egui::Rect> {
         if !narrow {
-            return self.viewport_contents(ui).into_iter().collect();
+            return self.viewport_contents(ui);
         }
         // Too narrow for the plots beside the viewport: the two share the room as tabs.
         ui.horizontal(|ui| {
@@ -547,10 +547,10 @@ impl SpecularApp {
                 .on_hover_text("The plots sit beside the viewport in a wider window");
         });
         match self.central_tab {
-            CentralTab::Viewport => self.viewport_contents(ui).into_iter().collect(),
+            CentralTab::Viewport => self.viewport_contents(ui),
             CentralTab::Plots => {
                 egui::ScrollArea::vertical().show(ui, |ui| self.plots_contents(ui));
-                Vec::new()
+                None
             }
         }
     }
@@ -852,7 +852,7 @@ impl eframe::App for SpecularApp {
             .show(ui, |ui| {
                 let fill = panel_fill::PanelFill::reserve(ui, central);
                 let opaque = self.central_contents(ui, narrow);
-                fill.paint(ui, &opaque);
+                fill.paint(ui, opaque);
             });
         self.confirm_open(ui.ctx());
         self.confirm_close(ui.ctx());

@@ -9,8 +9,8 @@
 
 use eframe::egui;
 
-/// How far inside an opaque rect the fill still reaches: a thin rim of overdraw costs little and
-/// keeps the fill under a covering rect's anti-aliased or rounded edge.
+/// How far inside the opaque rect the fill still reaches: a thin rim of overdraw costs little and
+/// keeps the fill under the covering rect's anti-aliased edge.
 pub const OPAQUE_INSET: f32 = 2.0;
 
 /// `frame` without its fill: the fill is painted by [`PanelFill`].
@@ -19,7 +19,7 @@ pub fn unfilled(frame: egui::Frame) -> egui::Frame {
 }
 
 /// A place reserved at the bottom of a panel for its background, filled once the frame knows
-/// what covers the panel opaquely.
+/// where the opaque viewport image is.
 pub struct PanelFill {
     idx: egui::layers::ShapeIdx,
     outer: egui::Rect,
@@ -38,20 +38,18 @@ impl PanelFill {
         }
     }
 
-    /// Fills the panel, less the `opaque` rects (each shrunk by [`OPAQUE_INSET`], so a rounded
-    /// corner of what covers it still has the fill under it).
-    pub fn paint(self, ui: &egui::Ui, opaque: &[egui::Rect]) {
+    /// Fills the panel, less `opaque` (the viewport image's rect, when one was painted; shrunk
+    /// by [`OPAQUE_INSET`] so that its edge still has the fill under it).
+    pub fn paint(self, ui: &egui::Ui, opaque: Option<egui::Rect>) {
         // Whole pixels, rounded inward: where two fill rects meet at a fraction of a pixel their
         // anti-aliased edges would leave a faint seam.
         let ppp = ui.ctx().pixels_per_point();
-        let holes: Vec<egui::Rect> = opaque
-            .iter()
-            .map(|r| {
-                let r = r.shrink(OPAQUE_INSET);
-                egui::Rect::from_min_max((r.min * ppp).ceil() / ppp, (r.max * ppp).floor() / ppp)
-            })
-            .collect();
-        let shapes: Vec<egui::Shape> = around(self.outer, &holes)
+        let hole = opaque.map(|r| {
+            let r = r.shrink(OPAQUE_INSET);
+            egui::Rect::from_min_max((r.min * ppp).ceil() / ppp, (r.max * ppp).floor() / ppp)
+        });
+        let shapes: Vec<egui::Shape> = hole
+            .map_or_else(|| vec![self.outer], |hole| around(self.outer, hole))
             .into_iter()
             .map(|r| egui::Shape::rect_filled(r, 0.0, self.color))
             .collect();
@@ -61,41 +59,27 @@ impl PanelFill {
     }
 }
 
-/// `outer` less `holes`, as rects that do not overlap: band by band between the holes' top and
-/// bottom edges, the stretches of each band no hole covers.
+/// `outer` less `hole`, as up to four rects that do not overlap: the rows above and below the
+/// hole across the whole width, and the columns beside it.
 #[must_use]
-pub fn around(outer: egui::Rect, holes: &[egui::Rect]) -> Vec<egui::Rect> {
-    let holes: Vec<egui::Rect> = holes
-        .iter()
-        .map(|h| h.intersect(outer))
-        .filter(egui::Rect::is_positive)
-        .collect();
-    let mut edges: Vec<f32> = vec![outer.min.y, outer.max.y];
-    edges.extend(holes.iter().flat_map(|h| [h.min.y, h.max.y]));
-    edges.sort_by(f32::total_cmp);
-    edges.dedup();
-    let mut rects = Vec::new();
-    for band in edges.windows(2) {
-        let (top, bottom) = (band[0], band[1]);
-        // The holes across this band, left to right.
-        let mut covered: Vec<(f32, f32)> = holes
-            .iter()
-            .filter(|h| h.min.y <= top && h.max.y >= bottom)
-            .map(|h| (h.min.x, h.max.x))
-            .collect();
-        covered.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut x = outer.min.x;
-        for (left, right) in covered.into_iter().chain([(outer.max.x, outer.max.x)]) {
-            if left > x {
-                rects.push(egui::Rect::from_min_max(
-                    egui::pos2(x, top),
-                    egui::pos2(left, bottom),
-                ));
-            }
-            x = x.max(right);
-        }
+pub fn around(outer: egui::Rect, hole: egui::Rect) -> Vec<egui::Rect> {
+    let hole = hole.intersect(outer);
+    if !hole.is_positive() {
+        return vec![outer];
     }
-    rects
+    let rects = [
+        egui::Rect::from_min_max(outer.min, egui::pos2(outer.max.x, hole.min.y)),
+        egui::Rect::from_min_max(egui::pos2(outer.min.x, hole.max.y), outer.max),
+        egui::Rect::from_min_max(
+            egui::pos2(outer.min.x, hole.min.y),
+            egui::pos2(hole.min.x, hole.max.y),
+        ),
+        egui::Rect::from_min_max(
+            egui::pos2(hole.max.x, hole.min.y),
+            egui::pos2(outer.max.x, hole.max.y),
+        ),
+    ];
+    rects.into_iter().filter(egui::Rect::is_positive).collect()
 }
 
 #[cfg(test)]
@@ -106,47 +90,24 @@ mod tests {
         egui::Rect::from_min_max(egui::pos2(x0, y0), egui::pos2(x1, y1))
     }
 
-    /// The rects lie in `outer`, overlap neither each other nor a hole, and cover `outer` less
-    /// the holes (whose own overlaps `overlap` says).
-    fn assert_covers(outer: egui::Rect, holes: &[egui::Rect], overlap: f32) {
-        let rects = around(outer, holes);
+    #[test]
+    fn the_rects_around_a_hole_cover_the_rest_once() {
+        let outer = rect(0.0, 0.0, 100.0, 80.0);
+        let hole = rect(8.0, 30.0, 92.0, 72.0);
+        let rects = around(outer, hole);
+        assert_eq!(rects.len(), 4);
         let area: f32 = rects.iter().map(egui::Rect::area).sum();
-        let holes_area: f32 = holes.iter().map(|h| h.intersect(outer).area()).sum();
-        let want = outer.area() - holes_area + overlap;
-        assert!((area - want).abs() < 1e-3, "{area} against {want}");
+        assert!((area - (outer.area() - hole.area())).abs() < 1e-3, "{area}");
+        // None overlaps another or the hole; each lies in the outer rect.
         for (i, a) in rects.iter().enumerate() {
             assert!(outer.contains_rect(*a));
-            assert!(
-                holes.iter().all(|h| !a.intersect(*h).is_positive()),
-                "{a:?}"
-            );
+            assert!(!a.intersect(hole).is_positive(), "{a:?}");
             for b in &rects[i + 1..] {
                 assert!(!a.intersect(*b).is_positive(), "{a:?} {b:?}");
             }
         }
-    }
-
-    #[test]
-    fn the_rects_around_holes_cover_the_rest_once() {
-        let outer = rect(0.0, 0.0, 100.0, 80.0);
-        // The viewport: one hole inside the margin.
-        assert_covers(outer, &[rect(8.0, 30.0, 92.0, 72.0)], 0.0);
-        assert_eq!(around(outer, &[rect(8.0, 30.0, 92.0, 72.0)]).len(), 4);
-        // Three plots stacked, and two side by side overlapping each other.
-        let plots = [
-            rect(8.0, 10.0, 92.0, 30.0),
-            rect(8.0, 35.0, 92.0, 50.0),
-            rect(8.0, 55.0, 92.0, 75.0),
-        ];
-        assert_covers(outer, &plots, 0.0);
-        assert_covers(
-            outer,
-            &[rect(10.0, 10.0, 50.0, 40.0), rect(40.0, 20.0, 90.0, 60.0)],
-            10.0 * 20.0,
-        );
-        // A hole over the whole leaves nothing; one outside, the whole; none, the whole.
-        assert!(around(outer, &[outer]).is_empty());
-        assert_eq!(around(outer, &[rect(200.0, 0.0, 300.0, 10.0)]), vec![outer]);
-        assert_eq!(around(outer, &[]), vec![outer]);
+        // A hole over the whole leaves nothing; one outside, the whole.
+        assert!(around(outer, outer).is_empty());
+        assert_eq!(around(outer, rect(200.0, 0.0, 300.0, 10.0)), vec![outer]);
     }
 }
