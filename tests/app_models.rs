@@ -80,16 +80,7 @@ fn a_dropped_model_file_loads_and_a_fifth_is_refused() {
     let dir = tempfile::tempdir().expect("tempdir");
     let mut harness = harness();
     let first = write_lobe(dir.path(), "a.wgsl", 1.0);
-    common::drop_file(&mut harness, &first);
-    assert_eq!(
-        harness.state().scene.model_files.len(),
-        1,
-        "a drop loads it"
-    );
-    assert!(
-        harness.state().files.current.is_none(),
-        "not opened as a scene"
-    );
+    common::drop_first_model_file(&mut harness, &first);
     for name in ["b.wgsl", "c.wgsl", "d.wgsl"] {
         common::load_model_typed(&mut harness, &write_lobe(dir.path(), name, 1.0));
     }

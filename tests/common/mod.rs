@@ -228,6 +228,24 @@ pub fn drop_file(
     harness.run();
 }
 
+/// Drops the model file at `path` on the window and checks it loaded as the first model file,
+/// not as a scene.
+pub fn drop_first_model_file(
+    harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>,
+    path: &std::path::Path,
+) {
+    drop_file(harness, path);
+    assert_eq!(
+        harness.state().scene.model_files.len(),
+        1,
+        "a drop loads it"
+    );
+    assert!(
+        harness.state().files.current.is_none(),
+        "not opened as a scene"
+    );
+}
+
 /// One frame's wheel event of `dy` points over wherever the pointer is: under 8 points egui
 /// applies it at once, unsmoothed.
 pub fn wheel(harness: &mut egui_kittest::Harness<'_, specular_lab::app::SpecularApp>, dy: f32) {
@@ -387,16 +405,7 @@ pub fn show_file_against_builtin_phong(
 /// brightness, the brightest, and the image's pixel count.
 pub fn dropped_phong_twin_difference(file: &str) -> (Vec<u8>, u8, usize) {
     let mut harness = app_harness(eframe::egui::vec2(1400.0, 1500.0));
-    drop_file(&mut harness, &shipped_model(file));
-    assert_eq!(
-        harness.state().scene.model_files.len(),
-        1,
-        "a drop loads it"
-    );
-    assert!(
-        harness.state().files.current.is_none(),
-        "not opened as a scene"
-    );
+    drop_first_model_file(&mut harness, &shipped_model(file));
     show_file_against_builtin_phong(&mut harness);
     let image = settled_frame(&mut harness);
     let floor = floor_brightness(&image);
